@@ -1,0 +1,35 @@
+import { defineConfig } from 'vite';
+import { readdirSync, existsSync } from 'node:fs';
+import { resolve, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const examples = resolve(here, 'examples');
+
+// Every examples/<name>/index.html is a page of the site, plus the gallery itself.
+function pages() {
+  const input = { index: resolve(examples, 'index.html') };
+  for (const entry of readdirSync(examples, { withFileTypes: true })) {
+    const html = resolve(examples, entry.name, 'index.html');
+    if (entry.isDirectory() && existsSync(html)) input[entry.name] = html;
+  }
+  return input;
+}
+
+export default defineConfig({
+  root: examples,
+  // Relative base: the built site works under any path it is served from.
+  base: './',
+  publicDir: false,
+  server: {
+    host: '127.0.0.1',
+    fs: { allow: [here] },
+  },
+  preview: { host: '127.0.0.1' },
+  build: {
+    outDir: resolve(here, 'dist'),
+    emptyOutDir: true,
+    target: 'es2022',
+    rollupOptions: { input: pages() },
+  },
+});
