@@ -1,0 +1,538 @@
+// Euler-angle conventions: the 24 axis sequences and the conversions between Euler angles,
+// quaternions and rotation matrices. Pure functions, no imports, so this file stands alone.
+//
+// Conventions (the same as scipy's Rotation.from_euler / as_euler):
+// - Angles are radians, given in the order of the sequence letters: angles[0] belongs to
+//   seq[0], angles[1] to seq[1], angles[2] to seq[2].
+// - Uppercase = intrinsic (each rotation about the axes already moved by the previous ones):
+//   R = R_seq[0](angles[0]) · R_seq[1](angles[1]) · R_seq[2](angles[2]).
+// - Lowercase = extrinsic (each rotation about the fixed world axes):
+//   R = R_seq[2](angles[2]) · R_seq[1](angles[1]) · R_seq[0](angles[0]).
+//   So extrinsic 'abc' with [p, q, r] is intrinsic 'CBA' with [r, q, p].
+// - Column vectors, right-handed, elementary rotations as in LESSON.md §2; quaternions are
+//   [x, y, z, w] with the matrix of LESSON.md §6; matrices are column-major 4x4.
+
+const HALF_PI = Math.PI / 2;
+const TWO_PI = 2 * Math.PI;
+
+// Below this middle angle (radians, measured in the proper-Euler frame of the method, so
+// 0 and π are the singular values) the first and third angles are treated as coupled and
+// the third is set to 0. Treating a rotation this close to the singularity as locked
+// changes it by at most 2·LOCK_EPSILON rad (≈ 1e-8 degrees), far below the 1e-6 degree
+// round-trip goal; scipy uses 1e-7, which costs up to ~1e-5 degrees.
+const LOCK_EPSILON = 1e-10;
+
+/** next axis in cyclic order x→y→z→x */
+const NEXT = [1, 2, 0];
+
+const VALID_FORMS =
+  'expected 3 axis letters, all uppercase (intrinsic: XYZ, YZX, ZXY, XZY, ZYX, YXZ, ZXZ, XYX, YZY, ZYZ, XZX, YXY) ' +
+  'or all lowercase (extrinsic: xyz, yzx, zxy, xzy, zyx, yxz, zxz, xyx, yzy, zyz, xzx, yxy), no two neighbouring letters equal';
+
+/**
+ * All 24 Euler sequences: the 12 intrinsic ones (uppercase: 6 Tait-Bryan, then 6 proper)
+ * followed by the same 12 in lowercase (extrinsic).
+ * @type {ReadonlyArray<string>}
+ */
+export const EULER_SEQUENCES = Object.freeze([
+  'XYZ',
+  'YZX',
+  'ZXY',
+  'XZY',
+  'ZYX',
+  'YXZ',
+  'ZXZ',
+  'XYX',
+  'YZY',
+  'ZYZ',
+  'XZX',
+  'YXY',
+  'xyz',
+  'yzx',
+  'zxy',
+  'xzy',
+  'zyx',
+  'yxz',
+  'zxz',
+  'xyx',
+  'yzy',
+  'zyz',
+  'xzx',
+  'yxy',
+]);
+
+/**
+ * A parsed Euler sequence.
+ * @typedef {object} EulerSequence
+ * @property {ReadonlyArray<number>} axes  the three axes in letter order, 0 = x, 1 = y, 2 = z
+ * @property {boolean} intrinsic  true for uppercase (moving axes), false for lowercase (fixed axes)
+ * @property {boolean} proper  true when the first axis is repeated last (e.g. 'ZXZ'), false for Tait-Bryan
+ * @property {string} seq  the sequence string itself
+ */
+
+/** @type {Map<string, EulerSequence>} valid sequences only, so at most 24 entries */
+const _cache = new Map();
+
+/** @param {unknown} v */
+function describe(v) {
+  if (typeof v === 'string') return `'${v}'`;
+  if (typeof v === 'number' || v === null || v === undefined) return String(v);
+  return `${String(v)} (${typeof v})`;
+}
+
+/**
+ * Parses and caches a sequence; errors name `fn`.
+ * @param {string} seq
+ * @param {string} fn
+ * @returns {EulerSequence}
+ */
+function sequenceOf(seq, fn) {
+  const hit = _cache.get(seq);
+  if (hit !== undefined) return hit;
+  let problem = '';
+  if (typeof seq !== 'string') problem = 'not a string';
+  else if (seq.length !== 3) problem = `length ${seq.length}, not 3`;
+  else {
+    const upper = seq.toUpperCase();
+    const lower = seq.toLowerCase();
+    if (seq !== upper && seq !== lower) problem = 'mixed case';
+    else if (!/^[XYZ]{3}$/.test(upper)) problem = 'letters other than x, y, z';
+    else if (upper[0] === upper[1] || upper[1] === upper[2]) problem = 'two neighbouring letters are equal';
+    else {
+      const axes = Object.freeze([0, 1, 2].map((n) => upper.charCodeAt(n) - 88)); // 'X' = 88
+      const parsed = Object.freeze({ axes, intrinsic: seq === upper, proper: axes[0] === axes[2], seq });
+      _cache.set(seq, parsed);
+      return parsed;
+    }
+  }
+  throw new RangeError(
+    `${fn}: seq ${describe(seq)} is not a valid Euler sequence (${problem}); ${VALID_FORMS}`,
+  );
+}
+
+/**
+ * Parses an Euler axis sequence. Results are cached, so repeated calls with the same
+ * string return the same frozen object and do not allocate.
+ * @param {string} seq  3 letters of x/y/z, all uppercase (intrinsic) or all lowercase
+ *   (extrinsic), no two neighbours equal; see {@link EULER_SEQUENCES}
+ * @returns {EulerSequence} a frozen object; do not try to modify it
+ * @throws {RangeError} when `seq` is not one of the 24 sequences (the message names it and
+ *   lists the valid forms)
+ */
+export function parseSequence(seq) {
+  return sequenceOf(seq, 'parseSequence');
+}
+
+/**
+ * @param {ArrayLike<number>} a
+ * @param {number} n
+ * @param {string} fn
+ * @param {string} name
+ * @param {string} expected
+ */
+function checkFinite(a, n, fn, name, expected) {
+  if (a === null || a === undefined || typeof a !== 'object' || !(a.length >= n)) {
+    const got = a === null || a === undefined || typeof a !== 'object' ? describe(a) : `length ${a.length}`;
+    throw new RangeError(`${fn}: ${name} must be an array-like of at least ${n} numbers; got ${got}`);
+  }
+  for (let i = 0; i < n; i++) {
+    const v = a[i];
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(v)}; expected ${expected}`);
+    }
+  }
+}
+
+const RADIANS = 'a finite number of radians';
+
+// Scratch for the quaternion and matrix products (module level: no allocation per call).
+const _v = /* @__PURE__ */ new Float64Array(4);
+const _m = /* @__PURE__ */ new Float64Array(9);
+
+/**
+ * _v := _v ⊗ (sin(t/2)·e_k, cos(t/2)), the Hamilton product with an elementary rotation.
+ * With k1, k2 the next axes in cyclic order, (v × e_k) has v[k2] at k1 and -v[k1] at k2.
+ */
+function quatRotateAxis(k, t) {
+  const c = Math.cos(t / 2);
+  const s = Math.sin(t / 2);
+  const k1 = NEXT[k];
+  const k2 = NEXT[k1];
+  const vk = _v[k];
+  const v1 = _v[k1];
+  const v2 = _v[k2];
+  const w = _v[3];
+  _v[k] = c * vk + s * w;
+  _v[k1] = c * v1 + s * v2;
+  _v[k2] = c * v2 - s * v1;
+  _v[3] = c * w - s * vk;
+}
+
+/**
+ * _m := _m · R_k(t) (3x3, column-major). R_k turns the plane of the next two axes (k1, k2):
+ * its column k1 is (c at k1, s at k2), column k2 is (-s at k1, c at k2).
+ */
+function matRotateAxis(k, t) {
+  const c = Math.cos(t);
+  const s = Math.sin(t);
+  const a = 3 * NEXT[k];
+  const b = 3 * NEXT[NEXT[k]];
+  for (let r = 0; r < 3; r++) {
+    const m1 = _m[a + r];
+    const m2 = _m[b + r];
+    _m[a + r] = c * m1 + s * m2;
+    _m[b + r] = c * m2 - s * m1;
+  }
+}
+
+/**
+ * Quaternion of an Euler-angle rotation.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out  receives [x, y, z, w] by index assignment (any array-like of length ≥ 4;
+ *   the caller does any change notification). May be the same array as `angles`.
+ * @param {ArrayLike<number>} angles  [first, second, third] in radians, in the order of the
+ *   letters of `seq`; any finite values (no range restriction)
+ * @param {string} seq  one of {@link EULER_SEQUENCES}: uppercase = intrinsic
+ *   (R = R1·R2·R3), lowercase = extrinsic (R = R3·R2·R1)
+ * @returns {T} out. The quaternion is the plain product of the three half-angle
+ *   quaternions (w is not forced to be ≥ 0).
+ * @throws {RangeError} on a bad sequence, fewer than 3 angles, or a non-finite angle
+ */
+export function quatFromEuler(out, angles, seq) {
+  const p = sequenceOf(seq, 'quatFromEuler');
+  checkFinite(angles, 3, 'quatFromEuler', 'angles', RADIANS);
+  const a0 = angles[0];
+  const a1 = angles[1];
+  const a2 = angles[2];
+  const ax = p.axes;
+  _v[0] = 0;
+  _v[1] = 0;
+  _v[2] = 0;
+  _v[3] = 1;
+  if (p.intrinsic) {
+    quatRotateAxis(ax[0], a0);
+    quatRotateAxis(ax[1], a1);
+    quatRotateAxis(ax[2], a2);
+  } else {
+    quatRotateAxis(ax[2], a2);
+    quatRotateAxis(ax[1], a1);
+    quatRotateAxis(ax[0], a0);
+  }
+  out[0] = _v[0];
+  out[1] = _v[1];
+  out[2] = _v[2];
+  out[3] = _v[3];
+  return out;
+}
+
+/**
+ * Rotation matrix (4x4, column-major) of an Euler-angle rotation, built as the product of
+ * the three elementary rotation matrices.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out  receives 16 numbers by index assignment: the rotation in the upper 3x3,
+ *   zero translation and zero bottom row, out[15] = 1. May be the same array as `angles`.
+ * @param {ArrayLike<number>} angles  [first, second, third] in radians, in letter order
+ * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @returns {T} out
+ * @throws {RangeError} on a bad sequence, fewer than 3 angles, or a non-finite angle
+ */
+export function mat4FromEuler(out, angles, seq) {
+  const p = sequenceOf(seq, 'mat4FromEuler');
+  checkFinite(angles, 3, 'mat4FromEuler', 'angles', RADIANS);
+  const a0 = angles[0];
+  const a1 = angles[1];
+  const a2 = angles[2];
+  const ax = p.axes;
+  _m.fill(0);
+  _m[0] = 1;
+  _m[4] = 1;
+  _m[8] = 1;
+  if (p.intrinsic) {
+    matRotateAxis(ax[0], a0);
+    matRotateAxis(ax[1], a1);
+    matRotateAxis(ax[2], a2);
+  } else {
+    matRotateAxis(ax[2], a2);
+    matRotateAxis(ax[1], a1);
+    matRotateAxis(ax[0], a0);
+  }
+  for (let c = 0; c < 3; c++) {
+    out[4 * c] = _m[3 * c];
+    out[4 * c + 1] = _m[3 * c + 1];
+    out[4 * c + 2] = _m[3 * c + 2];
+    out[4 * c + 3] = 0;
+  }
+  out[12] = 0;
+  out[13] = 0;
+  out[14] = 0;
+  out[15] = 1;
+  return out;
+}
+
+/** @param {number} a wraps an angle in [-2π, 2π] into [-π, π] */
+function wrap(a) {
+  if (a > Math.PI) return a - TWO_PI;
+  if (a < -Math.PI) return a + TWO_PI;
+  return a;
+}
+
+/**
+ * Euler angles from quaternion components (finite, not all zero; any scale).
+ *
+ * Direct method of E. Bernardes and S. Viollet, "Quaternion to Euler angles conversion:
+ * A direct, general and computationally efficient method", PLoS ONE 17(11): e0276302
+ * (2022), doi:10.1371/journal.pone.0276302 — derived again here:
+ *
+ * Work extrinsically: q = q_k(γ) ⊗ q_j(β) ⊗ q_i(α), α about axis i applied first.
+ * Proper case (i = k; let k' be the remaining axis and e = ±1 the sign of the permutation
+ * (i, j, k')): multiplying out gives
+ *   w = cos(β/2)cos((α+γ)/2),  q_i = cos(β/2)sin((α+γ)/2),
+ *   q_j = sin(β/2)cos((γ-α)/2), e·q_k' = sin(β/2)sin((γ-α)/2),
+ * so with (a, b, c, d) = (w, q_i, q_j, e·q_k'):
+ *   β = 2·atan2(|(c, d)|, |(a, b)|) in [0, π], (α+γ)/2 = atan2(b, a), (γ-α)/2 = atan2(d, c).
+ * The middle angle comes from atan2 of two norms, accurate at 0 and π alike (acos would
+ * lose half the digits there).
+ * Tait-Bryan case (i, j, k distinct, sign e): since R_j(-π/2)·R_i(t)·R_j(π/2) = R_k(e·t),
+ *   R_j(π/2)·R = R_i(e·γ)·R_j(β + π/2)·R_i(α),
+ * a proper sequence (i, j, i). Its quaternion q_j(π/2) ⊗ q is, up to the factor 1/√2,
+ *   (a, b, c, d) = (w - q_j, q_i + e·q_k, q_j + w, e·q_k - q_i),
+ * and then β = β' - π/2, γ = e·γ'.
+ * An intrinsic sequence IJK with [a1, a2, a3] is the extrinsic (K, J, I) with [a3, a2, a1].
+ *
+ * @param {ArrayLike<number> & { [index: number]: number }} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @param {EulerSequence} p
+ */
+function eulerFromQuatParts(out, x, y, z, w, p) {
+  // Scale by the largest component: atan2/hypot are scale-free, and this keeps the sums
+  // below away from overflow and underflow for any finite non-zero input.
+  const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+  x /= big;
+  y /= big;
+  z /= big;
+  w /= big;
+  const ax = p.axes;
+  // extrinsic axes, first applied first
+  const i = p.intrinsic ? ax[2] : ax[0];
+  const j = ax[1];
+  const k = p.proper ? 3 - i - j : p.intrinsic ? ax[0] : ax[2];
+  const e = NEXT[i] === j ? 1 : -1; // (i, j, k) is a cyclic (even) permutation or not
+  const qi = i === 0 ? x : i === 1 ? y : z;
+  const qj = j === 0 ? x : j === 1 ? y : z;
+  const qk = k === 0 ? x : k === 1 ? y : z;
+  let a, b, c, d;
+  if (p.proper) {
+    a = w;
+    b = qi;
+    c = qj;
+    d = e * qk;
+  } else {
+    a = w - qj;
+    b = qi + e * qk;
+    c = qj + w;
+    d = e * qk - qi;
+  }
+  const middle = 2 * Math.atan2(Math.hypot(c, d), Math.hypot(a, b));
+  let alpha; // extrinsic first (applied first)
+  let gamma; // extrinsic last
+  if (middle <= LOCK_EPSILON) {
+    // only α + γ is defined; the user's third angle gets 0
+    const sum = 2 * Math.atan2(b, a);
+    if (p.intrinsic) {
+      alpha = 0;
+      gamma = sum;
+    } else {
+      alpha = sum;
+      gamma = 0;
+    }
+  } else if (middle >= Math.PI - LOCK_EPSILON) {
+    // only γ - α is defined
+    const diff = 2 * Math.atan2(d, c);
+    if (p.intrinsic) {
+      alpha = 0;
+      gamma = diff;
+    } else {
+      alpha = -diff;
+      gamma = 0;
+    }
+  } else {
+    const halfSum = Math.atan2(b, a);
+    const halfDiff = Math.atan2(d, c);
+    alpha = halfSum - halfDiff;
+    gamma = halfSum + halfDiff;
+  }
+  let beta = middle;
+  if (!p.proper) {
+    beta -= HALF_PI;
+    gamma *= e;
+  }
+  alpha = wrap(alpha);
+  gamma = wrap(gamma);
+  // + 0 turns a -0 from the sign flips into +0 for the locked angle
+  if (p.intrinsic) {
+    out[0] = gamma + 0;
+    out[1] = beta;
+    out[2] = alpha + 0;
+  } else {
+    out[0] = alpha + 0;
+    out[1] = beta;
+    out[2] = gamma + 0;
+  }
+  return out;
+}
+
+/**
+ * Euler angles of a quaternion, in scipy's canonical form.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out  receives [first, second, third] in radians (letter order of `seq`) by
+ *   index assignment. May be the same array as `q`.
+ * @param {ArrayLike<number>} q  [x, y, z, w]; need not be unit length (only its direction
+ *   matters); q and -q give the same angles
+ * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @returns {T} out, with first and third in [-π, π] and second in [-π/2, π/2] (Tait-Bryan)
+ *   or [0, π] (proper). At gimbal lock (second within ~1e-10 rad of ±π/2, resp. 0 or π) the
+ *   third angle is 0 and the first carries the whole turn, as in scipy.
+ * @throws {RangeError} on a bad sequence, a non-finite component, or the zero quaternion
+ */
+export function eulerFromQuat(out, q, seq) {
+  const p = sequenceOf(seq, 'eulerFromQuat');
+  checkFinite(q, 4, 'eulerFromQuat', 'q', 'a finite number');
+  const x = q[0];
+  const y = q[1];
+  const z = q[2];
+  const w = q[3];
+  if (x === 0 && y === 0 && z === 0 && w === 0) {
+    throw new RangeError(
+      'eulerFromQuat: q is the zero quaternion [0, 0, 0, 0]; expected a non-zero quaternion',
+    );
+  }
+  return eulerFromQuatParts(out, x, y, z, w, p);
+}
+
+/**
+ * Euler angles of the rotation in the upper 3x3 of a column-major 4x4 matrix, in the same
+ * canonical form as {@link eulerFromQuat}.
+ *
+ * The three columns are normalised first, so a matrix with (non-uniform) scale still gives
+ * the angles of its rotation; shear or a reflection (negative determinant) has no exact
+ * answer and gives the angles of a nearby rotation. The rotation becomes a quaternion by
+ * Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
+ * Control 1(3), 1978): the largest of 4w², 4x², 4y², 4z² (read off the trace and the
+ * diagonal) is taken by square root, the others from off-diagonal sums and differences
+ * divided by it, so no component is found by cancellation.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out  receives [first, second, third] in radians. May be the same array as `m`
+ *   (only its upper 3x3 is read, before anything is written).
+ * @param {ArrayLike<number>} m  16 numbers, column-major; translation and last row ignored
+ * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @returns {T} out
+ * @throws {RangeError} on a bad sequence, a non-finite entry in the upper 3x3, fewer than 16
+ *   entries, or a zero column
+ */
+export function eulerFromMat4(out, m, seq) {
+  const p = sequenceOf(seq, 'eulerFromMat4');
+  if (m === null || m === undefined || typeof m !== 'object' || !(m.length >= 16)) {
+    const got = m === null || m === undefined || typeof m !== 'object' ? describe(m) : `length ${m.length}`;
+    throw new RangeError(
+      `eulerFromMat4: m must be an array-like of 16 numbers (column-major 4x4); got ${got}`,
+    );
+  }
+  for (let c = 0; c < 3; c++) {
+    for (let r = 0; r < 3; r++) {
+      const v = m[4 * c + r];
+      if (typeof v !== 'number' || !Number.isFinite(v)) {
+        throw new RangeError(`eulerFromMat4: m[${4 * c + r}] is ${describe(v)}; expected a finite number`);
+      }
+    }
+  }
+  // Rrc = row r, column c
+  let R00 = m[0],
+    R10 = m[1],
+    R20 = m[2];
+  let R01 = m[4],
+    R11 = m[5],
+    R21 = m[6];
+  let R02 = m[8],
+    R12 = m[9],
+    R22 = m[10];
+  let n = Math.hypot(R00, R10, R20);
+  if (n === 0)
+    throw new RangeError('eulerFromMat4: column 0 of m (m[0..2]) has zero length; expected a rotation');
+  R00 /= n;
+  R10 /= n;
+  R20 /= n;
+  n = Math.hypot(R01, R11, R21);
+  if (n === 0)
+    throw new RangeError('eulerFromMat4: column 1 of m (m[4..6]) has zero length; expected a rotation');
+  R01 /= n;
+  R11 /= n;
+  R21 /= n;
+  n = Math.hypot(R02, R12, R22);
+  if (n === 0)
+    throw new RangeError('eulerFromMat4: column 2 of m (m[8..10]) has zero length; expected a rotation');
+  R02 /= n;
+  R12 /= n;
+  R22 /= n;
+
+  // From LESSON.md §6: 4w² = 1 + tr, 4x² = 1 + R00 - R11 - R22 (and cyclic),
+  // R21 - R12 = 4xw, R02 - R20 = 4yw, R10 - R01 = 4zw, R01 + R10 = 4xy, R02 + R20 = 4xz,
+  // R12 + R21 = 4yz. Only the ratios matter (eulerFromQuatParts is scale-free), so each
+  // branch uses the unscaled 4·(largest)² and the three products with it.
+  const tr = R00 + R11 + R22;
+  let x, y, z, w;
+  if (tr >= R00 && tr >= R11 && tr >= R22) {
+    w = 1 + tr;
+    x = R21 - R12;
+    y = R02 - R20;
+    z = R10 - R01;
+  } else if (R00 >= R11 && R00 >= R22) {
+    x = 1 + R00 - R11 - R22;
+    w = R21 - R12;
+    y = R01 + R10;
+    z = R02 + R20;
+  } else if (R11 >= R22) {
+    y = 1 - R00 + R11 - R22;
+    w = R02 - R20;
+    x = R01 + R10;
+    z = R12 + R21;
+  } else {
+    z = 1 - R00 - R11 + R22;
+    w = R10 - R01;
+    x = R02 + R20;
+    y = R12 + R21;
+  }
+  // The largest of 4w², 4x², ... is at least 1 for a rotation; with shear it can fall to 0.
+  if (!(Math.abs(x) + Math.abs(y) + Math.abs(z) + Math.abs(w) > 0)) {
+    throw new RangeError('eulerFromMat4: the upper 3x3 of m is too far from a rotation to convert');
+  }
+  return eulerFromQuatParts(out, x, y, z, w, p);
+}
+
+/**
+ * Whether Euler angles sit at their gimbal lock, where the first and third rotations turn
+ * about the same axis and one degree of freedom is lost (LESSON.md §5).
+ * @param {ArrayLike<number>} angles  [first, second, third] in radians, letter order of `seq`;
+ *   only the second angle decides, taken modulo 2π (so 3π/2 counts as -π/2)
+ * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @param {number} [toleranceRad=1e-6]  how close (radians, ≥ 0) the second angle must be to
+ *   the singular value: ±π/2 for Tait-Bryan, 0 or π for proper sequences
+ * @returns {boolean}
+ * @throws {RangeError} on a bad sequence, fewer than 3 or non-finite angles, or a negative or
+ *   non-finite tolerance
+ */
+export function isGimbalLocked(angles, seq, toleranceRad = 1e-6) {
+  const p = sequenceOf(seq, 'isGimbalLocked');
+  checkFinite(angles, 3, 'isGimbalLocked', 'angles', RADIANS);
+  if (typeof toleranceRad !== 'number' || !(toleranceRad >= 0) || toleranceRad === Infinity) {
+    throw new RangeError(
+      `isGimbalLocked: toleranceRad is ${describe(toleranceRad)}; expected a finite number of radians ≥ 0`,
+    );
+  }
+  // The singular values repeat every π: kπ (proper) or π/2 + kπ (Tait-Bryan).
+  const t = p.proper ? angles[1] : angles[1] - HALF_PI;
+  const r = t - Math.PI * Math.round(t / Math.PI);
+  return Math.abs(r) <= toleranceRad;
+}
