@@ -111,7 +111,10 @@ export function startDemo(def) {
   const resetButton = gui.add(resetControl, 'reset');
   const i18nGui = () => {
     gui.title(t({ en: 'Parameters', zh: '参数' }));
-    for (const [key, c] of Object.entries(controllers)) c.name(t(schema[key].label ?? { en: key, zh: key }));
+    for (const [key, c] of Object.entries(controllers)) {
+      const label = schema[key].label ?? { en: key, zh: key };
+      c.name(t(typeof label === 'function' ? label(state) : label));
+    }
     resetButton.name(t({ en: 'reset all', zh: '全部重置' }));
   };
 
@@ -138,7 +141,9 @@ export function startDemo(def) {
   let started = false;
   let resolveReady;
   const ready = new Promise((r) => (resolveReady = r));
+  /** @type {any} */
   const demo = { ready, state, set: (partial) => set(partial, 'demo'), error: null };
+  ctx.demo = demo;
   // @ts-ignore — the test hook
   window.demo = demo;
 
@@ -232,6 +237,7 @@ export function startDemo(def) {
   function applyState() {
     axes.visible = !!state.axes;
     def.apply(state, ctx);
+    i18nGui();
     for (const [node, text] of i18n) if (typeof text === 'function') node.textContent = t(text());
     updatePanel();
     dirty = true;
