@@ -9,8 +9,8 @@ import './demo.css';
 import { Renderer, Camera, Transform, Orbit, AxesHelper } from '../../src/index.js';
 import { defaults, coerce, parseHash, formatHash } from './state.js';
 import { matrixRows, fmt } from './format.js';
-
-const LANG_KEY = 'gyrogl.lang';
+import { el } from './dom.js';
+import { readLang, saveLang } from './lang.js';
 
 /** @typedef {{ en: string, zh: string }} Text */
 
@@ -179,11 +179,7 @@ export function startDemo(def) {
 
   function setLang(next) {
     lang = next;
-    try {
-      localStorage.setItem(LANG_KEY, lang);
-    } catch {
-      /* storage may be disabled; the toggle still works for this page */
-    }
+    saveLang(lang);
     document.documentElement.lang = lang === 'zh' ? 'zh-CN' : 'en';
     langButton.textContent = lang === 'en' ? '中文' : 'English';
     langButton.setAttribute('aria-label', lang === 'en' ? '切换到中文' : 'Switch to English');
@@ -373,25 +369,4 @@ function makeSliderKeyboard(controller, spec) {
     e.preventDefault();
     controller.setValue(Math.min(spec.max, Math.max(spec.min, v)));
   });
-}
-
-function readLang() {
-  try {
-    const saved = localStorage.getItem(LANG_KEY);
-    if (saved === 'en' || saved === 'zh') return saved;
-  } catch {
-    /* no storage: fall through to the browser's language */
-  }
-  return (navigator.language || '').toLowerCase().startsWith('zh') ? 'zh' : 'en';
-}
-
-/**
- * document.createElement with properties.
- * @param {string} tag
- * @param {Record<string, any>} [props]
- */
-export function el(tag, props = {}) {
-  const node = document.createElement(tag);
-  for (const [k, v] of Object.entries(props)) node[k] = v;
-  return node;
 }

@@ -1,0 +1,44 @@
+// The demos of the gallery, in teaching order. Used by the gallery page, the thumbnail
+// script and the tests that visit every page.
+export const PAGES = [
+  {
+    name: 'affine',
+    title: { en: 'Affine transforms', zh: '仿射变换' },
+    line: {
+      en: 'Translate, scale and rotate in 3D with one 4×4 matrix, and see why the order of T·R·S matters.',
+      zh: '用一个 4×4 齐次矩阵完成三维平移、缩放和旋转，并看清 T·R·S 的顺序为什么重要。',
+    },
+  },
+  {
+    name: 'euler',
+    title: { en: 'Euler angles', zh: '欧拉角' },
+    line: {
+      en: 'Yaw, pitch and roll the airplane with three sliders; the matrix of all 24 conventions, in numbers and symbols.',
+      zh: '用三个滑块让飞机偏航、俯仰、横滚；24 种顺规的旋转矩阵，数值与符号并列。',
+    },
+  },
+  {
+    name: 'gimbal-lock',
+    title: { en: 'Gimbal lock', zh: '万向节死锁' },
+    line: {
+      en: 'Three nested rings show how pitch ±90° makes two angles turn about one axis, and how quaternions avoid it.',
+      zh: '三层嵌套的环展示俯仰 ±90° 时两个角为何绕同一轴转动，以及四元数如何避开它。',
+    },
+  },
+  {
+    name: 'axis-angle',
+    title: { en: 'Axis-angle and quaternions', zh: '轴角与四元数' },
+    line: {
+      en: 'Pick an axis and an angle; the quaternion (u·sin(α/2), cos(α/2)) turns the airplane about the red line.',
+      zh: '选一根轴和一个角度；四元数 (u·sin(α/2), cos(α/2)) 让飞机绕红色轴线转动。',
+    },
+  },
+  {
+    name: 'spinning-top',
+    title: { en: 'Spinning top', zh: '陀螺' },
+    line: {
+      en: 'The lesson’s exercise: a top spins about its own axis while that axis precesses, built from affine transforms.',
+      zh: '本课练习：陀螺绕自身轴自转，同时自转轴绕竖直轴进动，全部由仿射变换组成。',
+    },
+  },
+];
