@@ -1,0 +1,167 @@
+import { Geometry } from '../core/Geometry.js';
+
+function checkFinite(name, value) {
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    throw new Error(`Sphere: option "${name}" must be a finite number, got ${String(value)}`);
+  }
+}
+
+function checkSegments(name, value) {
+  if (!Number.isInteger(value) || value < 1) {
+    throw new Error(`Sphere: option "${name}" must be an integer >= 1, got ${String(value)}`);
+  }
+}
+
+/**
+ * A UV sphere centred on the origin (OGL 1.0.11's Sphere), or a part of one.
+ *
+ * theta is the polar angle from +y (0 at the top, π at the bottom); phi the azimuth, with
+ * phi = 0 at -x and phi = π/2 at +z. A vertex at (theta, phi) sits at
+ * radius · (-cos phi · sin theta, cos theta, sin phi · sin theta), with
+ * uv = (phi fraction, 1 - theta fraction). Rows run from thetaStart downwards.
+ *
+ * Unlike OGL, which leaves degenerate zero-index triangles at the end of the index array
+ * when it skips the pole triangles, the index array here holds only the real triangles
+ * (the drawn picture is the same).
+ *
+ * @example
+ * const ball = new Sphere(gl, { radius: 1, widthSegments: 32 });
+ */
+export class Sphere extends Geometry {
+  /**
+   * @param {Geometry['gl']} gl the renderer's context (`renderer.gl`)
+   * @param {object} [options]
+   * @param {number} [options.radius=0.5]
+   * @param {number} [options.widthSegments=16] segments around y (integer ≥ 1)
+   * @param {number} [options.heightSegments] (default ceil(widthSegments / 2)) segments from top to bottom (integer ≥ 1)
+   * @param {number} [options.phiStart=0] radians
+   * @param {number} [options.phiLength] radians (default 2π)
+   * @param {number} [options.thetaStart=0] radians, from +y
+   * @param {number} [options.thetaLength] radians (default π)
+   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @throws {Error} for a non-finite number or a segment count that is not a positive integer
+   */
+  constructor(
+    gl,
+    {
+      radius = 0.5,
+      widthSegments = 16,
+      heightSegments = Math.ceil(widthSegments * 0.5),
+      phiStart = 0,
+      phiLength = Math.PI * 2,
+      thetaStart = 0,
+      thetaLength = Math.PI,
+      attributes = {},
+    } = {},
+  ) {
+    const data = Sphere.build({
+      radius,
+      widthSegments,
+      heightSegments,
+      phiStart,
+      phiLength,
+      thetaStart,
+      thetaLength,
+    });
+    Object.assign(attributes, {
+      position: { size: 3, data: data.position },
+      normal: { size: 3, data: data.normal },
+      uv: { size: 2, data: data.uv },
+      index: { data: data.index },
+    });
+    super(gl, attributes);
+  }
+
+  /**
+   * The sphere's vertex data, without WebGL.
+   * @param {object} [options] as the constructor's (without `attributes`)
+   * @param {number} [options.radius=0.5]
+   * @param {number} [options.widthSegments=16]
+   * @param {number} [options.heightSegments]
+   * @param {number} [options.phiStart=0]
+   * @param {number} [options.phiLength] (default 2π)
+   * @param {number} [options.thetaStart=0]
+   * @param {number} [options.thetaLength] (default π)
+   * @returns {import('./Plane.js').PrimitiveData} new arrays
+   * @throws {Error} for invalid options
+   */
+  static build({
+    radius = 0.5,
+    widthSegments = 16,
+    heightSegments = Math.ceil(widthSegments * 0.5),
+    phiStart = 0,
+    phiLength = Math.PI * 2,
+    thetaStart = 0,
+    thetaLength = Math.PI,
+  } = {}) {
+    checkFinite('radius', radius);
+    checkSegments('widthSegments', widthSegments);
+    checkSegments('heightSegments', heightSegments);
+    checkFinite('phiStart', phiStart);
+    checkFinite('phiLength', phiLength);
+    checkFinite('thetaStart', thetaStart);
+    checkFinite('thetaLength', thetaLength);
+    const cols = widthSegments;
+    const rows = heightSegments;
+    const stride = cols + 1;
+    const count = stride * (rows + 1);
+    const position = new Float32Array(count * 3);
+    const normal = new Float32Array(count * 3);
+    const uv = new Float32Array(count * 2);
+
+    let k = 0;
+    for (let row = 0; row <= rows; row++) {
+      const fv = row / rows;
+      const theta = thetaStart + fv * thetaLength;
+      const sinT = Math.sin(theta);
+      const cosT = Math.cos(theta);
+      for (let col = 0; col <= cols; col++, k++) {
+        const fu = col / cols;
+        const phi = phiStart + fu * phiLength;
+        const x = -radius * Math.cos(phi) * sinT;
+        const y = radius * cosT;
+        const z = radius * Math.sin(phi) * sinT;
+        position[k * 3] = x;
+        position[k * 3 + 1] = y;
+        position[k * 3 + 2] = z;
+        // The normal is the direction from the centre (zero for a zero radius).
+        const length = Math.hypot(x, y, z);
+        const scale = length > 0 ? 1 / length : 0;
+        normal[k * 3] = x * scale;
+        normal[k * 3 + 1] = y * scale;
+        normal[k * 3 + 2] = z * scale;
+        uv[k * 2] = fu;
+        uv[k * 2 + 1] = 1 - fv;
+      }
+    }
+
+    // At a pole one triangle of each quad collapses to a line; it is left out.
+    const topPole = thetaStart <= 0;
+    const bottomPole = thetaStart + thetaLength >= Math.PI;
+    const triangles = rows * cols * 2 - (topPole ? cols : 0) - (bottomPole ? cols : 0);
+    const index =
+      count > 65536
+        ? new Uint32Array(Math.max(triangles, 0) * 3)
+        : new Uint16Array(Math.max(triangles, 0) * 3);
+    let t = 0;
+    for (let row = 0; row < rows; row++) {
+      for (let col = 0; col < cols; col++) {
+        const upperLeft = row * stride + col;
+        const upperRight = upperLeft + 1;
+        const lowerLeft = upperLeft + stride;
+        const lowerRight = lowerLeft + 1;
+        if (row !== 0 || !topPole) {
+          index[t++] = upperRight;
+          index[t++] = upperLeft;
+          index[t++] = lowerRight;
+        }
+        if (row !== rows - 1 || !bottomPole) {
+          index[t++] = upperLeft;
+          index[t++] = lowerLeft;
+          index[t++] = lowerRight;
+        }
+      }
+    }
+    return { position, normal, uv, index };
+  }
+}
