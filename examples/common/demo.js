@@ -37,6 +37,8 @@ export function startDemo(def) {
   const schema = { ...def.params, axes: { type: 'boolean', default: true, label: { en: 'axes helper', zh: '坐标轴' } } };
   const state = defaults(schema);
   const fromHash = parseHash(schema, location.hash);
+  // A shared link goes through the same adjustment as any other change (e.g. time pauses).
+  def.beforeSet?.(fromHash.values, state);
   Object.assign(state, fromHash.values);
 
   let lang = readLang();
@@ -103,7 +105,8 @@ export function startDemo(def) {
     else if (spec.type === 'select') c = gui.add(state, key, spec.options);
     else continue;
     if (spec.readonly) c.disable();
-    c.onChange(() => commit({}, 'gui'));
+    // lil-gui has already written the value; passing it on lets beforeSet see what moved.
+    c.onChange((v) => commit({ [key]: v }, 'gui'));
     controllers[key] = c;
     makeSliderKeyboard(c, spec);
   }
