@@ -21,6 +21,9 @@ export default defineConfig({
   // Relative base: the built site works under any path it is served from.
   base: './',
   publicDir: false,
+  // Pre-bundle the demos' dependencies up front, so the dev server never discovers one
+  // mid-session and reloads the page (which would also break a running browser test).
+  optimizeDeps: { include: ['lil-gui', 'katex'] },
   server: {
     host: '127.0.0.1',
     fs: { allow: [here] },

@@ -1,0 +1,87 @@
+// The lesson's two OGL programs, pasted with only their import line changed, must run on
+// gyrogl and draw the same picture as on OGL (LESSON.md §4 and §7).
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { PNG } from 'pngjs';
+import pixelmatch from 'pixelmatch';
+import { openPage } from './setup/page.js';
+
+const dir = new URL('./pages/lesson/', import.meta.url);
+const read = (name) => readFileSync(new URL(name, dir), 'utf8').split('\n');
+
+async function open(src) {
+  const handle = await openPage(`/test/browser/pages/lesson/index.html?src=${src}`, { width: 512, height: 512 });
+  await handle.page.waitForFunction(() => window.lesson, { timeout: 30_000 });
+  await handle.page.evaluate(() => window.lesson.then(() => true));
+  return handle;
+}
+
+async function setSliders(page, values) {
+  // Move the lesson's lil-gui sliders as a user would (setValue fires onChange).
+  await page.evaluate(async (values) => {
+    const { gui } = await window.lesson;
+    for (const c of gui.controllers) if (c.property in values) c.setValue(values[c.property]);
+  }, values);
+}
+
+async function snapshot(page) {
+  const buf = await page.screenshot({ clip: { x: 0, y: 0, width: 512, height: 512 } });
+  return PNG.sync.read(buf);
+}
+
+function diffRatio(a, b) {
+  const n = pixelmatch(a.data, b.data, null, a.width, a.height);
+  return n / (a.width * a.height);
+}
+
+function nonWhite(png) {
+  let n = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (png.data[i] < 240 || png.data[i + 1] < 240 || png.data[i + 2] < 240) n++;
+  return n / (png.width * png.height);
+}
+
+describe.each([
+  ['euler', [{ alpha: 0, beta: 0, gamma: 0 }, { alpha: 30 }, { alpha: -120, beta: 40 }, { beta: 90 }, { alpha: 45, beta: 90, gamma: 45 }, { gamma: 170 }, { alpha: 179, beta: -60, gamma: -30 }, { alpha: -45, beta: 15, gamma: 100 }, { beta: -89 }, { alpha: 90, beta: 0, gamma: -90 }, { alpha: 10, beta: 20, gamma: 30 }]],
+  ['axis', [{ x: 1, y: 0, z: 0 }, { alpha: 90 }, { y: 1 }, { alpha: -180 }, { x: -3, y: 7, z: 2, alpha: 60 }, { z: -10, alpha: 135 }, { x: 0, y: 10, z: 0, alpha: 45 }, { alpha: 180 }, { x: 5, y: -5, z: 5, alpha: -100 }, { x: 0.5, y: 0.2, z: 9, alpha: 30 }, { x: -10, y: -10, z: -10, alpha: 170 }]],
+])('lesson program %s', (name, poses) => {
+  let ogl, ours;
+  beforeAll(async () => {
+    ogl = await open(`${name}-ogl`);
+    ours = await open(`${name}-gyrogl`);
+  });
+  afterAll(async () => {
+    await ogl?.close();
+    await ours?.close();
+  });
+
+  it('differs from the OGL program only in its import line', () => {
+    const a = read(`${name}-ogl.js`);
+    const b = read(`${name}-gyrogl.js`);
+    expect(a.length).toBe(b.length);
+    const differing = a.map((line, i) => (line === b[i] ? null : i)).filter((i) => i !== null);
+    expect(differing).toEqual([0]);
+    expect(b[0]).toMatch(/^import \{.*\} from '\/src\/index\.js';$/);
+  });
+
+  it(`draws the same picture as OGL at ${poses.length} poses`, async () => {
+    for (const pose of poses) {
+      await setSliders(ogl.page, pose);
+      await setSliders(ours.page, pose);
+      const a = await snapshot(ogl.page);
+      const b = await snapshot(ours.page);
+      expect(nonWhite(a), `OGL drew something at ${JSON.stringify(pose)}`).toBeGreaterThan(0.01);
+      expect(diffRatio(a, b), `pose ${JSON.stringify(pose)}`).toBeLessThanOrEqual(0.005);
+    }
+    expect(ogl.problems).toEqual([]);
+    expect(ours.problems).toEqual([]);
+  });
+
+  it('leaves the same world matrix as OGL', async () => {
+    const m = async (h) => h.page.evaluate(async () => Array.from((await window.lesson).mesh.worldMatrix));
+    const a = await m(ogl);
+    const b = await m(ours);
+    for (let i = 0; i < 16; i++) expect(Math.abs(a[i] - b[i])).toBeLessThan(1e-6);
+    const errs = await ours.page.evaluate(async () => (await window.lesson).gl.getError());
+    expect(errs).toBe(0);
+  });
+});
