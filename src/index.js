@@ -1,2 +1,31 @@
 // gyrogl: everything. The math alone is also available as 'gyrogl/math'.
 export * from './math/index.js';
+
+// core: thin WebGL wrappers (OGL 1.0.11-compatible API)
+export { Renderer } from './core/Renderer.js';
+export { Camera } from './core/Camera.js';
+export { Transform } from './core/Transform.js';
+export { Mesh } from './core/Mesh.js';
+export { Program } from './core/Program.js';
+export { Geometry } from './core/Geometry.js';
+export { Texture } from './core/Texture.js';
+
+// extras: built on core
+export { Plane } from './extras/Plane.js';
+export { Box } from './extras/Box.js';
+export { Sphere } from './extras/Sphere.js';
+export { Cylinder } from './extras/Cylinder.js';
+export { Cone } from './extras/Cone.js';
+export { Torus } from './extras/Torus.js';
+export { Polyline } from './extras/Polyline.js';
+export { Orbit } from './extras/Orbit.js';
+export { AxesHelper } from './extras/AxesHelper.js';
+export { GridHelper } from './extras/GridHelper.js';
+export {
+  loadModel,
+  loadTexture,
+  parseModel,
+  ModelError,
+  TextureError,
+  DEFAULT_MAX_MODEL_BYTES,
+} from './extras/loaders.js';
