@@ -299,7 +299,7 @@ function wrap(a) {
  * and then β = β' - π/2, γ = e·γ'.
  * An intrinsic sequence IJK with [a1, a2, a3] is the extrinsic (K, J, I) with [a3, a2, a1].
  *
- * @param {ArrayLike<number> & { [index: number]: number }} out
+ * @param {{ [index: number]: number }} out
  * @param {number} x
  * @param {number} y
  * @param {number} z
@@ -381,7 +381,6 @@ function eulerFromQuatParts(out, x, y, z, w, p) {
     out[1] = beta;
     out[2] = gamma + 0;
   }
-  return out;
 }
 
 /**
@@ -409,7 +408,8 @@ export function eulerFromQuat(out, q, seq) {
       'eulerFromQuat: q is the zero quaternion [0, 0, 0, 0]; expected a non-zero quaternion',
     );
   }
-  return eulerFromQuatParts(out, x, y, z, w, p);
+  eulerFromQuatParts(out, x, y, z, w, p);
+  return out;
 }
 
 /**
@@ -508,7 +508,8 @@ export function eulerFromMat4(out, m, seq) {
   if (!(Math.abs(x) + Math.abs(y) + Math.abs(z) + Math.abs(w) > 0)) {
     throw new RangeError('eulerFromMat4: the upper 3x3 of m is too far from a rotation to convert');
   }
-  return eulerFromQuatParts(out, x, y, z, w, p);
+  eulerFromQuatParts(out, x, y, z, w, p);
+  return out;
 }
 
 /**

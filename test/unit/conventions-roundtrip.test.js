@@ -1,0 +1,361 @@
+// Round trips through conventions.js for all 24 sequences: quaternion → angles → quaternion,
+// angles → quaternion → angles (canonical form), and the matrix paths, over uniform random
+// rotations and at/near the gimbal-lock singularity. Start rotations come from oracles written
+// here (a product of axis-angle quaternions, a product of LESSON.md §2 matrices), so the code
+// under test is never its own reference. The worst errors are printed per family.
+import { describe, it, expect, afterAll } from 'vitest';
+import fc from 'fast-check';
+import { quatFromEuler, eulerFromQuat, mat4FromEuler, eulerFromMat4 } from '../../src/math/conventions.js';
+
+const ALL = [
+  'XYZ',
+  'YZX',
+  'ZXY',
+  'XZY',
+  'ZYX',
+  'YXZ',
+  'ZXZ',
+  'XYX',
+  'YZY',
+  'ZYZ',
+  'XZX',
+  'YXY',
+  'xyz',
+  'yzx',
+  'zxy',
+  'xzy',
+  'zyx',
+  'yxz',
+  'zxz',
+  'xyx',
+  'yzy',
+  'zyz',
+  'xzx',
+  'yxy',
+];
+const isProper = (seq) => seq[0].toLowerCase() === seq[2].toLowerCase();
+const isIntrinsic = (seq) => seq === seq.toUpperCase();
+const family = (seq) =>
+  `${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'} ${isProper(seq) ? 'proper' : 'Tait-Bryan'}`;
+const GOAL_DEG = 1e-6;
+
+// --- oracles -----------------------------------------------------------------------------
+const AXIS = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+/** Hamilton product a ⊗ b of [x, y, z, w] quaternions */
+function hamilton(a, b) {
+  return [
+    a[3] * b[0] + b[3] * a[0] + a[1] * b[2] - a[2] * b[1],
+    a[3] * b[1] + b[3] * a[1] + a[2] * b[0] - a[0] * b[2],
+    a[3] * b[2] + b[3] * a[2] + a[0] * b[1] - a[1] * b[0],
+    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
+  ];
+}
+/** LESSON.md §7: q = (u sin(t/2), cos(t/2)) */
+function axisAngle(letter, t) {
+  const u = AXIS[letter.toLowerCase()];
+  const s = Math.sin(t / 2);
+  return [u[0] * s, u[1] * s, u[2] * s, Math.cos(t / 2)];
+}
+/** intrinsic q1 ⊗ q2 ⊗ q3, extrinsic q3 ⊗ q2 ⊗ q1 */
+function oracleQuat(angles, seq) {
+  const q = [0, 1, 2].map((n) => axisAngle(seq[n], angles[n]));
+  return isIntrinsic(seq) ? hamilton(hamilton(q[0], q[1]), q[2]) : hamilton(hamilton(q[2], q[1]), q[0]);
+}
+const Rx = (b) => [
+  [1, 0, 0],
+  [0, Math.cos(b), -Math.sin(b)],
+  [0, Math.sin(b), Math.cos(b)],
+];
+const Ry = (a) => [
+  [Math.cos(a), 0, Math.sin(a)],
+  [0, 1, 0],
+  [-Math.sin(a), 0, Math.cos(a)],
+];
+const Rz = (g) => [
+  [Math.cos(g), -Math.sin(g), 0],
+  [Math.sin(g), Math.cos(g), 0],
+  [0, 0, 1],
+];
+const ELEMENTARY = { x: Rx, y: Ry, z: Rz };
+function mul3(A, B) {
+  return [0, 1, 2].map((r) =>
+    [0, 1, 2].map((c) => A[r][0] * B[0][c] + A[r][1] * B[1][c] + A[r][2] * B[2][c]),
+  );
+}
+function oracleMatrix(angles, seq) {
+  const R = [0, 1, 2].map((n) => ELEMENTARY[seq[n].toLowerCase()](angles[n]));
+  return isIntrinsic(seq) ? mul3(mul3(R[0], R[1]), R[2]) : mul3(mul3(R[2], R[1]), R[0]);
+}
+/** LESSON.md §6 as a column-major 4x4 (with junk translation, which must be ignored) */
+function quatToMat4(q) {
+  const n = Math.hypot(...q);
+  const [x, y, z, w] = q.map((v) => v / n);
+  return [
+    1 - 2 * y * y - 2 * z * z,
+    2 * x * y + 2 * z * w,
+    2 * x * z - 2 * y * w,
+    0,
+    2 * x * y - 2 * z * w,
+    1 - 2 * x * x - 2 * z * z,
+    2 * y * z + 2 * x * w,
+    0,
+    2 * x * z + 2 * y * w,
+    2 * y * z - 2 * x * w,
+    1 - 2 * x * x - 2 * y * y,
+    0,
+    5,
+    -7,
+    3,
+    1,
+  ];
+}
+/** rotation angle of p⁻¹q in degrees, 2·atan2(|vec|, |w|): stable for tiny angles, scale- and sign-free */
+function rotDistDeg(p, q) {
+  const w = p[3] * q[3] + p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+  const x = p[3] * q[0] - q[3] * p[0] - (p[1] * q[2] - p[2] * q[1]);
+  const y = p[3] * q[1] - q[3] * p[1] - (p[2] * q[0] - p[0] * q[2]);
+  const z = p[3] * q[2] - q[3] * p[2] - (p[0] * q[1] - p[1] * q[0]);
+  return (2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) * 180) / Math.PI;
+}
+/** rotation angle between two 3x3 rotations, degrees: from |R1ᵀR2 - (R1ᵀR2)ᵀ| and the trace */
+function matDistDeg(A, B) {
+  const C = mul3(
+    [0, 1, 2].map((r) => [0, 1, 2].map((c) => A[c][r])),
+    B,
+  );
+  const s = Math.hypot(C[2][1] - C[1][2], C[0][2] - C[2][0], C[1][0] - C[0][1]) / 2;
+  const c = (C[0][0] + C[1][1] + C[2][2] - 1) / 2;
+  return (Math.atan2(s, c) * 180) / Math.PI;
+}
+const angDiff = (a, b) => Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b)));
+
+function expectCanonical(e, seq) {
+  for (const v of e) expect(Number.isFinite(v)).toBe(true);
+  expect(Math.abs(e[0])).toBeLessThanOrEqual(Math.PI);
+  expect(Math.abs(e[2])).toBeLessThanOrEqual(Math.PI);
+  if (isProper(seq)) {
+    expect(e[1]).toBeGreaterThanOrEqual(0);
+    expect(e[1]).toBeLessThanOrEqual(Math.PI);
+  } else {
+    expect(Math.abs(e[1])).toBeLessThanOrEqual(Math.PI / 2);
+  }
+}
+
+// worst errors, printed at the end: worst[case][family] in degrees
+const worst = {};
+function record(kase, seq, deg) {
+  const row = (worst[kase] ??= {});
+  row[family(seq)] = Math.max(row[family(seq)] ?? 0, deg);
+}
+afterAll(() => {
+  console.log('worst round-trip error (degrees):');
+  console.table(worst);
+});
+
+// --- arbitraries -------------------------------------------------------------------------
+const seqArb = fc.constantFrom(...ALL);
+const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
+/** Shoemake's uniform random rotation from three uniforms */
+const uniformQuat = fc.tuple(unit01, unit01, unit01).map(([u1, u2, u3]) => {
+  const a = Math.sqrt(1 - u1);
+  const b = Math.sqrt(u1);
+  return [
+    a * Math.sin(2 * Math.PI * u2),
+    a * Math.cos(2 * Math.PI * u2),
+    b * Math.sin(2 * Math.PI * u3),
+    b * Math.cos(2 * Math.PI * u3),
+  ];
+});
+const turn = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
+/** singular value of the middle angle, plus ±10^-k (k = 2..9) or exactly 0 */
+const nearSingular = (seq) =>
+  fc
+    .tuple(fc.boolean(), fc.integer({ min: 1, max: 9 }), fc.boolean(), turn, turn)
+    .map(([hi, k, neg, a, c]) => {
+      const sing = isProper(seq) ? (hi ? Math.PI : 0) : hi ? Math.PI / 2 : -Math.PI / 2;
+      const off = k === 1 ? 0 : (neg ? -1 : 1) * 10 ** -k;
+      return { angles: [a, sing + off, c], k: k === 1 ? 'exact' : k };
+    });
+const seqNear = seqArb.chain((seq) => nearSingular(seq).map((s) => ({ seq, ...s })));
+const scale = fc.double({ min: 1e-3, max: 1e3, noNaN: true });
+
+describe('quaternion → Euler → quaternion, all 24 sequences', () => {
+  const e = [0, 0, 0];
+  const q2 = [0, 0, 0, 0];
+
+  it(`uniform random rotations come back within ${GOAL_DEG}° and the angles are canonical`, () => {
+    fc.assert(
+      fc.property(seqArb, uniformQuat, scale, fc.boolean(), (seq, q, s, flip) => {
+        const input = q.map((v) => (flip ? -s : s) * v); // any scale, either sign
+        eulerFromQuat(e, input, seq);
+        expectCanonical(e, seq);
+        quatFromEuler(q2, e, seq);
+        const d = rotDistDeg(q, q2);
+        record('uniform random', seq, d);
+        expect(d).toBeLessThan(GOAL_DEG);
+      }),
+      { numRuns: 25000 },
+    );
+  });
+
+  it(`near the singularity (±1e-2 … ±1e-9 rad) and exactly at it: back within ${GOAL_DEG}°`, () => {
+    fc.assert(
+      fc.property(seqNear, scale, ({ seq, angles, k }, s) => {
+        const q = oracleQuat(angles, seq).map((v) => v * s);
+        eulerFromQuat(e, q, seq);
+        expectCanonical(e, seq);
+        quatFromEuler(q2, e, seq);
+        const d = rotDistDeg(q, q2);
+        record(k === 'exact' ? 'at singularity' : 'near singularity', seq, d);
+        expect(d).toBeLessThan(GOAL_DEG);
+      }),
+      { numRuns: 25000 },
+    );
+  });
+
+  it('deterministic sweep: every sequence, both singular values, offsets ±10^-k, k = 2..12, and 0', () => {
+    for (const seq of ALL) {
+      const sings = isProper(seq) ? [0, Math.PI] : [Math.PI / 2, -Math.PI / 2];
+      for (const sing of sings) {
+        for (let k = 2; k <= 13; k++) {
+          for (const sign of [1, -1]) {
+            const off = k === 13 ? 0 : sign * 10 ** -k;
+            for (let n = 0; n < 16; n++) {
+              const angles = [-3 + 0.4 * n, sing + off, 2.9 - 0.37 * n];
+              const q = oracleQuat(angles, seq);
+              const d = rotDistDeg(q, quatFromEuler(q2, eulerFromQuat(e, q, seq), seq));
+              record(k === 13 ? 'at singularity' : 'near singularity', seq, d);
+              expect(d).toBeLessThan(GOAL_DEG);
+            }
+          }
+        }
+      }
+    }
+  });
+
+  it('exactly at the singularity the third angle is 0 and the first carries the whole turn', () => {
+    fc.assert(
+      fc.property(seqArb, fc.boolean(), turn, turn, (seq, hi, a, c) => {
+        const sing = isProper(seq) ? (hi ? Math.PI : 0) : hi ? Math.PI / 2 : -Math.PI / 2;
+        const q = oracleQuat([a, sing, c], seq);
+        eulerFromQuat(e, q, seq);
+        expect(e[2]).toBe(0);
+        expect(Object.is(e[2], -0)).toBe(false);
+        expect(Math.abs(e[1] - sing)).toBeLessThan(1e-14);
+        // the same rotation with the third angle 0
+        expect(rotDistDeg(q, oracleQuat([e[0], sing, 0], seq))).toBeLessThan(1e-11);
+      }),
+      { numRuns: 8000 },
+    );
+  });
+
+  it('well away from the singularity the third angle is not forced to 0', () => {
+    const q = oracleQuat([0.3, 1e-6, 0.5], 'ZXZ');
+    eulerFromQuat(e, q, 'ZXZ');
+    expect(e[0]).toBeCloseTo(0.3, 9);
+    expect(e[2]).toBeCloseTo(0.5, 9);
+  });
+});
+
+describe('Euler → quaternion → Euler returns the canonical form', () => {
+  const q = [0, 0, 0, 0];
+  const e = [0, 0, 0];
+  const margin = 1e-3;
+  const inner = fc.double({ min: -Math.PI + margin, max: Math.PI - margin, noNaN: true });
+  const tb = fc.double({ min: -Math.PI / 2 + margin, max: Math.PI / 2 - margin, noNaN: true });
+  const pr = fc.double({ min: margin, max: Math.PI - margin, noNaN: true });
+
+  it('angles already canonical and non-singular come back unchanged (the canonical form is unique there)', () => {
+    fc.assert(
+      fc.property(seqArb, inner, tb, pr, inner, (seq, a, bt, bp, c) => {
+        const angles = [a, isProper(seq) ? bp : bt, c];
+        eulerFromQuat(e, quatFromEuler(q, angles, seq), seq);
+        expect(Math.abs(e[0] - angles[0])).toBeLessThan(1e-9);
+        expect(Math.abs(e[1] - angles[1])).toBeLessThan(1e-12);
+        expect(Math.abs(e[2] - angles[2])).toBeLessThan(1e-9);
+      }),
+      { numRuns: 12000 },
+    );
+  });
+
+  it('any angles (±20 rad) come back canonical and as the same rotation as the oracle product', () => {
+    const wide = fc.double({ min: -20, max: 20, noNaN: true });
+    fc.assert(
+      fc.property(seqArb, wide, wide, wide, (seq, a, b, c) => {
+        eulerFromQuat(e, quatFromEuler(q, [a, b, c], seq), seq);
+        expectCanonical(e, seq);
+        expect(rotDistDeg(oracleQuat([a, b, c], seq), oracleQuat(e, seq))).toBeLessThan(GOAL_DEG);
+      }),
+      { numRuns: 8000 },
+    );
+  });
+
+  it('known canonicalisations: Tait-Bryan (a, π - b, c) ≡ (a + π, b, c + π); proper (a, -b, c) ≡ (a + π, b, c + π)', () => {
+    fc.assert(
+      fc.property(seqArb, inner, tb, pr, inner, (seq, a, bt, bp, c) => {
+        const b = isProper(seq) ? bp : bt;
+        const other = [a + Math.PI, isProper(seq) ? -b : Math.PI - b, c + Math.PI];
+        eulerFromQuat(e, quatFromEuler(q, other, seq), seq);
+        expect(angDiff(e[0], a)).toBeLessThan(1e-9);
+        expect(Math.abs(e[1] - b)).toBeLessThan(1e-12);
+        expect(angDiff(e[2], c)).toBeLessThan(1e-9);
+      }),
+      { numRuns: 4000 },
+    );
+  });
+});
+
+describe('matrix paths', () => {
+  const m = new Array(16);
+  const e = [0, 0, 0];
+  const q2 = [0, 0, 0, 0];
+
+  it('oracle matrix (scaled columns, junk translation) → eulerFromMat4 → same rotation, uniform and near-singular', () => {
+    const caseArb = fc.oneof(
+      fc.tuple(seqArb, turn, turn, turn).map(([seq, a, b, c]) => ({ seq, angles: [a, b, c] })),
+      seqNear,
+    );
+    fc.assert(
+      fc.property(caseArb, scale, scale, scale, ({ seq, angles }, s0, s1, s2) => {
+        const R = oracleMatrix(angles, seq);
+        const s = [s0, s1, s2];
+        const M = [0, 1, 2, 3].flatMap((c) =>
+          c === 3 ? [1, 2, 3, 1] : [R[0][c] * s[c], R[1][c] * s[c], R[2][c] * s[c], 0],
+        );
+        eulerFromMat4(e, M, seq);
+        expectCanonical(e, seq);
+        const d = matDistDeg(R, oracleMatrix(e, seq));
+        record('matrix → Euler → matrix', seq, d);
+        expect(d).toBeLessThan(GOAL_DEG);
+      }),
+      { numRuns: 12000 },
+    );
+  });
+
+  it('near-singular rotations through the matrix path come back within the goal', () => {
+    fc.assert(
+      fc.property(seqNear, ({ seq, angles }) => {
+        const q = oracleQuat(angles, seq);
+        eulerFromMat4(e, quatToMat4(q), seq);
+        expectCanonical(e, seq);
+        const d = rotDistDeg(q, quatFromEuler(q2, e, seq));
+        record('matrix → Euler → matrix', seq, d);
+        expect(d).toBeLessThan(GOAL_DEG);
+      }),
+      { numRuns: 10000 },
+    );
+  });
+
+  it('mat4FromEuler → eulerFromMat4 agrees with quatFromEuler → eulerFromQuat', () => {
+    const e2 = [0, 0, 0];
+    fc.assert(
+      fc.property(seqArb, turn, turn, turn, (seq, a, b, c) => {
+        eulerFromMat4(e, mat4FromEuler(m, [a, b, c], seq), seq);
+        eulerFromQuat(e2, quatFromEuler(q2, [a, b, c], seq), seq);
+        // same rotation; the angles agree except where they are ill-conditioned
+        expect(rotDistDeg(oracleQuat(e, seq), oracleQuat(e2, seq))).toBeLessThan(1e-9);
+      }),
+      { numRuns: 6000 },
+    );
+  });
+});
