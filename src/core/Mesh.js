@@ -1,0 +1,136 @@
+// A drawable node: geometry + program, with the matrix uniforms filled in from the camera.
+// OGL 1.0.11-compatible API.
+import { Transform } from './Transform.js';
+import { Mat3 } from '../math/Mat3.js';
+import { Mat4 } from '../math/Mat4.js';
+
+let ID = 0;
+
+/**
+ * Called before / after a mesh draws.
+ * @callback MeshRenderCallback
+ * @param {{mesh: Mesh, camera?: import('./Camera.js').Camera}} info
+ * @returns {any}
+ */
+
+/**
+ * Options of {@link Mesh}.
+ * @typedef {object} MeshOptions
+ * @property {import('./Geometry.js').Geometry} geometry
+ * @property {import('./Program.js').Program} program
+ * @property {number} [mode=gl.TRIANGLES] primitive type
+ * @property {boolean} [frustumCulled=true] skip drawing when outside the camera's frustum
+ * @property {number} [renderOrder=0] draw order within its group (opaque, transparent, UI); 0 = sort by depth
+ */
+
+/**
+ * A geometry drawn with a program, placed in the scene graph.
+ *
+ * When drawn with a camera it sets these uniforms of its program (adding any that are
+ * missing): `modelMatrix` (its world matrix), `viewMatrix`, `modelViewMatrix`,
+ * `normalMatrix` (inverse transpose of modelViewMatrix's 3×3 part), `projectionMatrix` and
+ * `cameraPosition` (world).
+ * @example
+ * const mesh = new Mesh(gl, { geometry, program });
+ * mesh.setParent(scene);
+ * mesh.rotation.y = Math.PI / 4;
+ */
+export class Mesh extends Transform {
+  /**
+   * @param {import('./Renderer.js').GLContext} gl the context of a {@link Renderer}
+   * @param {MeshOptions} options
+   * @throws {Error} when gl is not a Renderer's context, or geometry / program is missing
+   */
+  constructor(gl, { geometry, program, mode = gl && gl.TRIANGLES, frustumCulled = true, renderOrder = 0 } = /** @type {MeshOptions} */ ({})) {
+    super();
+    if (!gl || !gl.canvas || !gl.renderer) {
+      throw new Error('gyrogl Mesh: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+    }
+    if (!geometry || typeof geometry.draw !== 'function') throw new Error('gyrogl Mesh: option \'geometry\' must be a Geometry');
+    if (!program || typeof program.use !== 'function') throw new Error('gyrogl Mesh: option \'program\' must be a Program');
+    /** @type {import('./Renderer.js').GLContext} */
+    this.gl = gl;
+    /** Unique id. */
+    this.id = ID++;
+    /** @type {import('./Geometry.js').Geometry} */
+    this.geometry = geometry;
+    /** @type {import('./Program.js').Program} */
+    this.program = program;
+    /** Primitive type, e.g. gl.TRIANGLES or gl.LINES. */
+    this.mode = mode;
+    /** Whether the renderer may skip it when it is outside the camera's frustum. */
+    this.frustumCulled = frustumCulled;
+    /** Draw order within its render group. */
+    this.renderOrder = renderOrder;
+    /** Depth used for sorting, set by the renderer. */
+    this.zDepth = 0;
+    /** viewMatrix · worldMatrix, updated by draw. */
+    this.modelViewMatrix = new Mat4();
+    /** Normal matrix of modelViewMatrix, updated by draw. */
+    this.normalMatrix = new Mat3();
+    /** @type {MeshRenderCallback[]} */
+    this.beforeRenderCallbacks = [];
+    /** @type {MeshRenderCallback[]} */
+    this.afterRenderCallbacks = [];
+  }
+
+  /**
+   * Adds a callback run before each draw (after the matrix uniforms are set).
+   * @param {MeshRenderCallback} f
+   * @returns {this}
+   */
+  onBeforeRender(f) {
+    this.beforeRenderCallbacks.push(f);
+    return this;
+  }
+
+  /**
+   * Adds a callback run after each draw.
+   * @param {MeshRenderCallback} f
+   * @returns {this}
+   */
+  onAfterRender(f) {
+    this.afterRenderCallbacks.push(f);
+    return this;
+  }
+
+  /**
+   * Draws the mesh. Its world matrix must be up to date (the renderer sees to that).
+   * @param {{camera?: import('./Camera.js').Camera}} [options] without a camera, the program's matrix uniforms are left as they are
+   */
+  draw({ camera } = {}) {
+    const u = this.program.uniforms;
+    if (camera) {
+      for (const name of MATRIX_UNIFORMS) if (!u[name]) u[name] = { value: null };
+      this.modelViewMatrix.multiply(camera.viewMatrix, this.worldMatrix);
+      this.normalMatrix.getNormalMatrix(this.modelViewMatrix);
+      u.modelMatrix.value = this.worldMatrix;
+      u.viewMatrix.value = camera.viewMatrix;
+      u.modelViewMatrix.value = this.modelViewMatrix;
+      u.normalMatrix.value = this.normalMatrix;
+      u.projectionMatrix.value = camera.projectionMatrix;
+      u.cameraPosition.value = camera.worldPosition;
+    }
+    for (const f of this.beforeRenderCallbacks) if (f) f({ mesh: this, camera });
+
+    // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
+    const flipFaces = !!this.program.cullFace && this.worldMatrix.determinant() < 0;
+    this.program.use({ flipFaces });
+    this.geometry.draw({ mode: this.mode, program: this.program });
+
+    for (const f of this.afterRenderCallbacks) if (f) f({ mesh: this, camera });
+  }
+
+  /**
+   * Detaches the mesh from its parent and deletes the GL objects of its geometry and program.
+   * Pass `{geometry: false}` / `{program: false}` to keep ones shared with other meshes.
+   * @param {{geometry?: boolean, program?: boolean}} [options]
+   */
+  remove({ geometry = true, program = true } = {}) {
+    if (this.parent) this.parent.removeChild(this);
+    if (geometry) this.geometry.remove();
+    if (program) this.program.remove();
+  }
+}
+
+const MATRIX_UNIFORMS = ['modelMatrix', 'viewMatrix', 'modelViewMatrix', 'normalMatrix', 'projectionMatrix', 'cameraPosition'];

@@ -1,0 +1,653 @@
+// A linked vertex + fragment shader pair, its uniforms and its render state (depth, culling,
+// blending). OGL 1.0.11-compatible API; compile and link failures throw instead of logging.
+
+let ID = 1;
+
+// GL enums of the active-uniform types (WebGL 1 and 2 share the numbers).
+const FLOAT = 0x1406;
+const FLOAT_VEC2 = 0x8b50;
+const FLOAT_VEC3 = 0x8b51;
+const FLOAT_VEC4 = 0x8b52;
+const INT = 0x1404;
+const INT_VEC2 = 0x8b53;
+const INT_VEC3 = 0x8b54;
+const INT_VEC4 = 0x8b55;
+const BOOL = 0x8b56;
+const BOOL_VEC2 = 0x8b57;
+const BOOL_VEC3 = 0x8b58;
+const BOOL_VEC4 = 0x8b59;
+const FLOAT_MAT2 = 0x8b5a;
+const FLOAT_MAT3 = 0x8b5b;
+const FLOAT_MAT4 = 0x8b5c;
+const UNSIGNED_INT = 0x1405;
+const UNSIGNED_INT_VEC2 = 0x8dc6;
+const UNSIGNED_INT_VEC3 = 0x8dc7;
+const UNSIGNED_INT_VEC4 = 0x8dc8;
+const SAMPLER_TYPES = new Set([
+  0x8b5e, // SAMPLER_2D
+  0x8b60, // SAMPLER_CUBE
+  0x8b5f, // SAMPLER_3D
+  0x8b62, // SAMPLER_2D_SHADOW
+  0x8dc1, // SAMPLER_2D_ARRAY
+  0x8dc4, // SAMPLER_2D_ARRAY_SHADOW
+  0x8dc5, // SAMPLER_CUBE_SHADOW
+  0x8dca, // INT_SAMPLER_2D
+  0x8dcb, // INT_SAMPLER_3D
+  0x8dcc, // INT_SAMPLER_CUBE
+  0x8dcf, // INT_SAMPLER_2D_ARRAY
+  0x8dd2, // UNSIGNED_INT_SAMPLER_2D
+  0x8dd3, // UNSIGNED_INT_SAMPLER_3D
+  0x8dd4, // UNSIGNED_INT_SAMPLER_CUBE
+  0x8dd7, // UNSIGNED_INT_SAMPLER_2D_ARRAY
+]);
+
+// How many numbers one element of each type holds, and which array type uploads it.
+/** @type {Record<number, [number, 'f' | 'i' | 'u']>} */
+const LAYOUT = {
+  [FLOAT]: [1, 'f'],
+  [FLOAT_VEC2]: [2, 'f'],
+  [FLOAT_VEC3]: [3, 'f'],
+  [FLOAT_VEC4]: [4, 'f'],
+  [FLOAT_MAT2]: [4, 'f'],
+  [FLOAT_MAT3]: [9, 'f'],
+  [FLOAT_MAT4]: [16, 'f'],
+  [INT]: [1, 'i'],
+  [INT_VEC2]: [2, 'i'],
+  [INT_VEC3]: [3, 'i'],
+  [INT_VEC4]: [4, 'i'],
+  [BOOL]: [1, 'i'],
+  [BOOL_VEC2]: [2, 'i'],
+  [BOOL_VEC3]: [3, 'i'],
+  [BOOL_VEC4]: [4, 'i'],
+  [UNSIGNED_INT]: [1, 'u'],
+  [UNSIGNED_INT_VEC2]: [2, 'u'],
+  [UNSIGNED_INT_VEC3]: [3, 'u'],
+  [UNSIGNED_INT_VEC4]: [4, 'u'],
+};
+
+/**
+ * A uniform value as a Program accepts it: a number or boolean, an array-like of numbers
+ * (Vec3, Mat4, Color, typed array...), an array of array-likes (flattened), a
+ * {@link Texture}, or an array of Textures.
+ * @typedef {number | boolean | ArrayLike<number> | ArrayLike<ArrayLike<number>> | import('./Texture.js').Texture | import('./Texture.js').Texture[]} UniformValue
+ */
+
+/**
+ * What the program keeps about one active uniform.
+ * @typedef {object} ActiveUniform
+ * @property {WebGLActiveInfo} info name, type and array size as GL reports them
+ * @property {string} name the full GL name, e.g. 'lights[0].color' or 'uArray[0]'
+ * @property {string} uniformName the first name component, the key into `program.uniforms`
+ * @property {string[]} nameComponents the other components, e.g. ['0', 'color']
+ * @property {WebGLUniformLocation} location
+ * @property {number} size numbers per element
+ * @property {'f' | 'i' | 'u' | 's'} kind float, int/bool, unsigned or sampler
+ * @property {Float64Array | null} cache the values last sent (null before the first upload)
+ * @property {Float32Array | Int32Array | Uint32Array | null} scratch reused upload buffer for flattened arrays
+ */
+
+/**
+ * Options of {@link Program}.
+ * @typedef {object} ProgramOptions
+ * @property {string} vertex GLSL source of the vertex shader
+ * @property {string} fragment GLSL source of the fragment shader
+ * @property {Record<string, {value: UniformValue} | any>} [uniforms={}] `{name: {value}}`; arrays of structs as `{name: [{field: {value}}, ...]}`
+ * @property {boolean} [transparent=false] draw after opaque meshes, with blending
+ * @property {number | false | null} [cullFace=gl.BACK] face to cull, or false for none
+ * @property {number} [frontFace=gl.CCW]
+ * @property {boolean} [depthTest=true]
+ * @property {boolean} [depthWrite=true]
+ * @property {number} [depthFunc=gl.LEQUAL]
+ */
+
+/**
+ * A shader program with its uniforms and render state.
+ *
+ * The matrix uniforms `modelMatrix`, `viewMatrix`, `modelViewMatrix`, `normalMatrix`,
+ * `projectionMatrix` and `cameraPosition` are filled in by {@link Mesh#draw} from the camera.
+ * Values are sent only when they differ from the last values sent to the same location.
+ * @example
+ * const program = new Program(gl, { vertex, fragment, uniforms: { tMap: { value: texture } } });
+ */
+export class Program {
+  /**
+   * @param {import('./Renderer.js').GLContext} gl the context of a {@link Renderer}
+   * @param {ProgramOptions} options
+   * @throws {Error} when a shader does not compile or the program does not link: the error has
+   *   `stage` ('vertex', 'fragment' or 'link'), `log` (the info log) and `source` (the numbered
+   *   lines around the first failing line), and the GL objects are already deleted.
+   */
+  constructor(
+    gl,
+    {
+      vertex,
+      fragment,
+      uniforms = {},
+      transparent = false,
+      cullFace = gl && gl.BACK,
+      frontFace = gl && gl.CCW,
+      depthTest = true,
+      depthWrite = true,
+      depthFunc = gl && gl.LEQUAL,
+    } = /** @type {ProgramOptions} */ ({}),
+  ) {
+    if (!gl || !gl.canvas || !gl.renderer) {
+      throw new Error('gyrogl Program: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+    }
+    /** @type {import('./Renderer.js').GLContext} */
+    this.gl = gl;
+    /** Uniform values by name: `{name: {value}}`. The object is used as given (not copied). */
+    this.uniforms = uniforms;
+    /** Unique id. */
+    this.id = ID++;
+
+    /** Whether it is drawn after opaque meshes and blended. */
+    this.transparent = transparent;
+    /** Face to cull (gl.BACK, gl.FRONT, gl.FRONT_AND_BACK) or false/null for none. */
+    this.cullFace = cullFace;
+    /** Winding of front faces, gl.CCW or gl.CW. */
+    this.frontFace = frontFace;
+    /** Whether the depth test is on. */
+    this.depthTest = depthTest;
+    /** Whether depth is written. */
+    this.depthWrite = depthWrite;
+    /** Depth comparison. */
+    this.depthFunc = depthFunc;
+    /** Blend factors; `src` unset means no blending. @type {{src?: number, dst?: number, srcAlpha?: number, dstAlpha?: number}} */
+    this.blendFunc = {};
+    /** Blend equation; unset means gl.FUNC_ADD. @type {{modeRGB?: number, modeAlpha?: number}} */
+    this.blendEquation = {};
+    /** Stencil function; `func` unset means no stencil test. @type {{func?: number, ref?: number, mask?: number}} */
+    this.stencilFunc = {};
+    /** Stencil operations. @type {{stencilFail?: number, depthFail?: number, depthPass?: number}} */
+    this.stencilOp = {};
+
+    if (this.transparent) {
+      if (gl.renderer.premultipliedAlpha) this.setBlendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      else this.setBlendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    }
+
+    /** @type {WebGLShader | null} */
+    this.vertexShader = null;
+    /** @type {WebGLShader | null} */
+    this.fragmentShader = null;
+    /** @type {WebGLProgram | null} */
+    this.program = null;
+    /** Locations of the active uniforms, keyed by their info (OGL's shape). @type {Map<WebGLActiveInfo, WebGLUniformLocation>} */
+    this.uniformLocations = new Map();
+    /** Locations of the active attributes, keyed by their info. @type {Map<WebGLActiveInfo, number>} */
+    this.attributeLocations = new Map();
+    /** Attribute names by location, joined: programs with equal orders can share a vertex array object. */
+    this.attributeOrder = '';
+    /** @type {ActiveUniform[]} */
+    this.activeUniforms = [];
+    /** GLSL sources, kept so that {@link Program#restore} can rebuild the program. */
+    this.sources = { vertex, fragment };
+
+    // Names already warned about, so that a missing uniform warns once, not every frame.
+    /** @type {Set<string>} */
+    this._warned = new Set();
+
+    this.setShaders({ vertex, fragment });
+  }
+
+  /**
+   * Compiles and links new shader sources. On success the old GL objects are deleted and the
+   * new ones take their place; on failure the new ones are deleted, the old program (if any)
+   * stays in use, and an Error is thrown (see the constructor).
+   * @param {{vertex: string, fragment: string}} sources
+   * @throws {Error}
+   */
+  setShaders({ vertex, fragment }) {
+    const gl = this.gl;
+    for (const [field, src] of /** @type {const} */ ([
+      ['vertex', vertex],
+      ['fragment', fragment],
+    ])) {
+      if (typeof src !== 'string' || src.trim() === '') {
+        throw new Error(`gyrogl Program: option '${field}' must be a non-empty GLSL source string (got ${describe(src)})`);
+      }
+    }
+
+    const vs = compileShader(gl, gl.VERTEX_SHADER, vertex, 'vertex');
+    let fs;
+    try {
+      fs = compileShader(gl, gl.FRAGMENT_SHADER, fragment, 'fragment');
+    } catch (err) {
+      gl.deleteShader(vs);
+      throw err;
+    }
+
+    const program = gl.createProgram();
+    gl.attachShader(program, vs);
+    gl.attachShader(program, fs);
+    gl.linkProgram(program);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+      const log = (gl.getProgramInfoLog(program) || '').trim();
+      gl.deleteProgram(program);
+      gl.deleteShader(vs);
+      gl.deleteShader(fs);
+      const err = new Error(`gyrogl Program: link failed: ${log || '(no info log)'}`);
+      Object.assign(err, { stage: 'link', log, source: '' });
+      throw err;
+    }
+
+    this.deleteGLObjects();
+    this.vertexShader = vs;
+    this.fragmentShader = fs;
+    this.program = program;
+    this.sources = { vertex, fragment };
+    this.introspect();
+  }
+
+  /**
+   * Reads the active uniforms and attributes of the linked program.
+   * @private
+   */
+  introspect() {
+    const gl = this.gl;
+    const program = this.program;
+    this.uniformLocations = new Map();
+    this.activeUniforms = [];
+    const numUniforms = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS);
+    for (let i = 0; i < numUniforms; i++) {
+      const info = gl.getActiveUniform(program, i);
+      const location = gl.getUniformLocation(program, info.name);
+      // Uniforms in uniform blocks have no location.
+      if (location === null) continue;
+      this.uniformLocations.set(info, location);
+      const parts = info.name.match(/\w+/g);
+      const layout = LAYOUT[info.type];
+      /** @type {ActiveUniform} */
+      const uniform = {
+        info,
+        name: info.name,
+        uniformName: parts[0],
+        nameComponents: parts.slice(1),
+        location,
+        size: layout ? layout[0] : 1,
+        kind: SAMPLER_TYPES.has(info.type) ? 's' : layout ? layout[1] : 'f',
+        cache: null,
+        scratch: null,
+      };
+      // OGL compatibility: its UniformInfo carries the name parts too.
+      Object.assign(info, { uniformName: uniform.uniformName, nameComponents: uniform.nameComponents });
+      this.activeUniforms.push(uniform);
+    }
+
+    this.attributeLocations = new Map();
+    const order = [];
+    const numAttribs = gl.getProgramParameter(program, gl.ACTIVE_ATTRIBUTES);
+    for (let i = 0; i < numAttribs; i++) {
+      const info = gl.getActiveAttrib(program, i);
+      const location = gl.getAttribLocation(program, info.name);
+      // Built-ins such as gl_VertexID have no location.
+      if (location === -1) continue;
+      order[location] = info.name;
+      this.attributeLocations.set(info, location);
+    }
+    this.attributeOrder = order.join('');
+  }
+
+  /**
+   * Turns blending on with these factors (and marks the program transparent).
+   * @param {number} src
+   * @param {number} dst
+   * @param {number} [srcAlpha]
+   * @param {number} [dstAlpha]
+   */
+  setBlendFunc(src, dst, srcAlpha, dstAlpha) {
+    this.blendFunc.src = src;
+    this.blendFunc.dst = dst;
+    this.blendFunc.srcAlpha = srcAlpha;
+    this.blendFunc.dstAlpha = dstAlpha;
+    if (src) this.transparent = true;
+  }
+
+  /**
+   * Sets the blend equation used while blending.
+   * @param {number} modeRGB
+   * @param {number} [modeAlpha]
+   */
+  setBlendEquation(modeRGB, modeAlpha) {
+    this.blendEquation.modeRGB = modeRGB;
+    this.blendEquation.modeAlpha = modeAlpha;
+  }
+
+  /**
+   * Turns the stencil test on with this function.
+   * @param {number} func
+   * @param {number} ref
+   * @param {number} mask
+   */
+  setStencilFunc(func, ref, mask) {
+    this.stencilFunc.func = func;
+    this.stencilFunc.ref = ref;
+    this.stencilFunc.mask = mask;
+  }
+
+  /**
+   * Sets the stencil operations (and turns the stencil test on).
+   * @param {number} stencilFail
+   * @param {number} depthFail
+   * @param {number} depthPass
+   */
+  setStencilOp(stencilFail, depthFail, depthPass) {
+    this.stencilOp.stencilFail = stencilFail;
+    this.stencilOp.depthFail = depthFail;
+    this.stencilOp.depthPass = depthPass;
+  }
+
+  /**
+   * Sends this program's render state through the renderer's state cache.
+   */
+  applyState() {
+    const gl = this.gl;
+    const r = gl.renderer;
+    if (this.depthTest) r.enable(gl.DEPTH_TEST);
+    else r.disable(gl.DEPTH_TEST);
+    if (this.cullFace) r.enable(gl.CULL_FACE);
+    else r.disable(gl.CULL_FACE);
+    if (this.blendFunc.src) r.enable(gl.BLEND);
+    else r.disable(gl.BLEND);
+
+    if (this.cullFace) r.setCullFace(this.cullFace);
+    r.setFrontFace(this.frontFace);
+    r.setDepthMask(this.depthWrite);
+    r.setDepthFunc(this.depthFunc);
+    if (this.blendFunc.src) {
+      r.setBlendFunc(this.blendFunc.src, this.blendFunc.dst, this.blendFunc.srcAlpha, this.blendFunc.dstAlpha);
+      r.setBlendEquation(this.blendEquation.modeRGB, this.blendEquation.modeAlpha);
+    }
+
+    if (this.stencilFunc.func || this.stencilOp.stencilFail) {
+      r.enable(gl.STENCIL_TEST);
+      r.setStencilFunc(this.stencilFunc.func, this.stencilFunc.ref, this.stencilFunc.mask);
+      r.setStencilOp(this.stencilOp.stencilFail, this.stencilOp.depthFail, this.stencilOp.depthPass);
+    } else {
+      r.disable(gl.STENCIL_TEST);
+    }
+  }
+
+  /**
+   * Makes this the current program, uploads the uniforms that changed (binding textures to
+   * units 0, 1, ... in the order of the active uniforms) and applies the render state.
+   * An active uniform without a value is skipped with a console warning (once per name).
+   * @param {{flipFaces?: boolean}} [options] flipFaces swaps the front face (for meshes with a negative determinant)
+   */
+  use({ flipFaces = false } = {}) {
+    const gl = this.gl;
+    const state = gl.renderer.state;
+    if (!this.program) throw new Error(`gyrogl Program: program ${this.id} was removed and cannot be used`);
+    if (state.currentProgram !== this.id) {
+      gl.useProgram(this.program);
+      state.currentProgram = this.id;
+    }
+
+    let textureUnit = -1;
+    for (let i = 0; i < this.activeUniforms.length; i++) {
+      const active = this.activeUniforms[i];
+      const uniform = this.findUniform(active);
+      if (!uniform) {
+        this.warnOnce(active.name, `gyrogl Program: active uniform '${active.name}' has not been supplied`);
+        continue;
+      }
+      const value = uniform.value;
+      if (value === undefined || value === null) {
+        this.warnOnce(active.name, `gyrogl Program: uniform '${active.name}' has no value`);
+        continue;
+      }
+
+      if (value.texture) {
+        textureUnit++;
+        value.update(textureUnit);
+        this.uploadScalar(active, textureUnit);
+        continue;
+      }
+      if (active.kind === 's' && value.length && value[0] && value[0].texture) {
+        // An array of samplers takes consecutive units.
+        const units = active.scratch && active.scratch.length === value.length ? active.scratch : new Int32Array(value.length);
+        for (let t = 0; t < value.length; t++) {
+          textureUnit++;
+          value[t].update(textureUnit);
+          units[t] = textureUnit;
+        }
+        active.scratch = units;
+        this.uploadArray(active, units);
+        continue;
+      }
+      if (typeof value === 'number' || typeof value === 'boolean') this.uploadScalar(active, +value);
+      else this.uploadArray(active, flatten(active, value));
+    }
+
+    this.applyState();
+    if (flipFaces) gl.renderer.setFrontFace(this.frontFace === gl.CCW ? gl.CW : gl.CCW);
+  }
+
+  /**
+   * Finds the `{value}` object for an active uniform, following array indices and struct
+   * fields: 'lights[1].color' is `uniforms.lights[1].color`; 'uArray[0]' is `uniforms.uArray`.
+   * @private
+   * @param {ActiveUniform} active
+   * @returns {{value: any} | undefined}
+   */
+  findUniform(active) {
+    let node = this.uniforms[active.uniformName];
+    for (const part of active.nameComponents) {
+      if (!node) return undefined;
+      if (part in node) node = node[part];
+      else if (Array.isArray(node.value) || ArrayBuffer.isView(node.value)) break;
+      else return undefined;
+    }
+    return node;
+  }
+
+  /**
+   * @private
+   * @param {string} name
+   * @param {string} message
+   */
+  warnOnce(name, message) {
+    if (this._warned.has(name)) return;
+    this._warned.add(name);
+    console.warn(message);
+  }
+
+  /**
+   * @private
+   * @param {ActiveUniform} active
+   * @param {number} value
+   */
+  uploadScalar(active, value) {
+    if (active.cache && active.cache.length === 1 && active.cache[0] === value) return;
+    if (!active.cache || active.cache.length !== 1) active.cache = new Float64Array(1);
+    active.cache[0] = value;
+    const gl = /** @type {WebGL2RenderingContext} */ (this.gl);
+    if (active.kind === 'f') gl.uniform1f(active.location, value);
+    else if (active.kind === 'u') gl.uniform1ui(active.location, value);
+    else gl.uniform1i(active.location, value);
+  }
+
+  /**
+   * @private
+   * @param {ActiveUniform} active
+   * @param {ArrayLike<number>} value
+   */
+  uploadArray(active, value) {
+    const n = value.length;
+    let cache = active.cache;
+    if (cache && cache.length === n) {
+      let same = true;
+      for (let i = 0; i < n; i++) {
+        if (cache[i] !== value[i]) {
+          same = false;
+          break;
+        }
+      }
+      if (same) return;
+    } else {
+      cache = active.cache = new Float64Array(n);
+    }
+    for (let i = 0; i < n; i++) cache[i] = value[i];
+
+    const gl = /** @type {WebGL2RenderingContext} */ (this.gl);
+    const loc = active.location;
+    const data = /** @type {any} */ (value);
+    switch (active.info.type) {
+      case FLOAT:
+        return gl.uniform1fv(loc, data);
+      case FLOAT_VEC2:
+        return gl.uniform2fv(loc, data);
+      case FLOAT_VEC3:
+        return gl.uniform3fv(loc, data);
+      case FLOAT_VEC4:
+        return gl.uniform4fv(loc, data);
+      case FLOAT_MAT2:
+        return gl.uniformMatrix2fv(loc, false, data);
+      case FLOAT_MAT3:
+        return gl.uniformMatrix3fv(loc, false, data);
+      case FLOAT_MAT4:
+        return gl.uniformMatrix4fv(loc, false, data);
+      case INT_VEC2:
+      case BOOL_VEC2:
+        return gl.uniform2iv(loc, data);
+      case INT_VEC3:
+      case BOOL_VEC3:
+        return gl.uniform3iv(loc, data);
+      case INT_VEC4:
+      case BOOL_VEC4:
+        return gl.uniform4iv(loc, data);
+      case UNSIGNED_INT:
+        return gl.uniform1uiv(loc, data);
+      case UNSIGNED_INT_VEC2:
+        return gl.uniform2uiv(loc, data);
+      case UNSIGNED_INT_VEC3:
+        return gl.uniform3uiv(loc, data);
+      case UNSIGNED_INT_VEC4:
+        return gl.uniform4uiv(loc, data);
+      default:
+        // INT, BOOL and every sampler type
+        return gl.uniform1iv(loc, data);
+    }
+  }
+
+  /**
+   * Rebuilds the GL program from the kept sources (after a context restore). The uniform
+   * value cache is cleared so that every value is sent again.
+   */
+  restore() {
+    this.program = null;
+    this.vertexShader = null;
+    this.fragmentShader = null;
+    if (this.gl.renderer.state.currentProgram === this.id) this.gl.renderer.state.currentProgram = null;
+    this.setShaders(this.sources);
+  }
+
+  /**
+   * Deletes the GL program and shaders. The Program cannot be used afterwards (until {@link Program#restore}).
+   */
+  remove() {
+    this.deleteGLObjects();
+    this.uniformLocations = new Map();
+    this.attributeLocations = new Map();
+    this.activeUniforms = [];
+  }
+
+  /** @private */
+  deleteGLObjects() {
+    const gl = this.gl;
+    if (this.program) gl.deleteProgram(this.program);
+    if (this.vertexShader) gl.deleteShader(this.vertexShader);
+    if (this.fragmentShader) gl.deleteShader(this.fragmentShader);
+    if (this.program && gl.renderer.state.currentProgram === this.id) gl.renderer.state.currentProgram = null;
+    this.program = null;
+    this.vertexShader = null;
+    this.fragmentShader = null;
+  }
+}
+
+/**
+ * Compiles one shader; on failure deletes it and throws the Error the constructor documents.
+ * @param {WebGLRenderingContext | WebGL2RenderingContext} gl
+ * @param {number} type
+ * @param {string} source
+ * @param {'vertex' | 'fragment'} stage
+ * @returns {WebGLShader}
+ */
+function compileShader(gl, type, source, stage) {
+  const shader = gl.createShader(type);
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) return shader;
+  const log = (gl.getShaderInfoLog(shader) || '').trim();
+  gl.deleteShader(shader);
+  const line = failingLine(log);
+  const excerpt = numberedSource(source, line);
+  const where = line ? ` at line ${line}` : '';
+  const err = new Error(`gyrogl Program: ${stage} shader failed to compile${where}:\n${log || '(no info log)'}\n${excerpt}`);
+  Object.assign(err, { stage, log, source: excerpt, line });
+  throw err;
+}
+
+/**
+ * The first line number in a shader info log. ANGLE, Mesa and most drivers write
+ * "ERROR: <source string>:<line>: ...", some "<source string>(<line>) : ...".
+ * @param {string} log
+ * @returns {number} 1-based line, or 0 when the log names none
+ */
+function failingLine(log) {
+  const m = /ERROR:\s*\d+:(\d+)/.exec(log) || /^\s*\d+\((\d+)\)/m.exec(log);
+  return m ? Number(m[1]) : 0;
+}
+
+/**
+ * Numbered source lines around `line` (±3), the failing one marked with '>'; the whole
+ * source, numbered, when the line is unknown.
+ * @param {string} source
+ * @param {number} line 1-based, 0 for unknown
+ * @returns {string}
+ */
+function numberedSource(source, line) {
+  const lines = source.split('\n');
+  const from = line ? Math.max(1, line - 3) : 1;
+  const to = line ? Math.min(lines.length, line + 3) : lines.length;
+  const width = String(to).length;
+  const out = [];
+  for (let n = from; n <= to; n++) {
+    out.push(`${n === line ? '>' : ' '} ${String(n).padStart(width)}: ${lines[n - 1]}`);
+  }
+  return out.join('\n');
+}
+
+/**
+ * A uniform value as a flat list of numbers (arrays of vectors are copied into a reused
+ * typed array of the uniform's kind; flat values are passed through).
+ * @param {ActiveUniform} active
+ * @param {any} value
+ * @returns {ArrayLike<number>}
+ */
+function flatten(active, value) {
+  const first = value[0];
+  if (first === undefined || typeof first === 'number' || typeof first === 'boolean') return value;
+  const per = first.length;
+  const n = value.length * per;
+  let out = active.scratch;
+  if (!out || out.length !== n) {
+    out = active.scratch = active.kind === 'f' ? new Float32Array(n) : active.kind === 'u' ? new Uint32Array(n) : new Int32Array(n);
+  }
+  for (let i = 0; i < value.length; i++) {
+    const item = value[i];
+    for (let j = 0; j < per; j++) out[i * per + j] = item[j];
+  }
+  return out;
+}
+
+/**
+ * @param {any} v
+ * @returns {string}
+ */
+function describe(v) {
+  if (v === undefined) return 'undefined';
+  if (typeof v === 'string') return v === '' ? 'an empty string' : 'a blank string';
+  return typeof v;
+}

@@ -1,0 +1,593 @@
+// The WebGL context, one explicit cache of the GL state, and the draw loop
+// (update matrices, cull, sort, draw). OGL 1.0.11-compatible API.
+import { Vec3 } from '../math/Vec3.js';
+
+/**
+ * The WebGL context as gyrogl uses it: a WebGL 2 or WebGL 1 context with a back-reference
+ * to its {@link Renderer} (the only property gyrogl adds to the context, as OGL does).
+ * @typedef {(WebGL2RenderingContext | WebGLRenderingContext) & {renderer: Renderer, canvas: HTMLCanvasElement}} GLContext
+ */
+
+/**
+ * The cached GL state. Every field mirrors what was last sent to the context, so a setter
+ * can skip a call that would not change anything. Initial values are the WebGL defaults of a
+ * fresh context (not guesses), so the first call that changes a value is never skipped.
+ * @typedef {object} RenderState
+ * @property {{src: number, dst: number, srcAlpha?: number, dstAlpha?: number}} blendFunc
+ * @property {{modeRGB: number, modeAlpha?: number}} blendEquation
+ * @property {number} cullFace gl.BACK, gl.FRONT or gl.FRONT_AND_BACK
+ * @property {number} frontFace gl.CCW or gl.CW
+ * @property {boolean} depthMask
+ * @property {number} depthFunc
+ * @property {number} stencilMask
+ * @property {number} stencilFunc
+ * @property {number} stencilRef
+ * @property {number} stencilFuncMask
+ * @property {number} stencilFail
+ * @property {number} stencilDepthFail
+ * @property {number} stencilDepthPass
+ * @property {boolean} premultiplyAlpha UNPACK_PREMULTIPLY_ALPHA_WEBGL
+ * @property {boolean} flipY UNPACK_FLIP_Y_WEBGL
+ * @property {number} unpackAlignment UNPACK_ALIGNMENT
+ * @property {WebGLFramebuffer | null} framebuffer
+ * @property {{x: number, y: number, width: number | null, height: number | null}} viewport
+ * @property {{x: number, y: number, width: number | null, height: number | null}} scissor
+ * @property {number[]} textureUnits texture id bound to each unit
+ * @property {number} activeTextureUnit unit index (0-based, not gl.TEXTURE0 + i)
+ * @property {WebGLBuffer | null} boundBuffer the ARRAY_BUFFER binding
+ * @property {string | null} currentGeometry key of the bound vertex array object
+ * @property {number | null} currentProgram id of the program in use
+ * @property {Map<WebGLUniformLocation, any>} uniformLocations unused by gyrogl (uniform values are cached per Program); kept for OGL compatibility
+ * @property {Record<number, boolean>} capabilities enabled/disabled capabilities, by GL enum
+ */
+
+/**
+ * Options of {@link Renderer}. The context attributes are passed to `getContext`.
+ * @typedef {object} RendererOptions
+ * @property {HTMLCanvasElement} [canvas] default: a new canvas element
+ * @property {number} [width=300] CSS pixels
+ * @property {number} [height=150] CSS pixels
+ * @property {number} [dpr=1] device pixel ratio: the drawing buffer is width·dpr × height·dpr
+ * @property {boolean} [alpha=false]
+ * @property {boolean} [depth=true]
+ * @property {boolean} [stencil=false]
+ * @property {boolean} [antialias=false]
+ * @property {boolean} [premultipliedAlpha=false]
+ * @property {boolean} [preserveDrawingBuffer=false]
+ * @property {WebGLPowerPreference} [powerPreference='default']
+ * @property {boolean} [autoClear=true] clear colour/depth/stencil at the start of every render
+ * @property {1 | 2} [webgl=2] 2 tries WebGL 2 first and falls back to WebGL 1; 1 uses WebGL 1 only
+ */
+
+const tempVec3 = /* @__PURE__ */ new Vec3();
+let ID = 1;
+
+/**
+ * Creates the WebGL context and draws scenes into it.
+ *
+ * Keeps one explicit state cache, {@link Renderer#state}; {@link Program} and {@link Texture}
+ * change GL state only through the methods here, which skip calls that change nothing.
+ * @example
+ * const renderer = new Renderer({ canvas, width: 600, height: 400 });
+ * const gl = renderer.gl;
+ * gl.clearColor(1, 1, 1, 1);
+ * renderer.render({ scene, camera });
+ */
+export class Renderer {
+  /**
+   * @param {RendererOptions} [options]
+   * @throws {Error} when neither WebGL 2 nor WebGL 1 can be created.
+   */
+  constructor({
+    canvas = document.createElement('canvas'),
+    width = 300,
+    height = 150,
+    dpr = 1,
+    alpha = false,
+    depth = true,
+    stencil = false,
+    antialias = false,
+    premultipliedAlpha = false,
+    preserveDrawingBuffer = false,
+    powerPreference = 'default',
+    autoClear = true,
+    webgl = 2,
+  } = {}) {
+    /** @type {WebGLContextAttributes} */
+    const attributes = { alpha, depth, stencil, antialias, premultipliedAlpha, preserveDrawingBuffer, powerPreference };
+    /** Device pixel ratio. */
+    this.dpr = dpr;
+    /** Whether the context has an alpha channel. */
+    this.alpha = alpha;
+    /** Whether render() clears the colour buffer. */
+    this.color = true;
+    /** Whether the context has (and render() clears) a depth buffer. */
+    this.depth = depth;
+    /** Whether the context has (and render() clears) a stencil buffer. */
+    this.stencil = stencil;
+    /** Whether the canvas is composited as premultiplied alpha (also picks the default blend function of transparent programs). */
+    this.premultipliedAlpha = premultipliedAlpha;
+    /** Whether render() clears before drawing unless told otherwise. */
+    this.autoClear = autoClear;
+    /** Unique id. */
+    this.id = ID++;
+
+    const tried = [];
+    let context = null;
+    if (webgl === 2) {
+      tried.push('webgl2');
+      context = canvas.getContext('webgl2', attributes);
+    }
+    /** True when the context is WebGL 2. */
+    this.isWebgl2 = !!context;
+    if (!context) {
+      tried.push('webgl');
+      context = canvas.getContext('webgl', attributes);
+    }
+    if (!context) {
+      throw new Error(`gyrogl Renderer: WebGL is not available in this browser (tried ${tried.join(', ')})`);
+    }
+
+    /**
+     * The WebGL context, with `gl.renderer` pointing back here.
+     * @type {GLContext}
+     */
+    this.gl = /** @type {GLContext} */ (context);
+    this.gl.renderer = this;
+
+    /** Requested extensions by name (null when unsupported). @type {Record<string, any>} */
+    this.extensions = {};
+
+    /** @type {RenderState} */
+    this.state = null;
+    this.resetState();
+
+    // The same extensions OGL enables up front, so that float and compressed formats work alike.
+    if (this.isWebgl2) {
+      this.getExtension('EXT_color_buffer_float');
+      this.getExtension('OES_texture_float_linear');
+    } else {
+      for (const name of [
+        'OES_texture_float',
+        'OES_texture_float_linear',
+        'OES_texture_half_float',
+        'OES_texture_half_float_linear',
+        'OES_element_index_uint',
+        'OES_standard_derivatives',
+        'EXT_sRGB',
+        'WEBGL_depth_texture',
+        'WEBGL_draw_buffers',
+      ]) {
+        this.getExtension(name);
+      }
+    }
+    for (const name of [
+      'WEBGL_compressed_texture_astc',
+      'EXT_texture_compression_bptc',
+      'WEBGL_compressed_texture_s3tc',
+      'WEBGL_compressed_texture_etc1',
+      'WEBGL_compressed_texture_pvrtc',
+      'WEBKIT_WEBGL_compressed_texture_pvrtc',
+    ]) {
+      this.getExtension(name);
+    }
+
+    /** Native (WebGL 2) or ANGLE_instanced_arrays version, or null. @type {Function | null} */
+    this.vertexAttribDivisor = this.getExtension('ANGLE_instanced_arrays', 'vertexAttribDivisor', 'vertexAttribDivisorANGLE');
+    /** @type {Function | null} */
+    this.drawArraysInstanced = this.getExtension('ANGLE_instanced_arrays', 'drawArraysInstanced', 'drawArraysInstancedANGLE');
+    /** @type {Function | null} */
+    this.drawElementsInstanced = this.getExtension('ANGLE_instanced_arrays', 'drawElementsInstanced', 'drawElementsInstancedANGLE');
+    /** Native (WebGL 2) or OES_vertex_array_object version, or null (then attributes are bound on every draw). @type {Function | null} */
+    this.createVertexArray = this.getExtension('OES_vertex_array_object', 'createVertexArray', 'createVertexArrayOES');
+    /** @type {Function | null} */
+    this.bindVertexArray = this.getExtension('OES_vertex_array_object', 'bindVertexArray', 'bindVertexArrayOES');
+    /** @type {Function | null} */
+    this.deleteVertexArray = this.getExtension('OES_vertex_array_object', 'deleteVertexArray', 'deleteVertexArrayOES');
+    /** @type {Function | null} */
+    this.drawBuffers = this.getExtension('WEBGL_draw_buffers', 'drawBuffers', 'drawBuffersWEBGL');
+
+    const aniso = this.getExtension('EXT_texture_filter_anisotropic');
+    /** Device limits. */
+    this.parameters = {
+      /** @type {number} */
+      maxTextureUnits: this.gl.getParameter(this.gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS),
+      /** @type {number} */
+      maxAnisotropy: aniso ? this.gl.getParameter(aniso.MAX_TEXTURE_MAX_ANISOTROPY_EXT) : 0,
+    };
+
+    /** Width in CSS pixels. @type {number} */
+    this.width = width;
+    /** Height in CSS pixels. @type {number} */
+    this.height = height;
+    this.setSize(width, height);
+  }
+
+  /**
+   * Forgets every cached value and sets the cache to the defaults of a fresh context.
+   * Call it after touching the context behind gyrogl's back, or after a context restore.
+   * @returns {this}
+   */
+  resetState() {
+    const gl = this.gl;
+    this.state = {
+      blendFunc: { src: gl.ONE, dst: gl.ZERO, srcAlpha: undefined, dstAlpha: undefined },
+      blendEquation: { modeRGB: gl.FUNC_ADD, modeAlpha: undefined },
+      cullFace: gl.BACK,
+      frontFace: gl.CCW,
+      depthMask: true,
+      depthFunc: gl.LESS,
+      stencilMask: 0xffffffff,
+      stencilFunc: gl.ALWAYS,
+      stencilRef: 0,
+      stencilFuncMask: 0xffffffff,
+      stencilFail: gl.KEEP,
+      stencilDepthFail: gl.KEEP,
+      stencilDepthPass: gl.KEEP,
+      premultiplyAlpha: false,
+      flipY: false,
+      unpackAlignment: 4,
+      framebuffer: null,
+      viewport: { x: 0, y: 0, width: null, height: null },
+      scissor: { x: 0, y: 0, width: null, height: null },
+      textureUnits: [],
+      activeTextureUnit: 0,
+      boundBuffer: null,
+      currentGeometry: null,
+      currentProgram: null,
+      uniformLocations: new Map(),
+      // DITHER is the only capability a fresh context has enabled.
+      capabilities: { [gl.DITHER]: true },
+    };
+    return this;
+  }
+
+  /**
+   * Sets the size in CSS pixels; the drawing buffer becomes width·dpr × height·dpr.
+   * @param {number} width
+   * @param {number} height
+   */
+  setSize(width, height) {
+    this.width = width;
+    this.height = height;
+    const canvas = this.gl.canvas;
+    canvas.width = Math.round(width * this.dpr);
+    canvas.height = Math.round(height * this.dpr);
+    // OffscreenCanvas has no style.
+    if (canvas.style) {
+      canvas.style.width = width + 'px';
+      canvas.style.height = height + 'px';
+    }
+  }
+
+  /**
+   * Sets the viewport (in drawing-buffer pixels), skipping the call if nothing changed.
+   * @param {number} width
+   * @param {number} height
+   * @param {number} [x=0]
+   * @param {number} [y=0]
+   */
+  setViewport(width, height, x = 0, y = 0) {
+    const v = this.state.viewport;
+    if (v.width === width && v.height === height && v.x === x && v.y === y) return;
+    v.width = width;
+    v.height = height;
+    v.x = x;
+    v.y = y;
+    this.gl.viewport(x, y, width, height);
+  }
+
+  /**
+   * Sets the scissor box (in drawing-buffer pixels). Enable gl.SCISSOR_TEST with {@link Renderer#enable}.
+   * @param {number} width
+   * @param {number} height
+   * @param {number} [x=0]
+   * @param {number} [y=0]
+   */
+  setScissor(width, height, x = 0, y = 0) {
+    const s = this.state.scissor;
+    if (s.width === width && s.height === height && s.x === x && s.y === y) return;
+    s.width = width;
+    s.height = height;
+    s.x = x;
+    s.y = y;
+    this.gl.scissor(x, y, width, height);
+  }
+
+  /**
+   * gl.enable, skipped when the capability is already enabled.
+   * @param {number} id a capability such as gl.DEPTH_TEST
+   */
+  enable(id) {
+    if (this.state.capabilities[id] === true) return;
+    this.gl.enable(id);
+    this.state.capabilities[id] = true;
+  }
+
+  /**
+   * gl.disable, skipped when the capability is already disabled.
+   * @param {number} id a capability such as gl.BLEND
+   */
+  disable(id) {
+    if (this.state.capabilities[id] === false) return;
+    this.gl.disable(id);
+    this.state.capabilities[id] = false;
+  }
+
+  /**
+   * gl.blendFunc, or gl.blendFuncSeparate when the alpha factors are given; skipped when unchanged.
+   * @param {number} src
+   * @param {number} dst
+   * @param {number} [srcAlpha]
+   * @param {number} [dstAlpha]
+   */
+  setBlendFunc(src, dst, srcAlpha, dstAlpha) {
+    const b = this.state.blendFunc;
+    if (b.src === src && b.dst === dst && b.srcAlpha === srcAlpha && b.dstAlpha === dstAlpha) return;
+    b.src = src;
+    b.dst = dst;
+    b.srcAlpha = srcAlpha;
+    b.dstAlpha = dstAlpha;
+    if (srcAlpha !== undefined) this.gl.blendFuncSeparate(src, dst, srcAlpha, dstAlpha);
+    else this.gl.blendFunc(src, dst);
+  }
+
+  /**
+   * gl.blendEquation, or gl.blendEquationSeparate when modeAlpha is given; skipped when unchanged.
+   * @param {number} [modeRGB=gl.FUNC_ADD]
+   * @param {number} [modeAlpha]
+   */
+  setBlendEquation(modeRGB, modeAlpha) {
+    modeRGB = modeRGB || this.gl.FUNC_ADD;
+    const e = this.state.blendEquation;
+    if (e.modeRGB === modeRGB && e.modeAlpha === modeAlpha) return;
+    e.modeRGB = modeRGB;
+    e.modeAlpha = modeAlpha;
+    if (modeAlpha !== undefined) this.gl.blendEquationSeparate(modeRGB, modeAlpha);
+    else this.gl.blendEquation(modeRGB);
+  }
+
+  /**
+   * gl.cullFace, skipped when unchanged.
+   * @param {number} value gl.BACK, gl.FRONT or gl.FRONT_AND_BACK
+   */
+  setCullFace(value) {
+    if (this.state.cullFace === value) return;
+    this.state.cullFace = value;
+    this.gl.cullFace(value);
+  }
+
+  /**
+   * gl.frontFace, skipped when unchanged.
+   * @param {number} value gl.CCW or gl.CW
+   */
+  setFrontFace(value) {
+    if (this.state.frontFace === value) return;
+    this.state.frontFace = value;
+    this.gl.frontFace(value);
+  }
+
+  /**
+   * gl.depthMask, skipped when unchanged.
+   * @param {boolean} value
+   */
+  setDepthMask(value) {
+    if (this.state.depthMask === value) return;
+    this.state.depthMask = value;
+    this.gl.depthMask(value);
+  }
+
+  /**
+   * gl.depthFunc, skipped when unchanged.
+   * @param {number} value such as gl.LEQUAL
+   */
+  setDepthFunc(value) {
+    if (this.state.depthFunc === value) return;
+    this.state.depthFunc = value;
+    this.gl.depthFunc(value);
+  }
+
+  /**
+   * gl.stencilMask, skipped when unchanged.
+   * @param {number} value
+   */
+  setStencilMask(value) {
+    if (this.state.stencilMask === value) return;
+    this.state.stencilMask = value;
+    this.gl.stencilMask(value);
+  }
+
+  /**
+   * gl.stencilFunc, skipped when unchanged.
+   * @param {number} [func=gl.ALWAYS]
+   * @param {number} [ref=0]
+   * @param {number} [mask=0xffffffff]
+   */
+  setStencilFunc(func, ref, mask) {
+    func = func || this.gl.ALWAYS;
+    ref = ref || 0;
+    mask = mask === undefined ? 0xffffffff : mask;
+    const s = this.state;
+    if (s.stencilFunc === func && s.stencilRef === ref && s.stencilFuncMask === mask) return;
+    s.stencilFunc = func;
+    s.stencilRef = ref;
+    s.stencilFuncMask = mask;
+    this.gl.stencilFunc(func, ref, mask);
+  }
+
+  /**
+   * gl.stencilOp, skipped when unchanged.
+   * @param {number} [stencilFail=gl.KEEP]
+   * @param {number} [depthFail=gl.KEEP]
+   * @param {number} [depthPass=gl.KEEP]
+   */
+  setStencilOp(stencilFail, depthFail, depthPass) {
+    const gl = this.gl;
+    stencilFail = stencilFail || gl.KEEP;
+    depthFail = depthFail || gl.KEEP;
+    depthPass = depthPass || gl.KEEP;
+    const s = this.state;
+    if (s.stencilFail === stencilFail && s.stencilDepthFail === depthFail && s.stencilDepthPass === depthPass) return;
+    s.stencilFail = stencilFail;
+    s.stencilDepthFail = depthFail;
+    s.stencilDepthPass = depthPass;
+    gl.stencilOp(stencilFail, depthFail, depthPass);
+  }
+
+  /**
+   * gl.activeTexture(gl.TEXTURE0 + value), skipped when unchanged.
+   * @param {number} value texture unit index, 0-based
+   */
+  activeTexture(value) {
+    if (this.state.activeTextureUnit === value) return;
+    this.state.activeTextureUnit = value;
+    this.gl.activeTexture(this.gl.TEXTURE0 + value);
+  }
+
+  /**
+   * gl.bindFramebuffer, skipped when unchanged. Pass a {@link RenderTarget} (or anything with
+   * `target` and `buffer`), or nothing to bind the canvas.
+   * @param {{target?: number, buffer?: WebGLFramebuffer | null}} [options]
+   */
+  bindFramebuffer({ target = this.gl.FRAMEBUFFER, buffer = null } = {}) {
+    if (this.state.framebuffer === buffer) return;
+    this.state.framebuffer = buffer;
+    this.gl.bindFramebuffer(target, buffer);
+  }
+
+  /**
+   * Fetches an extension once and caches it. With `webgl2Func`, returns the native WebGL 2
+   * method bound to the context when it exists, else the extension's `extFunc` bound to the
+   * extension, else null.
+   * @param {string} extension e.g. 'OES_vertex_array_object'
+   * @param {string} [webgl2Func] e.g. 'createVertexArray'
+   * @param {string} [extFunc] e.g. 'createVertexArrayOES'
+   * @returns {any} the extension object, a bound function, or null when unsupported
+   */
+  getExtension(extension, webgl2Func, extFunc) {
+    const gl = /** @type {any} */ (this.gl);
+    if (webgl2Func && typeof gl[webgl2Func] === 'function') return gl[webgl2Func].bind(gl);
+    if (!(extension in this.extensions)) this.extensions[extension] = gl.getExtension(extension);
+    const ext = this.extensions[extension];
+    if (!webgl2Func) return ext;
+    if (!ext) return null;
+    return ext[extFunc].bind(ext);
+  }
+
+  /**
+   * Sort order of opaque meshes: renderOrder, then program (fewer switches), then front to back.
+   * @param {any} a
+   * @param {any} b
+   * @returns {number}
+   */
+  sortOpaque(a, b) {
+    if (a.renderOrder !== b.renderOrder) return a.renderOrder - b.renderOrder;
+    if (a.program.id !== b.program.id) return a.program.id - b.program.id;
+    if (a.zDepth !== b.zDepth) return a.zDepth - b.zDepth;
+    return b.id - a.id;
+  }
+
+  /**
+   * Sort order of transparent, depth-tested meshes: renderOrder, then back to front.
+   * @param {any} a
+   * @param {any} b
+   * @returns {number}
+   */
+  sortTransparent(a, b) {
+    if (a.renderOrder !== b.renderOrder) return a.renderOrder - b.renderOrder;
+    if (a.zDepth !== b.zDepth) return b.zDepth - a.zDepth;
+    return b.id - a.id;
+  }
+
+  /**
+   * Sort order of transparent meshes without depth test ("UI"): renderOrder, then program.
+   * @param {any} a
+   * @param {any} b
+   * @returns {number}
+   */
+  sortUI(a, b) {
+    if (a.renderOrder !== b.renderOrder) return a.renderOrder - b.renderOrder;
+    if (a.program.id !== b.program.id) return a.program.id - b.program.id;
+    return b.id - a.id;
+  }
+
+  /**
+   * The meshes render() draws, in order: visible (a hidden node hides its subtree), drawable,
+   * not frustum-culled, then sorted into opaque, transparent and UI groups.
+   * @param {{scene: import('./Transform.js').Transform, camera?: import('./Camera.js').Camera, frustumCull: boolean, sort: boolean}} options
+   * @returns {any[]} the meshes
+   */
+  getRenderList({ scene, camera, frustumCull, sort }) {
+    let renderList = [];
+    if (camera && frustumCull) camera.updateFrustum();
+
+    scene.traverse((node) => {
+      if (!node.visible) return true;
+      const mesh = /** @type {any} */ (node);
+      if (typeof mesh.draw !== 'function') return;
+      if (frustumCull && mesh.frustumCulled && camera && !camera.frustumIntersectsMesh(mesh)) return;
+      renderList.push(mesh);
+    });
+
+    if (!sort) return renderList;
+
+    const opaque = [];
+    const transparent = [];
+    const ui = [];
+    for (const node of renderList) {
+      if (!node.program.transparent) opaque.push(node);
+      else if (node.program.depthTest) transparent.push(node);
+      else ui.push(node);
+
+      node.zDepth = 0;
+      // Depth only matters when nothing else decides the order.
+      if (node.renderOrder !== 0 || !node.program.depthTest || !camera) continue;
+      node.worldMatrix.getTranslation(tempVec3);
+      tempVec3.applyMatrix4(camera.projectionViewMatrix);
+      node.zDepth = tempVec3.z;
+    }
+    opaque.sort(this.sortOpaque);
+    transparent.sort(this.sortTransparent);
+    ui.sort(this.sortUI);
+    return opaque.concat(transparent, ui);
+  }
+
+  /**
+   * Draws a scene: binds the canvas (or `target`), clears, updates the scene graph's matrices
+   * and the camera's, then draws every visible mesh.
+   * @param {object} options
+   * @param {import('./Transform.js').Transform} options.scene root of the scene graph
+   * @param {import('./Camera.js').Camera} [options.camera] without it, meshes draw with the uniforms they have
+   * @param {import('./RenderTarget.js').RenderTarget | null} [options.target=null] draw into this instead of the canvas
+   * @param {boolean} [options.update=true] update the scene's world matrices
+   * @param {boolean} [options.sort=true] sort opaque / transparent / UI
+   * @param {boolean} [options.frustumCull=true] skip meshes outside the camera's frustum
+   * @param {boolean} [options.clear] clear first; default: {@link Renderer#autoClear}
+   */
+  render({ scene, camera, target = null, update = true, sort = true, frustumCull = true, clear }) {
+    const gl = this.gl;
+    if (target === null) {
+      this.bindFramebuffer();
+      this.setViewport(this.gl.canvas.width, this.gl.canvas.height);
+    } else {
+      this.bindFramebuffer(target);
+      this.setViewport(target.width, target.height);
+    }
+
+    if (clear || (this.autoClear && clear !== false)) {
+      const clearDepth = this.depth && (!target || target.depth);
+      const clearStencil = this.stencil && (!target || target.stencil);
+      // gl.clear obeys the write masks, so make sure they let the clear through.
+      if (clearDepth) this.setDepthMask(true);
+      if (clearStencil) this.setStencilMask(0xff);
+      gl.clear((this.color ? gl.COLOR_BUFFER_BIT : 0) | (clearDepth ? gl.DEPTH_BUFFER_BIT : 0) | (clearStencil ? gl.STENCIL_BUFFER_BIT : 0));
+    }
+
+    if (update) scene.updateMatrixWorld();
+    // The camera need not be part of the scene graph.
+    if (camera) camera.updateMatrixWorld();
+
+    const renderList = this.getRenderList({ scene, camera, frustumCull, sort });
+    for (const node of renderList) node.draw({ camera });
+  }
+}
