@@ -145,7 +145,7 @@ export function startDemo(def) {
   let resolveReady;
   const ready = new Promise((r) => (resolveReady = r));
   /** @type {any} */
-  const demo = { ready, state, set: (partial) => set(partial, 'demo'), error: null };
+  const demo = { ready, state, schema, set: (partial) => set(partial, 'demo'), error: null };
   ctx.demo = demo;
   // @ts-ignore — the test hook
   window.demo = demo;

@@ -1,0 +1,104 @@
+// The Euler-angle page (LESSON.md §3-§5): matrices against the lesson's closed form, the
+// symbolic matrix against the lesson's, and gimbal lock seen in pixels.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { openPage } from './setup/page.js';
+import { shot, diffRatio } from './setup/pixels.js';
+
+const DEG = Math.PI / 180;
+
+// LESSON.md §3, typed in: R = Ry(a)·Rx(b)·Rz(g), row-major.
+function lessonR(a, b, g) {
+  const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
+  return [
+    [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
+    [c2 * s3, c2 * c3, -s2],
+    [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
+  ];
+}
+
+const LESSON_TEXT = [
+  ['c1c3 + s1s2s3', 'c3s1s2 - c1s3', 'c2s1'],
+  ['c2s3', 'c2c3', '-s2'],
+  ['c1s2s3 - s1c3', 's1s3 + c1c3s2', 'c1c2'],
+];
+// Canonical form of a sum of signed monomials: factors sorted inside a term, terms sorted.
+const canon = (text) =>
+  text
+    .replace(/\s+/g, '')
+    .replace(/-/g, '+-')
+    .split('+')
+    .filter(Boolean)
+    .map((t) => (t[0] === '-' ? '-' : '') + (t.replace('-', '').match(/[cs]\d/g) || []).sort().join(''))
+    .sort()
+    .join('+');
+
+let h;
+beforeAll(async () => {
+  h = await openPage('/examples/euler/index.html', { width: 1100, height: 700, waitFor: () => window.demo && window.demo.ready });
+  await h.page.evaluate(() => window.demo.ready);
+});
+afterAll(() => h?.close());
+
+describe('euler page', () => {
+  it('mesh.worldMatrix equals the lesson closed form for random slider values', async () => {
+    let seed = 7;
+    const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 360 - 180;
+    for (let k = 0; k < 25; k++) {
+      const [alpha, beta, gamma] = [Math.round(rnd()), Math.round(rnd()), Math.round(rnd())];
+      const m = await h.page.evaluate((p) => {
+        window.demo.set(p);
+        return Array.from(window.demo.mesh.worldMatrix);
+      }, { alpha, beta, gamma, order: 'YXZ' });
+      const R = lessonR(alpha * DEG, beta * DEG, gamma * DEG);
+      for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(Math.abs(m[c * 4 + r] - R[r][c])).toBeLessThan(1e-12);
+      expect(m[15]).toBe(1);
+    }
+    expect(h.problems).toEqual([]);
+  });
+
+  it('shows the lesson matrix as the symbolic YXZ product', async () => {
+    const sym = await h.page.evaluate(() => {
+      window.demo.set({ order: 'YXZ' });
+      return window.demo.symbolic;
+    });
+    for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(canon(sym[r][c])).toBe(canon(LESSON_TEXT[r][c]));
+    const latex = await h.page.$eval('.formula', (n) => n.textContent);
+    expect(latex).toMatch(/R/);
+  });
+
+  it('at beta = 90° (alpha + d, gamma + d) draws the same picture; at 45° it does not', async () => {
+    const draw = async (p) => {
+      await h.page.evaluate((p) => window.demo.set(p), p);
+      return shot(h.page);
+    };
+    const base = await draw({ order: 'YXZ', alpha: 20, beta: 90, gamma: 10 });
+    const moved = await draw({ alpha: 60, beta: 90, gamma: 50 });
+    expect(diffRatio(base, moved)).toBeLessThanOrEqual(0.001);
+    const base45 = await draw({ alpha: 20, beta: 45, gamma: 10 });
+    const moved45 = await draw({ alpha: 60, beta: 45, gamma: 50 });
+    expect(diffRatio(base45, moved45)).toBeGreaterThan(0.01);
+    const lock = await h.page.$eval('[data-readout="lock"] .value', (n) => n.className);
+    expect(lock).toMatch(/ok/);
+    await draw({ beta: 90 });
+    expect(await h.page.$eval('[data-readout="lock"] .value', (n) => n.className)).toMatch(/warn/);
+  });
+
+  it('turns with any of the 24 conventions as the product of elementary rotations', async () => {
+    const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
+    const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
+    const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
+    const E = { x: Rx, y: Ry, z: Rz };
+    const mul = (A, B) => A.map((row, r) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
+    const orders = await h.page.evaluate(() => window.demo.schema.order.options);
+    expect(orders.length).toBe(24);
+    const [a, b, g] = [35, -50, 120];
+    for (const order of orders) {
+      const m = await h.page.evaluate((p) => (window.demo.set(p), Array.from(window.demo.mesh.worldMatrix)), { order, alpha: a, beta: b, gamma: g });
+      const axes = [...order.toLowerCase()];
+      const R = [a, b, g].map((v, i) => E[axes[i]](v * DEG));
+      const M = order === order.toUpperCase() ? mul(mul(R[0], R[1]), R[2]) : mul(mul(R[2], R[1]), R[0]);
+      for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(Math.abs(m[c * 4 + r] - M[r][c]), `${order}`).toBeLessThan(1e-12);
+    }
+    expect(h.problems).toEqual([]);
+  });
+});

@@ -1,0 +1,174 @@
+// What every demo page must do (issue 4, "Every page"): load without errors, draw, follow
+// the keyboard, keep its state in the URL, switch language, and say in words when WebGL or
+// an asset is missing.
+import { describe, it, expect } from 'vitest';
+import { PAGES } from '../../examples/common/pages.js';
+import { openPage } from './setup/page.js';
+import { shot, diffRatio, coverage } from './setup/pixels.js';
+
+const url = (name, hash = '') => `/examples/${name}/index.html${hash}`;
+const waitReady = (page) => page.evaluate(() => window.demo.ready);
+const ready = () => window.demo && window.demo.ready;
+
+describe('gallery', () => {
+  it('links every demo with a thumbnail and a line of text', async () => {
+    const { page, problems, close } = await openPage('/examples/index.html', { width: 1200, height: 900 });
+    const cards = await page.$$eval('.card a', (as) =>
+      as.map((a) => ({ page: a.dataset.page, href: a.getAttribute('href'), text: a.textContent, img: a.querySelector('img').src })),
+    );
+    expect(cards.map((c) => c.page)).toEqual(PAGES.map((p) => p.name));
+    for (const c of cards) {
+      expect(c.text.length).toBeGreaterThan(40);
+      const res = await page.evaluate((src) => fetch(src).then((r) => [r.status, r.headers.get('content-type')]), c.img);
+      expect(res[0]).toBe(200);
+      expect(res[1]).toMatch(/image\/png/);
+    }
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
+
+describe.each(PAGES.map((p) => p.name))('demo page %s', (name) => {
+  it('loads, draws and reports its state', async () => {
+    const { page, problems, close } = await openPage(url(name), { width: 1100, height: 700, waitFor: ready });
+    const r = await waitReady(page);
+    expect(r).toEqual({ ok: true });
+    expect(coverage(await shot(page))).toBeGreaterThan(0.01);
+    const state = await page.evaluate(() => ({ ...window.demo.state }));
+    expect(Object.keys(state).length).toBeGreaterThan(1);
+    const hooks = await page.evaluate(() => ['mesh', 'scene', 'camera', 'renderer'].filter((k) => !window.demo[k]));
+    expect(hooks).toEqual([]);
+    const glError = await page.evaluate(() => window.demo.renderer.gl.getError());
+    expect(glError).toBe(0);
+    const katex = await page.$$eval('.formula .katex', (n) => n.length);
+    expect(katex).toBeGreaterThan(0);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('moves with the keyboard on a slider, and the picture follows', async () => {
+    const { page, problems, close } = await openPage(url(name), { width: 1100, height: 700, waitFor: ready });
+    await waitReady(page);
+    // The first enabled number slider of the lil-gui panel.
+    const found = await page.evaluate(() => {
+      const sliders = [...document.querySelectorAll('.controls .lil-gui .controller.number')].filter((c) => !c.classList.contains('disabled'));
+      const s = sliders.find((c) => c.querySelector('.slider'));
+      if (!s) return null;
+      s.querySelector('.slider').id = 'under-test';
+      return true;
+    });
+    expect(found).toBe(true);
+    const before = await page.evaluate(() => JSON.stringify(window.demo.state));
+    const pic0 = await shot(page);
+    await page.focus('#under-test');
+    for (let i = 0; i < 3; i++) await page.keyboard.press('PageUp');
+    const after = await page.evaluate(() => JSON.stringify(window.demo.state));
+    expect(after).not.toBe(before);
+    expect(await page.evaluate(() => location.hash)).toMatch(/=/);
+    const pic1 = await shot(page);
+    expect(diffRatio(pic0, pic1)).toBeGreaterThan(0.0005);
+    // A visible focus ring: the focused slider has an outline.
+    const outline = await page.$eval('#under-test', (n) => getComputedStyle(n).outlineStyle);
+    expect(outline).not.toBe('none');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('restores its state from the URL hash, and writes it back', async () => {
+    const first = await openPage(url(name), { width: 900, height: 600, waitFor: ready });
+    await waitReady(first.page);
+    const { hash, expected } = await first.page.evaluate(() => {
+      // Move every writable number off its default, as a student would, then read the link.
+      const partial = {};
+      for (const [k, spec] of Object.entries(window.demo.schema)) {
+        if (spec.readonly || spec.type !== 'number') continue;
+        const step = spec.step ?? 1;
+        const lo = spec.min ?? 0;
+        const hi = spec.max ?? lo + 10;
+        partial[k] = lo + Math.round((0.37 * (hi - lo)) / step) * step;
+      }
+      window.demo.set(partial);
+      const expected = {};
+      for (const [k, spec] of Object.entries(window.demo.schema)) if (!spec.readonly) expected[k] = window.demo.state[k];
+      return { hash: location.hash, expected };
+    });
+    expect(hash).toMatch(/^#.+=/);
+    await first.close();
+    const second = await openPage(url(name, hash), { width: 900, height: 600, waitFor: ready });
+    await waitReady(second.page);
+    const restored = await second.page.evaluate((keys) => Object.fromEntries(keys.map((k) => [k, window.demo.state[k]])), Object.keys(expected));
+    for (const [k, v] of Object.entries(expected)) {
+      if (typeof v === 'number') expect(restored[k], k).toBeCloseTo(v, 6);
+      else expect(restored[k], k).toBe(v);
+    }
+    expect(await second.page.evaluate(() => location.hash)).toBe(hash);
+    expect(second.problems).toEqual([]);
+    await second.close();
+  });
+
+  it('shows words, not a blank canvas, when WebGL is missing', async () => {
+    const b = await (await import('./setup/page.js')).browser();
+    const page = await b.newPage();
+    const problems = [];
+    page.on('pageerror', (e) => problems.push(e.message));
+    await page.evaluateOnNewDocument(() => {
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+        if (/webgl/.test(type)) return null;
+        return original.call(this, type, ...rest);
+      };
+    });
+    const { baseURL } = await import('./setup/page.js');
+    await page.goto(baseURL() + url(name), { waitUntil: 'load' });
+    await page.waitForFunction(ready);
+    const r = await waitReady(page);
+    expect(r.ok).toBe(false);
+    const text = await page.$eval('.message', (n) => (n.hidden ? '' : n.textContent));
+    expect(text).toMatch(/WebGL/);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('language toggle', () => {
+  it('switches to Chinese and remembers it on the next page', async () => {
+    const { page, problems, close } = await openPage(url('euler'), { width: 1100, height: 700, waitFor: ready });
+    await waitReady(page);
+    const en = await page.$eval('.explain', (n) => n.textContent);
+    await page.click('button.lang');
+    const zh = await page.$eval('.explain', (n) => n.textContent);
+    expect(zh).not.toBe(en);
+    expect(zh).toMatch(/[\u4e00-\u9fff]/);
+    await page.goto(page.url().replace('/euler/', '/axis-angle/'), { waitUntil: 'load' });
+    await page.waitForFunction(ready);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
+    expect(await page.$eval('.explain', (n) => n.textContent)).toMatch(/[\u4e00-\u9fff]/);
+    await page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
+
+describe('a missing asset', () => {
+  it('is said in words on the euler page', async () => {
+    const b = await (await import('./setup/page.js')).browser();
+    const { baseURL } = await import('./setup/page.js');
+    const page = await b.newPage();
+    await page.setRequestInterception(true);
+    page.on('request', (req) => {
+      if (req.url().includes('airplane.json')) req.respond({ status: 404, contentType: 'text/plain', body: 'not here' });
+      else req.continue();
+    });
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(baseURL() + url('euler'), { waitUntil: 'load' });
+    await page.waitForFunction(ready);
+    const r = await waitReady(page);
+    expect(r.ok).toBe(false);
+    const text = await page.$eval('.message', (n) => n.textContent);
+    expect(text).toMatch(/airplane\.json/);
+    expect(text).toMatch(/404/);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
