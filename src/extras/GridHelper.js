@@ -1,0 +1,61 @@
+// A square grid of lines in the xz plane (y = 0), centred on the origin.
+import { Mesh } from '../core/Mesh.js';
+import { Program } from '../core/Program.js';
+import { Geometry } from '../core/Geometry.js';
+import { Vec3 } from '../math/Vec3.js';
+
+const vertex = /* glsl */ `
+attribute vec3 position;
+
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+
+void main() {
+    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}
+`;
+
+const fragment = /* glsl */ `
+precision highp float;
+
+uniform vec3 color;
+
+void main() {
+    gl_FragColor = vec4(color, 1.0);
+}
+`;
+
+/**
+ * A grid of `divisions` × `divisions` squares covering `size` × `size` in the xz plane,
+ * centred on the origin, drawn as gl.LINES in one colour (uniform `color`).
+ * OGL-compatible (OGL's extras/helpers/GridHelper); unlike OGL 1.0.11, the vertex count
+ * follows `divisions` (OGL sizes its buffer from `size`).
+ */
+export class GridHelper extends Mesh {
+  /**
+   * @param {WebGLRenderingContext|WebGL2RenderingContext} gl the context of a Renderer
+   * @param {object} [options] also any Mesh option
+   * @param {number} [options.size=10] side length of the grid, in model units
+   * @param {number} [options.divisions=10] number of squares along each side (a positive integer)
+   * @param {ArrayLike<number>} [options.color] RGB in 0..1 (default grey 0.75)
+   * @throws {Error} when divisions is not a positive integer or size is not a positive finite number
+   */
+  constructor(gl, { size = 10, divisions = 10, color = new Vec3(0.75, 0.75, 0.75), ...meshOptions } = {}) {
+    if (!Number.isInteger(divisions) || divisions < 1) {
+      throw new Error(`GridHelper: options.divisions must be a positive integer, got ${divisions}`);
+    }
+    if (!(size > 0 && Number.isFinite(size))) {
+      throw new Error(`GridHelper: options.size must be a positive finite number, got ${size}`);
+    }
+    const half = size / 2;
+    // Per division line: one segment parallel to z (at x = o) and one parallel to x (at z = o).
+    const position = new Float32Array((divisions + 1) * 12);
+    for (let i = 0; i <= divisions; i++) {
+      const o = (i / divisions) * size - half;
+      position.set([o, 0, -half, o, 0, half, -half, 0, o, half, 0, o], 12 * i);
+    }
+    const geometry = new Geometry(gl, { position: { size: 3, data: position } });
+    const program = new Program(gl, { vertex, fragment, uniforms: { color: { value: color } } });
+    super(gl, { ...meshOptions, mode: gl.LINES, geometry, program });
+  }
+}
