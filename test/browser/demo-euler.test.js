@@ -88,7 +88,7 @@ describe('euler page', () => {
     const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
     const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
     const E = { x: Rx, y: Ry, z: Rz };
-    const mul = (A, B) => A.map((row, r) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
+    const mul = (A, B) => A.map((row) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
     const orders = await h.page.evaluate(() => window.demo.schema.order.options);
     expect(orders.length).toBe(24);
     const [a, b, g] = [35, -50, 120];
