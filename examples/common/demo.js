@@ -243,12 +243,18 @@ export function startDemo(def) {
   }
 
   // ---- readouts and formula ----
+  let lastFormula = null;
   function updatePanel() {
     readoutBox.replaceChildren();
     for (const r of def.readouts?.(state, ctx) ?? []) readoutBox.appendChild(renderReadout(r));
-    formulaBox.replaceChildren();
     const f = def.formula?.(state, lang);
-    for (const latex of f ? (Array.isArray(f) ? f : [f]) : []) {
+    const list = f ? (Array.isArray(f) ? f : [f]) : [];
+    // Animated pages update the panel every frame; typeset only when the LaTeX changed.
+    const key = list.join('\n');
+    if (key === lastFormula) return;
+    lastFormula = key;
+    formulaBox.replaceChildren();
+    for (const latex of list) {
       const div = formulaBox.appendChild(el('div', { className: 'katex-block' }));
       katex.render(latex, div, { displayMode: true, throwOnError: false, output: 'htmlAndMathml' });
     }
