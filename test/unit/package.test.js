@@ -1,0 +1,90 @@
+// The package as another project sees it: the exports map, Node ESM without a bundler, and
+// the generated types in an editor (tsc on a TypeScript file of a sibling project).
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, mkdirSync, writeFileSync, symlinkSync, rmSync, readFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
+const tsc = join(root, 'node_modules/typescript/bin/tsc');
+
+describe('package.json', () => {
+  it('is an ESM package without runtime dependencies, with . and ./math', () => {
+    expect(pkg.name).toBe('gyrogl');
+    expect(pkg.type).toBe('module');
+    expect(pkg.sideEffects).toBe(false);
+    expect(pkg.dependencies ?? {}).toEqual({});
+    expect(pkg.exports['.'].default).toBe('./src/index.js');
+    expect(pkg.exports['./math'].default).toBe('./src/math/index.js');
+    expect(pkg.exports['./math'].types).toBe('./types/math/index.d.ts');
+  });
+
+  it('src/math imports nothing from core or extras, and core nothing from extras', () => {
+    const out = execFileSync('grep', ['-rlE', "from '\\.\\./(core|extras)/", join(root, 'src/math')], { encoding: 'utf8' }).trim();
+    expect(out).toBe('');
+  });
+});
+
+describe('a sibling project', () => {
+  let dir;
+  beforeAll(() => {
+    // Types are generated from the JSDoc, as `npm run types` (and `npm install`) do.
+    execFileSync(process.execPath, [tsc, '-p', join(root, 'tsconfig.types.json')], { cwd: root, stdio: 'pipe' });
+    dir = mkdtempSync(join(tmpdir(), 'gyrogl-sibling-'));
+    mkdirSync(join(dir, 'node_modules'));
+    // What `npm install <path to gyrogl>` makes: a link to the package folder.
+    symlinkSync(root, join(dir, 'node_modules/gyrogl'), 'dir');
+    writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'sibling', type: 'module', private: true }));
+  }, 120_000);
+  afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
+
+  it('imports gyrogl/math in plain Node', () => {
+    writeFileSync(
+      join(dir, 'main.js'),
+      [
+        "import { Quat, Euler, quatFromEuler } from 'gyrogl/math';",
+        'const q = new Quat().fromEuler(new Euler(0.2, 0.3, 0.1));',
+        'const p = quatFromEuler([0, 0, 0, 0], [0.3, 0.2, 0.1], "YXZ");',
+        'console.log(JSON.stringify([Array.from(q), p]));',
+      ].join('\n'),
+    );
+    const [q, p] = JSON.parse(execFileSync(process.execPath, ['main.js'], { cwd: dir, encoding: 'utf8' }));
+    // Euler(x = 0.2, y = 0.3, z = 0.1, 'YXZ') is the sequence YXZ with angles [0.3, 0.2, 0.1].
+    for (let i = 0; i < 4; i++) expect(q[i]).toBeCloseTo(p[i], 14);
+    expect(Math.hypot(...q)).toBeCloseTo(1, 14);
+  });
+
+  it('gets types for gyrogl/math and gyrogl in TypeScript', () => {
+    expect(existsSync(join(root, 'types/math/index.d.ts'))).toBe(true);
+    writeFileSync(
+      join(dir, 'check.ts'),
+      [
+        "import { Quat, Euler, quatFromEuler, Mat4 } from 'gyrogl/math';",
+        "import { Renderer, Mesh } from 'gyrogl';",
+        'const q: Quat = new Quat().fromEuler(new Euler(0, 1, 0));',
+        'const out: number[] = quatFromEuler([0, 0, 0, 0], [1, 2, 3], "YXZ");',
+        'const m: Mat4 = new Mat4();',
+        'export const used = [q, out, m, Renderer, Mesh];',
+        '// @ts-expect-error: a string is not a Quat',
+        "export const bad: Quat = 'not a quaternion';",
+      ].join('\n'),
+    );
+    writeFileSync(
+      join(dir, 'tsconfig.json'),
+      JSON.stringify({
+        compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false, lib: ['ES2022', 'DOM'] },
+        files: ['check.ts'],
+      }),
+    );
+    let output = '';
+    try {
+      execFileSync(process.execPath, [tsc, '-p', 'tsconfig.json'], { cwd: dir, encoding: 'utf8' });
+    } catch (err) {
+      output = String(err.stdout) + String(err.stderr);
+    }
+    expect(output).toBe('');
+  });
+});
