@@ -1,0 +1,766 @@
+import { Quat } from './Quat.js';
+
+/** Scratch storage so that no method allocates; never escapes this module. */
+const tmpRot = /* @__PURE__ */ [1, 0, 0, 0, 1, 0, 0, 0, 1];
+const tmpQuat = /* @__PURE__ */ new Quat();
+
+/**
+ * A 4x4 matrix of float64 numbers in column-major order, as WebGL expects: element (row r,
+ * column c) is `m[c * 4 + r]`, the translation is `m[12], m[13], m[14]` (also `m.x`, `m.y`,
+ * `m.z`; `m.w` is `m[15]`). API-compatible with OGL 1.0.11's `Mat4`.
+ *
+ * Every method writes the receiver and returns it; the receiver may also be any input
+ * (`a.multiply(a, a)` is safe). Multiplication, transforms and the builders are inner-loop
+ * operations and do not validate their inputs. `slice` and `map` return plain Arrays.
+ *
+ * @extends {Array<number>}
+ */
+export class Mat4 extends Array {
+  /**
+   * Arguments in storage (column-major) order; the defaults make the identity.
+   * @param {number} [m00=1] column 0, row 0
+   * @param {number} [m01=0] column 0, row 1
+   * @param {number} [m02=0]
+   * @param {number} [m03=0]
+   * @param {number} [m10=0] column 1, row 0
+   * @param {number} [m11=1]
+   * @param {number} [m12=0]
+   * @param {number} [m13=0]
+   * @param {number} [m20=0]
+   * @param {number} [m21=0]
+   * @param {number} [m22=1]
+   * @param {number} [m23=0]
+   * @param {number} [m30=0] translation x
+   * @param {number} [m31=0] translation y
+   * @param {number} [m32=0] translation z
+   * @param {number} [m33=1]
+   */
+  constructor(
+    m00 = 1,
+    m01 = 0,
+    m02 = 0,
+    m03 = 0,
+    m10 = 0,
+    m11 = 1,
+    m12 = 0,
+    m13 = 0,
+    m20 = 0,
+    m21 = 0,
+    m22 = 1,
+    m23 = 0,
+    m30 = 0,
+    m31 = 0,
+    m32 = 0,
+    m33 = 1,
+  ) {
+    super(m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33);
+  }
+
+  /** Array methods that build new arrays build plain Arrays. */
+  static get [Symbol.species]() {
+    return Array;
+  }
+
+  /** Translation x, `m[12]`. @type {number} */
+  get x() {
+    return this[12];
+  }
+  set x(v) {
+    this[12] = v;
+  }
+
+  /** Translation y, `m[13]`. @type {number} */
+  get y() {
+    return this[13];
+  }
+  set y(v) {
+    this[13] = v;
+  }
+
+  /** Translation z, `m[14]`. @type {number} */
+  get z() {
+    return this[14];
+  }
+  set z(v) {
+    this[14] = v;
+  }
+
+  /** `m[15]`. @type {number} */
+  get w() {
+    return this[15];
+  }
+  set w(v) {
+    this[15] = v;
+  }
+
+  /**
+   * Set all 16 elements in column-major order (same order as the constructor), or copy an
+   * array-like first argument.
+   * @param {number | ArrayLike<number>} m00
+   * @param {number} [m01]
+   * @param {number} [m02]
+   * @param {number} [m03]
+   * @param {number} [m10]
+   * @param {number} [m11]
+   * @param {number} [m12]
+   * @param {number} [m13]
+   * @param {number} [m20]
+   * @param {number} [m21]
+   * @param {number} [m22]
+   * @param {number} [m23]
+   * @param {number} [m30]
+   * @param {number} [m31]
+   * @param {number} [m32]
+   * @param {number} [m33]
+   * @returns {this}
+   */
+  set(m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33) {
+    if (typeof m00 !== 'number' && m00 && m00.length !== undefined) return this.copy(m00);
+    this[0] = /** @type {number} */ (m00);
+    this[1] = m01;
+    this[2] = m02;
+    this[3] = m03;
+    this[4] = m10;
+    this[5] = m11;
+    this[6] = m12;
+    this[7] = m13;
+    this[8] = m20;
+    this[9] = m21;
+    this[10] = m22;
+    this[11] = m23;
+    this[12] = m30;
+    this[13] = m31;
+    this[14] = m32;
+    this[15] = m33;
+    return this;
+  }
+
+  /**
+   * Copy 16 elements from `m`.
+   * @param {ArrayLike<number>} m
+   * @returns {this}
+   */
+  copy(m) {
+    for (let i = 0; i < 16; i++) this[i] = m[i];
+    return this;
+  }
+
+  /** @returns {this} the identity matrix */
+  identity() {
+    for (let i = 0; i < 16; i++) this[i] = i % 5 === 0 ? 1 : 0;
+    return this;
+  }
+
+  /**
+   * `this = ma · mb`; `this = this · ma` when `mb` is omitted; if `ma` is a number, scales
+   * every element by it (OGL). Inner-loop operation: no validation.
+   * @param {ArrayLike<number> | number} ma
+   * @param {ArrayLike<number>} [mb]
+   * @returns {this}
+   */
+  multiply(ma, mb) {
+    if (typeof ma === 'number') return this.multiplyScalar(ma);
+    if (mb) return mul4(this, ma, mb);
+    return mul4(this, this, ma);
+  }
+
+  /**
+   * `this = m · this` (apply `m` after this transform).
+   * @param {ArrayLike<number>} m
+   * @returns {this}
+   */
+  premultiply(m) {
+    return mul4(this, m, this);
+  }
+
+  /**
+   * Multiply every element by `s`.
+   * @param {number} s
+   * @returns {this}
+   */
+  multiplyScalar(s) {
+    for (let i = 0; i < 16; i++) this[i] *= s;
+    return this;
+  }
+
+  /**
+   * `this = ma + mb`, or `this += ma`.
+   * @param {ArrayLike<number>} ma
+   * @param {ArrayLike<number>} [mb]
+   * @returns {this}
+   */
+  add(ma, mb) {
+    const a = mb ? ma : this;
+    const b = mb || ma;
+    for (let i = 0; i < 16; i++) this[i] = a[i] + b[i];
+    return this;
+  }
+
+  /**
+   * `this = ma - mb`, or `this -= ma`.
+   * @param {ArrayLike<number>} ma
+   * @param {ArrayLike<number>} [mb]
+   * @returns {this}
+   */
+  sub(ma, mb) {
+    const a = mb ? ma : this;
+    const b = mb || ma;
+    for (let i = 0; i < 16; i++) this[i] = a[i] - b[i];
+    return this;
+  }
+
+  /**
+   * `this = m · T(v)`: translate in m's local frame (post-multiply, as OGL and gl-matrix).
+   * @param {ArrayLike<number>} v translation (x, y, z)
+   * @param {ArrayLike<number>} [m=this]
+   * @returns {this}
+   */
+  translate(v, m = this) {
+    const x = v[0];
+    const y = v[1];
+    const z = v[2];
+    const t0 = m[0] * x + m[4] * y + m[8] * z + m[12];
+    const t1 = m[1] * x + m[5] * y + m[9] * z + m[13];
+    const t2 = m[2] * x + m[6] * y + m[10] * z + m[14];
+    const t3 = m[3] * x + m[7] * y + m[11] * z + m[15];
+    if (m !== this) for (let i = 0; i < 12; i++) this[i] = m[i];
+    this[12] = t0;
+    this[13] = t1;
+    this[14] = t2;
+    this[15] = t3;
+    return this;
+  }
+
+  /**
+   * `this = m · R(axis, angle)`: rotate in m's local frame. The axis is normalised here.
+   * @param {number} angle radians, counter-clockwise looking down the axis towards the origin
+   * @param {ArrayLike<number>} axis any non-zero length
+   * @param {ArrayLike<number>} [m=this]
+   * @returns {this}
+   * @throws {RangeError} if the axis has zero or non-finite length (OGL returns null and
+   *   leaves the matrix unchanged instead)
+   */
+  rotate(angle, axis, m = this) {
+    let x = axis[0];
+    let y = axis[1];
+    let z = axis[2];
+    const len = Math.hypot(x, y, z);
+    if (!(len > 0) || !Number.isFinite(len)) {
+      throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${x}, ${y}, ${z})`);
+    }
+    x /= len;
+    y /= len;
+    z /= len;
+    const s = Math.sin(angle);
+    const c = Math.cos(angle);
+    const t = 1 - c;
+    // Rodrigues' rotation matrix R = c I + s [u]x + t u uᵀ, entries rRC = row R, column C.
+    const r00 = t * x * x + c;
+    const r10 = t * x * y + s * z;
+    const r20 = t * x * z - s * y;
+    const r01 = t * x * y - s * z;
+    const r11 = t * y * y + c;
+    const r21 = t * y * z + s * x;
+    const r02 = t * x * z + s * y;
+    const r12 = t * y * z - s * x;
+    const r22 = t * z * z + c;
+    for (let row = 0; row < 4; row++) {
+      const a0 = m[row];
+      const a1 = m[4 + row];
+      const a2 = m[8 + row];
+      this[row] = a0 * r00 + a1 * r10 + a2 * r20;
+      this[4 + row] = a0 * r01 + a1 * r11 + a2 * r21;
+      this[8 + row] = a0 * r02 + a1 * r12 + a2 * r22;
+      this[12 + row] = m[12 + row];
+    }
+    return this;
+  }
+
+  /**
+   * `this = m · S(v)`: scale in m's local frame.
+   * @param {ArrayLike<number> | number} v per-axis factors, or one factor for all three
+   * @param {ArrayLike<number>} [m=this]
+   * @returns {this}
+   */
+  scale(v, m = this) {
+    const sx = typeof v === 'number' ? v : v[0];
+    const sy = typeof v === 'number' ? v : v[1];
+    const sz = typeof v === 'number' ? v : v[2];
+    for (let row = 0; row < 4; row++) {
+      this[row] = m[row] * sx;
+      this[4 + row] = m[4 + row] * sy;
+      this[8 + row] = m[8 + row] * sz;
+      this[12 + row] = m[12 + row];
+    }
+    return this;
+  }
+
+  /**
+   * Transpose of `m`.
+   * @param {ArrayLike<number>} [m=this]
+   * @returns {this}
+   */
+  transpose(m = this) {
+    const a01 = m[1];
+    const a02 = m[2];
+    const a03 = m[3];
+    const a12 = m[6];
+    const a13 = m[7];
+    const a23 = m[11];
+    this[0] = m[0];
+    this[5] = m[5];
+    this[10] = m[10];
+    this[15] = m[15];
+    this[1] = m[4];
+    this[2] = m[8];
+    this[3] = m[12];
+    this[6] = m[9];
+    this[7] = m[13];
+    this[11] = m[14];
+    this[4] = a01;
+    this[8] = a02;
+    this[12] = a03;
+    this[9] = a12;
+    this[13] = a13;
+    this[14] = a23;
+    return this;
+  }
+
+  /**
+   * `this = m⁻¹`.
+   *
+   * A singular matrix (determinant exactly 0) or one whose determinant is not finite (NaN or
+   * infinite elements) has no inverse: the result is then the zero matrix (as in three.js),
+   * never the previous contents (OGL keeps the stale matrix). Check `determinant()` first if
+   * you need to tell the cases apart.
+   * @param {ArrayLike<number>} [m=this]
+   * @returns {this}
+   */
+  inverse(m = this) {
+    // Laplace expansion by 2x2 minors of rows (0,1) and (2,3): D. Eberly, "The Laplace
+    // Expansion Theorem: Computing the Determinants and Inverses of Matrices", Geometric Tools.
+    // The identity holds for the transpose too, so reading column-major storage as if it were
+    // row-major and writing back the same way yields the inverse directly.
+    const a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3]; // prettier-ignore
+    const a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7]; // prettier-ignore
+    const a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11]; // prettier-ignore
+    const a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15]; // prettier-ignore
+    const s0 = a00 * a11 - a10 * a01;
+    const s1 = a00 * a12 - a10 * a02;
+    const s2 = a00 * a13 - a10 * a03;
+    const s3 = a01 * a12 - a11 * a02;
+    const s4 = a01 * a13 - a11 * a03;
+    const s5 = a02 * a13 - a12 * a03;
+    const c5 = a22 * a33 - a32 * a23;
+    const c4 = a21 * a33 - a31 * a23;
+    const c3 = a21 * a32 - a31 * a22;
+    const c2 = a20 * a33 - a30 * a23;
+    const c1 = a20 * a32 - a30 * a22;
+    const c0 = a20 * a31 - a30 * a21;
+    const det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+    if (det === 0 || !Number.isFinite(det)) {
+      for (let i = 0; i < 16; i++) this[i] = 0;
+      return this;
+    }
+    const k = 1 / det;
+    this[0] = (a11 * c5 - a12 * c4 + a13 * c3) * k;
+    this[1] = (-a01 * c5 + a02 * c4 - a03 * c3) * k;
+    this[2] = (a31 * s5 - a32 * s4 + a33 * s3) * k;
+    this[3] = (-a21 * s5 + a22 * s4 - a23 * s3) * k;
+    this[4] = (-a10 * c5 + a12 * c2 - a13 * c1) * k;
+    this[5] = (a00 * c5 - a02 * c2 + a03 * c1) * k;
+    this[6] = (-a30 * s5 + a32 * s2 - a33 * s1) * k;
+    this[7] = (a20 * s5 - a22 * s2 + a23 * s1) * k;
+    this[8] = (a10 * c4 - a11 * c2 + a13 * c0) * k;
+    this[9] = (-a00 * c4 + a01 * c2 - a03 * c0) * k;
+    this[10] = (a30 * s4 - a31 * s2 + a33 * s0) * k;
+    this[11] = (-a20 * s4 + a21 * s2 - a23 * s0) * k;
+    this[12] = (-a10 * c3 + a11 * c1 - a12 * c0) * k;
+    this[13] = (a00 * c3 - a01 * c1 + a02 * c0) * k;
+    this[14] = (-a30 * s3 + a31 * s1 - a32 * s0) * k;
+    this[15] = (a20 * s3 - a21 * s1 + a22 * s0) * k;
+    return this;
+  }
+
+  /**
+   * Alias of {@link Mat4#inverse} (three.js / gl-matrix name).
+   * @param {ArrayLike<number>} [m=this]
+   * @returns {this}
+   */
+  invert(m = this) {
+    return this.inverse(m);
+  }
+
+  /** @returns {number} the determinant */
+  determinant() {
+    const a00 = this[0], a01 = this[1], a02 = this[2], a03 = this[3]; // prettier-ignore
+    const a10 = this[4], a11 = this[5], a12 = this[6], a13 = this[7]; // prettier-ignore
+    const a20 = this[8], a21 = this[9], a22 = this[10], a23 = this[11]; // prettier-ignore
+    const a30 = this[12], a31 = this[13], a32 = this[14], a33 = this[15]; // prettier-ignore
+    return (
+      (a00 * a11 - a10 * a01) * (a22 * a33 - a32 * a23) -
+      (a00 * a12 - a10 * a02) * (a21 * a33 - a31 * a23) +
+      (a00 * a13 - a10 * a03) * (a21 * a32 - a31 * a22) +
+      (a01 * a12 - a11 * a02) * (a20 * a33 - a30 * a23) -
+      (a01 * a13 - a11 * a03) * (a20 * a32 - a30 * a22) +
+      (a02 * a13 - a12 * a03) * (a20 * a31 - a30 * a21)
+    );
+  }
+
+  /**
+   * Rotation matrix of a unit quaternion [x, y, z, w] (LESSON.md §6); translation zero.
+   * The quaternion is assumed unit and is not normalised.
+   * @param {ArrayLike<number>} q
+   * @returns {this}
+   */
+  fromQuaternion(q) {
+    return this.compose(q, ZERO3, ONE3);
+  }
+
+  /**
+   * `this = T(pos) · R(q) · S(scale)`: the model matrix of a translation, a unit quaternion
+   * rotation and a per-axis scale.
+   * @param {ArrayLike<number>} q unit quaternion [x, y, z, w]
+   * @param {ArrayLike<number>} pos translation
+   * @param {ArrayLike<number>} scale per-axis scale
+   * @returns {this}
+   */
+  compose(q, pos, scale) {
+    const x = q[0];
+    const y = q[1];
+    const z = q[2];
+    const w = q[3];
+    const sx = scale[0];
+    const sy = scale[1];
+    const sz = scale[2];
+    // LESSON.md §6, R(q), columns scaled by (sx, sy, sz).
+    this[0] = (1 - 2 * (y * y + z * z)) * sx;
+    this[1] = 2 * (x * y + z * w) * sx;
+    this[2] = 2 * (x * z - y * w) * sx;
+    this[3] = 0;
+    this[4] = 2 * (x * y - z * w) * sy;
+    this[5] = (1 - 2 * (x * x + z * z)) * sy;
+    this[6] = 2 * (y * z + x * w) * sy;
+    this[7] = 0;
+    this[8] = 2 * (x * z + y * w) * sz;
+    this[9] = 2 * (y * z - x * w) * sz;
+    this[10] = (1 - 2 * (x * x + y * y)) * sz;
+    this[11] = 0;
+    this[12] = pos[0];
+    this[13] = pos[1];
+    this[14] = pos[2];
+    this[15] = 1;
+    return this;
+  }
+
+  /**
+   * Split this affine matrix (last row 0 0 0 1, no shear) into translation, rotation and
+   * scale so that `compose(q, pos, scale)` rebuilds it. When the determinant is negative
+   * (a mirror), `scale.x` is negative, as in three.js. Writes `q`, `pos` and `scale`
+   * (and calls `q.onChange()` once when `q` is a {@link Quat}); leaves this matrix unchanged.
+   * @param {ArrayLike<number>} q receives the unit quaternion [x, y, z, w]
+   * @param {ArrayLike<number>} pos receives the translation
+   * @param {ArrayLike<number>} scale receives the scale
+   * @returns {this}
+   */
+  decompose(q, pos, scale) {
+    let sx = Math.hypot(this[0], this[1], this[2]);
+    const sy = Math.hypot(this[4], this[5], this[6]);
+    const sz = Math.hypot(this[8], this[9], this[10]);
+    if (this.determinant() < 0) sx = -sx;
+    const m = /** @type {any} */ (this);
+    const p = /** @type {any} */ (pos);
+    const s = /** @type {any} */ (scale);
+    p[0] = m[12];
+    p[1] = m[13];
+    p[2] = m[14];
+    writeRotation(q, this, sx, sy, sz);
+    s[0] = sx;
+    s[1] = sy;
+    s[2] = sz;
+    return this;
+  }
+
+  /**
+   * The rotation of this matrix as a unit quaternion, correct under non-uniform scale: each
+   * column is divided by its length first (OGL's version mixes rows and columns and returns a
+   * non-unit quaternion for scale (2, 3, 4)). For a mirror (negative determinant) the x column
+   * is negated first, consistent with {@link Mat4#decompose}. The result is normalised.
+   * Calls `q.onChange()` once when `q` is a {@link Quat}.
+   * @param {ArrayLike<number>} q receives [x, y, z, w]
+   * @returns {this}
+   */
+  getRotation(q) {
+    const sx = Math.hypot(this[0], this[1], this[2]);
+    const sy = Math.hypot(this[4], this[5], this[6]);
+    const sz = Math.hypot(this[8], this[9], this[10]);
+    writeRotation(q, this, this.determinant() < 0 ? -sx : sx, sy, sz);
+    return this;
+  }
+
+  /**
+   * Write the translation into `pos`.
+   * @param {ArrayLike<number>} pos
+   * @returns {this}
+   */
+  getTranslation(pos) {
+    const p = /** @type {any} */ (pos);
+    p[0] = this[12];
+    p[1] = this[13];
+    p[2] = this[14];
+    return this;
+  }
+
+  /**
+   * Write the lengths of the three basis columns (always ≥ 0) into `scale`.
+   * @param {ArrayLike<number>} scale
+   * @returns {this}
+   */
+  getScaling(scale) {
+    const s = /** @type {any} */ (scale);
+    s[0] = Math.hypot(this[0], this[1], this[2]);
+    s[1] = Math.hypot(this[4], this[5], this[6]);
+    s[2] = Math.hypot(this[8], this[9], this[10]);
+    return this;
+  }
+
+  /** @returns {number} the largest basis-column length */
+  getMaxScaleOnAxis() {
+    const x = this[0] * this[0] + this[1] * this[1] + this[2] * this[2];
+    const y = this[4] * this[4] + this[5] * this[5] + this[6] * this[6];
+    const z = this[8] * this[8] + this[9] * this[9] + this[10] * this[10];
+    return Math.sqrt(Math.max(x, y, z));
+  }
+
+  /**
+   * Set the translation column.
+   * @param {ArrayLike<number>} v
+   * @returns {this}
+   */
+  setPosition(v) {
+    this[12] = v[0];
+    this[13] = v[1];
+    this[14] = v[2];
+    return this;
+  }
+
+  /**
+   * OpenGL perspective projection (clip z in [-1, 1]); `far` may be `Infinity`.
+   * @param {{fov: number, aspect: number, near: number, far: number}} options `fov` is the
+   *   vertical field of view in RADIANS here (OGL's Camera converts its degrees before calling
+   *   this); `aspect` = width / height; `near`, `far` > 0 distances
+   * @returns {this}
+   */
+  fromPerspective({ fov, aspect, near, far } = /** @type {any} */ ({})) {
+    const f = 1 / Math.tan(fov / 2);
+    this.identity();
+    this[0] = f / aspect;
+    this[5] = f;
+    this[11] = -1;
+    this[15] = 0;
+    if (far === Infinity) {
+      this[10] = -1;
+      this[14] = -2 * near;
+    } else {
+      const nf = 1 / (near - far);
+      this[10] = (far + near) * nf;
+      this[14] = 2 * far * near * nf;
+    }
+    return this;
+  }
+
+  /**
+   * OpenGL orthographic projection of the box [left, right] x [bottom, top] x [-near, -far].
+   * @param {{left: number, right: number, bottom: number, top: number, near: number, far: number}} options
+   * @returns {this}
+   */
+  fromOrthogonal({ left, right, bottom, top, near, far }) {
+    const w = 1 / (right - left);
+    const h = 1 / (top - bottom);
+    const d = 1 / (far - near);
+    this.identity();
+    this[0] = 2 * w;
+    this[5] = 2 * h;
+    this[10] = -2 * d;
+    this[12] = -(right + left) * w;
+    this[13] = -(top + bottom) * h;
+    this[14] = -(far + near) * d;
+    return this;
+  }
+
+  /**
+   * An object (or camera) matrix placed at `eye` whose -Z axis points at `target` and whose
+   * +Y is as close to `up` as possible (OGL's `lookAt`, gl-matrix's `targetTo`; the inverse of
+   * a view matrix). If eye equals target, +Z is used as the backward axis; if `up` is parallel
+   * to the view direction, another up is chosen.
+   * @param {ArrayLike<number>} eye
+   * @param {ArrayLike<number>} target
+   * @param {ArrayLike<number>} up
+   * @returns {this}
+   */
+  lookAt(eye, target, up) {
+    const ex = eye[0];
+    const ey = eye[1];
+    const ez = eye[2];
+    // z: backward axis, from target towards eye.
+    let zx = ex - target[0];
+    let zy = ey - target[1];
+    let zz = ez - target[2];
+    let l = Math.hypot(zx, zy, zz);
+    if (l === 0) {
+      zx = 0;
+      zy = 0;
+      zz = 1;
+    } else {
+      zx /= l;
+      zy /= l;
+      zz /= l;
+    }
+    let ux = up[0];
+    let uy = up[1];
+    let uz = up[2];
+    // x = up × z
+    let xx = uy * zz - uz * zy;
+    let xy = uz * zx - ux * zz;
+    let xz = ux * zy - uy * zx;
+    l = Math.hypot(xx, xy, xz);
+    if (l === 0) {
+      // up is parallel to z: take the world axis least aligned with z as up instead.
+      const ax = Math.abs(zx);
+      const ay = Math.abs(zy);
+      const az = Math.abs(zz);
+      ux = ax <= ay && ax <= az ? 1 : 0;
+      uy = ux === 0 && ay <= az ? 1 : 0;
+      uz = ux === 0 && uy === 0 ? 1 : 0;
+      xx = uy * zz - uz * zy;
+      xy = uz * zx - ux * zz;
+      xz = ux * zy - uy * zx;
+      l = Math.hypot(xx, xy, xz);
+    }
+    xx /= l;
+    xy /= l;
+    xz /= l;
+    this[0] = xx;
+    this[1] = xy;
+    this[2] = xz;
+    this[3] = 0;
+    // y = z × x (unit, since z ⟂ x)
+    this[4] = zy * xz - zz * xy;
+    this[5] = zz * xx - zx * xz;
+    this[6] = zx * xy - zy * xx;
+    this[7] = 0;
+    this[8] = zx;
+    this[9] = zy;
+    this[10] = zz;
+    this[11] = 0;
+    this[12] = ex;
+    this[13] = ey;
+    this[14] = ez;
+    this[15] = 1;
+    return this;
+  }
+
+  /**
+   * Exact (===) element-wise equality.
+   * @param {ArrayLike<number>} m
+   * @returns {boolean}
+   */
+  equals(m) {
+    for (let i = 0; i < 16; i++) if (this[i] !== m[i]) return false;
+    return true;
+  }
+
+  /** @returns {Mat4} a new copy (allocates) */
+  clone() {
+    return new Mat4().copy(this);
+  }
+
+  /**
+   * Read 16 elements from `a` starting at `o`.
+   * @param {ArrayLike<number>} a
+   * @param {number} [o=0]
+   * @returns {this}
+   */
+  fromArray(a, o = 0) {
+    for (let i = 0; i < 16; i++) this[i] = a[o + i];
+    return this;
+  }
+
+  /**
+   * Write the 16 elements into `a` starting at `o`.
+   * @template {number[] | Float32Array | Float64Array} T
+   * @param {T} [a=[]]
+   * @param {number} [o=0]
+   * @returns {T} `a`
+   */
+  toArray(a = /** @type {T} */ ([]), o = 0) {
+    for (let i = 0; i < 16; i++) a[o + i] = this[i];
+    return a;
+  }
+}
+
+const ZERO3 = /* @__PURE__ */ Object.freeze([0, 0, 0]);
+const ONE3 = /* @__PURE__ */ Object.freeze([1, 1, 1]);
+
+/**
+ * out = a · b for column-major 4x4 arrays; out may alias a or b.
+ * @template {ArrayLike<number>} T
+ * @param {T} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ * @returns {T}
+ */
+function mul4(out, a, b) {
+  const o = /** @type {any} */ (out);
+  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3]; // prettier-ignore
+  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7]; // prettier-ignore
+  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
+  const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
+  // Column c of the product is a applied to column c of b; b is read one column at a time,
+  // before that column of out is written, which keeps out === b safe.
+  for (let c = 0; c < 16; c += 4) {
+    const b0 = b[c];
+    const b1 = b[c + 1];
+    const b2 = b[c + 2];
+    const b3 = b[c + 3];
+    o[c] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+    o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+    o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+    o[c + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  }
+  return out;
+}
+
+/**
+ * Write into q the rotation of the upper 3x3 of m with its columns divided by sx, sy, sz.
+ * @param {ArrayLike<number>} q
+ * @param {ArrayLike<number>} m
+ * @param {number} sx
+ * @param {number} sy
+ * @param {number} sz
+ */
+function writeRotation(q, m, sx, sy, sz) {
+  // A zero column has no direction; leaving it zero still yields a finite quaternion.
+  const ix = sx ? 1 / sx : 0;
+  const iy = sy ? 1 / sy : 0;
+  const iz = sz ? 1 / sz : 0;
+  tmpRot[0] = m[0] * ix;
+  tmpRot[1] = m[1] * ix;
+  tmpRot[2] = m[2] * ix;
+  tmpRot[3] = m[4] * iy;
+  tmpRot[4] = m[5] * iy;
+  tmpRot[5] = m[6] * iy;
+  tmpRot[6] = m[8] * iz;
+  tmpRot[7] = m[9] * iz;
+  tmpRot[8] = m[10] * iz;
+  if (q instanceof Quat) {
+    q.fromMatrix3(tmpRot);
+  } else {
+    tmpQuat.fromMatrix3(tmpRot);
+    const o = /** @type {any} */ (q);
+    o[0] = tmpQuat[0];
+    o[1] = tmpQuat[1];
+    o[2] = tmpQuat[2];
+    o[3] = tmpQuat[3];
+  }
+}

@@ -1,0 +1,631 @@
+import { quatFromEuler } from './conventions.js';
+
+/** Scratch for Euler angles in sequence order; never escapes this module. */
+const tmpAngles = /* @__PURE__ */ [0, 0, 0];
+const AXIS_NAMES = 'xyz';
+const VALID_ORDER = /^(XYZ|XZY|YXZ|YZX|ZXY|ZYX)$/;
+
+/** The default `onChange`: does nothing. */
+function noop() {}
+
+/**
+ * @param {unknown} v
+ * @returns {string}
+ */
+function show(v) {
+  return typeof v === 'string' ? `'${v}'` : String(v);
+}
+
+/**
+ * A quaternion [x, y, z, w] = w + xi + yj + zk (LESSON.md §6), stored as four float64
+ * numbers: `q[0..3]`, also `q.x`, `q.y`, `q.z`, `q.w`. Unit quaternions are rotations.
+ * API-compatible with OGL 1.0.11's `Quat`, without its Proxy.
+ *
+ * Change notification: every method that changes the quaternion, and the `x`/`y`/`z`/`w`
+ * setters, call `this.onChange()` exactly once, after the new value is in place. Writing an
+ * index directly (`q[0] = 1`) does NOT notify (OGL's Proxy did); call `q.onChange()` yourself
+ * or use the setters. `fromEuler(e, true)` skips the notification, to keep an Euler and a
+ * quaternion in sync without loops. Values are stored as given: a quaternion that was set
+ * reads back bit-for-bit (no renormalisation on set/copy/fromArray).
+ *
+ * Products and rotations (multiply, rotateX, slerp, ...) are inner-loop operations and do
+ * not validate; conversions (fromEuler, fromAxisAngle, fromMatrix3, toAxisAngle) throw a
+ * RangeError on non-finite input. The receiver may be any argument (aliasing is safe).
+ * `slice`, `map` and friends return plain Arrays.
+ *
+ * @extends {Array<number>}
+ */
+export class Quat extends Array {
+  /**
+   * @param {number} [x=0]
+   * @param {number} [y=0]
+   * @param {number} [z=0]
+   * @param {number} [w=1]
+   */
+  constructor(x = 0, y = 0, z = 0, w = 1) {
+    super(x, y, z, w);
+    /**
+     * Called with no arguments after every change made through this class's API. Replace it
+     * to react (a Transform keeps its Euler `rotation` in sync this way).
+     * @type {() => void}
+     */
+    this.onChange = noop;
+  }
+
+  /** Array methods that build new arrays build plain Arrays. */
+  static get [Symbol.species]() {
+    return Array;
+  }
+
+  /** @type {number} setting notifies */
+  get x() {
+    return this[0];
+  }
+  set x(v) {
+    this[0] = v;
+    this.onChange();
+  }
+
+  /** @type {number} setting notifies */
+  get y() {
+    return this[1];
+  }
+  set y(v) {
+    this[1] = v;
+    this.onChange();
+  }
+
+  /** @type {number} setting notifies */
+  get z() {
+    return this[2];
+  }
+  set z(v) {
+    this[2] = v;
+    this.onChange();
+  }
+
+  /** @type {number} setting notifies */
+  get w() {
+    return this[3];
+  }
+  set w(v) {
+    this[3] = v;
+    this.onChange();
+  }
+
+  /**
+   * Set to the identity rotation (0, 0, 0, 1). Notifies.
+   * @returns {this}
+   */
+  identity() {
+    this[0] = 0;
+    this[1] = 0;
+    this[2] = 0;
+    this[3] = 1;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Set the four components as given (no normalisation), or copy an array-like first
+   * argument. Notifies.
+   * @param {number | ArrayLike<number>} x
+   * @param {number} [y]
+   * @param {number} [z]
+   * @param {number} [w]
+   * @returns {this}
+   */
+  set(x, y, z, w) {
+    if (typeof x !== 'number' && x && x.length !== undefined) return this.copy(x);
+    this[0] = /** @type {number} */ (x);
+    this[1] = y;
+    this[2] = z;
+    this[3] = w;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Copy [x, y, z, w] from `q` bit-for-bit. Notifies.
+   * @param {ArrayLike<number>} q
+   * @returns {this}
+   */
+  copy(q) {
+    this[0] = q[0];
+    this[1] = q[1];
+    this[2] = q[2];
+    this[3] = q[3];
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Hamilton product: `this = qA · qB`, or `this = this · qA` when `qB` is omitted (OGL).
+   * Applied to a vector, `qA · qB` rotates by qB first, then by qA. Notifies.
+   * Inner-loop operation: no validation.
+   * @param {ArrayLike<number>} qA
+   * @param {ArrayLike<number>} [qB]
+   * @returns {this}
+   */
+  multiply(qA, qB) {
+    if (qB) return this._mul(qA, qB);
+    return this._mul(this, qA);
+  }
+
+  /**
+   * `this = q · this` (rotate by this first, then by q). Notifies.
+   * @param {ArrayLike<number>} q
+   * @returns {this}
+   */
+  premultiply(q) {
+    return this._mul(q, this);
+  }
+
+  /**
+   * this = a · b and notify.
+   * @private
+   * @param {ArrayLike<number>} a
+   * @param {ArrayLike<number>} b
+   * @returns {this}
+   */
+  _mul(a, b) {
+    const ax = a[0];
+    const ay = a[1];
+    const az = a[2];
+    const aw = a[3];
+    const bx = b[0];
+    const by = b[1];
+    const bz = b[2];
+    const bw = b[3];
+    // (v1, w1)(v2, w2) = (w1 v2 + w2 v1 + v1 × v2, w1 w2 - v1 · v2)
+    this[0] = aw * bx + ax * bw + ay * bz - az * by;
+    this[1] = aw * by + ay * bw + az * bx - ax * bz;
+    this[2] = aw * bz + az * bw + ax * by - ay * bx;
+    this[3] = aw * bw - ax * bx - ay * by - az * bz;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Rotate about the local X axis: `this = this · (sin(a/2), 0, 0, cos(a/2))`. Notifies.
+   * @param {number} a radians
+   * @returns {this}
+   */
+  rotateX(a) {
+    const s = Math.sin(a / 2);
+    const c = Math.cos(a / 2);
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    this[0] = x * c + w * s;
+    this[1] = y * c + z * s;
+    this[2] = z * c - y * s;
+    this[3] = w * c - x * s;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Rotate about the local Y axis: `this = this · (0, sin(a/2), 0, cos(a/2))`. Notifies.
+   * @param {number} a radians
+   * @returns {this}
+   */
+  rotateY(a) {
+    const s = Math.sin(a / 2);
+    const c = Math.cos(a / 2);
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    this[0] = x * c - z * s;
+    this[1] = y * c + w * s;
+    this[2] = z * c + x * s;
+    this[3] = w * c - y * s;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Rotate about the local Z axis: `this = this · (0, 0, sin(a/2), cos(a/2))`. Notifies.
+   * @param {number} a radians
+   * @returns {this}
+   */
+  rotateZ(a) {
+    const s = Math.sin(a / 2);
+    const c = Math.cos(a / 2);
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    this[0] = x * c + y * s;
+    this[1] = y * c - x * s;
+    this[2] = z * c + w * s;
+    this[3] = w * c - z * s;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * `this = q⁻¹ = conj(q) / |q|²`; the zero quaternion gives (0, 0, 0, 0). Notifies.
+   * @param {ArrayLike<number>} [q=this]
+   * @returns {this}
+   */
+  inverse(q = this) {
+    const x = q[0];
+    const y = q[1];
+    const z = q[2];
+    const w = q[3];
+    const d = x * x + y * y + z * z + w * w;
+    const k = d > 0 ? 1 / d : 0;
+    this[0] = -x * k;
+    this[1] = -y * k;
+    this[2] = -z * k;
+    this[3] = w * k;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Alias of {@link Quat#inverse} (three.js / gl-matrix name).
+   * @param {ArrayLike<number>} [q=this]
+   * @returns {this}
+   */
+  invert(q = this) {
+    return this.inverse(q);
+  }
+
+  /**
+   * `this = (-x, -y, -z, w)` of `q`; the inverse of a unit quaternion. Notifies.
+   * @param {ArrayLike<number>} [q=this]
+   * @returns {this}
+   */
+  conjugate(q = this) {
+    this[0] = -q[0];
+    this[1] = -q[1];
+    this[2] = -q[2];
+    this[3] = q[3];
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * `this = q / |q|`. The zero quaternion becomes the identity (it has no direction).
+   * Notifies.
+   * @param {ArrayLike<number>} [q=this]
+   * @returns {this}
+   */
+  normalize(q = this) {
+    const x = q[0];
+    const y = q[1];
+    const z = q[2];
+    const w = q[3];
+    const l = Math.sqrt(x * x + y * y + z * z + w * w);
+    if (l > 0) {
+      this[0] = x / l;
+      this[1] = y / l;
+      this[2] = z / l;
+      this[3] = w / l;
+    } else {
+      this[0] = 0;
+      this[1] = 0;
+      this[2] = 0;
+      this[3] = 1;
+    }
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * @param {ArrayLike<number>} q
+   * @returns {number} the 4D dot product; for unit quaternions cos(θ/2) of the angle θ between
+   *   the two rotations (up to sign)
+   */
+  dot(q) {
+    return this[0] * q[0] + this[1] * q[1] + this[2] * q[2] + this[3] * q[3];
+  }
+
+  /** @returns {number} the norm √(x² + y² + z² + w²) (`length` is the element count, 4) */
+  len() {
+    return Math.sqrt(this.dot(this));
+  }
+
+  /**
+   * Exact (===) component-wise equality. q and -q are the same rotation but not equal here.
+   * @param {ArrayLike<number>} q
+   * @returns {boolean}
+   */
+  equals(q) {
+    return this[0] === q[0] && this[1] === q[1] && this[2] === q[2] && this[3] === q[3];
+  }
+
+  /**
+   * The rotation of a 3x3 rotation matrix (column-major, 9 numbers), normalised.
+   * Shepperd's method: S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
+   * Control 1(3), 1978 — the largest of 4w², 4x², 4y², 4z² is taken by square root, so no
+   * component is found by cancellation. Notifies.
+   * @param {ArrayLike<number>} m an orthonormal matrix with determinant +1
+   * @returns {this}
+   * @throws {RangeError} if an element is not a finite number
+   */
+  fromMatrix3(m) {
+    for (let i = 0; i < 9; i++) {
+      if (!Number.isFinite(m[i])) {
+        throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
+      }
+    }
+    // mRC = row R, column C = m[3C + R]
+    const m00 = m[0];
+    const m10 = m[1];
+    const m20 = m[2];
+    const m01 = m[3];
+    const m11 = m[4];
+    const m21 = m[5];
+    const m02 = m[6];
+    const m12 = m[7];
+    const m22 = m[8];
+    const trace = m00 + m11 + m22;
+    let x;
+    let y;
+    let z;
+    let w;
+    if (trace > 0) {
+      const s = 2 * Math.sqrt(trace + 1); // 4w
+      w = s / 4;
+      x = (m21 - m12) / s;
+      y = (m02 - m20) / s;
+      z = (m10 - m01) / s;
+    } else if (m00 > m11 && m00 > m22) {
+      const s = 2 * Math.sqrt(1 + m00 - m11 - m22); // 4x
+      w = (m21 - m12) / s;
+      x = s / 4;
+      y = (m01 + m10) / s;
+      z = (m02 + m20) / s;
+    } else if (m11 > m22) {
+      const s = 2 * Math.sqrt(1 + m11 - m00 - m22); // 4y
+      w = (m02 - m20) / s;
+      x = (m01 + m10) / s;
+      y = s / 4;
+      z = (m12 + m21) / s;
+    } else {
+      const s = 2 * Math.sqrt(1 + m22 - m00 - m11); // 4z
+      w = (m10 - m01) / s;
+      x = (m02 + m20) / s;
+      y = (m12 + m21) / s;
+      z = s / 4;
+    }
+    const l = Math.sqrt(x * x + y * y + z * z + w * w);
+    this[0] = x / l;
+    this[1] = y / l;
+    this[2] = z / l;
+    this[3] = w / l;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The rotation of Euler angles, through {@link quatFromEuler} of conventions.js: an Euler
+   * (x, y, z, order) is the intrinsic sequence `order` with angles taken in the order of its
+   * letters, e.g. 'YXZ' gives R = Ry(y)·Rx(x)·Rz(z) (LESSON.md §3). A plain array is read as
+   * [x, y, z] in order 'YXZ'.
+   * @param {ArrayLike<number> & {order?: string}} euler angles by axis, radians
+   * @param {boolean} [isInternal=false] true skips `onChange` (used by an Euler's own sync)
+   * @returns {this}
+   * @throws {RangeError} if an angle is not a finite number, or the order is not valid
+   */
+  fromEuler(euler, isInternal = false) {
+    const order = euler.order === undefined ? 'YXZ' : euler.order;
+    for (let i = 0; i < 3; i++) {
+      if (!Number.isFinite(euler[i])) {
+        throw new RangeError(
+          `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${show(euler[i])}; expected a finite number of radians`,
+        );
+      }
+    }
+    if (typeof order !== 'string' || !VALID_ORDER.test(order)) {
+      throw new RangeError(
+        `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
+      );
+    }
+    // Angles in the letter order of the sequence; 'X' is char code 88, so code - 88 is the axis.
+    tmpAngles[0] = euler[order.charCodeAt(0) - 88];
+    tmpAngles[1] = euler[order.charCodeAt(1) - 88];
+    tmpAngles[2] = euler[order.charCodeAt(2) - 88];
+    quatFromEuler(this, tmpAngles, order);
+    if (!isInternal) this.onChange();
+    return this;
+  }
+
+  /**
+   * The rotation by `angle` about `axis` (LESSON.md §7): q = (u sin(t/2), cos(t/2)) with
+   * u = axis / |axis|. The axis is normalised here (OGL and three.js expect a unit axis and
+   * return a non-unit quaternion otherwise). Notifies.
+   * @param {ArrayLike<number>} axis any non-zero finite length
+   * @param {number} angle radians, right-handed (counter-clockwise looking against the axis)
+   * @returns {this}
+   * @throws {RangeError} if the axis is zero-length or not finite, or the angle is not finite
+   */
+  fromAxisAngle(axis, angle) {
+    const ax = axis[0];
+    const ay = axis[1];
+    const az = axis[2];
+    const l = Math.hypot(ax, ay, az);
+    if (!Number.isFinite(l)) {
+      throw new RangeError(
+        `Quat.fromAxisAngle: axis (${show(ax)}, ${show(ay)}, ${show(az)}) is not finite; expected three finite numbers`,
+      );
+    }
+    if (l === 0) {
+      throw new RangeError(
+        'Quat.fromAxisAngle: axis (0, 0, 0) has zero length, so it has no direction; expected a non-zero vector',
+      );
+    }
+    if (!Number.isFinite(angle)) {
+      throw new RangeError(`Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`);
+    }
+    const s = Math.sin(angle / 2) / l;
+    this[0] = ax * s;
+    this[1] = ay * s;
+    this[2] = az * s;
+    this[3] = Math.cos(angle / 2);
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The axis and angle of this rotation: writes the unit axis into `outAxis` and returns the
+   * angle in [0, π] radians (the sign of the quaternion is chosen so the angle is at most π).
+   * Computed as 2·atan2(|v|, |w|), which cannot return NaN for a w a hair above 1 (acos would)
+   * and is accurate for tiny angles. The identity (and any quaternion with v = 0) gives axis
+   * (1, 0, 0) and angle 0. Need not be unit length. Does not modify this quaternion.
+   * @param {ArrayLike<number>} outAxis receives (x, y, z)
+   * @returns {number} angle in radians, in [0, π]
+   * @throws {RangeError} if a component is not finite
+   */
+  toAxisAngle(outAxis) {
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    if (!Number.isFinite(x + y + z + w)) {
+      throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
+    }
+    const out = /** @type {any} */ (outAxis);
+    const vl = Math.hypot(x, y, z);
+    if (vl === 0) {
+      out[0] = 1;
+      out[1] = 0;
+      out[2] = 0;
+      return 0;
+    }
+    // q and -q are the same rotation; use the one with w >= 0 so that the angle is <= π.
+    const k = (w < 0 ? -1 : 1) / vl;
+    out[0] = x * k;
+    out[1] = y * k;
+    out[2] = z * k;
+    return 2 * Math.atan2(vl, Math.abs(w));
+  }
+
+  /**
+   * Spherical linear interpolation from this rotation to `q`: `this = slerp(this, q, t)`,
+   * constant angular speed, result normalised. With `shortest` (the default, OGL's
+   * behaviour) the shorter of the two arcs is taken (q is negated if the dot product is
+   * negative). Nearly equal quaternions fall back to normalised lerp; exactly opposite ones
+   * with `shortest = false` turn through a perpendicular quaternion. Notifies.
+   * Inner-loop operation: inputs are assumed unit and are not validated.
+   * @param {ArrayLike<number>} q target rotation
+   * @param {number} t 0 gives this, 1 gives q (or -q on the short path)
+   * @param {boolean} [shortest=true]
+   * @returns {this}
+   */
+  slerp(q, t, shortest = true) {
+    const ax = this[0];
+    const ay = this[1];
+    const az = this[2];
+    const aw = this[3];
+    let bx = q[0];
+    let by = q[1];
+    let bz = q[2];
+    let bw = q[3];
+    let cos = ax * bx + ay * by + az * bz + aw * bw;
+    if (shortest && cos < 0) {
+      cos = -cos;
+      bx = -bx;
+      by = -by;
+      bz = -bz;
+      bw = -bw;
+    }
+    let s0;
+    let s1;
+    if (cos > 1 - 1e-6) {
+      // Nearly parallel: sin θ → 0 and the slerp weights lose precision; lerp is exact enough.
+      s0 = 1 - t;
+      s1 = t;
+    } else if (cos < -1 + 1e-6) {
+      // Opposite (only without `shortest`): the great circle is not unique. Go through
+      // p ⟂ this, p = (-ay, ax, -aw, az), along a → p → -a (K. Shoemake's construction).
+      const c = Math.cos(Math.PI * t);
+      const s = Math.sin(Math.PI * t);
+      bx = -ay;
+      by = ax;
+      bz = -aw;
+      bw = az;
+      s0 = c;
+      s1 = s;
+    } else {
+      const theta = Math.acos(cos);
+      const sin = Math.sin(theta);
+      s0 = Math.sin((1 - t) * theta) / sin;
+      s1 = Math.sin(t * theta) / sin;
+    }
+    const x = s0 * ax + s1 * bx;
+    const y = s0 * ay + s1 * by;
+    const z = s0 * az + s1 * bz;
+    const w = s0 * aw + s1 * bw;
+    const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
+    this[0] = x / l;
+    this[1] = y / l;
+    this[2] = z / l;
+    this[3] = w / l;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Normalised linear interpolation: `this = normalize((1 - t) this + t q)`, on the shorter
+   * arc by default. Cheaper than slerp; same path, non-constant speed. Notifies.
+   * @param {ArrayLike<number>} q
+   * @param {number} t
+   * @param {boolean} [shortest=true]
+   * @returns {this}
+   */
+  nlerp(q, t, shortest = true) {
+    const k = shortest && this.dot(q) < 0 ? -t : t;
+    const x = (1 - t) * this[0] + k * q[0];
+    const y = (1 - t) * this[1] + k * q[1];
+    const z = (1 - t) * this[2] + k * q[2];
+    const w = (1 - t) * this[3] + k * q[3];
+    const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
+    this[0] = x / l;
+    this[1] = y / l;
+    this[2] = z / l;
+    this[3] = w / l;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Read [x, y, z, w] from `a` at offset `o`, bit-for-bit. Notifies.
+   * @param {ArrayLike<number>} a
+   * @param {number} [o=0]
+   * @returns {this}
+   */
+  fromArray(a, o = 0) {
+    this[0] = a[o];
+    this[1] = a[o + 1];
+    this[2] = a[o + 2];
+    this[3] = a[o + 3];
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * Write [x, y, z, w] into `a` at offset `o`.
+   * @template {number[] | Float32Array | Float64Array} T
+   * @param {T} [a=[]]
+   * @param {number} [o=0]
+   * @returns {T} `a`
+   */
+  toArray(a = /** @type {T} */ ([]), o = 0) {
+    a[o] = this[0];
+    a[o + 1] = this[1];
+    a[o + 2] = this[2];
+    a[o + 3] = this[3];
+    return a;
+  }
+
+  /** @returns {Quat} a new Quat with the same components and a no-op onChange (allocates) */
+  clone() {
+    return new Quat(this[0], this[1], this[2], this[3]);
+  }
+}
