@@ -6,7 +6,7 @@ import GUI from 'lil-gui';
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import './demo.css';
-import { Renderer, Camera, Transform, Orbit, AxesHelper } from '../../src/index.js';
+import { Renderer, Camera, Transform, Orbit, AxesHelper, Vec3 } from '../../src/index.js';
 import { defaults, coerce, parseHash, formatHash } from './state.js';
 import { matrixRows, fmt } from './format.js';
 import { el } from './dom.js';
@@ -167,7 +167,7 @@ export function startDemo(def) {
   camera = new Camera(gl, { fov: view.fov ?? 35 });
   camera.position.set(...(view.position ?? [0, 0, 10]));
   scene = new Transform();
-  orbit = new Orbit(camera, { element: canvas, target: view.target ?? [0, 0, 0] });
+  orbit = new Orbit(camera, { element: canvas, target: new Vec3(...(view.target ?? [0, 0, 0])) });
   axes = new AxesHelper(gl, { size: view.axesSize ?? 3 });
   axes.setParent(scene);
   Object.assign(ctx, { gl, renderer, camera, scene, orbit });
