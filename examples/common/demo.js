@@ -263,6 +263,7 @@ export function startDemo(def) {
   function renderReadout(r) {
     const box = el('div', { className: `readout readout-${r.kind ?? 'text'}` });
     if (r.id) box.dataset.readout = r.id;
+    if (r.wide) box.classList.add('readout-wide'); // spans both columns of the readout grid
     const label = box.appendChild(el('div', { className: 'readout-label' }));
     label.textContent = t(r.label);
     if (r.kind === 'matrix') {
