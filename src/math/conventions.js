@@ -417,20 +417,20 @@ export function eulerFromQuat(out, q, seq) {
  * canonical form as {@link eulerFromQuat}.
  *
  * The three columns are normalised first, so a matrix with (non-uniform) scale still gives
- * the angles of its rotation; shear or a reflection (negative determinant) has no exact
- * answer and gives the angles of a nearby rotation. The rotation becomes a quaternion by
+ * the angles of its rotation. Shear or a reflection (negative determinant) has no exact
+ * answer; the result is then finite but unspecified. The rotation becomes a quaternion by
  * Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
- * Control 1(3), 1978): the largest of 4w², 4x², 4y², 4z² (read off the trace and the
- * diagonal) is taken by square root, the others from off-diagonal sums and differences
- * divided by it, so no component is found by cancellation.
+ * Control 1(3), 1978): of the symmetric 4x4 matrix 4·q·qᵀ, whose entries are sums and
+ * differences of entries of R, the row with the largest diagonal entry is used (that entry
+ * is at least 1), so no component comes from a cancelling difference of nearly equal numbers.
  * @template {{ [index: number]: number }} T
  * @param {T} out  receives [first, second, third] in radians. May be the same array as `m`
  *   (only its upper 3x3 is read, before anything is written).
  * @param {ArrayLike<number>} m  16 numbers, column-major; translation and last row ignored
  * @param {string} seq  one of {@link EULER_SEQUENCES}
  * @returns {T} out
- * @throws {RangeError} on a bad sequence, a non-finite entry in the upper 3x3, fewer than 16
- *   entries, or a zero column
+ * @throws {RangeError} on a bad sequence, fewer than 16 entries, a non-finite entry in the
+ *   upper 3x3, or a zero column
  */
 export function eulerFromMat4(out, m, seq) {
   const p = sequenceOf(seq, 'eulerFromMat4');
@@ -448,39 +448,31 @@ export function eulerFromMat4(out, m, seq) {
       }
     }
   }
-  // Rrc = row r, column c
-  let R00 = m[0],
-    R10 = m[1],
-    R20 = m[2];
-  let R01 = m[4],
-    R11 = m[5],
-    R21 = m[6];
-  let R02 = m[8],
-    R12 = m[9],
-    R22 = m[10];
-  let n = Math.hypot(R00, R10, R20);
-  if (n === 0)
-    throw new RangeError('eulerFromMat4: column 0 of m (m[0..2]) has zero length; expected a rotation');
-  R00 /= n;
-  R10 /= n;
-  R20 /= n;
-  n = Math.hypot(R01, R11, R21);
-  if (n === 0)
-    throw new RangeError('eulerFromMat4: column 1 of m (m[4..6]) has zero length; expected a rotation');
-  R01 /= n;
-  R11 /= n;
-  R21 /= n;
-  n = Math.hypot(R02, R12, R22);
-  if (n === 0)
-    throw new RangeError('eulerFromMat4: column 2 of m (m[8..10]) has zero length; expected a rotation');
-  R02 /= n;
-  R12 /= n;
-  R22 /= n;
+  // normalised columns; Rrc = row r, column c
+  const n0 = Math.hypot(m[0], m[1], m[2]);
+  const n1 = Math.hypot(m[4], m[5], m[6]);
+  const n2 = Math.hypot(m[8], m[9], m[10]);
+  const zero = n0 === 0 ? 0 : n1 === 0 ? 1 : n2 === 0 ? 2 : -1;
+  if (zero >= 0) {
+    throw new RangeError(
+      `eulerFromMat4: column ${zero} of m (m[${4 * zero}..${4 * zero + 2}]) has zero length; expected a rotation`,
+    );
+  }
+  const R00 = m[0] / n0;
+  const R10 = m[1] / n0;
+  const R20 = m[2] / n0;
+  const R01 = m[4] / n1;
+  const R11 = m[5] / n1;
+  const R21 = m[6] / n1;
+  const R02 = m[8] / n2;
+  const R12 = m[9] / n2;
+  const R22 = m[10] / n2;
 
   // From LESSON.md §6: 4w² = 1 + tr, 4x² = 1 + R00 - R11 - R22 (and cyclic),
   // R21 - R12 = 4xw, R02 - R20 = 4yw, R10 - R01 = 4zw, R01 + R10 = 4xy, R02 + R20 = 4xz,
-  // R12 + R21 = 4yz. Only the ratios matter (eulerFromQuatParts is scale-free), so each
-  // branch uses the unscaled 4·(largest)² and the three products with it.
+  // R12 + R21 = 4yz. Each branch takes one row of 4·q·qᵀ, i.e. 4·q_n·q: q up to a positive
+  // or negative factor, which eulerFromQuatParts ignores, so no square root is needed. The
+  // four diagonal entries add up to 4, so the largest is ≥ 1 for any matrix.
   const tr = R00 + R11 + R22;
   let x, y, z, w;
   if (tr >= R00 && tr >= R11 && tr >= R22) {
@@ -503,10 +495,6 @@ export function eulerFromMat4(out, m, seq) {
     w = R10 - R01;
     x = R02 + R20;
     y = R12 + R21;
-  }
-  // The largest of 4w², 4x², ... is at least 1 for a rotation; with shear it can fall to 0.
-  if (!(Math.abs(x) + Math.abs(y) + Math.abs(z) + Math.abs(w) > 0)) {
-    throw new RangeError('eulerFromMat4: the upper 3x3 of m is too far from a rotation to convert');
   }
   eulerFromQuatParts(out, x, y, z, w, p);
   return out;

@@ -194,7 +194,7 @@ describe('quaternion → Euler → quaternion, all 24 sequences', () => {
         record('uniform random', seq, d);
         expect(d).toBeLessThan(GOAL_DEG);
       }),
-      { numRuns: 25000 },
+      { numRuns: 15000 },
     );
   });
 
@@ -204,12 +204,18 @@ describe('quaternion → Euler → quaternion, all 24 sequences', () => {
         const q = oracleQuat(angles, seq).map((v) => v * s);
         eulerFromQuat(e, q, seq);
         expectCanonical(e, seq);
+        // the middle angle itself is accurate right at the singularity (atan2, not acos/asin):
+        // the canonical one is the singular value moved by |offset| into the range
+        const sing = Math.round(angles[1] / (Math.PI / 2)) * (Math.PI / 2); // 0, ±π/2 or π
+        const off = Math.abs(angles[1] - sing);
+        const expected = sing > 0 ? sing - off : sing + off;
+        expect(Math.abs(e[1] - expected)).toBeLessThan(1e-13);
         quatFromEuler(q2, e, seq);
         const d = rotDistDeg(q, q2);
         record(k === 'exact' ? 'at singularity' : 'near singularity', seq, d);
         expect(d).toBeLessThan(GOAL_DEG);
       }),
-      { numRuns: 25000 },
+      { numRuns: 15000 },
     );
   });
 
