@@ -337,6 +337,8 @@ export function startDemo(def) {
       resize();
       started = true;
       applyState();
+      // apply may have set read-only parameters (e.g. dof): show them from the first frame.
+      for (const c of Object.values(controllers)) c.updateDisplay();
       writeHash();
       renderNow();
       if (fromHash.rejected.length) {
