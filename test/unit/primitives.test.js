@@ -13,6 +13,7 @@ import { Sphere } from '../../src/extras/Sphere.js';
 import { Cylinder } from '../../src/extras/Cylinder.js';
 import { Cone } from '../../src/extras/Cone.js';
 import { Torus } from '../../src/extras/Torus.js';
+import { Geometry } from '../../src/core/Geometry.js';
 
 // Just enough of a WebGL context for OGL's Geometry constructor to store its attributes.
 function fakeGl() {
@@ -303,5 +304,36 @@ describe('option checks', () => {
     [() => Torus.build({ tubularSegments: 2.5 }), /Torus: option "tubularSegments"/],
   ])('%s throws a message naming the class and option', (fn, message) => {
     expect(fn).toThrow(message);
+  });
+});
+
+describe('constructors', () => {
+  // gyrogl's Geometry needs no more of a context than OGL's does.
+  it.each([
+    ['Plane', Plane, { width: 2, widthSegments: 3 }],
+    ['Box', Box, { depth: 2, depthSegments: 2 }],
+    ['Sphere', Sphere, { radius: 1, widthSegments: 7 }],
+    ['Cylinder', Cylinder, { radiusTop: 0.1, heightSegments: 2 }],
+    ['Cone', Cone, { radius: 0.3, radialSegments: 5 }],
+    ['Torus', Torus, { tube: 0.1, tubularSegments: 9 }],
+  ])(
+    'new %s(gl, options) is a Geometry holding build(options), keeping extra attributes',
+    (_, Ctor, options) => {
+      const extra = { size: 1, data: new Float32Array(1) };
+      const g = new Ctor(fakeGl(), { ...options, attributes: { extra } });
+      expect(g).toBeInstanceOf(Geometry);
+      const d = Ctor.build(options);
+      for (const key of ['position', 'normal', 'uv', 'index'])
+        expect(Array.from(g.attributes[key].data)).toEqual(Array.from(d[key]));
+      expect([g.attributes.position.size, g.attributes.normal.size, g.attributes.uv.size]).toEqual([3, 3, 2]);
+      expect(g.attributes.extra).toBe(extra);
+      expect(g.drawRange.count).toBe(d.index.length);
+    },
+  );
+  it('makes a Cone a kind of Cylinder and reports bad options from the constructor', () => {
+    expect(new Cone(fakeGl())).toBeInstanceOf(Cylinder);
+    expect(() => new Cone(fakeGl(), { radius: NaN })).toThrow(/Cone: option "radius"/);
+    expect(() => new Cone(fakeGl(), { height: NaN })).toThrow(/Cone: option "height"/);
+    expect(() => new Sphere(fakeGl(), { widthSegments: 0 })).toThrow(/Sphere: option "widthSegments"/);
   });
 });
