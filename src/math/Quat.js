@@ -499,10 +499,11 @@ export class Quat extends Array {
       return 0;
     }
     // q and -q are the same rotation; use the one with w >= 0 so that the angle is <= π.
-    const k = (w < 0 ? -1 : 1) / vl;
-    out[0] = x * k;
-    out[1] = y * k;
-    out[2] = z * k;
+    // Divide (not multiply by 1/|v|): the reciprocal of a subnormal |v| overflows.
+    const l = w < 0 ? -vl : vl;
+    out[0] = x / l;
+    out[1] = y / l;
+    out[2] = z / l;
     return 2 * Math.atan2(vl, Math.abs(w));
   }
 
