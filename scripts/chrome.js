@@ -44,6 +44,13 @@ export async function launchChrome(extraArgs = []) {
     userDataDir,
     args: [...CHROME_ARGS, ...extraArgs],
   });
-  browser.once('disconnected', () => rmSync(userDataDir, { recursive: true, force: true }));
+  browser.once('disconnected', () => {
+    // Chrome may still be writing its profile as it goes; a leftover temp dir is harmless.
+    try {
+      rmSync(userDataDir, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
+    } catch {
+      /* left for the OS to clean */
+    }
+  });
   return browser;
 }
