@@ -556,10 +556,14 @@ export class Program {
   /** @private */
   deleteGLObjects() {
     const gl = this.gl;
+    // GL keeps a program in use alive after deleteProgram: stop using it first.
+    if (this.program && gl.renderer.state.currentProgram === this.id) {
+      gl.useProgram(null);
+      gl.renderer.state.currentProgram = null;
+    }
     if (this.program) gl.deleteProgram(this.program);
     if (this.vertexShader) gl.deleteShader(this.vertexShader);
     if (this.fragmentShader) gl.deleteShader(this.fragmentShader);
-    if (this.program && gl.renderer.state.currentProgram === this.id) gl.renderer.state.currentProgram = null;
     this.program = null;
     this.vertexShader = null;
     this.fragmentShader = null;
