@@ -37,7 +37,7 @@ void main() {
  */
 export class AxesHelper extends Mesh {
   /**
-   * @param {WebGLRenderingContext|WebGL2RenderingContext} gl the context of a Renderer
+   * @param {import('../core/Renderer.js').GLContext} gl the context of a Renderer (OGL-style, with gl.renderer)
    * @param {object} [options] also any Mesh option (frustumCulled, renderOrder ...)
    * @param {number} [options.size=1] length of each axis, in model units
    * @param {boolean} [options.symmetric=false] draw each axis from -size to +size

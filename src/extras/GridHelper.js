@@ -33,7 +33,7 @@ void main() {
  */
 export class GridHelper extends Mesh {
   /**
-   * @param {WebGLRenderingContext|WebGL2RenderingContext} gl the context of a Renderer
+   * @param {import('../core/Renderer.js').GLContext} gl the context of a Renderer (OGL-style, with gl.renderer)
    * @param {object} [options] also any Mesh option
    * @param {number} [options.size=10] side length of the grid, in model units
    * @param {number} [options.divisions=10] number of squares along each side (a positive integer)

@@ -93,7 +93,7 @@ void main() {
  */
 export class Polyline {
   /**
-   * @param {WebGLRenderingContext|WebGL2RenderingContext} gl the context of a Renderer
+   * @param {import('../core/Renderer.js').GLContext} gl the context of a Renderer (OGL-style, with gl.renderer)
    * @param {object} options
    * @param {PointLike[]} options.points at least two points; the array is kept (not copied)
    * @param {string} [options.vertex] vertex shader source (default: the screen-space extrusion above)
@@ -105,13 +105,19 @@ export class Polyline {
    */
   constructor(
     gl,
-    { points, vertex = defaultVertex, fragment = defaultFragment, uniforms = {}, attributes = {} } = {},
+    {
+      points,
+      vertex = defaultVertex,
+      fragment = defaultFragment,
+      uniforms = {},
+      attributes = {},
+    } = /** @type {any} */ ({}),
   ) {
     if (!Array.isArray(points) || points.length < 2) {
       const got = Array.isArray(points) ? `${points.length} point(s)` : String(points);
       throw new Error(`Polyline: options.points must be an array of at least 2 points, got ${got}`);
     }
-    /** @type {WebGLRenderingContext|WebGL2RenderingContext} */
+    /** @type {import('../core/Renderer.js').GLContext} */
     this.gl = gl;
     /** The points the line goes through (the caller's array). @type {PointLike[]} */
     this.points = points;
@@ -226,7 +232,7 @@ export class Polyline {
   resize() {
     if (this.resolution) this.resolution.value.set(this.gl.canvas.width, this.gl.canvas.height);
     if (this.dpr) {
-      const renderer = /** @type {any} */ (this.gl).renderer;
+      const renderer = this.gl.renderer;
       this.dpr.value = renderer && renderer.dpr ? renderer.dpr : 1;
     }
   }

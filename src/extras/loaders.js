@@ -527,7 +527,7 @@ async function readText(response, url, maxBytes, signal) {
  * The body is read as a stream: the size limit is checked against Content-Length first and
  * again while reading, so an oversized file is abandoned early.
  *
- * @param {WebGLRenderingContext|WebGL2RenderingContext} gl the context of a Renderer
+ * @param {import('../core/Renderer.js').GLContext} gl the context of a Renderer (OGL-style, with gl.renderer)
  * @param {string|URL} url
  * @param {object} [options]
  * @param {number} [options.maxBytes=DEFAULT_MAX_MODEL_BYTES] largest accepted file size in bytes (64 MiB)
@@ -590,7 +590,7 @@ async function decodeImage(blob, flipY, premultiplyAlpha) {
  * through an HTMLImageElement from a blob URL, so the result is the same as OGL's
  * `texture.image = img` path (flipY and the other Texture options apply as usual).
  *
- * @param {WebGLRenderingContext|WebGL2RenderingContext} gl the context of a Renderer
+ * @param {import('../core/Renderer.js').GLContext} gl the context of a Renderer (OGL-style, with gl.renderer)
  * @param {string|URL} url
  * @param {object} [options] Texture options (wrapS, minFilter, flipY, generateMipmaps ...), plus:
  * @param {AbortSignal} [options.signal] aborts the request and the decoding; the promise
@@ -601,7 +601,9 @@ async function decodeImage(blob, flipY, premultiplyAlpha) {
  *   an image wider or taller than gl.MAX_TEXTURE_SIZE
  */
 export async function loadTexture(gl, url, options = {}) {
-  const { signal, fetch: fetchImpl = globalThis.fetch, ...textureOptions } = options;
+  const { signal, fetch: fetchImpl = globalThis.fetch, ...rest } = options;
+  /** @type {Record<string, any>} */
+  const textureOptions = rest;
   const name = String(url);
   if (typeof fetchImpl !== 'function') {
     throw new TextureError(`${name}: no fetch() available (pass options.fetch)`, { url: name });
