@@ -422,6 +422,26 @@ function abortReason(signal) {
   return new DOMException('The operation was aborted.', 'AbortError');
 }
 
+/** `promise`, or the signal's reason as soon as the signal aborts (the work itself goes on). */
+function abortable(promise, signal) {
+  if (!signal) return promise;
+  return new Promise((resolve, reject) => {
+    const onAbort = () => reject(abortReason(signal));
+    if (signal.aborted) return onAbort();
+    signal.addEventListener('abort', onAbort, { once: true });
+    promise.then(
+      (value) => {
+        signal.removeEventListener('abort', onAbort);
+        resolve(value);
+      },
+      (err) => {
+        signal.removeEventListener('abort', onAbort);
+        reject(err);
+      },
+    );
+  });
+}
+
 /** Stops a body we will not read, without letting a rejection escape. */
 function discard(response) {
   try {
@@ -611,7 +631,7 @@ export async function loadTexture(gl, url, options = {}) {
   const response = await fetchChecked(fetchImpl, name, signal, TextureError);
   let blob;
   try {
-    blob = await response.blob();
+    blob = await abortable(response.blob(), signal);
   } catch (err) {
     if (signal?.aborted) throw abortReason(signal);
     const reason = err instanceof Error ? err.message : String(err);
@@ -621,7 +641,12 @@ export async function loadTexture(gl, url, options = {}) {
 
   let image;
   try {
-    image = await decodeImage(blob, textureOptions.flipY ?? true, textureOptions.premultiplyAlpha ?? false);
+    const decoding = decodeImage(
+      blob,
+      textureOptions.flipY ?? true,
+      textureOptions.premultiplyAlpha ?? false,
+    );
+    image = await abortable(decoding, signal);
   } catch (err) {
     if (signal?.aborted) throw abortReason(signal);
     const start = await sniff(blob);

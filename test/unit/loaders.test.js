@@ -1,7 +1,7 @@
 // parseModel and loadModel in Node: every documented error, the good case, abort and the
 // size limit (with a streamed body that must not be read to the end). Geometry and Texture
 // are replaced by stubs so no WebGL is needed; fetch is injected and returns real Responses.
-import { describe, it, expect, vi, beforeEach } from 'vitest';
+import { describe, it, expect, vi, beforeEach, afterEach } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
@@ -551,6 +551,63 @@ describe('loadTexture (Node parts)', () => {
     const c = new AbortController();
     c.abort();
     const err = await rejection(loadTexture(gl, 'a.png', { fetch: serve('x'), signal: c.signal }));
+    expect(err.name).toBe('AbortError');
+  });
+});
+
+// Without a DOM (Node, workers) loadTexture decodes with createImageBitmap, stubbed here.
+describe('loadTexture without a DOM (createImageBitmap)', () => {
+  const url = 'https://example.test/t.png';
+  const texGL = { MAX_TEXTURE_SIZE: 0x0d33, getParameter: (p) => (p === 0x0d33 ? 4096 : 0) };
+  const png = fixture('good-red-over-blue.png');
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('passes the Texture options through and decodes flipped to match flipY', async () => {
+    const bitmap = { width: 8, height: 8 };
+    const decode = vi.fn(async () => bitmap);
+    vi.stubGlobal('createImageBitmap', decode);
+    const t = await loadTexture(texGL, url, { fetch: serve(png), wrapS: 33071, generateMipmaps: false });
+    expect(t.options).toEqual({ wrapS: 33071, generateMipmaps: false, image: bitmap });
+    expect(decode.mock.calls[0][1]).toEqual({ imageOrientation: 'flipY', premultiplyAlpha: 'none' });
+    await loadTexture(texGL, url, { fetch: serve(png), flipY: false, premultiplyAlpha: true });
+    expect(decode.mock.calls[1][1]).toEqual({
+      imageOrientation: 'from-image',
+      premultiplyAlpha: 'premultiply',
+    });
+  });
+
+  it('a decode failure names the URL, the bytes and the content type', async () => {
+    vi.stubGlobal('createImageBitmap', async () =>
+      Promise.reject(new DOMException('bad', 'InvalidStateError')),
+    );
+    const err = await rejection(
+      loadTexture(texGL, url, {
+        fetch: serve('hello, world!', { headers: { 'content-type': 'text/plain' } }),
+      }),
+    );
+    expect(err).toBeInstanceOf(TextureError);
+    expect(err.reason).toBe('decode');
+    expect(err.message).toBe(
+      `${url}: could not decode the image (expected PNG/JPEG/WebP/GIF; got 13 bytes of text/plain, starting with "hello, world")`,
+    );
+  });
+
+  it('an image over MAX_TEXTURE_SIZE names the size and the limit', async () => {
+    vi.stubGlobal('createImageBitmap', async () => ({ width: 5000, height: 20 }));
+    const err = await rejection(loadTexture(texGL, url, { fetch: serve(png) }));
+    expect(err).toBeInstanceOf(TextureError);
+    expect(err.reason).toBe('size');
+    expect(err.message).toBe(
+      `${url}: the image is 5000×20 pixels, larger than this GPU's MAX_TEXTURE_SIZE of 4096`,
+    );
+  });
+
+  it('aborting during decoding rejects with the AbortError at once', async () => {
+    vi.stubGlobal('createImageBitmap', () => new Promise(() => {}));
+    const c = new AbortController();
+    const p = loadTexture(texGL, url, { fetch: serve(png), signal: c.signal });
+    setTimeout(() => c.abort(), 5);
+    const err = await rejection(p);
     expect(err.name).toBe('AbortError');
   });
 });
