@@ -19,6 +19,7 @@ export function maxRelDiff(a, b) {
   if (a.length !== b.length) return Infinity;
   let worst = 0;
   for (let i = 0; i < a.length; i++) {
+    if (a[i] === b[i]) continue; // also equal infinities
     const d = Math.abs(a[i] - b[i]) / Math.max(1, Math.abs(b[i]));
     if (Number.isNaN(d)) return Infinity;
     if (d > worst) worst = d;
@@ -189,3 +190,9 @@ export function mul3rows(...ms) {
 export function rowsOf(m, n = 4) {
   return [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c * n + r]));
 }
+
+/** A double with magnitude in [1e-3, r] and either sign (safe to divide by). */
+export const nz = (r = 10) =>
+  fc.tuple(fc.double({ min: 1e-3, max: r, noNaN: true }), fc.boolean()).map(([m, neg]) => (neg ? -m : m));
+/** A 3-vector of `nz` components. */
+export const nzVec3 = (r = 10) => fc.tuple(nz(r), nz(r), nz(r));
