@@ -1,0 +1,100 @@
+// A small line chart drawn with the canvas 2D API: angular speed of each interpolation
+// method against t, with a cursor at the current t. No DOM strings, no library.
+
+/**
+ * Draws the chart into `canvas`, sized to its CSS box times devicePixelRatio.
+ * @param {HTMLCanvasElement} canvas
+ * @param {object} o
+ * @param {Record<string, ArrayLike<number>>} o.curves  per method, samples on t = 0 … 1 (evenly spaced)
+ * @param {number} o.t  current t, drawn as a vertical line
+ * @param {Record<string, string>} o.colors  CSS colour per method
+ * @param {ReadonlyArray<string>} o.methods  drawing order (the last one on top)
+ * @param {number} o.constant  slerp's constant speed, marked on the y axis
+ * @param {string} o.xLabel
+ * @param {string} o.yLabel
+ */
+export function drawSpeedChart(canvas, { curves, t, colors, methods, constant, xLabel, yLabel }) {
+  const dpr = Math.min(window.devicePixelRatio || 1, 2);
+  const cssW = Math.max(1, canvas.clientWidth);
+  const cssH = Math.max(1, canvas.clientHeight);
+  const w = Math.round(cssW * dpr);
+  const h = Math.round(cssH * dpr);
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== h) canvas.height = h;
+  const g = canvas.getContext('2d');
+  if (!g) return;
+  g.setTransform(dpr, 0, 0, dpr, 0, 0);
+  g.clearRect(0, 0, cssW, cssH);
+
+  const left = 40;
+  const right = 10;
+  const top = 18;
+  const bottom = 22;
+  const pw = cssW - left - right;
+  const ph = cssH - top - bottom;
+
+  let max = constant;
+  for (const m of methods) for (const v of /** @type {any} */ (curves[m])) if (Number.isFinite(v) && v > max) max = v;
+  const step = niceStep((max * 1.05 || 1) / 4);
+  const ticks = Math.ceil((max * 1.05 || 1) / step);
+  const yMax = step * ticks;
+  const X = (u) => left + u * pw;
+  const Y = (v) => top + ph - (Math.min(v, yMax) / yMax) * ph;
+
+  // Grid and axes.
+  g.font = '11px system-ui, sans-serif';
+  g.fillStyle = '#5b6475';
+  g.strokeStyle = '#e3e6ec';
+  g.lineWidth = 1;
+  g.textAlign = 'right';
+  g.textBaseline = 'middle';
+  for (let i = 0; i <= ticks; i++) {
+    const v = step * i;
+    g.beginPath();
+    g.moveTo(left, Y(v) + 0.5);
+    g.lineTo(left + pw, Y(v) + 0.5);
+    g.stroke();
+    g.fillText(String(Math.round(v)), left - 4, Y(v));
+  }
+  g.textAlign = 'center';
+  g.textBaseline = 'top';
+  for (let i = 0; i <= 4; i++) g.fillText(String(i / 4), X(i / 4), top + ph + 4);
+  g.fillText(xLabel, X(0.875), top + ph + 4);
+  g.textAlign = 'left';
+  g.textBaseline = 'top';
+  g.fillText(yLabel, 4, 2);
+
+  // Curves.
+  g.lineWidth = 2;
+  g.lineJoin = 'round';
+  for (const m of methods) {
+    const c = curves[m];
+    const n = c.length - 1;
+    g.strokeStyle = colors[m];
+    g.beginPath();
+    for (let i = 0; i <= n; i++) {
+      const x = X(i / n);
+      const y = Y(c[i]);
+      if (i === 0) g.moveTo(x, y);
+      else g.lineTo(x, y);
+    }
+    g.stroke();
+  }
+
+  // Cursor at t.
+  g.strokeStyle = '#1d2330';
+  g.lineWidth = 1;
+  g.setLineDash([4, 3]);
+  g.beginPath();
+  g.moveTo(X(t) + 0.5, top);
+  g.lineTo(X(t) + 0.5, top + ph);
+  g.stroke();
+  g.setLineDash([]);
+}
+
+/** The smallest of 1, 2, 5 times a power of ten that is at least v: a readable tick step. */
+function niceStep(v) {
+  const p = 10 ** Math.floor(Math.log10(v));
+  for (const k of [1, 2, 5, 10]) if (k * p >= v) return k * p;
+  return 10 * p;
+}
