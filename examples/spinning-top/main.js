@@ -217,6 +217,8 @@ startDemo({
     const { top, ring } = ctx;
     topMatrix(top.matrix, state);
     top.worldMatrixNeedsUpdate = true;
+    const M = top.matrix;
+    ctx.demo.axis = [M[4], M[5], M[6]]; // the body axis M·(0, 1, 0), as the readout shows it
     const r = AXIS_LENGTH * Math.sin(state.tilt * DEG);
     ring.visible = r > 1e-3;
     ring.scale.set(Math.max(r, 1e-3), 1, Math.max(r, 1e-3));

@@ -1,0 +1,202 @@
+// The spinning-top page (issue 4, page 6; LESSON.md §8): the pose is M(t) = Ry(ωp·t)·Rx(θ)·Ry(ωs·t),
+// a pure function of the simulated time, so 30 and 60 frames per second draw the same
+// picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { openPage } from './setup/page.js';
+import { shot, diffRatio, coverage } from './setup/pixels.js';
+
+const DEG = Math.PI / 180;
+const PAGE = '/examples/spinning-top/index.html';
+const ready = () => window.demo && window.demo.ready;
+
+// ---- the oracle: row-major 3×3 rotations from LESSON.md §2 ----
+const Ry = (a) => [
+  [Math.cos(a), 0, Math.sin(a)],
+  [0, 1, 0],
+  [-Math.sin(a), 0, Math.cos(a)],
+];
+const Rx = (b) => [
+  [1, 0, 0],
+  [0, Math.cos(b), -Math.sin(b)],
+  [0, Math.sin(b), Math.cos(b)],
+];
+const mul = (a, b) => a.map((row) => [0, 1, 2].map((j) => row[0] * b[0][j] + row[1] * b[1][j] + row[2] * b[2][j]));
+const apply = (m, v) => m.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2]);
+const model = ({ spin, precession, tilt, time }) => mul(mul(Ry(precession * time * DEG), Rx(tilt * DEG)), Ry(spin * time * DEG));
+const axisOf = ({ precession, tilt, time }) => apply(mul(Ry(precession * time * DEG), Rx(tilt * DEG)), [0, 1, 0]);
+
+/** Largest difference between a row-major 3×3 rotation (pivot at the origin) and a column-major 4×4. */
+function maxDiff(r, m) {
+  let d = 0;
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) d = Math.max(d, Math.abs(r[i][j] - m[j * 4 + i]));
+  // No translation: the tip stays at the origin.
+  for (const k of [3, 7, 11, 12, 13, 14]) d = Math.max(d, Math.abs(m[k]));
+  return Math.max(d, Math.abs(m[15] - 1));
+}
+
+function rng(seed) {
+  let s = seed >>> 0;
+  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+}
+
+let page, problems, close;
+const set = (partial) => page.evaluate((p) => window.demo.set(p), partial);
+const state = () => page.evaluate(() => ({ ...window.demo.state }));
+const matrix = () => page.evaluate(() => Array.from(window.demo.mesh.worldMatrix));
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+beforeAll(async () => {
+  ({ page, problems, close } = await openPage(PAGE + '#playing=false', { width: 800, height: 600, waitFor: ready }));
+  expect(await page.evaluate(() => window.demo.ready)).toEqual({ ok: true });
+});
+afterAll(async () => {
+  await close();
+});
+
+describe('spinning-top page', () => {
+  it('draws the top paused at t = 0 when the link says playing=false', async () => {
+    const s = await state();
+    expect(s).toMatchObject({ spin: 720, precession: 60, tilt: 20, playing: false, time: 0 });
+    expect(maxDiff(model(s), await matrix())).toBeLessThan(1e-12);
+    expect(coverage(await shot(page))).toBeGreaterThan(0.02);
+    expect(await page.evaluate(() => window.demo.renderer.gl.getError())).toBe(0);
+    expect(await page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(0);
+    expect(problems).toEqual([]);
+  });
+
+  it('has M = Ry(ωp·t)·Rx(θ)·Ry(ωs·t) and the body axis Ry(ωp·t)·Rx(θ)·(0,1,0), unit length, for random parameters', async () => {
+    const r = rng(8_2024);
+    for (let i = 0; i < 10; i++) {
+      const p = {
+        spin: Math.round(r() * 2880 - 1440),
+        precession: Math.round(r() * 720 - 360),
+        tilt: Math.round(r() * 60),
+        time: Math.round(r() * 2000) / 100,
+      };
+      const s = await set(p);
+      expect(s.playing).toBe(false); // setting the time pauses
+      expect(maxDiff(model(s), await matrix()), JSON.stringify(p)).toBeLessThan(1e-12);
+      const axis = await page.evaluate(() => window.demo.axis);
+      const oracle = axisOf(s);
+      for (let k = 0; k < 3; k++) expect(Math.abs(axis[k] - oracle[k])).toBeLessThan(1e-12);
+      expect(Math.abs(Math.hypot(...axis) - 1)).toBeLessThan(1e-12);
+      // The spin drops out of the axis, the precession does not.
+      expect(oracle[1]).toBeCloseTo(Math.cos(p.tilt * DEG), 12);
+      const lengthText = await page.$eval('[data-readout="axis-length"] .value', (n) => n.textContent);
+      expect(lengthText).toBe('1.000000000000');
+      const shown = await page.$eval('[data-readout="axis"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
+      shown.forEach((v, k) => expect(Math.abs(v - oracle[k])).toBeLessThan(6e-4));
+    }
+    expect(problems).toEqual([]);
+  });
+
+  it('draws the same picture at the same simulated time at 30 and at 60 frames per second', async () => {
+    await set({ spin: 500, precession: 90, tilt: 30, time: 0 });
+    const s30 = await page.evaluate(() => window.demo.runFrames(39, 1 / 30)); // 1.3 s
+    const at30 = await shot(page);
+    const m30 = await matrix();
+    await set({ time: 0 });
+    const s60 = await page.evaluate(() => window.demo.runFrames(78, 1 / 60)); // 1.3 s
+    const at60 = await shot(page);
+    const m60 = await matrix();
+    expect(s30.time).toBeCloseTo(1.3, 9);
+    expect(s60.time).toBeCloseTo(1.3, 9);
+    expect(s30.playing).toBe(false);
+    expect(maxDiff(model({ ...s30, time: 1.3 }), m30)).toBeLessThan(1e-9);
+    expect(maxDiff(model({ ...s60, time: 1.3 }), m60)).toBeLessThan(1e-9);
+    expect(diffRatio(at30, at60)).toBeLessThanOrEqual(0.005);
+    // ... and the same as jumping straight to t = 1.3.
+    await set({ time: 1.3 });
+    expect(diffRatio(at30, await shot(page))).toBeLessThanOrEqual(0.005);
+    // The comparison can fail: a twentieth of a second later the picture is different.
+    await set({ time: 1.35 });
+    expect(diffRatio(at30, await shot(page))).toBeGreaterThan(0.005);
+    expect(problems).toEqual([]);
+  });
+
+  it('plays and pauses with the real buttons and the keyboard; step adds 1/30 s', async () => {
+    await set({ spin: 720, precession: 60, tilt: 20, time: 0.5 });
+    const paused = await shot(page);
+    await page.click('button[data-action="play"]');
+    expect((await state()).playing).toBe(true);
+    expect(await page.$eval('button[data-action="play"]', (b) => b.textContent)).toMatch(/pause/i);
+    await sleep(500);
+    const t1 = (await state()).time;
+    expect(t1).toBeGreaterThan(0.55);
+    expect(diffRatio(paused, await shot(page))).toBeGreaterThan(0.005);
+    await page.click('button[data-action="play"]');
+    const s = await state();
+    expect(s.playing).toBe(false);
+    const frozen = await shot(page);
+    await sleep(300);
+    expect((await state()).time).toBe(s.time);
+    expect(diffRatio(frozen, await shot(page))).toBe(0);
+    expect(await page.evaluate(() => location.hash)).toMatch(/playing=false/);
+
+    await page.click('button[data-action="step"]');
+    const stepped = await state();
+    expect(stepped.time).toBeCloseTo(s.time + 1 / 30, 12);
+    expect(stepped.playing).toBe(false);
+
+    // Space toggles playing when the focus is not on a control.
+    await page.evaluate(() => document.activeElement && document.activeElement.blur());
+    await page.keyboard.press('Space');
+    expect((await state()).playing).toBe(true);
+    await page.keyboard.press('Space');
+    expect((await state()).playing).toBe(false);
+
+    await page.click('button[data-action="reset-time"]');
+    expect((await state()).time).toBe(0);
+    expect(problems).toEqual([]);
+  });
+
+  it('follows the real controls: arrow keys on the tilt slider, and typing a time pauses the top', async () => {
+    await set({ tilt: 20, time: 0, playing: true });
+    const id = await page.evaluate(() => {
+      const byName = (re) =>
+        [...document.querySelectorAll('.controls [aria-labelledby]')].filter((n) =>
+          re.test(document.getElementById(n.getAttribute('aria-labelledby'))?.textContent ?? ''),
+        );
+      const slider = byName(/^tilt/).find((n) => n.getAttribute('role') === 'slider');
+      const time = byName(/^time/).find((n) => n.tagName === 'INPUT');
+      if (!slider || !time) return null;
+      slider.id = 'tilt-slider';
+      time.id = 'time-input';
+      return 'ok';
+    });
+    expect(id).toBe('ok');
+    await page.focus('#tilt-slider');
+    for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowRight');
+    expect((await state()).tilt).toBe(24);
+    expect(await page.evaluate(() => location.hash)).toMatch(/tilt=24/);
+
+    await page.click('#time-input', { clickCount: 3 });
+    await page.keyboard.type('2.5');
+    await page.keyboard.press('Enter');
+    const s = await state();
+    expect(s.time).toBeCloseTo(2.5, 12);
+    expect(s.playing).toBe(false);
+    expect(maxDiff(model(s), await matrix())).toBeLessThan(1e-12);
+    expect(problems).toEqual([]);
+  });
+
+  it('restores the pose from a link with a time in it (and stays paused there)', async () => {
+    const hash = '#spin=-300&precession=45&tilt=40&time=2.25';
+    const second = await openPage(PAGE + hash, { width: 800, height: 600, waitFor: ready });
+    await second.page.evaluate(() => window.demo.ready);
+    const s = await second.page.evaluate(() => ({ ...window.demo.state }));
+    expect(s).toMatchObject({ spin: -300, precession: 45, tilt: 40, time: 2.25, playing: false });
+    const m = await second.page.evaluate(() => Array.from(window.demo.mesh.worldMatrix));
+    expect(maxDiff(model(s), m)).toBeLessThan(1e-12);
+    await sleep(200);
+    expect(await second.page.evaluate(() => window.demo.state.time)).toBe(2.25);
+    expect(await second.page.evaluate(() => location.hash)).toMatch(/playing=false&time=2\.25/);
+    const fromLink = await shot(second.page);
+    expect(second.problems).toEqual([]);
+    await second.close();
+    await page.bringToFront(); // a background page is not painted, so it cannot be shot
+    await set({ spin: -300, precession: 45, tilt: 40, time: 2.25 });
+    expect(diffRatio(fromLink, await shot(page))).toBeLessThanOrEqual(0.005);
+    expect(problems).toEqual([]);
+  });
+});
