@@ -4,7 +4,7 @@
 // student sees that the order of the factors matters. A faint ghost shows T·R·S.
 import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';
-import { Mat4, Mesh, Program, AxesHelper, GridHelper } from '../../src/index.js';
+import { Mat4, Mesh, Program, AxesHelper, GridHelper, quatFromEuler } from '../../src/index.js';
 import { ORDERS, ORDER_TEXT, blockLatex, productLatex, columnsOrthogonal } from './orders.js';
 
 const DEG = Math.PI / 180;
@@ -19,6 +19,8 @@ const FACTORS = { T, R, S };
 const Y_AXIS = [0, 1, 0];
 const X_AXIS = [1, 0, 0];
 const Z_AXIS = [0, 0, 1];
+const quaternion = [0, 0, 0, 1];
+const angles = [0, 0, 0];
 
 const GHOST_VERTEX = /* glsl */ `
 attribute vec3 position;
@@ -57,6 +59,17 @@ function compose(out, state, order) {
   out.multiply(FACTORS[order[0]], FACTORS[order[1]]);
   out.multiply(out, FACTORS[order[2]]);
   return out;
+}
+
+/**
+ * The rotation R as a quaternion (the lesson's intrinsic YXZ sequence).
+ * @param {Record<string, any>} state
+ */
+function rotationQuaternion(state) {
+  angles[0] = state.alpha * DEG;
+  angles[1] = state.beta * DEG;
+  angles[2] = state.gamma * DEG;
+  return quatFromEuler(quaternion, angles, 'YXZ');
 }
 
 function sameMatrix(a, b) {
@@ -203,6 +216,13 @@ startDemo({
         names: ['x', 'y', 'z'],
         label: { en: 'model origin goes to M·(0,0,0,1)', zh: '模型原点变到 M·(0,0,0,1)' },
         value: [M[12], M[13], M[14]],
+      },
+      {
+        id: 'quaternion',
+        kind: 'vector',
+        names: ['x', 'y', 'z', 'w'],
+        label: { en: 'quaternion of R (x, y, z, w)', zh: 'R 的四元数 (x, y, z, w)' },
+        value: rotationQuaternion(state),
       },
       ...order.split('').map((f) => ({ id: `factor-${f}`, kind: 'matrix', size: 4, digits: 3, label: factorLabel[f], value: FACTORS[f] })),
     ];

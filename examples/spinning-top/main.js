@@ -3,7 +3,7 @@
 // φ = ωp·t, pivot at the tip (the origin of the top's model space). The pose is a pure
 // function of the simulated time t, so it is the same at any frame rate.
 import { startDemo } from '../common/demo.js';
-import { Mat4, Transform, Mesh, Program, Cone, Cylinder, Plane, Polyline, GridHelper, Color } from '../../src/index.js';
+import { Mat4, Transform, Mesh, Program, Cone, Cylinder, Plane, Polyline, GridHelper, Color, quatFromEuler } from '../../src/index.js';
 import { TOP_VERTEX, TOP_FRAGMENT, GROUND_VERTEX, GROUND_FRAGMENT, FAINT_LINE_FRAGMENT } from './shaders.js';
 
 const DEG = Math.PI / 180;
@@ -17,6 +17,8 @@ const P = new Mat4(); // Ry(φ), precession
 const K = new Mat4(); // Rx(θ), tilt
 const W = new Mat4(); // Ry(ψ), spin
 const Y_AXIS = [0, 1, 0];
+const quaternion = [0, 0, 0, 1];
+const angles = [0, 0, 0];
 const X_AXIS = [1, 0, 0];
 
 /**
@@ -29,6 +31,17 @@ function topMatrix(out, state) {
   K.identity().rotate(state.tilt * DEG, X_AXIS);
   W.identity().rotate(spinAngle(state) * DEG, Y_AXIS);
   return out.multiply(P, K).multiply(out, W);
+}
+
+/**
+ * The same rotation as a quaternion: Ry(φ)·Rx(θ)·Ry(ψ) is the proper Euler sequence YXY.
+ * @param {Record<string, any>} state
+ */
+function topQuaternion(state) {
+  angles[0] = precessionAngle(state) * DEG;
+  angles[1] = state.tilt * DEG;
+  angles[2] = spinAngle(state) * DEG;
+  return quatFromEuler(quaternion, angles, 'YXY');
 }
 
 /** Spin angle ψ in degrees (unbounded). */
@@ -92,6 +105,7 @@ startDemo({
         'Read M from right to left: first spin the upright top about its own axis (ψ), then tilt it by θ about x, then turn the tilted top about the vertical axis (φ).',
         'The orange line is the top’s own axis, a = M·(0, 1, 0); the spin drops out, because Ry(ψ) leaves the y axis where it is. Its tip runs along the light orange circle.',
         'The tip of the top is the origin of its model space, so every factor keeps it on the floor: it is the pivot.',
+        'Precession φ, tilt θ and spin ψ are the classical Euler angles of a top: M is the proper Euler sequence Y-X-Y, and its quaternion is shown too.',
       ],
       canvasLabel: 'A striped cone spinning on its tip while its axis precesses about the vertical axis',
     },
@@ -110,6 +124,7 @@ startDemo({
         '从右往左读 M：先让直立的陀螺绕自身轴自转 ψ，再绕 x 轴倾斜 θ，最后让倾斜的陀螺绕竖直轴转过 φ。',
         '橙色的线是陀螺自身的轴 a = M·(0, 1, 0)；自转不影响它，因为 Ry(ψ) 不改变 y 轴。它的端点沿着浅橙色的圆运动。',
         '陀螺的尖端是其模型空间的原点，每个因子都让它留在地面上：它就是支点。',
+        '进动角 φ、倾角 θ 与自转角 ψ 正是陀螺的经典欧拉角：M 是经典欧拉顺规 Y-X-Y，页面也给出了它的四元数。',
       ],
       canvasLabel: '一个带条纹的圆锥以尖端着地自转，同时其轴绕竖直轴进动',
     },
@@ -267,6 +282,13 @@ startDemo({
       },
       { id: 'axis', kind: 'vector', names: ['x', 'y', 'z'], label: label('body axis a = M·(0,1,0)', '自转轴 a = M·(0,1,0)'), value: axis },
       { id: 'axis-length', kind: 'text', label: label('|a| (a rotation keeps lengths)', '|a|（旋转保持长度）'), value: length.toFixed(12) },
+      {
+        id: 'quaternion',
+        kind: 'vector',
+        names: ['x', 'y', 'z', 'w'],
+        label: label('quaternion of M (x, y, z, w): Euler sequence Y-X-Y with (φ, θ, ψ)', 'M 的四元数 (x, y, z, w)：欧拉顺规 Y-X-Y，角为 (φ, θ, ψ)'),
+        value: topQuaternion(state),
+      },
       { id: 'model', kind: 'matrix', size: 4, label: label('model matrix M = Ry(φ)·Rx(θ)·Ry(ψ)', '模型矩阵 M = Ry(φ)·Rx(θ)·Ry(ψ)'), value: M },
       { id: 'precession-matrix', kind: 'matrix', size: 4, label: label('Ry(φ): precession about the world y axis', 'Ry(φ)：绕世界 y 轴进动'), value: P },
       { id: 'tilt-matrix', kind: 'matrix', size: 4, label: label('Rx(θ): tilt', 'Rx(θ)：倾斜'), value: K },

@@ -54,6 +54,8 @@ function mul(a, b) {
   }
   return out;
 }
+/** R = Ry(α)·Rx(β)·Rz(γ) as a row-major 3×3. */
+const rotation = (p) => mul(mul(Ry(p.alpha * DEG), Rx(p.beta * DEG)), Rz(p.gamma * DEG)).slice(0, 3).map((row) => row.slice(0, 3));
 function expected(p, order) {
   const f = {
     T: translation(p.tx, p.ty, p.tz),
@@ -70,6 +72,13 @@ function maxDiff(rowMajor, colMajor) {
 }
 
 // Deterministic pseudo-random parameters (a test that fails can be re-run as is).
+/** LESSON.md §6: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
+const quatMatrix = ([x, y, z, w]) => [
+  [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
+  [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
+  [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
+];
+
 function rng(seed) {
   let s = seed >>> 0;
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
@@ -119,6 +128,11 @@ describe('affine page', () => {
       expect(maxDiff(expected(state, p.composition), m), JSON.stringify(p)).toBeLessThan(1e-12);
       // T·R·S is an order none of the others agrees with here (t, R and S are all generic).
       if (p.composition !== 'TRS') expect(maxDiff(expected(state, 'TRS'), m)).toBeGreaterThan(1e-3);
+      // The quaternion readout (3 decimals) is the same rotation (LESSON.md §6).
+      const q = await page.$eval('[data-readout="quaternion"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
+      const Rq = quatMatrix(q);
+      const Ro = rotation(state);
+      for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) expect(Math.abs(Rq[a][b] - Ro[a][b])).toBeLessThan(1e-2);
       // The readout shows the same matrix (3 decimals), row by row.
       const cells = await page.$$eval('[data-readout="model"] td', (tds) => tds.map((td) => Number(td.textContent)));
       const oracle = expected(state, p.composition);

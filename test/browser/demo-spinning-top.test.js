@@ -34,6 +34,13 @@ function maxDiff(r, m) {
   return Math.max(d, Math.abs(m[15] - 1));
 }
 
+/** LESSON.md §6: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
+const quatMatrix = ([x, y, z, w]) => [
+  [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
+  [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
+  [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
+];
+
 function rng(seed) {
   let s = seed >>> 0;
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
@@ -82,6 +89,11 @@ describe('spinning-top page', () => {
       expect(Math.abs(Math.hypot(...axis) - 1)).toBeLessThan(1e-12);
       // The spin drops out of the axis, the precession does not.
       expect(oracle[1]).toBeCloseTo(Math.cos(p.tilt * DEG), 12);
+      // The quaternion readout (3 decimals) is the same rotation (LESSON.md §6).
+      const q = await page.$eval('[data-readout="quaternion"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
+      const Rq = quatMatrix(q);
+      const Ro = model(s);
+      for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) expect(Math.abs(Rq[a][b] - Ro[a][b])).toBeLessThan(1e-2);
       const lengthText = await page.$eval('[data-readout="axis-length"] .value', (n) => n.textContent);
       expect(lengthText).toBe('1.000000000000');
       const shown = await page.$eval('[data-readout="axis"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
