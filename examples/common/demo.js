@@ -100,11 +100,15 @@ export function startDemo(def) {
   const controllers = {};
   for (const [key, spec] of Object.entries(schema)) {
     let c;
+    // gui: false keeps a parameter in the state, the URL and set() but off the panel (a page
+    // may edit it with its own inputs).
+    if (spec.gui === false) continue;
     if (spec.type === 'number') c = gui.add(state, key, spec.min, spec.max, spec.step ?? 1);
     else if (spec.type === 'boolean') c = gui.add(state, key);
     else if (spec.type === 'select') c = gui.add(state, key, spec.options);
     else continue;
     if (spec.readonly) c.disable();
+    if (spec.decimals !== undefined) c.decimals(spec.decimals);
     // lil-gui has already written the value; passing it on lets beforeSet see what moved.
     c.onChange((v) => commit({ [key]: v }, 'gui'));
     controllers[key] = c;
