@@ -65,14 +65,14 @@ function parseInto(out, color, where) {
   if (typeof color === 'number') return hexInto(out, color, where, String(color));
   if (typeof color === 'string') {
     const s = color.trim().toLowerCase();
-    const hex = /^#?([0-9a-f]{3}|[0-9a-f]{6})$/.exec(s);
-    if (hex && (s[0] === '#' || hex[1].length === 6)) {
+    const hex = /^#([0-9a-f]{3}|[0-9a-f]{6})$/.exec(s);
+    if (hex) {
       let h = hex[1];
       if (h.length === 3) h = h[0] + h[0] + h[1] + h[1] + h[2] + h[2];
       return hexInto(out, parseInt(h, 16), where, color);
     }
     if (Object.prototype.hasOwnProperty.call(NAMES, s)) return hexInto(out, NAMES[s], where, color);
-    // OGL also accepts numeric strings ('0xff0000', '16711680').
+    // Numeric strings are numbers, as in OGL ('0xff0000', '16711680'; '123456' is 123456).
     if (/^(0x[0-9a-f]{1,6}|\d+)$/.test(s)) return hexInto(out, Number(s), where, color);
     throw new Error(`${where}: cannot parse colour '${color}'; ${FORMS}`);
   }
@@ -115,7 +115,7 @@ function byte(v) {
  *     new Color()                 // black
  *     new Color(0.2, 0.4, 1)      // r, g, b in 0..1
  *     new Color([0.2, 0.4, 1])    // an array or another Color
- *     new Color('#f00')           // '#rgb' or '#rrggbb' (case-insensitive; '#' optional for 6 digits)
+ *     new Color('#f00')           // '#rgb' or '#rrggbb' (case-insensitive)
  *     new Color(0xff0000)         // a 24-bit number
  *     new Color('red')            // a name (OGL's nine plus common CSS names)
  *

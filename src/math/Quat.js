@@ -461,7 +461,9 @@ export class Quat extends Array {
       );
     }
     if (!Number.isFinite(angle)) {
-      throw new RangeError(`Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`);
+      throw new RangeError(
+        `Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`,
+      );
     }
     const s = Math.sin(angle / 2) / l;
     this[0] = ax * s;

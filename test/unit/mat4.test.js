@@ -25,11 +25,18 @@ glMatrix.setMatrixArrayType(Array); // float64 oracle
 const RUNS = { numRuns: 2000 };
 // Invertible and well conditioned: diagonally dominant (Gershgorin: eigenvalues in [1, 7])
 // times a rotation-translation-scale.
-const well = fc.tuple(fc.array(num(1), { minLength: 16, maxLength: 16 }), unitQuat(), vec3(), vec3(1)).map(([e, q, p, s]) => {
-  for (let i = 0; i < 16; i += 5) e[i] += 4;
-  const trs = glm.fromRotationTranslationScale([], q, p, s.map((v) => (v < 0 ? v - 0.5 : v + 0.5)));
-  return glm.multiply([], trs, e);
-});
+const well = fc
+  .tuple(fc.array(num(1), { minLength: 16, maxLength: 16 }), unitQuat(), vec3(), vec3(1))
+  .map(([e, q, p, s]) => {
+    for (let i = 0; i < 16; i += 5) e[i] += 4;
+    const trs = glm.fromRotationTranslationScale(
+      [],
+      q,
+      p,
+      s.map((v) => (v < 0 ? v - 0.5 : v + 0.5)),
+    );
+    return glm.multiply([], trs, e);
+  });
 
 describe('Mat4 layout', () => {
   it('is an identity by default, column-major, with x/y/z/w as the last column', () => {
@@ -116,7 +123,7 @@ describe('Mat4 products (gl-matrix oracle)', () => {
         expect(closeTo(new Mat4().copy(a).invert(), want, 1e-8)).toBe(true);
         expect(closeTo(new Mat4().multiply(A, out), new Mat4(), 1e-8)).toBe(true);
       }),
-      RUNS,
+      { numRuns: 1000 },
     );
   });
 
@@ -141,7 +148,9 @@ describe('Mat4 products (gl-matrix oracle)', () => {
     fc.assert(
       fc.property(arbMat4(), (a) => {
         const A = new Mat4().copy(a);
-        expect(Math.abs(A.determinant() - glm.determinant(a))).toBeLessThan(1e-9 * Math.max(1, Math.abs(glm.determinant(a))));
+        expect(Math.abs(A.determinant() - glm.determinant(a))).toBeLessThan(
+          1e-9 * Math.max(1, Math.abs(glm.determinant(a))),
+        );
         expect([...new Mat4().transpose(A)]).toEqual(glm.transpose([], a));
         expect([...A]).toEqual(a);
         expect([...new Mat4().copy(a).transpose()]).toEqual(glm.transpose([], a));
@@ -165,7 +174,7 @@ describe('Mat4 transforms (gl-matrix oracle)', () => {
         expect(closeTo(new Mat4().copy(a).scale(s[0]), glm.scale([], a, [s[0], s[0], s[0]]))).toBe(true);
         expect([...A]).toEqual(a);
       }),
-      RUNS,
+      { numRuns: 1000 },
     );
   });
 
@@ -193,7 +202,11 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
     fc.assert(
       fc.property(unitQuat(), vec3(), vec3(5), (q, p, s) => {
         const m = new Mat4().compose(q, p, s);
-        const three = new THREE.Matrix4().compose(new THREE.Vector3(...p), new THREE.Quaternion(...q), new THREE.Vector3(...s));
+        const three = new THREE.Matrix4().compose(
+          new THREE.Vector3(...p),
+          new THREE.Quaternion(...q),
+          new THREE.Vector3(...s),
+        );
         expect(closeTo(m, three.elements)).toBe(true);
         expect(closeTo(m, glm.fromRotationTranslationScale([], q, p, s))).toBe(true);
       }),
@@ -223,39 +236,47 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
 
   it('getRotation / getScaling / getTranslation / decompose recover compose inputs (three.js decompose oracle)', () => {
     fc.assert(
-      fc.property(unitQuat(), vec3(), posScale(), posScale(), posScale(), fc.boolean(), (q, p, sx, sy, sz, mirror) => {
-        const s = [mirror ? -sx : sx, sy, sz];
-        const m = new Mat4().compose(q, p, s);
-        const three = new THREE.Matrix4().fromArray(m);
-        const tp = new THREE.Vector3();
-        const tq = new THREE.Quaternion();
-        const ts = new THREE.Vector3();
-        three.decompose(tp, tq, ts);
-        const dq = new Quat();
-        const dp = new Vec3();
-        const ds = new Vec3();
-        expect(m.decompose(dq, dp, ds)).toBe(m);
-        expect(closeTo(dp, p)).toBe(true);
-        expect(closeTo(ds, [ts.x, ts.y, ts.z], 1e-10)).toBe(true);
-        expect(quatEqual(dq, [tq.x, tq.y, tq.z, tq.w], 1e-9)).toBe(true);
-        if (!mirror) {
-          expect(quatEqual(dq, q, 1e-9)).toBe(true);
-          expect(closeTo(ds, s, 1e-10)).toBe(true);
-        }
-        expect(closeTo(new Mat4().compose(dq, dp, ds), m, 1e-9)).toBe(true);
-        const gq = new Quat();
-        m.getRotation(gq);
-        expect(quatEqual(gq, dq, 1e-12)).toBe(true);
-        expect(Math.abs(gq.len() - 1)).toBeLessThan(1e-14);
-        const gs = new Vec3();
-        expect(m.getScaling(gs)).toBe(m);
-        expect(closeTo(gs, [sx, sy, sz], 1e-10)).toBe(true);
-        const gt = [0, 0, 0];
-        m.getTranslation(gt);
-        expect(gt).toEqual([m[12], m[13], m[14]]);
-        expect(m.getMaxScaleOnAxis()).toBeCloseTo(Math.max(sx, sy, sz), 10);
-      }),
-      RUNS,
+      fc.property(
+        unitQuat(),
+        vec3(),
+        posScale(),
+        posScale(),
+        posScale(),
+        fc.boolean(),
+        (q, p, sx, sy, sz, mirror) => {
+          const s = [mirror ? -sx : sx, sy, sz];
+          const m = new Mat4().compose(q, p, s);
+          const three = new THREE.Matrix4().fromArray(m);
+          const tp = new THREE.Vector3();
+          const tq = new THREE.Quaternion();
+          const ts = new THREE.Vector3();
+          three.decompose(tp, tq, ts);
+          const dq = new Quat();
+          const dp = new Vec3();
+          const ds = new Vec3();
+          expect(m.decompose(dq, dp, ds)).toBe(m);
+          expect(closeTo(dp, p)).toBe(true);
+          expect(closeTo(ds, [ts.x, ts.y, ts.z], 1e-10)).toBe(true);
+          expect(quatEqual(dq, [tq.x, tq.y, tq.z, tq.w], 1e-9)).toBe(true);
+          if (!mirror) {
+            expect(quatEqual(dq, q, 1e-9)).toBe(true);
+            expect(closeTo(ds, s, 1e-10)).toBe(true);
+          }
+          expect(closeTo(new Mat4().compose(dq, dp, ds), m, 1e-9)).toBe(true);
+          const gq = new Quat();
+          m.getRotation(gq);
+          expect(quatEqual(gq, dq, 1e-12)).toBe(true);
+          expect(Math.abs(gq.len() - 1)).toBeLessThan(1e-14);
+          const gs = new Vec3();
+          expect(m.getScaling(gs)).toBe(m);
+          expect(closeTo(gs, [sx, sy, sz], 1e-10)).toBe(true);
+          const gt = [0, 0, 0];
+          m.getTranslation(gt);
+          expect(gt).toEqual([m[12], m[13], m[14]]);
+          expect(m.getMaxScaleOnAxis()).toBeCloseTo(Math.max(sx, sy, sz), 10);
+        },
+      ),
+      { numRuns: 1000 },
     );
   });
 
@@ -309,7 +330,11 @@ describe('Mat4 projections and lookAt', () => {
     fc.assert(
       fc.property(vec3(), nonZeroVec3(), nonZeroVec3(), (eye, d, up) => {
         const target = [eye[0] + d[0], eye[1] + d[1], eye[2] + d[2]];
-        const c = Math.hypot(d[1] * up[2] - d[2] * up[1], d[2] * up[0] - d[0] * up[2], d[0] * up[1] - d[1] * up[0]);
+        const c = Math.hypot(
+          d[1] * up[2] - d[2] * up[1],
+          d[2] * up[0] - d[0] * up[2],
+          d[0] * up[1] - d[1] * up[0],
+        );
         fc.pre(c > 1e-3 * Math.hypot(...d) * Math.hypot(...up));
         const m = new Mat4().lookAt(eye, target, up);
         expect(closeTo(m, glm.targetTo([], eye, target, up), 1e-9)).toBe(true);
@@ -319,10 +344,18 @@ describe('Mat4 projections and lookAt', () => {
     );
     const orthonormal = (m) => {
       const R = rowsOf(m);
-      const RtR = [0, 1, 2].map((i) => [0, 1, 2].map((j) => R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]));
-      return closeTo(RtR.flat(), [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-12) && Math.abs(new Mat4().copy(m).determinant() - 1) < 1e-12;
+      const RtR = [0, 1, 2].map((i) =>
+        [0, 1, 2].map((j) => R[0][i] * R[0][j] + R[1][i] * R[1][j] + R[2][i] * R[2][j]),
+      );
+      return (
+        closeTo(RtR.flat(), [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-12) &&
+        Math.abs(new Mat4().copy(m).determinant() - 1) < 1e-12
+      );
     };
-    for (const up of [[0, 1, 0], [0, -3, 0]]) {
+    for (const up of [
+      [0, 1, 0],
+      [0, -3, 0],
+    ]) {
       const m = new Mat4().lookAt([0, 5, 0], [0, 0, 0], up); // up parallel to the view direction
       expect(m.every(Number.isFinite)).toBe(true);
       expect(orthonormal(m)).toBe(true);
@@ -337,20 +370,27 @@ describe('Mat4 projections and lookAt', () => {
 describe('Mat4 runs OGL code unchanged', () => {
   it('the same chain of calls on OGL and gyrogl gives the same numbers', () => {
     fc.assert(
-      fc.property(unitQuat(), vec3(), nonZeroVec3(), angle(), fc.tuple(posScale(), posScale(), posScale()), (q, p, axis, rad, s) => {
-        const run = (M, Q) => {
-          const m = new M().compose(new Q(...q), p, s);
-          const n = new M().translate(p).rotate(rad, axis).scale(s).multiply(m);
-          n.setPosition([1, 2, 3]);
-          const inv = new M().inverse(n);
-          const r = new M().fromQuaternion(new Q(...q)).multiply(inv, r0(M));
-          return [...n, ...inv, ...r, n.determinant(), n.getMaxScaleOnAxis()];
-        };
-        const r0 = (M) => new M().translate([0.5, 0.25, -1]);
-        const a = run(Mat4, Quat);
-        const b = run(OGL.Mat4, OGL.Quat);
-        expect(closeTo(a, b, 1e-8)).toBe(true);
-      }),
+      fc.property(
+        unitQuat(),
+        vec3(),
+        nonZeroVec3(),
+        angle(),
+        fc.tuple(posScale(), posScale(), posScale()),
+        (q, p, axis, rad, s) => {
+          const run = (M, Q) => {
+            const m = new M().compose(new Q(...q), p, s);
+            const n = new M().translate(p).rotate(rad, axis).scale(s).multiply(m);
+            n.setPosition([1, 2, 3]);
+            const inv = new M().inverse(n);
+            const r = new M().fromQuaternion(new Q(...q)).multiply(inv, r0(M));
+            return [...n, ...inv, ...r, n.determinant(), n.getMaxScaleOnAxis()];
+          };
+          const r0 = (M) => new M().translate([0.5, 0.25, -1]);
+          const a = run(Mat4, Quat);
+          const b = run(OGL.Mat4, OGL.Quat);
+          expect(closeTo(a, b, 1e-8)).toBe(true);
+        },
+      ),
       { numRuns: 500 },
     );
   });

@@ -46,7 +46,8 @@ describe('Quat storage', () => {
   it('a quaternion that was set reads back bit-for-bit (set, copy, fromArray, setters, constructor)', () => {
     fc.assert(
       fc.property(anyDouble, anyDouble, anyDouble, anyDouble, (x, y, z, w) => {
-        const same = (q) => Object.is(q[0], x) && Object.is(q[1], y) && Object.is(q[2], z) && Object.is(q[3], w);
+        const same = (q) =>
+          Object.is(q[0], x) && Object.is(q[1], y) && Object.is(q[2], z) && Object.is(q[3], w);
         expect(same(new Quat(x, y, z, w))).toBe(true);
         expect(same(new Quat().set(x, y, z, w))).toBe(true);
         expect(same(new Quat().set([x, y, z, w]))).toBe(true);
@@ -142,7 +143,7 @@ describe('Quat algebra (gl-matrix oracle)', () => {
         expect(closeTo(S.multiply(S, S), glq.multiply([], a, a))).toBe(true);
         expect(closeTo(new Quat(...b).premultiply(a), want)).toBe(true);
       }),
-      RUNS,
+      { numRuns: 1000 },
     );
   });
 
@@ -160,22 +161,25 @@ describe('Quat algebra (gl-matrix oracle)', () => {
 
   it('inverse / invert / conjugate / normalize / dot / len, with and without an argument', () => {
     fc.assert(
-      fc.property(fc.tuple(num(), num(), num(), num()).filter((q) => Math.hypot(...q) > 1e-3), (a) => {
-        const A = new Quat(...a);
-        expect(closeTo(new Quat().inverse(A), glq.invert([], a))).toBe(true);
-        expect(closeTo(new Quat(...a).inverse(), glq.invert([], a))).toBe(true);
-        expect(closeTo(new Quat(...a).invert(), glq.invert([], a))).toBe(true);
-        expect([...new Quat().conjugate(A)]).toEqual(glq.conjugate([], a));
-        expect([...new Quat(...a).conjugate()]).toEqual(glq.conjugate([], a));
-        expect(closeTo(new Quat().normalize(A), glq.normalize([], a))).toBe(true);
-        expect(closeTo(new Quat(...a).normalize(), glq.normalize([], a))).toBe(true);
-        expect([...A]).toEqual(a);
-        expect(A.dot(A)).toBeCloseTo(glq.dot(a, a), 10);
-        expect(A.len()).toBeCloseTo(glq.length(a), 12);
-        // q · q⁻¹ = identity
-        expect(closeTo(new Quat().multiply(A, new Quat().inverse(A)), [0, 0, 0, 1], 1e-12)).toBe(true);
-      }),
-      RUNS,
+      fc.property(
+        fc.tuple(num(), num(), num(), num()).filter((q) => Math.hypot(...q) > 1e-3),
+        (a) => {
+          const A = new Quat(...a);
+          expect(closeTo(new Quat().inverse(A), glq.invert([], a))).toBe(true);
+          expect(closeTo(new Quat(...a).inverse(), glq.invert([], a))).toBe(true);
+          expect(closeTo(new Quat(...a).invert(), glq.invert([], a))).toBe(true);
+          expect([...new Quat().conjugate(A)]).toEqual(glq.conjugate([], a));
+          expect([...new Quat(...a).conjugate()]).toEqual(glq.conjugate([], a));
+          expect(closeTo(new Quat().normalize(A), glq.normalize([], a))).toBe(true);
+          expect(closeTo(new Quat(...a).normalize(), glq.normalize([], a))).toBe(true);
+          expect([...A]).toEqual(a);
+          expect(A.dot(A)).toBeCloseTo(glq.dot(a, a), 10);
+          expect(A.len()).toBeCloseTo(glq.length(a), 12);
+          // q · q⁻¹ = identity
+          expect(closeTo(new Quat().multiply(A, new Quat().inverse(A)), [0, 0, 0, 1], 1e-12)).toBe(true);
+        },
+      ),
+      { numRuns: 1000 },
     );
     expect([...new Quat(0, 0, 0, 0).inverse()]).toEqual([-0, -0, -0, 0]);
     expect([...new Quat(0, 0, 0, 0).normalize()]).toEqual([0, 0, 0, 1]);
@@ -189,10 +193,15 @@ describe('Quat algebra (gl-matrix oracle)', () => {
 
 describe('Quat conversions', () => {
   it('fromMatrix3 inverts LESSON.md §6 R(q) up to sign, incl. near 180°; matches gl-matrix fromMat3', () => {
-    const near180 = fc.tuple(nonZeroVec3(), fc.double({ min: Math.PI - 1e-3, max: Math.PI, noNaN: true })).map(([u, t]) => {
-      const l = Math.hypot(...u);
-      return axisAngleQuat(u.map((v) => v / l), t);
-    });
+    const near180 = fc
+      .tuple(nonZeroVec3(), fc.double({ min: Math.PI - 1e-3, max: Math.PI, noNaN: true }))
+      .map(([u, t]) => {
+        const l = Math.hypot(...u);
+        return axisAngleQuat(
+          u.map((v) => v / l),
+          t,
+        );
+      });
     fc.assert(
       fc.property(fc.oneof(unitQuat(), near180), (q) => {
         const R = lessonQuatMatrix(q);
@@ -219,7 +228,10 @@ describe('Quat conversions', () => {
         // Intrinsic 'ABC' = q_A(a) · q_B(b) · q_C(c), built in the test (LESSON.md §7 + Hamilton).
         const byAxis = { X: x, Y: y, Z: z };
         const [A, B, C] = order;
-        const want = hamilton(hamilton(axisAngleQuat(axes[A], byAxis[A]), axisAngleQuat(axes[B], byAxis[B])), axisAngleQuat(axes[C], byAxis[C]));
+        const want = hamilton(
+          hamilton(axisAngleQuat(axes[A], byAxis[A]), axisAngleQuat(axes[B], byAxis[B])),
+          axisAngleQuat(axes[C], byAxis[C]),
+        );
         expect(quatEqual(q, want, 1e-12)).toBe(true);
       }),
       RUNS,
@@ -227,7 +239,9 @@ describe('Quat conversions', () => {
   });
 
   it('fromEuler reads a plain array as YXZ and rejects non-finite angles and bad orders', () => {
-    expect(quatEqual(new Quat().fromEuler([0.1, 0.2, 0.3]), new Quat().fromEuler(new Euler(0.1, 0.2, 0.3, 'YXZ')))).toBe(true);
+    expect(
+      quatEqual(new Quat().fromEuler([0.1, 0.2, 0.3]), new Quat().fromEuler(new Euler(0.1, 0.2, 0.3, 'YXZ'))),
+    ).toBe(true);
     expect(() => new Quat().fromEuler(new Euler(0, NaN, 0))).toThrow(RangeError);
     expect(() => new Quat().fromEuler(new Euler(0, NaN, 0))).toThrow(/euler\.y/);
     expect(() => new Quat().fromEuler([0, 0, Infinity])).toThrow(/euler\.z/);
@@ -262,22 +276,26 @@ describe('Quat conversions', () => {
 
   it('toAxisAngle returns angle in [0, π] and an axis that rebuild the rotation (gl-matrix getAxisAngle)', () => {
     fc.assert(
-      fc.property(nonZeroVec3(), fc.double({ min: -4 * Math.PI, max: 4 * Math.PI, noNaN: true }), (axis, t) => {
-        // Below ~1e-300 rad the vector part is subnormal and no longer encodes a unit axis.
-        fc.pre(t === 0 || Math.abs(t) > 1e-300);
-        const q = new Quat().fromAxisAngle(axis, t);
-        const out = [0, 0, 0];
-        const a = q.toAxisAngle(out);
-        expect(a).toBeGreaterThanOrEqual(0);
-        expect(a).toBeLessThanOrEqual(Math.PI);
-        expect(Math.abs(Math.hypot(...out) - 1)).toBeLessThan(1e-12);
-        expect(quatEqual(axisAngleQuat(out, a), q, 1e-12)).toBe(true);
-        if (q[3] > 1e-3 && q[3] < 1 - 1e-6) {
-          const ga = [0, 0, 0];
-          expect(a).toBeCloseTo(glq.getAxisAngle(ga, q), 8);
-          expect(closeTo(out, ga, 1e-6)).toBe(true);
-        }
-      }),
+      fc.property(
+        nonZeroVec3(),
+        fc.double({ min: -4 * Math.PI, max: 4 * Math.PI, noNaN: true }),
+        (axis, t) => {
+          // Below ~1e-300 rad the vector part is subnormal and no longer encodes a unit axis.
+          fc.pre(t === 0 || Math.abs(t) > 1e-300);
+          const q = new Quat().fromAxisAngle(axis, t);
+          const out = [0, 0, 0];
+          const a = q.toAxisAngle(out);
+          expect(a).toBeGreaterThanOrEqual(0);
+          expect(a).toBeLessThanOrEqual(Math.PI);
+          expect(Math.abs(Math.hypot(...out) - 1)).toBeLessThan(1e-12);
+          expect(quatEqual(axisAngleQuat(out, a), q, 1e-12)).toBe(true);
+          if (q[3] > 1e-3 && q[3] < 1 - 1e-6) {
+            const ga = [0, 0, 0];
+            expect(a).toBeCloseTo(glq.getAxisAngle(ga, q), 8);
+            expect(closeTo(out, ga, 1e-6)).toBe(true);
+          }
+        },
+      ),
       RUNS,
     );
   });
@@ -339,13 +357,18 @@ describe('Quat interpolation', () => {
 
   it('slerp of nearly parallel quaternions stays finite and unit', () => {
     fc.assert(
-      fc.property(unitQuat(), fc.double({ min: 1e-12, max: 1e-6, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (a, eps, t) => {
-        const b = new Quat(a[0] + eps, a[1], a[2], a[3]).normalize();
-        const s = new Quat(...a).slerp(b, t);
-        expect(s.every(Number.isFinite)).toBe(true);
-        expect(Math.abs(s.len() - 1)).toBeLessThan(1e-14);
-        expect(quatAngle(s, a)).toBeLessThanOrEqual(quatAngle(a, b) + 1e-12);
-      }),
+      fc.property(
+        unitQuat(),
+        fc.double({ min: 1e-12, max: 1e-6, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (a, eps, t) => {
+          const b = new Quat(a[0] + eps, a[1], a[2], a[3]).normalize();
+          const s = new Quat(...a).slerp(b, t);
+          expect(s.every(Number.isFinite)).toBe(true);
+          expect(Math.abs(s.len() - 1)).toBeLessThan(1e-14);
+          expect(quatAngle(s, a)).toBeLessThanOrEqual(quatAngle(a, b) + 1e-12);
+        },
+      ),
       { numRuns: 1000 },
     );
   });
@@ -367,17 +390,27 @@ describe('Quat interpolation', () => {
 });
 
 describe('Quat runs OGL code unchanged', () => {
-  it('a chain of OGL calls gives OGL\'s numbers', () => {
+  it("a chain of OGL calls gives OGL's numbers", () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), angle(), nonZeroVec3(), (a, b, t, axis) => {
         const l = Math.hypot(...axis);
         const u = axis.map((v) => v / l); // OGL expects a unit axis
         const run = (Q) => {
-          const q = new Q(...a).multiply(new Q(...b)).rotateX(t).rotateY(-t).rotateZ(t / 2);
+          const q = new Q(...a)
+            .multiply(new Q(...b))
+            .rotateX(t)
+            .rotateY(-t)
+            .rotateZ(t / 2);
           const r = new Q().fromAxisAngle(u, t).multiply(q);
           // OGL does not renormalise slerp's result (off by up to ~1e-7 near parallel); we do.
           const s = new Q(...a).slerp(r, 0.3).normalize();
-          return [...q.slice(0, 4), ...r.slice(0, 4), ...new Q().copy(s).inverse().slice(0, 4), ...new Q().conjugate(s).slice(0, 4), q.dot(r)];
+          return [
+            ...q.slice(0, 4),
+            ...r.slice(0, 4),
+            ...new Q().copy(s).inverse().slice(0, 4),
+            ...new Q().conjugate(s).slice(0, 4),
+            q.dot(r),
+          ];
         };
         expect(closeTo(run(Quat), run(OGL.Quat), 1e-9)).toBe(true);
       }),

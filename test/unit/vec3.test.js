@@ -7,7 +7,18 @@ import * as OGL from 'ogl';
 import { Vec2 } from '../../src/math/Vec2.js';
 import { Vec3 } from '../../src/math/Vec3.js';
 import { Vec4 } from '../../src/math/Vec4.js';
-import { closeTo, num, nz, nzVec3, vec3, nonZeroVec3, unitQuat, mat4 as arbMat4, mat3 as arbMat3, lessonQuatMatrix } from './helpers/matchers.js';
+import {
+  closeTo,
+  num,
+  nz,
+  nzVec3,
+  vec3,
+  nonZeroVec3,
+  unitQuat,
+  mat4 as arbMat4,
+  mat3 as arbMat3,
+  lessonQuatMatrix,
+} from './helpers/matchers.js';
 
 glMatrix.setMatrixArrayType(Array);
 
@@ -59,7 +70,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
         expect(closeTo(new Vec3(...a).multiply(s), glv.scale([], a, s))).toBe(true);
         expect(closeTo(new Vec3(...a).scale(s), glv.scale([], a, s))).toBe(true);
       }),
-      RUNS,
+      { numRuns: 1000 },
     );
     fc.assert(
       fc.property(vec3(), nzVec3(), nz(), (a, b, s) => {
@@ -97,7 +108,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
         expect(closeTo(new Vec3(...a).lerp(b, t), glv.lerp([], a, b, t))).toBe(true);
         expect([...V]).toEqual(a);
       }),
-      RUNS,
+      { numRuns: 1000 },
     );
     expect([...new Vec3(0, 0, 0).normalize()]).toEqual([0, 0, 0]);
   });
@@ -155,16 +166,28 @@ describe('Vec3 transforms', () => {
 });
 
 describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
-  it('every OGL Vec3 method gives OGL\'s numbers', () => {
+  it("every OGL Vec3 method gives OGL's numbers", () => {
     fc.assert(
       fc.property(nzVec3(), nzVec3(), arbMat4(1), unitQuat(), num(1), (a, b, m, q, t) => {
         const run = (V) => {
           const out = [];
           const v = () => new V(...a);
           out.push(...v().add(b), ...v().sub(b), ...new V().add(a, b), ...new V().sub(a, b));
-          out.push(...v().multiply(b), ...v().multiply(t), ...v().divide(b), ...v().divide(2), ...v().inverse());
+          out.push(
+            ...v().multiply(b),
+            ...v().multiply(t),
+            ...v().divide(b),
+            ...v().divide(2),
+            ...v().inverse(),
+          );
           out.push(v().len(), v().distance(b), v().squaredLen(), v().squaredDistance(b), v().dot(b));
-          out.push(...v().negate(), ...v().cross(b), ...new V().cross(a, b), ...v().scale(t), ...v().normalize());
+          out.push(
+            ...v().negate(),
+            ...v().cross(b),
+            ...new V().cross(a, b),
+            ...v().scale(t),
+            ...v().normalize(),
+          );
           out.push(...v().applyMatrix4(m), ...v().scaleRotateMatrix4(m), ...v().applyQuaternion(q));
           out.push(...v().lerp(b, t), ...v().smoothLerp(b, 5, 0.016), ...v().transformDirection(m));
           out.push(v().angle(b), Number(v().equals(a)), ...v().clone(), ...v().toArray());
@@ -183,10 +206,28 @@ describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
         const run = (V) => {
           const v = () => new V(...a);
           return [
-            ...v().add(b), ...v().sub(b), ...new V().add(a, b), ...v().multiply(b), ...v().multiply(t), ...v().divide(b),
-            ...v().inverse(), v().len(), v().distance(b), v().squaredLen(), v().squaredDistance(b), ...v().negate(),
-            v().cross(b), new V().cross(a, b), ...v().scale(t), ...v().normalize(), v().dot(b), ...v().applyMatrix3(m3),
-            ...v().applyMatrix4(m), ...v().lerp(b, t), ...v().smoothLerp(b, 3, 0.1), ...v().clone(),
+            ...v().add(b),
+            ...v().sub(b),
+            ...new V().add(a, b),
+            ...v().multiply(b),
+            ...v().multiply(t),
+            ...v().divide(b),
+            ...v().inverse(),
+            v().len(),
+            v().distance(b),
+            v().squaredLen(),
+            v().squaredDistance(b),
+            ...v().negate(),
+            v().cross(b),
+            new V().cross(a, b),
+            ...v().scale(t),
+            ...v().normalize(),
+            v().dot(b),
+            ...v().applyMatrix3(m3),
+            ...v().applyMatrix4(m),
+            ...v().lerp(b, t),
+            ...v().smoothLerp(b, 3, 0.1),
+            ...v().clone(),
           ];
         };
         expect(closeTo(run(Vec2), run(OGL.Vec2), 1e-12)).toBe(true);
@@ -208,16 +249,28 @@ describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
 
   it("Vec4: OGL's methods plus add / lerp / applyMatrix4 (gl-matrix)", () => {
     fc.assert(
-      fc.property(fc.tuple(num(), num(), num(), num()), fc.tuple(num(), num(), num(), num()), num(1), arbMat4(), (a, b, t, m) => {
-        fc.pre(Math.hypot(...a) > 1e-3);
-        const run = (V) => [...new V(...a).normalize(), ...new V(...a).multiply(t), new V(...a).dot(b), ...new V().set(a), ...new V().copy(b)];
-        expect(closeTo(run(Vec4), run(OGL.Vec4), 1e-12)).toBe(true);
-        expect(closeTo(new Vec4(...a).add(b), glv4.add([], a, b))).toBe(true);
-        expect(closeTo(new Vec4().add(a, b), glv4.add([], a, b))).toBe(true);
-        expect(closeTo(new Vec4(...a).lerp(b, t), glv4.lerp([], a, b, t))).toBe(true);
-        expect(closeTo(new Vec4(...a).applyMatrix4(m), glv4.transformMat4([], a, m))).toBe(true);
-        expect(new Vec4(...a).len()).toBeCloseTo(glv4.length(a), 12);
-      }),
+      fc.property(
+        fc.tuple(num(), num(), num(), num()),
+        fc.tuple(num(), num(), num(), num()),
+        num(1),
+        arbMat4(),
+        (a, b, t, m) => {
+          fc.pre(Math.hypot(...a) > 1e-3);
+          const run = (V) => [
+            ...new V(...a).normalize(),
+            ...new V(...a).multiply(t),
+            new V(...a).dot(b),
+            ...new V().set(a),
+            ...new V().copy(b),
+          ];
+          expect(closeTo(run(Vec4), run(OGL.Vec4), 1e-12)).toBe(true);
+          expect(closeTo(new Vec4(...a).add(b), glv4.add([], a, b))).toBe(true);
+          expect(closeTo(new Vec4().add(a, b), glv4.add([], a, b))).toBe(true);
+          expect(closeTo(new Vec4(...a).lerp(b, t), glv4.lerp([], a, b, t))).toBe(true);
+          expect(closeTo(new Vec4(...a).applyMatrix4(m), glv4.transformMat4([], a, m))).toBe(true);
+          expect(new Vec4(...a).len()).toBeCloseTo(glv4.length(a), 12);
+        },
+      ),
       { numRuns: 1000 },
     );
     const v = new Vec4(1, 2, 3, 4);

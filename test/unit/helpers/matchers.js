@@ -81,7 +81,8 @@ export function quatAngle(a, b) {
 }
 
 /** @param {ArrayLike<number>} a */
-const show = (a) => `[${Array.from(a, (v) => (typeof v === 'number' ? v.toPrecision(17) : String(v))).join(', ')}]`;
+const show = (a) =>
+  `[${Array.from(a, (v) => (typeof v === 'number' ? v.toPrecision(17) : String(v))).join(', ')}]`;
 
 expect.extend({
   /**
@@ -183,7 +184,9 @@ export const Rz = (g) => [
 
 /** Product of row-major nested 3x3 matrices. */
 export function mul3rows(...ms) {
-  return ms.reduce((A, B) => A.map((row) => [0, 1, 2].map((j) => row[0] * B[0][j] + row[1] * B[1][j] + row[2] * B[2][j])));
+  return ms.reduce((A, B) =>
+    A.map((row) => [0, 1, 2].map((j) => row[0] * B[0][j] + row[1] * B[1][j] + row[2] * B[2][j])),
+  );
 }
 
 /** The upper 3x3 of a column-major 4x4 (or a column-major 3x3 when n = 3), as rows. */
