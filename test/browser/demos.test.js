@@ -51,10 +51,10 @@ describe.each(PAGES.map((p) => p.name))('demo page %s', (name) => {
     await waitReady(page);
     // The first enabled number slider of the lil-gui panel.
     const found = await page.evaluate(() => {
-      const sliders = [...document.querySelectorAll('.controls .lil-gui .controller.number')].filter((c) => !c.classList.contains('disabled'));
-      const s = sliders.find((c) => c.querySelector('.slider'));
+      const sliders = [...document.querySelectorAll('.controls .lil-controller.lil-number')].filter((c) => !c.classList.contains('lil-disabled'));
+      const s = sliders.find((c) => c.querySelector('.lil-slider[role="slider"]'));
       if (!s) return null;
-      s.querySelector('.slider').id = 'under-test';
+      s.querySelector('.lil-slider').id = 'under-test';
       return true;
     });
     expect(found).toBe(true);
