@@ -160,7 +160,7 @@ describe('Vec3 transforms', () => {
         const o = new OGL.Vec3(...v).scaleRotateMatrix4(m);
         expect(closeTo(new Vec3(...v).scaleRotateMatrix4(m), o, 1e-12)).toBe(true);
       }),
-      RUNS,
+      { numRuns: 1000 },
     );
   });
 });
