@@ -41,4 +41,20 @@ export const PAGES = [
       zh: '本课练习：陀螺绕自身轴自转，同时自转轴绕竖直轴进动，全部由仿射变换组成。',
     },
   },
+  {
+    name: 'interpolation',
+    title: { en: 'Interpolating rotations', zh: '旋转插值' },
+    line: {
+      en: 'Why not just interpolate the angles? Euler-angle lerp, nlerp and slerp side by side, with their paths and speeds.',
+      zh: '为什么不直接对角度插值？欧拉角线性插值、nlerp 与 slerp 并排比较，看路径与速度。',
+    },
+  },
+  {
+    name: 'conversions',
+    title: { en: 'Conversions playground', zh: '旋转表示换算' },
+    line: {
+      en: 'Edit Euler angles (24 conventions), a quaternion, a matrix or an axis-angle; the others follow. Copy it as code.',
+      zh: '编辑欧拉角（24 种顺规）、四元数、矩阵或轴角，其余表示随之更新；还可复制为代码。',
+    },
+  },
 ];
