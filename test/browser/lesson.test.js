@@ -2,7 +2,6 @@
 // gyrogl and draw the same picture as on OGL (LESSON.md §4 and §7).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { PNG } from 'pngjs';
 import pixelmatch from 'pixelmatch';
 import { openPage } from './setup/page.js';
 
@@ -16,17 +15,21 @@ async function open(src) {
   return handle;
 }
 
-async function setSliders(page, values) {
-  // Move the lesson's lil-gui sliders as a user would (setValue fires onChange).
-  await page.evaluate(async (values) => {
-    const { gui } = await window.lesson;
+// Moves the lesson's lil-gui sliders as a user would (setValue fires onChange, which
+// renders), then reads the frame back in the same task, before the buffer is presented.
+async function poseAndRead(page, values) {
+  const { width, height, data } = await page.evaluate(async (values) => {
+    const { gui, gl } = await window.lesson;
     for (const c of gui.controllers) if (c.property in values) c.setValue(values[c.property]);
+    const w = gl.drawingBufferWidth;
+    const h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let bin = '';
+    for (let i = 0; i < px.length; i += 0x8000) bin += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
+    return { width: w, height: h, data: btoa(bin) };
   }, values);
-}
-
-async function snapshot(page) {
-  const buf = await page.screenshot({ clip: { x: 0, y: 0, width: 512, height: 512 } });
-  return PNG.sync.read(buf);
+  return { width, height, data: Buffer.from(data, 'base64') };
 }
 
 function diffRatio(a, b) {
@@ -65,10 +68,8 @@ describe.each([
 
   it(`draws the same picture as OGL at ${poses.length} poses`, async () => {
     for (const pose of poses) {
-      await setSliders(ogl.page, pose);
-      await setSliders(ours.page, pose);
-      const a = await snapshot(ogl.page);
-      const b = await snapshot(ours.page);
+      const a = await poseAndRead(ogl.page, pose);
+      const b = await poseAndRead(ours.page, pose);
       expect(nonWhite(a), `OGL drew something at ${JSON.stringify(pose)}`).toBeGreaterThan(0.01);
       expect(diffRatio(a, b), `pose ${JSON.stringify(pose)}`).toBeLessThanOrEqual(0.005);
     }

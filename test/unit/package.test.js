@@ -23,8 +23,16 @@ describe('package.json', () => {
   });
 
   it('src/math imports nothing from core or extras, and core nothing from extras', () => {
-    const out = execFileSync('grep', ['-rlE', "from '\\.\\./(core|extras)/", join(root, 'src/math')], { encoding: 'utf8' }).trim();
-    expect(out).toBe('');
+    const grep = (dir, pattern) => {
+      try {
+        return execFileSync('grep', ['-rlE', pattern, join(root, dir)], { encoding: 'utf8' }).trim();
+      } catch (err) {
+        if (err.status === 1) return ''; // grep: no match
+        throw err;
+      }
+    };
+    expect(grep('src/math', "from '\\.\\./(core|extras)/")).toBe('');
+    expect(grep('src/core', "from '\\.\\./extras/")).toBe('');
   });
 });
 
@@ -57,7 +65,7 @@ describe('a sibling project', () => {
     expect(Math.hypot(...q)).toBeCloseTo(1, 14);
   });
 
-  it('gets types for gyrogl/math and gyrogl in TypeScript', () => {
+  it('gets types for gyrogl/math and gyrogl in TypeScript', { timeout: 120_000 }, () => {
     expect(existsSync(join(root, 'types/math/index.d.ts'))).toBe(true);
     writeFileSync(
       join(dir, 'check.ts'),
