@@ -565,9 +565,11 @@ startDemo({
     const mp = s < 0 ? '-' : '+';
     return [
       `R = R_${ax[0]}(\\alpha)\\,R_${ax[1]}(\\beta)\\,R_${ax[2]}(\\gamma)`,
-      `R(\\alpha+\\delta,\\,90^\\circ,\\,\\gamma${pm}\\delta) = R(\\alpha,\\,90^\\circ,\\,\\gamma),\\quad R(\\alpha+\\delta,\\,-90^\\circ,\\,\\gamma${mp}\\delta) = R(\\alpha,\\,-90^\\circ,\\,\\gamma)`,
+      `R(\\alpha+\\delta,\\,90^\\circ,\\,\\gamma${pm}\\delta) = R(\\alpha,\\,90^\\circ,\\,\\gamma)`,
+      `R(\\alpha+\\delta,\\,-90^\\circ,\\,\\gamma${mp}\\delta) = R(\\alpha,\\,-90^\\circ,\\,\\gamma)`,
       `R(\\alpha,\\,90^\\circ,\\,\\gamma) = ${lockMatrixLatex(state.order)}`,
-      `J = \\begin{bmatrix}\\omega_1 & \\omega_2 & \\omega_3\\end{bmatrix},\\; \\sigma_{\\min}(J) = \\sqrt{1-|\\sin\\beta|},\\; \\mathrm{dof} = \\#\\{\\sigma_i > ${LOCK_SIGMA.toFixed(4)}\\}`,
+      `J = \\begin{bmatrix}\\omega_1 & \\omega_2 & \\omega_3\\end{bmatrix},\\quad \\sigma_{\\min}(J) = \\sqrt{1-|\\sin\\beta|}`,
+      `\\mathrm{dof} = \\operatorname{rank} J = \\#\\{\\,i : \\sigma_i > \\sqrt{1-\\cos 1^\\circ} \\approx ${LOCK_SIGMA.toFixed(4)}\\,\\}`,
       `${GREEK[0]} = ${state.alpha.toFixed(1)}^\\circ,\\; ${GREEK[1]} = ${state.beta.toFixed(1)}^\\circ,\\; ${GREEK[2]} = ${state.gamma.toFixed(1)}^\\circ`,
     ];
   },
