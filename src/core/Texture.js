@@ -139,8 +139,11 @@ export class Texture {
     this.store = { image: null };
     /** The renderer's state cache. */
     this.glState = gl.renderer.state;
-    /** Sampling parameters as last sent to this GL texture (initially the GL defaults). */
-    this.state = {};
+    /**
+     * Sampling parameters as last sent to this GL texture (initially the GL defaults).
+     * @type {{minFilter: number, magFilter: number, wrapS: number, wrapT: number, wrapR: number, anisotropy: number}}
+     */
+    this.state = null;
     this.resetParameterState();
   }
 
