@@ -183,14 +183,14 @@ startDemo({
       ui.axisPoints[1][k] = 2.3 * u;
     }
     ui.axisLine.updateGeometry();
-    updateMatrixEditor(state, ctx);
-    updateSnippets(state, ctx);
-    updateTable(state, ctx);
+    updatePanelParts(state, ctx);
     ctx.demo.q = q;
     ctx.demo.note = note;
   },
 
-  readouts(state) {
+  readouts(state, ctx) {
+    // The language toggle refreshes readouts only; the page-made parts follow it from here.
+    updatePanelParts(state, ctx);
     const q = currentQuat(state);
     const e = GROUPS.euler.map((k) => state[k]);
     const rt = roundTrip(q, e, state.order);
@@ -252,6 +252,12 @@ startDemo({
     ];
   },
 });
+
+function updatePanelParts(state, ctx) {
+  updateMatrixEditor(state, ctx);
+  updateSnippets(state, ctx);
+  updateTable(state, ctx);
+}
 
 function pick(o, keys) {
   const out = {};

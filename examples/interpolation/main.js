@@ -241,16 +241,7 @@ startDemo({
       parts[m].airplane.quaternion.copy(qNow[m]);
       nosePoint(parts[m].marker.position, qNow[m], RADIUS);
     }
-    const lang = ctx.lang;
-    for (const li of ctx.legend.querySelectorAll('.legend-name')) li.textContent = ctx.t(NAMES[li.dataset.method]);
-    ctx.chartCaption.textContent = ctx.t({
-      en: 'angular speed (degrees per unit of t) against t',
-      zh: '角速度（度 / 单位 t）随 t 的变化',
-    });
-    chartCanvas.setAttribute(
-      'aria-label',
-      ctx.t({ en: 'Chart of the angular speed of the three methods against t', zh: '三种方法的角速度随 t 变化的图' }),
-    );
+    panelTexts(ctx);
     drawSpeedChart(chartCanvas, {
       curves,
       t: state.t,
@@ -258,7 +249,7 @@ startDemo({
       methods: METHODS,
       constant: (k.travel / DEG),
       xLabel: 't',
-      yLabel: lang === 'zh' ? '°/t' : '°/t',
+      yLabel: '°/t',
     });
     ctx.demo.info = {
       theta: k.theta / DEG,
@@ -295,7 +286,8 @@ startDemo({
     { id: 'end', label: { en: 't = 1', zh: 't = 1' }, run: (ctx) => ctx.set({ t: 1 }) },
   ],
 
-  readouts(state) {
+  readouts(state, ctx) {
+    panelTexts(ctx);
     const k = keysOf(state);
     const theta = k.theta / DEG;
     const out = [
@@ -314,6 +306,7 @@ startDemo({
       {
         id: 'turned',
         kind: 'vector',
+        wide: true,
         names: ['Euler', 'nlerp', 'slerp'],
         digits: 2,
         label: { en: `turned from key 1 at t = ${fmt(state.t, 2)} (degrees)`, zh: `t = ${fmt(state.t, 2)} 时离关键帧 1 转过的角度（度）` },
@@ -321,11 +314,12 @@ startDemo({
       },
     ];
     for (const m of METHODS) {
-      out.push({ id: `q-${m}`, kind: 'vector', names: ['x', 'y', 'z', 'w'], label: { en: `${NAMES[m].en}: q(t)`, zh: `${NAMES[m].zh}：q(t)` }, value: qNow[m] });
+      out.push({ id: `q-${m}`, kind: 'vector', wide: true, names: ['x', 'y', 'z', 'w'], label: { en: `${NAMES[m].en}: q(t)`, zh: `${NAMES[m].zh}：q(t)` }, value: qNow[m] });
     }
     out.push({
       id: 'keys',
       kind: 'vector',
+      wide: true,
       names: ['x', 'y', 'z', 'w'],
       label: { en: 'key 2 quaternion the quaternion methods head for', zh: '四元数方法所趋向的关键帧 2 四元数' },
       value: k.target,
@@ -345,6 +339,19 @@ startDemo({
     ];
   },
 });
+
+/** Texts of the page-made panel parts; also run from readouts(), which the language toggle calls. */
+function panelTexts(ctx) {
+    for (const li of ctx.legend.querySelectorAll('.legend-name')) li.textContent = ctx.t(NAMES[li.dataset.method]);
+    ctx.chartCaption.textContent = ctx.t({
+      en: 'angular speed (degrees per unit of t) against t',
+      zh: '角速度（度 / 单位 t）随 t 的变化',
+    });
+    chartCanvas.setAttribute(
+      'aria-label',
+      ctx.t({ en: 'Chart of the angular speed of the three methods against t', zh: '三种方法的角速度随 t 变化的图' }),
+    );
+}
 
 function placeLabels(ctx) {
   if (!ctx.camera || !labels.slerp) return;
@@ -381,7 +388,6 @@ function injectStyle() {
 .interp-legend { list-style: none; padding: 0; margin: 0 0 6px; display: flex; flex-wrap: wrap; gap: 4px 14px; }
 .interp-legend li { display: flex; align-items: center; gap: 6px; margin: 0; }
 .interp-legend .swatch { width: 18px; height: 4px; border-radius: 2px; display: inline-block; }
-.readouts [data-readout^="q-"], .readouts [data-readout="keys"], .readouts [data-readout="turned"] { grid-column: 1 / -1; }
 .speed-chart { width: 100%; height: 160px; display: block; border: 1px solid var(--line); border-radius: 6px; background: #fff; }
 `;
 }
