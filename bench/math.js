@@ -313,9 +313,10 @@ function readResult(spec, ctx) {
   return Array.from(ctx.o);
 }
 
-function agree(got, want, quatSign) {
-  const close = (s) => want.every((w, i) => Math.abs(got[i] * (i < 4 ? s : 1) - w) <= 1e-9 * Math.max(1, Math.abs(w)));
-  return close(1) || (quatSign && close(-1));
+/** Largest error of `got` against `want`, relative to max(1, |want|); q and -q are equal rotations. */
+function deviation(got, want, quatSign) {
+  const err = (s) => Math.max(...want.map((w, i) => Math.abs(got[i] * (i < 4 ? s : 1) - w) / Math.max(1, Math.abs(w))));
+  return quatSign ? Math.min(err(1), err(-1)) : err(1);
 }
 
 /** Bytes of used heap growth per operation over `ops` operations (after gc). */
@@ -323,10 +324,10 @@ function allocationPerOp(run) {
   if (typeof globalThis.gc !== 'function') return null;
   // 20 loops = 20,000 operations: one 16-byte number per operation would be 320 KB, far
   // above the few hundred bytes the measurement itself costs. The least of three trials is
-  // taken, so that one-off work (a recompilation, a lazily built cache) is not counted.
+  // taken (of 5), so that one-off work (a recompilation, a lazily built cache) is not counted.
   const reps = 20;
   let least = Infinity;
-  for (let trial = 0; trial < 3; trial++) {
+  for (let trial = 0; trial < 5; trial++) {
     globalThis.gc();
     const h0 = v8.getHeapStatistics().used_heap_size;
     for (let k = 0; k < reps; k++) run();
@@ -346,10 +347,13 @@ export function runMath({ quick = false, log = () => {} } = {}) {
   const warmup = quick ? 200 : 500;
   const data = makeData();
   const rows = [];
+  // Warm the measurement itself (gc, heap statistics) on an empty loop first.
+  allocationPerOp(compile({}, ''));
   for (const op of OPS) {
     const libs = LIBRARIES.filter((l) => op.libs[l]);
     const runs = {};
     const agreement = {};
+    const deviations = {};
     for (const lib of libs) {
       const spec = op.libs[lib];
       const ctx = spec.setup(data);
@@ -357,7 +361,10 @@ export function runMath({ quick = false, log = () => {} } = {}) {
       // Warm up until optimised: `warmup` loops, or 150 ms for the slow ones.
       const until = performance.now() + 150;
       for (let k = 0; k < warmup && performance.now() < until; k++) runs[lib]();
-      agreement[lib] = agree(readResult(spec, ctx), op.check(data), op.quatSign);
+      // gl-matrix stores float32 (about 7 digits); the others float64.
+      const dev = deviation(readResult(spec, ctx), op.check(data), op.quatSign);
+      agreement[lib] = dev <= (lib === 'gl-matrix' ? 1e-5 : 1e-9);
+      deviations[lib] = dev;
     }
     const perRound = Object.fromEntries(libs.map((l) => [l, []]));
     for (let r = 0; r < rounds; r++) {
@@ -379,6 +386,7 @@ export function runMath({ quick = false, log = () => {} } = {}) {
       ns,
       alloc,
       agreement,
+      deviations,
       fastestPeer,
       // speed of gyrogl relative to the fastest peer: > 1 means gyrogl is faster
       speedup: ns[fastestPeer] / ns.gyrogl,
