@@ -286,12 +286,15 @@ function buildPanel(ctx) {
     const input = grid.appendChild(el('input', { type: 'text', inputMode: 'decimal', className: 'conv-cell', spellcheck: false }));
     input.dataset.key = key;
     input.dataset.index = String(i);
-    input.addEventListener('change', () => commitMatrix(ctx));
+    // Only Enter (or the button) applies: a student typing a whole matrix cell by cell must
+    // not have it re-orthonormalised after every cell.
     input.addEventListener('keydown', (e) => {
       if (e.key === 'Enter') commitMatrix(ctx);
     });
     return input;
   });
+  ui.mApply = mSection.appendChild(el('button', { type: 'button', className: 'conv-apply' }));
+  ui.mApply.addEventListener('click', () => commitMatrix(ctx));
   ui.mStatus = mSection.appendChild(el('p', { className: 'conv-status' }));
   ui.mStatus.setAttribute('role', 'status');
 
@@ -338,7 +341,8 @@ function buildPanel(ctx) {
 }
 
 function updateMatrixEditor(state, ctx) {
-  ui.mTitle.textContent = ctx.t({ en: 'Rotation matrix R (edit a cell, then Enter)', zh: '旋转矩阵 R（改动一格后按回车）' });
+  ui.mTitle.textContent = ctx.t({ en: 'Rotation matrix R (edit cells, then Enter)', zh: '旋转矩阵 R（改好后按回车）' });
+  ui.mApply.textContent = ctx.t({ en: 'use this matrix', zh: '使用这个矩阵' });
   ui.mHint.textContent = ctx.t({
     en: 'Rows and columns as in the lesson (column vectors): the columns are where x, y and z end up.',
     zh: '行列与课程一致（列向量）：三列分别是 x、y、z 轴转到的方向。',
@@ -450,6 +454,7 @@ function injectStyle() {
 .conv-cell { font: 13px ui-monospace, 'DejaVu Sans Mono', monospace; text-align: right; width: 100%;
   padding: 3px 4px; border: 1px solid var(--line); border-radius: 4px; }
 .conv-cell[aria-invalid="true"] { border-color: var(--warn); background: #fff1ea; }
+.conv-apply { margin-top: 6px; }
 .conv-status { margin: 4px 0 0; font-size: 13px; color: var(--warn); min-height: 1em; }
 .conv-status:empty { display: none; }
 .conv-buttons { display: flex; flex-wrap: wrap; gap: 6px; }
