@@ -451,10 +451,10 @@ startDemo({
         const u = Math.min(1, anim.t / T);
         const d = SHOW_SWEEP_DEG * Math.sin(2 * Math.PI * u);
         if (anim.phase === 'alpha') {
-          state.alpha = anim.a0 + d;
+          state.alpha = wrap180(anim.a0 + d);
           status({ en: 'now α swings (outer ring): the wing sweeps the orange arc…', zh: '现在摆动 α（外环）：机翼扫过橙色圆弧……' });
         } else {
-          state.gamma = anim.g0 + d;
+          state.gamma = wrap180(anim.g0 + d);
           status({ en: '…and γ swings (inner ring): the same arc, about the same axis!', zh: '……再摆动 γ（内环）：同一段圆弧，绕同一根轴！' });
         }
         if (u >= 1) {
