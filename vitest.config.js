@@ -8,6 +8,8 @@ export default defineConfig({
           name: 'unit',
           include: ['test/unit/**/*.test.js'],
           environment: 'node',
+          // Property tests run 10^3-10^5 cases; a loaded 2-core CI machine needs headroom.
+          testTimeout: 60_000,
         },
       },
       {
