@@ -142,6 +142,26 @@ describe('core: shader errors', () => {
   });
 });
 
+describe('core: Renderer', () => {
+  it('dpr scales the drawing buffer, setSize resizes, the viewport follows; only gl.renderer is added', async () => {
+    const r = await call('sizes');
+    expect(r.first).toEqual([60, 40, '30px', '20px']);
+    expect(r.resized).toEqual([80, 20, '40px', '10px', 40, 10]);
+    expect(r.viewport).toEqual([0, 0, 80, 20]);
+    expect(r.corner).toEqual([255, 255, 0, 255]);
+    expect(r.backReference).toBe(true);
+    expect(r.ownKeys).toEqual(['renderer']);
+    expect(r.errors).toEqual([]);
+  });
+
+  // outsideNotCulled sits at z = 0, between the two opaque ones in depth.
+  it('draws opaque front to back, then transparent back to front, then UI; culls and hides', async () => {
+    const r = await call('renderList');
+    expect(r.order).toEqual(['opaqueNear', 'outsideNotCulled', 'opaqueFar', 'glassFar', 'glassNear', 'ui']);
+    expect(r.errors).toEqual([]);
+  });
+});
+
 describe('core: errors at the boundaries', () => {
   let r;
   beforeAll(async () => {

@@ -509,5 +509,71 @@ function withoutVAO() {
   return result;
 }
 
-window.core = { uniformTypes, inPlaceChanges, stateCache, brokenShader, failedRecompile, missingUniform, inputErrors, removal, contextRestore, withoutVAO };
+/** dpr and setSize; what the renderer adds to the context. */
+function sizes() {
+  const canvas = document.createElement('canvas');
+  document.body.appendChild(canvas);
+  const renderer = new Renderer({ canvas, width: 30, height: 20, dpr: 2 });
+  const gl = renderer.gl;
+  const out = { first: [canvas.width, canvas.height, canvas.style.width, canvas.style.height] };
+  renderer.setSize(40, 10);
+  out.resized = [canvas.width, canvas.height, canvas.style.width, canvas.style.height, renderer.width, renderer.height];
+  gl.clearColor(0, 0, 0, 1);
+  const scene = new Transform();
+  const program = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT, uniforms: { uColor: { value: [1, 1, 0] } } });
+  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
+  renderer.render({ scene });
+  const corner = new Uint8Array(4);
+  gl.readPixels(79, 19, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, corner);
+  out.corner = Array.from(corner);
+  out.viewport = Array.from(gl.getParameter(gl.VIEWPORT));
+  out.backReference = gl.renderer === renderer;
+  out.ownKeys = Object.keys(gl);
+  out.errors = errors(gl);
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  canvas.remove();
+  return out;
+}
+
+/** Visibility, frustum culling and the draw order of opaque, transparent and UI meshes. */
+function renderList() {
+  const ctx = setup();
+  const { gl, renderer, scene } = ctx;
+  const camera = new Camera(gl, { fov: 45 });
+  camera.position.set(0, 0, 10);
+  camera.lookAt([0, 0, 0]);
+  const geometry = new Geometry(gl, { position: { size: 3, data: new Float32Array([-0.5, -0.5, 0, 0.5, -0.5, 0, 0, 0.5, 0]) } });
+  const vertex = 'attribute vec3 position; uniform mat4 modelViewMatrix; uniform mat4 projectionMatrix; void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }';
+  const opaque = new Program(gl, { vertex, fragment: 'precision highp float; void main() { gl_FragColor = vec4(1.0); }' });
+  const glass = new Program(gl, { vertex, fragment: 'precision highp float; void main() { gl_FragColor = vec4(0.5); }', transparent: true });
+  const ui = new Program(gl, { vertex, fragment: 'precision highp float; void main() { gl_FragColor = vec4(0.2); }', transparent: true, depthTest: false });
+  const order = [];
+  const make = (name, program, z, x = 0) => {
+    const m = new Mesh(gl, { geometry, program });
+    m.position.set(x, 0, z);
+    m.onBeforeRender(() => order.push(name));
+    m.setParent(scene);
+    return m;
+  };
+  make('ui', ui, 0);
+  make('glassNear', glass, 2);
+  make('glassFar', glass, -2);
+  make('opaqueFar', opaque, -3);
+  make('opaqueNear', opaque, 3);
+  make('outside', opaque, 0, 100);
+  const kept = make('outsideNotCulled', opaque, 0, -100);
+  kept.frustumCulled = false;
+  const hidden = new Transform();
+  hidden.visible = false;
+  hidden.setParent(scene);
+  const child = new Mesh(gl, { geometry, program: opaque });
+  child.onBeforeRender(() => order.push('hiddenChild'));
+  child.setParent(hidden);
+  renderer.render({ scene, camera });
+  const result = { order, errors: errors(gl) };
+  dispose(ctx);
+  return result;
+}
+
+window.core = { sizes, renderList, uniformTypes, inPlaceChanges, stateCache, brokenShader, failedRecompile, missingUniform, inputErrors, removal, contextRestore, withoutVAO };
 window.coreReady = true;
