@@ -93,7 +93,9 @@ startDemo({
     gamma: { type: 'number', min: -180, max: 180, step: 1, default: 0, label: angleLabel(2) },
     order: { type: 'select', options: ORDERS, default: 'YXZ', label: { en: 'convention', zh: '顺规' } },
   },
-  view: { position: [0, 0, 10], fov: 35 },
+  // The lesson's camera looks straight down -z from (0, 0, 10); a little above and to the
+  // side shows all three turns at once. Drag to orbit back to the lesson's view.
+  view: { position: [3.2, 2.4, 8.6], fov: 35 },
 
   async init(ctx) {
     const mesh = await loadAirplane(ctx.gl);
@@ -123,7 +125,7 @@ startDemo({
     const { intrinsic, proper } = describeOrder(state.order);
     return [
       { id: 'matrix', kind: 'matrix', size: 3, label: { en: 'rotation matrix R (3 decimals)', zh: '旋转矩阵 R（保留 3 位小数）' }, value: upper3x3(mesh.worldMatrix) },
-      { id: 'quaternion', kind: 'vector', names: ['x', 'y', 'z', 'w'], className: 'readout-wide', label: { en: 'quaternion (x, y, z, w)', zh: '四元数 (x, y, z, w)' }, value: mesh.quaternion },
+      { id: 'quaternion', kind: 'vector', names: ['x', 'y', 'z', 'w'], wide: true, label: { en: 'quaternion (x, y, z, w)', zh: '四元数 (x, y, z, w)' }, value: mesh.quaternion },
       {
         id: 'kind',
         kind: 'text',
@@ -148,8 +150,9 @@ startDemo({
   formula(state) {
     const { product } = describeOrder(state.order);
     return [
-      `R = ${product} = ${matrixToLatex(symbolicFor(state.order))}`,
-      `c_1 = \\cos\\alpha,\\; s_1 = \\sin\\alpha,\\; c_2 = \\cos\\beta,\\; s_2 = \\sin\\beta,\\; c_3 = \\cos\\gamma,\\; s_3 = \\sin\\gamma`,
+      `R = ${product}`,
+      `R = ${matrixToLatex(symbolicFor(state.order))}`,
+      `c_i = \\cos\\theta_i,\\; s_i = \\sin\\theta_i,\\quad (\\theta_1, \\theta_2, \\theta_3) = (\\alpha, \\beta, \\gamma)`,
     ];
   },
 });
