@@ -32,6 +32,7 @@ export class Transform {
   #onQuaternionChange = () => this.#rotation.fromQuaternion(this.#quaternion, undefined, true);
   #onRotationChange = () => this.#quaternion.fromEuler(this.#rotation, true);
 
+  /** A root node at the origin, with identity rotation and unit scale. */
   constructor() {
     /** The parent node, or null for a root. @type {Transform | null} */
     this.parent = null;

@@ -162,6 +162,18 @@ describe('core: Renderer', () => {
   });
 });
 
+describe('core: Geometry instancing', () => {
+  it.each([2, 1])('an instanced attribute draws one triangle per instance; setInstancedCount limits (WebGL %i)', async (webgl) => {
+    const r = await call('instancing', webgl);
+    const G = [0, 255, 0, 255];
+    const K = [0, 0, 0, 255];
+    expect(r.isInstanced).toBe(true);
+    expect(r.both).toEqual([G, G, K]);
+    expect(r.one).toEqual([G, K]);
+    expect(r.errors).toEqual([]);
+  });
+});
+
 describe('core: errors at the boundaries', () => {
   let r;
   beforeAll(async () => {

@@ -575,5 +575,34 @@ function renderList() {
   return result;
 }
 
-window.core = { sizes, renderList, uniformTypes, inPlaceChanges, stateCache, brokenShader, failedRecompile, missingUniform, inputErrors, removal, contextRestore, withoutVAO };
+/** An instanced attribute: one triangle drawn twice, offset per instance; draw range. */
+function instancing(webgl) {
+  const ctx = setup({ webgl });
+  const { gl, renderer, scene } = ctx;
+  const geometry = new Geometry(gl, {
+    position: { size: 2, data: new Float32Array([-0.4, -0.4, 0.4, -0.4, 0, 0.4]) },
+    offset: { size: 2, instanced: 1, data: new Float32Array([-0.5, 0, 0.5, 0]) },
+  });
+  const program = new Program(gl, {
+    vertex: 'attribute vec2 position; attribute vec2 offset; void main() { gl_Position = vec4(position + offset, 0.0, 1.0); }',
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: [0, 1, 0] } },
+  });
+  new Mesh(gl, { geometry, program }).setParent(scene);
+  const px = (x, y) => {
+    const p = new Uint8Array(4);
+    gl.readPixels(x, y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
+    return Array.from(p);
+  };
+  renderer.render({ scene });
+  const both = [px(SIZE / 4, SIZE / 2 - 2), px((3 * SIZE) / 4, SIZE / 2 - 2), px(SIZE / 2, SIZE / 2 - 2)];
+  geometry.setInstancedCount(1);
+  renderer.render({ scene });
+  const one = [px(SIZE / 4, SIZE / 2 - 2), px((3 * SIZE) / 4, SIZE / 2 - 2)];
+  const result = { isInstanced: geometry.isInstanced, both, one, errors: errors(gl) };
+  dispose(ctx);
+  return result;
+}
+
+window.core = { instancing, sizes, renderList, uniformTypes, inPlaceChanges, stateCache, brokenShader, failedRecompile, missingUniform, inputErrors, removal, contextRestore, withoutVAO };
 window.coreReady = true;
