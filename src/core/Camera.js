@@ -113,7 +113,14 @@ export class Camera extends Transform {
     this.bottom = bottom;
     this.top = top;
     this.zoom = zoom;
-    this.projectionMatrix.fromOrthogonal({ left: left / zoom, right: right / zoom, bottom: bottom / zoom, top: top / zoom, near, far });
+    this.projectionMatrix.fromOrthogonal({
+      left: left / zoom,
+      right: right / zoom,
+      bottom: bottom / zoom,
+      top: top / zoom,
+      near,
+      far,
+    });
     this.type = 'orthographic';
     return this;
   }

@@ -57,7 +57,9 @@ export class Geometry {
    */
   constructor(gl, attributes = {}) {
     if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error('gyrogl Geometry: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+      throw new Error(
+        'gyrogl Geometry: the first argument must be the WebGL context of a Renderer (renderer.gl)',
+      );
     }
     /** @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
@@ -92,15 +94,21 @@ export class Geometry {
    */
   addAttribute(key, attr) {
     const gl = this.gl;
-    if (!attr || typeof attr !== 'object') throw new Error(`gyrogl Geometry: attribute '${key}' must be an object like {size, data}`);
+    if (!attr || typeof attr !== 'object')
+      throw new Error(`gyrogl Geometry: attribute '${key}' must be an object like {size, data}`);
     const old = this.attributes[key];
     if (old && old !== attr && old.buffer && old.buffer !== attr.buffer) gl.deleteBuffer(old.buffer);
     const a = /** @type {Attribute} */ (attr);
     this.attributes[key] = a;
 
-    if (a.data === undefined && !a.buffer) throw new Error(`gyrogl Geometry: attribute '${key}' has no data (expected a typed array such as Float32Array)`);
+    if (a.data === undefined && !a.buffer)
+      throw new Error(
+        `gyrogl Geometry: attribute '${key}' has no data (expected a typed array such as Float32Array)`,
+      );
     if (a.data !== undefined && !ArrayBuffer.isView(a.data)) {
-      throw new Error(`gyrogl Geometry: attribute '${key}' data must be a typed array such as Float32Array (got ${Array.isArray(a.data) ? 'an Array' : typeof a.data})`);
+      throw new Error(
+        `gyrogl Geometry: attribute '${key}' data must be a typed array such as Float32Array (got ${Array.isArray(a.data) ? 'an Array' : typeof a.data})`,
+      );
     }
     a.id = ATTR_ID++;
     a.size = a.size || 1;
@@ -110,9 +118,12 @@ export class Geometry {
     a.stride = a.stride || 0;
     a.offset = a.offset || 0;
     if (!a.count) {
-      if (!a.data) throw new Error(`gyrogl Geometry: attribute '${key}' has a buffer but neither data nor count`);
+      if (!a.data)
+        throw new Error(`gyrogl Geometry: attribute '${key}' has a buffer but neither data nor count`);
       if (!a.stride && a.data.length % a.size !== 0) {
-        throw new Error(`gyrogl Geometry: attribute '${key}' has ${a.data.length} values, not a multiple of its size ${a.size}`);
+        throw new Error(
+          `gyrogl Geometry: attribute '${key}' has ${a.data.length} values, not a multiple of its size ${a.size}`,
+        );
       }
       a.count = a.stride ? a.data.byteLength / a.stride : a.data.length / a.size;
     }
@@ -128,7 +139,9 @@ export class Geometry {
       this.isInstanced = true;
       const n = a.count * a.divisor;
       if (this.instancedCount && this.instancedCount !== n) {
-        console.warn(`gyrogl Geometry: instanced attribute '${key}' covers ${n} instances, others ${this.instancedCount}; drawing the smaller number`);
+        console.warn(
+          `gyrogl Geometry: instanced attribute '${key}' covers ${n} instances, others ${this.instancedCount}; drawing the smaller number`,
+        );
         this.instancedCount = Math.min(this.instancedCount, n);
       } else {
         this.instancedCount = n;
@@ -214,19 +227,29 @@ export class Geometry {
     program.attributeLocations.forEach((location, { name, type }) => {
       const attr = this.attributes[name];
       if (!attr) {
-        warnOnce(`gyrogl Geometry: the program's active attribute '${name}' is not supplied by geometry ${this.id}`);
+        warnOnce(
+          `gyrogl Geometry: the program's active attribute '${name}' is not supplied by geometry ${this.id}`,
+        );
         return;
       }
       gl.bindBuffer(attr.target, attr.buffer);
       this.glState.boundBuffer = attr.buffer;
 
-      const columns = type === gl.FLOAT_MAT2 ? 2 : type === gl.FLOAT_MAT3 ? 3 : type === gl.FLOAT_MAT4 ? 4 : 1;
+      const columns =
+        type === gl.FLOAT_MAT2 ? 2 : type === gl.FLOAT_MAT3 ? 3 : type === gl.FLOAT_MAT4 ? 4 : 1;
       const size = attr.size / columns;
       // Matrix columns of float data interleave in the buffer.
       const stride = columns === 1 ? 0 : columns * columns * 4;
       const offset = columns === 1 ? 0 : columns * 4;
       for (let i = 0; i < columns; i++) {
-        gl.vertexAttribPointer(location + i, size, attr.type, attr.normalized, attr.stride + stride, attr.offset + i * offset);
+        gl.vertexAttribPointer(
+          location + i,
+          size,
+          attr.type,
+          attr.normalized,
+          attr.stride + stride,
+          attr.offset + i * offset,
+        );
         gl.enableVertexAttribArray(location + i);
         // Set even when 0: a divisor left over from an instanced draw would break this one.
         if (r.vertexAttribDivisor) r.vertexAttribDivisor(location + i, attr.divisor);
@@ -266,12 +289,23 @@ export class Geometry {
     const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
     if (this.isInstanced) {
       if (index) {
-        r.drawElementsInstanced(mode, this.drawRange.count, index.type, index.offset + this.drawRange.start * bytesPerIndex(gl, index), this.instancedCount);
+        r.drawElementsInstanced(
+          mode,
+          this.drawRange.count,
+          index.type,
+          index.offset + this.drawRange.start * bytesPerIndex(gl, index),
+          this.instancedCount,
+        );
       } else {
         r.drawArraysInstanced(mode, this.drawRange.start, this.drawRange.count, this.instancedCount);
       }
     } else if (index) {
-      g2.drawElements(mode, this.drawRange.count, index.type, index.offset + this.drawRange.start * bytesPerIndex(gl, index));
+      g2.drawElements(
+        mode,
+        this.drawRange.count,
+        index.type,
+        index.offset + this.drawRange.start * bytesPerIndex(gl, index),
+      );
     } else {
       g2.drawArrays(mode, this.drawRange.start, this.drawRange.count);
     }
@@ -298,7 +332,13 @@ export class Geometry {
     const data = attr.data;
     const step = attr.size || 3;
     if (!this.bounds) {
-      this.bounds = { min: new Vec3(), max: new Vec3(), center: new Vec3(), scale: new Vec3(), radius: Infinity };
+      this.bounds = {
+        min: new Vec3(),
+        max: new Vec3(),
+        center: new Vec3(),
+        scale: new Vec3(),
+        radius: Infinity,
+      };
     }
     let minX = Infinity;
     let minY = Infinity;
@@ -409,7 +449,9 @@ function glType(gl, data, key) {
   if (data instanceof Int16Array) return gl.SHORT;
   if (data instanceof Int8Array) return gl.BYTE;
   if (data instanceof Int32Array) return gl.INT;
-  throw new Error(`gyrogl Geometry: attribute '${key}' data is a ${data.constructor.name}, which WebGL cannot read (use Float32Array, Uint16Array, Uint32Array, ...)`);
+  throw new Error(
+    `gyrogl Geometry: attribute '${key}' data is a ${data.constructor.name}, which WebGL cannot read (use Float32Array, Uint16Array, Uint32Array, ...)`,
+  );
 }
 
 /**

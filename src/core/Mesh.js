@@ -41,13 +41,26 @@ export class Mesh extends Transform {
    * @param {MeshOptions} options
    * @throws {Error} when gl is not a Renderer's context, or geometry / program is missing
    */
-  constructor(gl, { geometry, program, mode = gl && gl.TRIANGLES, frustumCulled = true, renderOrder = 0 } = /** @type {MeshOptions} */ ({})) {
+  constructor(
+    gl,
+    {
+      geometry,
+      program,
+      mode = gl && gl.TRIANGLES,
+      frustumCulled = true,
+      renderOrder = 0,
+    } = /** @type {MeshOptions} */ ({}),
+  ) {
     super();
     if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error('gyrogl Mesh: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+      throw new Error(
+        'gyrogl Mesh: the first argument must be the WebGL context of a Renderer (renderer.gl)',
+      );
     }
-    if (!geometry || typeof geometry.draw !== 'function') throw new Error('gyrogl Mesh: option \'geometry\' must be a Geometry');
-    if (!program || typeof program.use !== 'function') throw new Error('gyrogl Mesh: option \'program\' must be a Program');
+    if (!geometry || typeof geometry.draw !== 'function')
+      throw new Error("gyrogl Mesh: option 'geometry' must be a Geometry");
+    if (!program || typeof program.use !== 'function')
+      throw new Error("gyrogl Mesh: option 'program' must be a Program");
     /** @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Unique id. */
@@ -133,4 +146,11 @@ export class Mesh extends Transform {
   }
 }
 
-const MATRIX_UNIFORMS = ['modelMatrix', 'viewMatrix', 'modelViewMatrix', 'normalMatrix', 'projectionMatrix', 'cameraPosition'];
+const MATRIX_UNIFORMS = [
+  'modelMatrix',
+  'viewMatrix',
+  'modelViewMatrix',
+  'normalMatrix',
+  'projectionMatrix',
+  'cameraPosition',
+];

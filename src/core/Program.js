@@ -132,7 +132,9 @@ export class Program {
     } = /** @type {ProgramOptions} */ ({}),
   ) {
     if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error('gyrogl Program: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+      throw new Error(
+        'gyrogl Program: the first argument must be the WebGL context of a Renderer (renderer.gl)',
+      );
     }
     /** @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
@@ -205,7 +207,9 @@ export class Program {
       ['fragment', fragment],
     ])) {
       if (typeof src !== 'string' || src.trim() === '') {
-        throw new Error(`gyrogl Program: option '${field}' must be a non-empty GLSL source string (got ${describe(src)})`);
+        throw new Error(
+          `gyrogl Program: option '${field}' must be a non-empty GLSL source string (got ${describe(src)})`,
+        );
       }
     }
 
@@ -356,7 +360,12 @@ export class Program {
     r.setDepthMask(this.depthWrite);
     r.setDepthFunc(this.depthFunc);
     if (this.blendFunc.src) {
-      r.setBlendFunc(this.blendFunc.src, this.blendFunc.dst, this.blendFunc.srcAlpha, this.blendFunc.dstAlpha);
+      r.setBlendFunc(
+        this.blendFunc.src,
+        this.blendFunc.dst,
+        this.blendFunc.srcAlpha,
+        this.blendFunc.dstAlpha,
+      );
       r.setBlendEquation(this.blendEquation.modeRGB, this.blendEquation.modeAlpha);
     }
 
@@ -406,7 +415,10 @@ export class Program {
       }
       if (active.kind === 's' && value.length && value[0] && value[0].texture) {
         // An array of samplers takes consecutive units.
-        const units = active.scratch && active.scratch.length === value.length ? active.scratch : new Int32Array(value.length);
+        const units =
+          active.scratch && active.scratch.length === value.length
+            ? active.scratch
+            : new Int32Array(value.length);
         for (let t = 0; t < value.length; t++) {
           textureUnit++;
           value[t].update(textureUnit);
@@ -588,7 +600,9 @@ function compileShader(gl, type, source, stage) {
   const line = failingLine(log);
   const excerpt = numberedSource(source, line);
   const where = line ? ` at line ${line}` : '';
-  const err = new Error(`gyrogl Program: ${stage} shader failed to compile${where}:\n${log || '(no info log)'}\n${excerpt}`);
+  const err = new Error(
+    `gyrogl Program: ${stage} shader failed to compile${where}:\n${log || '(no info log)'}\n${excerpt}`,
+  );
   Object.assign(err, { stage, log, source: excerpt, line });
   throw err;
 }
@@ -637,7 +651,12 @@ function flatten(active, value) {
   const n = value.length * per;
   let out = active.scratch;
   if (!out || out.length !== n) {
-    out = active.scratch = active.kind === 'f' ? new Float32Array(n) : active.kind === 'u' ? new Uint32Array(n) : new Int32Array(n);
+    out = active.scratch =
+      active.kind === 'f'
+        ? new Float32Array(n)
+        : active.kind === 'u'
+          ? new Uint32Array(n)
+          : new Int32Array(n);
   }
   for (let i = 0; i < value.length; i++) {
     const item = value[i];

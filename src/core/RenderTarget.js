@@ -60,7 +60,9 @@ export class RenderTarget {
     } = {},
   ) {
     if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error('gyrogl RenderTarget: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+      throw new Error(
+        'gyrogl RenderTarget: the first argument must be the WebGL context of a Renderer (renderer.gl)',
+      );
     }
     const r = gl.renderer;
     const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
@@ -125,13 +127,23 @@ export class RenderTarget {
         minFilter: gl.NEAREST,
         magFilter: gl.NEAREST,
         format: stencil ? gl.DEPTH_STENCIL : gl.DEPTH_COMPONENT,
-        internalFormat: r.isWebgl2 ? (stencil ? g2.DEPTH24_STENCIL8 : gl.DEPTH_COMPONENT16) : gl.DEPTH_COMPONENT,
+        internalFormat: r.isWebgl2
+          ? stencil
+            ? g2.DEPTH24_STENCIL8
+            : gl.DEPTH_COMPONENT16
+          : gl.DEPTH_COMPONENT,
         type: stencil ? g2.UNSIGNED_INT_24_8 : gl.UNSIGNED_INT,
         flipY: false,
         generateMipmaps: false,
       });
       this.depthTexture.update();
-      gl.framebufferTexture2D(target, stencil ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.depthTexture.texture, 0);
+      gl.framebufferTexture2D(
+        target,
+        stencil ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT,
+        gl.TEXTURE_2D,
+        this.depthTexture.texture,
+        0,
+      );
     } else if (depth && !stencil) {
       this.depthBuffer = this.attachRenderbuffer(gl.DEPTH_COMPONENT16, gl.DEPTH_ATTACHMENT);
     } else if (stencil && !depth) {
@@ -143,7 +155,9 @@ export class RenderTarget {
     const status = gl.checkFramebufferStatus(target);
     r.bindFramebuffer({ target });
     if (status !== gl.FRAMEBUFFER_COMPLETE) {
-      throw new Error(`gyrogl RenderTarget: framebuffer incomplete (status 0x${status.toString(16)}) for ${width}×${height}`);
+      throw new Error(
+        `gyrogl RenderTarget: framebuffer incomplete (status 0x${status.toString(16)}) for ${width}×${height}`,
+      );
     }
   }
 
@@ -186,7 +200,13 @@ export class RenderTarget {
       this.depthTexture.height = height;
       this.depthTexture.needsUpdate = true;
       this.depthTexture.update();
-      gl.framebufferTexture2D(this.target, this.stencil ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.depthTexture.texture, 0);
+      gl.framebufferTexture2D(
+        this.target,
+        this.stencil ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT,
+        gl.TEXTURE_2D,
+        this.depthTexture.texture,
+        0,
+      );
     }
     for (const [rb, storage] of /** @type {[WebGLRenderbuffer | undefined, number][]} */ ([
       [this.depthBuffer, gl.DEPTH_COMPONENT16],
@@ -208,7 +228,8 @@ export class RenderTarget {
     if (gl.renderer.state.framebuffer === this.buffer) gl.renderer.bindFramebuffer({ target: this.target });
     for (const tex of this.textures) tex.remove();
     if (this.depthTexture) this.depthTexture.remove();
-    for (const rb of [this.depthBuffer, this.stencilBuffer, this.depthStencilBuffer]) if (rb) gl.deleteRenderbuffer(rb);
+    for (const rb of [this.depthBuffer, this.stencilBuffer, this.depthStencilBuffer])
+      if (rb) gl.deleteRenderbuffer(rb);
     gl.deleteFramebuffer(this.buffer);
   }
 }

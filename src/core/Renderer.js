@@ -94,7 +94,15 @@ export class Renderer {
     webgl = 2,
   } = {}) {
     /** @type {WebGLContextAttributes} */
-    const attributes = { alpha, depth, stencil, antialias, premultipliedAlpha, preserveDrawingBuffer, powerPreference };
+    const attributes = {
+      alpha,
+      depth,
+      stencil,
+      antialias,
+      premultipliedAlpha,
+      preserveDrawingBuffer,
+      powerPreference,
+    };
     /** Device pixel ratio. */
     this.dpr = dpr;
     /** Whether the context has an alpha channel. */
@@ -173,17 +181,41 @@ export class Renderer {
     }
 
     /** Native (WebGL 2) or ANGLE_instanced_arrays version, or null. @type {Function | null} */
-    this.vertexAttribDivisor = this.getExtension('ANGLE_instanced_arrays', 'vertexAttribDivisor', 'vertexAttribDivisorANGLE');
+    this.vertexAttribDivisor = this.getExtension(
+      'ANGLE_instanced_arrays',
+      'vertexAttribDivisor',
+      'vertexAttribDivisorANGLE',
+    );
     /** @type {Function | null} */
-    this.drawArraysInstanced = this.getExtension('ANGLE_instanced_arrays', 'drawArraysInstanced', 'drawArraysInstancedANGLE');
+    this.drawArraysInstanced = this.getExtension(
+      'ANGLE_instanced_arrays',
+      'drawArraysInstanced',
+      'drawArraysInstancedANGLE',
+    );
     /** @type {Function | null} */
-    this.drawElementsInstanced = this.getExtension('ANGLE_instanced_arrays', 'drawElementsInstanced', 'drawElementsInstancedANGLE');
+    this.drawElementsInstanced = this.getExtension(
+      'ANGLE_instanced_arrays',
+      'drawElementsInstanced',
+      'drawElementsInstancedANGLE',
+    );
     /** Native (WebGL 2) or OES_vertex_array_object version, or null (then attributes are bound on every draw). @type {Function | null} */
-    this.createVertexArray = this.getExtension('OES_vertex_array_object', 'createVertexArray', 'createVertexArrayOES');
+    this.createVertexArray = this.getExtension(
+      'OES_vertex_array_object',
+      'createVertexArray',
+      'createVertexArrayOES',
+    );
     /** @type {Function | null} */
-    this.bindVertexArray = this.getExtension('OES_vertex_array_object', 'bindVertexArray', 'bindVertexArrayOES');
+    this.bindVertexArray = this.getExtension(
+      'OES_vertex_array_object',
+      'bindVertexArray',
+      'bindVertexArrayOES',
+    );
     /** @type {Function | null} */
-    this.deleteVertexArray = this.getExtension('OES_vertex_array_object', 'deleteVertexArray', 'deleteVertexArrayOES');
+    this.deleteVertexArray = this.getExtension(
+      'OES_vertex_array_object',
+      'deleteVertexArray',
+      'deleteVertexArrayOES',
+    );
     /** @type {Function | null} */
     this.drawBuffers = this.getExtension('WEBGL_draw_buffers', 'drawBuffers', 'drawBuffersWEBGL');
 
@@ -427,7 +459,8 @@ export class Renderer {
     depthFail = depthFail || gl.KEEP;
     depthPass = depthPass || gl.KEEP;
     const s = this.state;
-    if (s.stencilFail === stencilFail && s.stencilDepthFail === depthFail && s.stencilDepthPass === depthPass) return;
+    if (s.stencilFail === stencilFail && s.stencilDepthFail === depthFail && s.stencilDepthPass === depthPass)
+      return;
     s.stencilFail = stencilFail;
     s.stencilDepthFail = depthFail;
     s.stencilDepthPass = depthPass;
@@ -580,7 +613,11 @@ export class Renderer {
       // gl.clear obeys the write masks, so make sure they let the clear through.
       if (clearDepth) this.setDepthMask(true);
       if (clearStencil) this.setStencilMask(0xff);
-      gl.clear((this.color ? gl.COLOR_BUFFER_BIT : 0) | (clearDepth ? gl.DEPTH_BUFFER_BIT : 0) | (clearStencil ? gl.STENCIL_BUFFER_BIT : 0));
+      gl.clear(
+        (this.color ? gl.COLOR_BUFFER_BIT : 0) |
+          (clearDepth ? gl.DEPTH_BUFFER_BIT : 0) |
+          (clearStencil ? gl.STENCIL_BUFFER_BIT : 0),
+      );
     }
 
     if (update) scene.updateMatrixWorld();

@@ -85,7 +85,9 @@ export class Texture {
     } = {},
   ) {
     if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error('gyrogl Texture: the first argument must be the WebGL context of a Renderer (renderer.gl)');
+      throw new Error(
+        'gyrogl Texture: the first argument must be the WebGL context of a Renderer (renderer.gl)',
+      );
     }
     /** @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
@@ -189,7 +191,12 @@ export class Texture {
 
     const image = /** @type {any} */ (this.image);
     // An <img> still loading has no pixels: keep what is there and try again next time.
-    if (image && typeof HTMLImageElement !== 'undefined' && image instanceof HTMLImageElement && !(image.complete && image.naturalWidth)) {
+    if (
+      image &&
+      typeof HTMLImageElement !== 'undefined' &&
+      image instanceof HTMLImageElement &&
+      !(image.complete && image.naturalWidth)
+    ) {
       if (!this.store.image && !this.uploadedPlaceholder) this.uploadPlaceholder();
       return;
     }
@@ -203,10 +210,16 @@ export class Texture {
         this.height = h;
       }
       if (ArrayBuffer.isView(image) && !(this.width && this.height)) {
-        throw new Error(`gyrogl Texture: texture ${this.id} has a typed-array image but no width/height options`);
+        throw new Error(
+          `gyrogl Texture: texture ${this.id} has a typed-array image but no width/height options`,
+        );
       }
       // WebGL 1 samples a non-power-of-two texture only without mipmaps and with clamping.
-      if (!r.isWebgl2 && this.target === gl.TEXTURE_2D && !(isPowerOf2(this.width) && isPowerOf2(this.height))) {
+      if (
+        !r.isWebgl2 &&
+        this.target === gl.TEXTURE_2D &&
+        !(isPowerOf2(this.width) && isPowerOf2(this.height))
+      ) {
         if (this.generateMipmaps || this.wrapS !== gl.CLAMP_TO_EDGE || this.wrapT !== gl.CLAMP_TO_EDGE) {
           this.generateMipmaps = false;
           this.wrapS = this.wrapT = gl.CLAMP_TO_EDGE;
@@ -223,14 +236,46 @@ export class Texture {
       if (this.generateMipmaps) gl.generateMipmap(this.target);
       if (this.onUpdate) this.onUpdate();
     } else if (this.target === gl.TEXTURE_CUBE_MAP) {
-      for (let i = 0; i < 6; i++) gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + i, 0, gl.RGBA, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, EMPTY_PIXEL);
+      for (let i = 0; i < 6; i++)
+        gl.texImage2D(
+          gl.TEXTURE_CUBE_MAP_POSITIVE_X + i,
+          0,
+          gl.RGBA,
+          1,
+          1,
+          0,
+          gl.RGBA,
+          gl.UNSIGNED_BYTE,
+          EMPTY_PIXEL,
+        );
     } else if (this.width) {
       // Storage without contents, e.g. for a RenderTarget.
       const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
       if (this.target === gl.TEXTURE_2D) {
-        g2.texImage2D(this.target, this.level, this.internalFormat, this.width, this.height, 0, this.format, this.type, null);
+        g2.texImage2D(
+          this.target,
+          this.level,
+          this.internalFormat,
+          this.width,
+          this.height,
+          0,
+          this.format,
+          this.type,
+          null,
+        );
       } else {
-        g2.texImage3D(this.target, this.level, this.internalFormat, this.width, this.height, this.length, 0, this.format, this.type, null);
+        g2.texImage3D(
+          this.target,
+          this.level,
+          this.internalFormat,
+          this.width,
+          this.height,
+          this.length,
+          0,
+          this.format,
+          this.type,
+          null,
+        );
       }
     } else {
       this.uploadPlaceholder();
@@ -289,7 +334,11 @@ export class Texture {
     }
     // TEXTURE_WRAP_R does not exist in WebGL 1.
     if (gl.renderer.isWebgl2 && this.wrapR !== s.wrapR) {
-      gl.texParameteri(t, /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl)).TEXTURE_WRAP_R, this.wrapR);
+      gl.texParameteri(
+        t,
+        /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl)).TEXTURE_WRAP_R,
+        this.wrapR,
+      );
       s.wrapR = this.wrapR;
     }
     if (this.anisotropy && this.anisotropy !== s.anisotropy) {
@@ -308,22 +357,69 @@ export class Texture {
     const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
     if (this.target === gl.TEXTURE_CUBE_MAP) {
       for (let i = 0; i < 6; i++) {
-        gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + i, this.level, this.internalFormat, this.format, this.type, image[i]);
+        gl.texImage2D(
+          gl.TEXTURE_CUBE_MAP_POSITIVE_X + i,
+          this.level,
+          this.internalFormat,
+          this.format,
+          this.type,
+          image[i],
+        );
       }
     } else if (ArrayBuffer.isView(image)) {
       if (this.target === gl.TEXTURE_2D) {
-        g2.texImage2D(this.target, this.level, this.internalFormat, this.width, this.height, 0, this.format, this.type, image);
+        g2.texImage2D(
+          this.target,
+          this.level,
+          this.internalFormat,
+          this.width,
+          this.height,
+          0,
+          this.format,
+          this.type,
+          image,
+        );
       } else {
-        g2.texImage3D(this.target, this.level, this.internalFormat, this.width, this.height, this.length, 0, this.format, this.type, image);
+        g2.texImage3D(
+          this.target,
+          this.level,
+          this.internalFormat,
+          this.width,
+          this.height,
+          this.length,
+          0,
+          this.format,
+          this.type,
+          image,
+        );
       }
     } else if (image.isCompressedTexture) {
       for (let level = 0; level < image.length; level++) {
-        gl.compressedTexImage2D(this.target, level, this.internalFormat, image[level].width, image[level].height, 0, image[level].data);
+        gl.compressedTexImage2D(
+          this.target,
+          level,
+          this.internalFormat,
+          image[level].width,
+          image[level].height,
+          0,
+          image[level].data,
+        );
       }
     } else if (this.target === gl.TEXTURE_2D) {
       g2.texImage2D(this.target, this.level, this.internalFormat, this.format, this.type, image);
     } else {
-      g2.texImage3D(this.target, this.level, this.internalFormat, this.width, this.height, this.length, 0, this.format, this.type, image);
+      g2.texImage3D(
+        this.target,
+        this.level,
+        this.internalFormat,
+        this.width,
+        this.height,
+        this.length,
+        0,
+        this.format,
+        this.type,
+        image,
+      );
     }
   }
 

@@ -71,7 +71,9 @@ export class Transform {
 
   set quaternion(q) {
     if (!q || q.length !== 4 || typeof q.fromEuler !== 'function') {
-      throw new TypeError(`gyrogl Transform: quaternion must be a Quat (got ${describe(q)}); to copy numbers in, use transform.quaternion.set(x, y, z, w)`);
+      throw new TypeError(
+        `gyrogl Transform: quaternion must be a Quat (got ${describe(q)}); to copy numbers in, use transform.quaternion.set(x, y, z, w)`,
+      );
     }
     if (q === this.#quaternion) return;
     if (this.#quaternion.onChange === this.#onQuaternionChange) this.#quaternion.onChange = NOOP;
@@ -91,7 +93,9 @@ export class Transform {
 
   set rotation(e) {
     if (!e || e.length !== 3 || typeof e.fromQuaternion !== 'function') {
-      throw new TypeError(`gyrogl Transform: rotation must be an Euler (got ${describe(e)}); to copy angles in, use transform.rotation.set(x, y, z)`);
+      throw new TypeError(
+        `gyrogl Transform: rotation must be an Euler (got ${describe(e)}); to copy angles in, use transform.rotation.set(x, y, z)`,
+      );
     }
     if (e === this.#rotation) return;
     if (this.#rotation.onChange === this.#onRotationChange) this.#rotation.onChange = NOOP;

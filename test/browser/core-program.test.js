@@ -163,15 +163,18 @@ describe('core: Renderer', () => {
 });
 
 describe('core: Geometry instancing', () => {
-  it.each([2, 1])('an instanced attribute draws one triangle per instance; setInstancedCount limits (WebGL %i)', async (webgl) => {
-    const r = await call('instancing', webgl);
-    const G = [0, 255, 0, 255];
-    const K = [0, 0, 0, 255];
-    expect(r.isInstanced).toBe(true);
-    expect(r.both).toEqual([G, G, K]);
-    expect(r.one).toEqual([G, K]);
-    expect(r.errors).toEqual([]);
-  });
+  it.each([2, 1])(
+    'an instanced attribute draws one triangle per instance; setInstancedCount limits (WebGL %i)',
+    async (webgl) => {
+      const r = await call('instancing', webgl);
+      const G = [0, 255, 0, 255];
+      const K = [0, 0, 0, 255];
+      expect(r.isInstanced).toBe(true);
+      expect(r.both).toEqual([G, G, K]);
+      expect(r.one).toEqual([G, K]);
+      expect(r.errors).toEqual([]);
+    },
+  );
 });
 
 describe('core: errors at the boundaries', () => {
@@ -189,7 +192,9 @@ describe('core: errors at the boundaries', () => {
     expect(r.noData).toMatch(/attribute 'uv' has no data/);
     expect(r.meshNoGl).toMatch(/Mesh: the first argument must be the WebGL context/);
     expect(r.meshNoGeometry).toMatch(/option 'geometry' must be a Geometry/);
-    expect(r.programNoVertex).toMatch(/option 'vertex' must be a non-empty GLSL source string \(got undefined\)/);
+    expect(r.programNoVertex).toMatch(
+      /option 'vertex' must be a non-empty GLSL source string \(got undefined\)/,
+    );
     expect(r.textureNoSize).toMatch(/typed-array image but no width\/height/);
     expect(r.errors).toEqual([]);
   });
@@ -235,7 +240,9 @@ describe('core: a missing uniform', () => {
       const r = await own.page.evaluate(() => window.core.missingUniform());
       expect(r.errors).toEqual([]);
       expect(r.pixel).toEqual([0, 0, 0, 255]);
-      expect(own.problems).toEqual(["console.warn: gyrogl Program: active uniform 'uColor' has not been supplied"]);
+      expect(own.problems).toEqual([
+        "console.warn: gyrogl Program: active uniform 'uColor' has not been supplied",
+      ]);
     } finally {
       await own.close();
     }

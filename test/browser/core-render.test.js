@@ -8,14 +8,23 @@ import { openPage } from './setup/page.js';
 
 let handle;
 beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/core-scene.html', { width: 800, height: 600, waitFor: () => window.coreReady });
+  handle = await openPage('/test/browser/pages/core-scene.html', {
+    width: 800,
+    height: 600,
+    waitFor: () => window.coreReady,
+  });
 });
 afterAll(async () => {
   await handle?.close();
 });
 
 async function draw(lib, scene, opts = {}) {
-  const r = await handle.page.evaluate((lib, scene, opts) => window.core.draw(lib, scene, opts), lib, scene, opts);
+  const r = await handle.page.evaluate(
+    (lib, scene, opts) => window.core.draw(lib, scene, opts),
+    lib,
+    scene,
+    opts,
+  );
   return { ...r, data: Buffer.from(r.pixels, 'base64') };
 }
 
@@ -95,7 +104,12 @@ describe('core: pixels', () => {
     // a white stripe from bottom left to top right. (u, down) are canvas fractions; the quad
     // covers the fraction f of the screen that the perspective formula gives.
     const f = 1 / (3.2 * Math.tan((17.5 * Math.PI) / 180));
-    const at = (u, down) => px(ours, Math.floor(ours.width * (0.5 + (u - 0.5) * f)), Math.floor(ours.height * (0.5 + (down - 0.5) * f)));
+    const at = (u, down) =>
+      px(
+        ours,
+        Math.floor(ours.width * (0.5 + (u - 0.5) * f)),
+        Math.floor(ours.height * (0.5 + (down - 0.5) * f)),
+      );
     const near = (a, b) => a.slice(0, 3).every((v, i) => Math.abs(v - b[i]) <= 3);
     expect(near(at(0.15, 0.2), [0xe0, 0x20, 0x20])).toBe(true);
     expect(near(at(0.35, 0.35), [0xe0, 0x20, 0x20])).toBe(true);
@@ -131,19 +145,23 @@ describe('core: pixels', () => {
     [-1.5, -1.5, 1.5],
     [0.9, 0.2, -2.9],
   ];
-  it.each(poses)('lit textured cube at Euler (%f, %f, %f) matches OGL (depth, culling, mipmaps)', async (x, y, z) => {
-    const ours = await draw('gyrogl', 'cube', { euler: [x, y, z] });
-    const theirs = await draw('ogl', 'cube', { euler: [x, y, z] });
-    noGlErrors(ours);
-    noGlErrors(theirs);
-    if (x === 1.2) savePng(ours, 'core-cube-gyrogl.png');
-    const ratio = diffRatio(ours, theirs);
-    expect(ratio).toBeLessThanOrEqual(0.005);
-    // something was drawn
-    let drawn = 0;
-    for (let i = 0; i < ours.data.length; i += 4) if (ours.data[i] !== 255 || ours.data[i + 1] !== 255 || ours.data[i + 2] !== 255) drawn++;
-    expect(drawn / (ours.width * ours.height)).toBeGreaterThan(0.1);
-  });
+  it.each(poses)(
+    'lit textured cube at Euler (%f, %f, %f) matches OGL (depth, culling, mipmaps)',
+    async (x, y, z) => {
+      const ours = await draw('gyrogl', 'cube', { euler: [x, y, z] });
+      const theirs = await draw('ogl', 'cube', { euler: [x, y, z] });
+      noGlErrors(ours);
+      noGlErrors(theirs);
+      if (x === 1.2) savePng(ours, 'core-cube-gyrogl.png');
+      const ratio = diffRatio(ours, theirs);
+      expect(ratio).toBeLessThanOrEqual(0.005);
+      // something was drawn
+      let drawn = 0;
+      for (let i = 0; i < ours.data.length; i += 4)
+        if (ours.data[i] !== 255 || ours.data[i + 1] !== 255 || ours.data[i + 2] !== 255) drawn++;
+      expect(drawn / (ours.width * ours.height)).toBeGreaterThan(0.1);
+    },
+  );
 
   it.each([
     [[0, 0, 0, 1]],

@@ -17,7 +17,14 @@ afterAll(async () => {
 
 // R = Ry(a) · Rx(b) · Rz(g), written out as in LESSON.md §3.
 function eulerYXZ(a, b, g) {
-  const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
+  const [c1, s1, c2, s2, c3, s3] = [
+    Math.cos(a),
+    Math.sin(a),
+    Math.cos(b),
+    Math.sin(b),
+    Math.cos(g),
+    Math.sin(g),
+  ];
   return [
     [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
     [c2 * s3, c2 * c3, -s2],
@@ -34,7 +41,12 @@ function quatMatrix([x, y, z, w]) {
 }
 // Hamilton product, and the quaternion of Ry(a)·Rx(b)·Rz(g) as a product of axis quaternions.
 function qmul([ax, ay, az, aw], [bx, by, bz, bw]) {
-  return [aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz];
+  return [
+    aw * bx + ax * bw + ay * bz - az * by,
+    aw * by - ax * bz + ay * bw + az * bx,
+    aw * bz + ax * by - ay * bx + az * bw,
+    aw * bw - ax * bx - ay * by - az * bz,
+  ];
 }
 const qAxis = (axis, t) => {
   const q = [0, 0, 0, Math.cos(t / 2)];
@@ -57,18 +69,28 @@ function affine(R, t = [0, 0, 0], s = [1, 1, 1]) {
 }
 function mul4(a, b) {
   const out = new Array(16).fill(0);
-  for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) for (let k = 0; k < 4; k++) out[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
+  for (let c = 0; c < 4; c++)
+    for (let r = 0; r < 4; r++) for (let k = 0; k < 4; k++) out[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
   return out;
 }
 function expectClose(actual, expected, tol = 1e-12) {
   expect(actual.length).toBe(expected.length);
   const worst = Math.max(...actual.map((v, i) => Math.abs(v - expected[i])));
-  expect(worst, `got ${JSON.stringify(actual)}\nexpected ${JSON.stringify(expected)}`).toBeLessThanOrEqual(tol);
+  expect(worst, `got ${JSON.stringify(actual)}\nexpected ${JSON.stringify(expected)}`).toBeLessThanOrEqual(
+    tol,
+  );
 }
 // q and -q are the same rotation.
 function expectSameQuat(actual, expected, tol = 1e-12) {
-  const s = Math.sign(actual[3] * expected[3] + actual[0] * expected[0] + actual[1] * expected[1] + actual[2] * expected[2]) || 1;
-  expectClose(actual.map((v) => v * s), expected, tol);
+  const s =
+    Math.sign(
+      actual[3] * expected[3] + actual[0] * expected[0] + actual[1] * expected[1] + actual[2] * expected[2],
+    ) || 1;
+  expectClose(
+    actual.map((v) => v * s),
+    expected,
+    tol,
+  );
 }
 
 // Seeded random numbers, so that a failure can be reproduced.
@@ -204,28 +226,48 @@ describe('core: Camera and lookAt', () => {
     [{ fov: 35 }, [0, 0, 10], [0, 0, 0]],
     [{ fov: 60, aspect: 1.5, near: 0.5, far: 50 }, [3, 4, 5], [0, 1, 0]],
     [{ fov: 20, aspect: 0.75 }, [-6, 2, -3], [1, -1, 2]],
-  ])('perspective %j at %j looking at %j: closed-form projection, view = world⁻¹, equals OGL', async (camera, position, target) => {
-    const opts = { camera, position, target, point: [0.3, -0.2, 0.5], spheres };
-    const ours = await call('cameras', 'gyrogl', opts);
-    const theirs = await call('cameras', 'ogl', opts);
-    const fov = ((camera.fov ?? 45) * Math.PI) / 180;
-    const [aspect, near, far] = [camera.aspect ?? 1, camera.near ?? 0.1, camera.far ?? 100];
-    const f = 1 / Math.tan(fov / 2);
-    const P = [f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, (2 * far * near) / (near - far), 0];
-    expectClose(ours.projection, P);
-    expectClose(mul4(ours.view, ours.world), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-    expectClose(ours.worldPosition, position, 1e-12);
-    // the target lies on the view axis, in front: view · target = (0, 0, -distance)
-    const t = mul4(ours.view, [...target, 1, ...new Array(12).fill(0)]).slice(0, 3);
-    const dist = Math.hypot(...position.map((p, i) => p - target[i]));
-    expectClose(t, [0, 0, -dist], 1e-12);
-    expectClose(ours.view, theirs.view, 1e-12);
-    expectClose(ours.projection, theirs.projection, 1e-12);
-    expectClose(ours.projected, theirs.projected, 1e-12);
-    expectClose(ours.back, [0.3, -0.2, 0.5], 1e-9);
-    expect(ours.inside).toEqual(theirs.inside);
-    expectClose(ours.frustum.flat(), theirs.frustum.flat(), 1e-12);
-  });
+  ])(
+    'perspective %j at %j looking at %j: closed-form projection, view = world⁻¹, equals OGL',
+    async (camera, position, target) => {
+      const opts = { camera, position, target, point: [0.3, -0.2, 0.5], spheres };
+      const ours = await call('cameras', 'gyrogl', opts);
+      const theirs = await call('cameras', 'ogl', opts);
+      const fov = ((camera.fov ?? 45) * Math.PI) / 180;
+      const [aspect, near, far] = [camera.aspect ?? 1, camera.near ?? 0.1, camera.far ?? 100];
+      const f = 1 / Math.tan(fov / 2);
+      const P = [
+        f / aspect,
+        0,
+        0,
+        0,
+        0,
+        f,
+        0,
+        0,
+        0,
+        0,
+        (far + near) / (near - far),
+        -1,
+        0,
+        0,
+        (2 * far * near) / (near - far),
+        0,
+      ];
+      expectClose(ours.projection, P);
+      expectClose(mul4(ours.view, ours.world), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+      expectClose(ours.worldPosition, position, 1e-12);
+      // the target lies on the view axis, in front: view · target = (0, 0, -distance)
+      const t = mul4(ours.view, [...target, 1, ...new Array(12).fill(0)]).slice(0, 3);
+      const dist = Math.hypot(...position.map((p, i) => p - target[i]));
+      expectClose(t, [0, 0, -dist], 1e-12);
+      expectClose(ours.view, theirs.view, 1e-12);
+      expectClose(ours.projection, theirs.projection, 1e-12);
+      expectClose(ours.projected, theirs.projected, 1e-12);
+      expectClose(ours.back, [0.3, -0.2, 0.5], 1e-9);
+      expect(ours.inside).toEqual(theirs.inside);
+      expectClose(ours.frustum.flat(), theirs.frustum.flat(), 1e-12);
+    },
+  );
 
   it('orthographic camera: closed-form projection (edges / zoom), equals OGL', async () => {
     const camera = { left: -3, right: 3, bottom: -2, top: 2, zoom: 2, near: 1, far: 20 };
@@ -233,7 +275,24 @@ describe('core: Camera and lookAt', () => {
     const ours = await call('cameras', 'gyrogl', opts);
     const theirs = await call('cameras', 'ogl', opts);
     const [l, r, b, t, n, fa] = [-1.5, 1.5, -1, 1, 1, 20];
-    const P = [2 / (r - l), 0, 0, 0, 0, 2 / (t - b), 0, 0, 0, 0, -2 / (fa - n), 0, -(r + l) / (r - l), -(t + b) / (t - b), -(fa + n) / (fa - n), 1];
+    const P = [
+      2 / (r - l),
+      0,
+      0,
+      0,
+      0,
+      2 / (t - b),
+      0,
+      0,
+      0,
+      0,
+      -2 / (fa - n),
+      0,
+      -(r + l) / (r - l),
+      -(t + b) / (t - b),
+      -(fa + n) / (fa - n),
+      1,
+    ];
     expectClose(ours.projection, P);
     expectClose(ours.projection, theirs.projection);
     expectClose(ours.projected, [1 / 1.5, 0.5, theirs.projected[2]], 1e-12);
@@ -246,7 +305,11 @@ describe('core: Camera and lookAt', () => {
     const theirs = await call('lookAtAndDecompose', 'ogl', target, position);
     const dir = target.map((v, i) => v - position[i]);
     const l = Math.hypot(...dir);
-    expectClose([ours.looked[8], ours.looked[9], ours.looked[10]], dir.map((v) => v / l), 1e-12);
+    expectClose(
+      [ours.looked[8], ours.looked[9], ours.looked[10]],
+      dir.map((v) => v / l),
+      1e-12,
+    );
     expectClose(ours.looked, theirs.looked, 1e-12);
     expectClose(ours.decomposedPosition, position, 1e-12);
     expectClose(ours.decomposedMatrix, ours.looked, 1e-12);

@@ -168,7 +168,8 @@ function inPlaceChanges() {
   const uB = [0.25, 0.5];
   const program = new Program(gl, {
     vertex: CLIP_VERTEX,
-    fragment: 'precision highp float; uniform float uA; uniform vec2 uB; void main() { gl_FragColor = vec4(uA, uB, 1.0); }',
+    fragment:
+      'precision highp float; uniform float uA; uniform vec2 uB; void main() { gl_FragColor = vec4(uA, uB, 1.0); }',
     uniforms: { uA: { value: 0 }, uB: { value: uB } },
   });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
@@ -188,10 +189,33 @@ function inPlaceChanges() {
 }
 
 const COUNTED = [
-  'useProgram', 'enable', 'disable', 'bindTexture', 'activeTexture', 'texImage2D', 'texParameteri', 'pixelStorei',
-  'uniformMatrix4fv', 'uniformMatrix3fv', 'uniform1i', 'uniform1f', 'bindBuffer', 'bindVertexArray', 'viewport',
-  'cullFace', 'frontFace', 'depthMask', 'depthFunc', 'blendFunc', 'blendFuncSeparate', 'blendEquation', 'bindFramebuffer',
-  'drawArrays', 'drawElements', 'clear', 'vertexAttribPointer',
+  'useProgram',
+  'enable',
+  'disable',
+  'bindTexture',
+  'activeTexture',
+  'texImage2D',
+  'texParameteri',
+  'pixelStorei',
+  'uniformMatrix4fv',
+  'uniformMatrix3fv',
+  'uniform1i',
+  'uniform1f',
+  'bindBuffer',
+  'bindVertexArray',
+  'viewport',
+  'cullFace',
+  'frontFace',
+  'depthMask',
+  'depthFunc',
+  'blendFunc',
+  'blendFuncSeparate',
+  'blendEquation',
+  'bindFramebuffer',
+  'drawArrays',
+  'drawElements',
+  'clear',
+  'vertexAttribPointer',
 ];
 
 function countCalls(gl) {
@@ -269,7 +293,14 @@ function stateCache() {
   renderer.disable(gl.SCISSOR_TEST);
   frames.enableTwice = counter.take();
 
-  const result = { frames, errors: errors(gl), cachedState: { cullFace: renderer.state.cullFace === gl.BACK, depthFunc: renderer.state.depthFunc === gl.LEQUAL } };
+  const result = {
+    frames,
+    errors: errors(gl),
+    cachedState: {
+      cullFace: renderer.state.cullFace === gl.BACK,
+      depthFunc: renderer.state.depthFunc === gl.LEQUAL,
+    },
+  };
   dispose(ctx);
   return result;
 }
@@ -292,19 +323,24 @@ function trackObjects(gl) {
   return made;
 }
 
-const GOOD_FRAGMENT = 'precision highp float;\nuniform vec3 uColor;\nvoid main() {\n  gl_FragColor = vec4(uColor, 1.0);\n}\n';
+const GOOD_FRAGMENT =
+  'precision highp float;\nuniform vec3 uColor;\nvoid main() {\n  gl_FragColor = vec4(uColor, 1.0);\n}\n';
 const SHADERS = {
   vertex: {
-    vertex: 'attribute vec2 position;\nvarying vec2 vPos;\n\nvoid main() {\n  vPos = position;\n  gl_Position = vec4(positon, 0.0, 1.0);\n}\n',
+    vertex:
+      'attribute vec2 position;\nvarying vec2 vPos;\n\nvoid main() {\n  vPos = position;\n  gl_Position = vec4(positon, 0.0, 1.0);\n}\n',
     fragment: GOOD_FRAGMENT,
   },
   fragment: {
     vertex: CLIP_VERTEX,
-    fragment: 'precision highp float;\nuniform vec3 uColor;\n\n\nvoid main() {\n  vec3 c = uColor\n  gl_FragColor = vec4(c, 1.0);\n}\n',
+    fragment:
+      'precision highp float;\nuniform vec3 uColor;\n\n\nvoid main() {\n  vec3 c = uColor\n  gl_FragColor = vec4(c, 1.0);\n}\n',
   },
   link: {
-    vertex: 'attribute vec2 position;\nvarying vec3 vValue;\nvoid main() { vValue = vec3(position, 1.0); gl_Position = vec4(position, 0.0, 1.0); }\n',
-    fragment: 'precision highp float;\nvarying vec2 vValue;\nvoid main() { gl_FragColor = vec4(vValue, 0.0, 1.0); }\n',
+    vertex:
+      'attribute vec2 position;\nvarying vec3 vValue;\nvoid main() { vValue = vec3(position, 1.0); gl_Position = vec4(position, 0.0, 1.0); }\n',
+    fragment:
+      'precision highp float;\nvarying vec2 vValue;\nvoid main() { gl_FragColor = vec4(vValue, 0.0, 1.0); }\n',
   },
 };
 
@@ -317,7 +353,14 @@ function brokenShader(which) {
   try {
     new Program(gl, SHADERS[which]);
   } catch (err) {
-    error = { message: err.message, stage: err.stage, log: err.log, source: err.source, line: err.line, isError: err instanceof Error };
+    error = {
+      message: err.message,
+      stage: err.stage,
+      log: err.log,
+      source: err.source,
+      line: err.line,
+      isError: err instanceof Error,
+    };
   }
   const result = {
     error,
@@ -335,7 +378,11 @@ function brokenShader(which) {
 function failedRecompile() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
-  const program = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT, uniforms: { uColor: { value: [0, 0, 1] } } });
+  const program = new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: [0, 0, 1] } },
+  });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const before = centre(gl);
@@ -347,7 +394,11 @@ function failedRecompile() {
   }
   renderer.render({ scene });
   const after = centre(gl);
-  program.setShaders({ vertex: CLIP_VERTEX, fragment: 'precision highp float; uniform vec3 uColor; void main() { gl_FragColor = vec4(uColor.bgr, 1.0); }' });
+  program.setShaders({
+    vertex: CLIP_VERTEX,
+    fragment:
+      'precision highp float; uniform vec3 uColor; void main() { gl_FragColor = vec4(uColor.bgr, 1.0); }',
+  });
   renderer.render({ scene });
   const recompiled = centre(gl);
   const result = { before, after, recompiled, stage, errors: errors(gl) };
@@ -398,7 +449,17 @@ function inputErrors() {
   attempt('badLength', () => new Geometry(gl, { position: { size: 3, data: new Float32Array(7) } }));
   attempt('noData', () => new Geometry(gl, { uv: { size: 2 } }));
   attempt('meshNoGl', () => new Mesh(undefined, {}));
-  attempt('meshNoGeometry', () => new Mesh(gl, { program: new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT, uniforms: { uColor: { value: [1, 1, 1] } } }) }));
+  attempt(
+    'meshNoGeometry',
+    () =>
+      new Mesh(gl, {
+        program: new Program(gl, {
+          vertex: CLIP_VERTEX,
+          fragment: GOOD_FRAGMENT,
+          uniforms: { uColor: { value: [1, 1, 1] } },
+        }),
+      }),
+  );
   attempt('programNoVertex', () => new Program(gl, { fragment: GOOD_FRAGMENT }));
   attempt('textureNoSize', () => {
     const t = new Texture(gl, { image: new Uint8Array(4) });
@@ -414,10 +475,14 @@ function removal() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
   const texture = dataTexture(gl, [255, 0, 0, 255]);
-  const geometry = new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 3, -1, -1, 3]) }, index: { data: new Uint16Array([0, 1, 2]) } });
+  const geometry = new Geometry(gl, {
+    position: { size: 2, data: new Float32Array([-1, -1, 3, -1, -1, 3]) },
+    index: { data: new Uint16Array([0, 1, 2]) },
+  });
   const program = new Program(gl, {
     vertex: CLIP_VERTEX,
-    fragment: 'precision highp float; uniform sampler2D tMap; void main() { gl_FragColor = texture2D(tMap, vec2(0.5)); }',
+    fragment:
+      'precision highp float; uniform sampler2D tMap; void main() { gl_FragColor = texture2D(tMap, vec2(0.5)); }',
     uniforms: { tMap: { value: texture } },
   });
   const mesh = new Mesh(gl, { geometry, program });
@@ -428,10 +493,20 @@ function removal() {
   const vaos = Object.values(geometry.VAOs);
   const glProgram = program.program;
   const glTexture = texture.texture;
-  const before = { buffers: buffers.map((b) => gl.isBuffer(b)), vaos: vaos.map((v) => gl.isVertexArray(v)), program: gl.isProgram(glProgram), texture: gl.isTexture(glTexture) };
+  const before = {
+    buffers: buffers.map((b) => gl.isBuffer(b)),
+    vaos: vaos.map((v) => gl.isVertexArray(v)),
+    program: gl.isProgram(glProgram),
+    texture: gl.isTexture(glTexture),
+  };
   mesh.remove();
   texture.remove();
-  const after = { buffers: buffers.map((b) => gl.isBuffer(b)), vaos: vaos.map((v) => gl.isVertexArray(v)), program: gl.isProgram(glProgram), texture: gl.isTexture(glTexture) };
+  const after = {
+    buffers: buffers.map((b) => gl.isBuffer(b)),
+    vaos: vaos.map((v) => gl.isVertexArray(v)),
+    program: gl.isProgram(glProgram),
+    texture: gl.isTexture(glTexture),
+  };
   const detached = scene.children.length === 0 && mesh.parent === null;
   const keptData = geometry.attributes.position.data.length;
   renderer.render({ scene });
@@ -445,17 +520,22 @@ async function contextRestore() {
   const ctx = setup();
   const { gl, renderer, scene, canvas } = ctx;
   const texture = dataTexture(gl, [10, 200, 30, 255]);
-  const geometry = new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 3, -1, -1, 3]) } });
+  const geometry = new Geometry(gl, {
+    position: { size: 2, data: new Float32Array([-1, -1, 3, -1, -1, 3]) },
+  });
   const program = new Program(gl, {
     vertex: CLIP_VERTEX,
-    fragment: 'precision highp float; uniform sampler2D tMap; void main() { gl_FragColor = texture2D(tMap, vec2(0.5)); }',
+    fragment:
+      'precision highp float; uniform sampler2D tMap; void main() { gl_FragColor = texture2D(tMap, vec2(0.5)); }',
     uniforms: { tMap: { value: texture } },
   });
   new Mesh(gl, { geometry, program }).setParent(scene);
   renderer.render({ scene });
   const before = centre(gl);
   const ext = gl.getExtension('WEBGL_lose_context');
-  const restored = new Promise((resolve) => canvas.addEventListener('webglcontextrestored', resolve, { once: true }));
+  const restored = new Promise((resolve) =>
+    canvas.addEventListener('webglcontextrestored', resolve, { once: true }),
+  );
   canvas.addEventListener('webglcontextlost', (e) => e.preventDefault(), { once: true });
   ext.loseContext();
   await new Promise((r) => setTimeout(r, 20));
@@ -491,10 +571,21 @@ function withoutVAO() {
     HTMLCanvasElement.prototype.getContext = original;
   }
   const { gl, renderer, scene } = ctx;
-  const a = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT, uniforms: { uColor: { value: [1, 0, 0] } } });
-  const b = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT, uniforms: { uColor: { value: [0, 0, 1] } } });
+  const a = new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: [1, 0, 0] } },
+  });
+  const b = new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: [0, 0, 1] } },
+  });
   const left = new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 0, -1, -1, 1]) } });
-  const right = new Geometry(gl, { position: { size: 2, data: new Float32Array([0, -1, 1, -1, 1, 1]) }, index: { data: new Uint16Array([0, 1, 2]) } });
+  const right = new Geometry(gl, {
+    position: { size: 2, data: new Float32Array([0, -1, 1, -1, 1, 1]) },
+    index: { data: new Uint16Array([0, 1, 2]) },
+  });
   new Mesh(gl, { geometry: left, program: a }).setParent(scene);
   new Mesh(gl, { geometry: right, program: b }).setParent(scene);
   renderer.render({ scene });
@@ -504,7 +595,13 @@ function withoutVAO() {
     gl.readPixels(x, y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
     return Array.from(p);
   };
-  const result = { hasVAO: !!renderer.createVertexArray, isWebgl2: renderer.isWebgl2, left: px(4, 4), right: px(SIZE - 3, 4), errors: errors(gl) };
+  const result = {
+    hasVAO: !!renderer.createVertexArray,
+    isWebgl2: renderer.isWebgl2,
+    left: px(4, 4),
+    right: px(SIZE - 3, 4),
+    errors: errors(gl),
+  };
   dispose(ctx);
   return result;
 }
@@ -517,10 +614,21 @@ function sizes() {
   const gl = renderer.gl;
   const out = { first: [canvas.width, canvas.height, canvas.style.width, canvas.style.height] };
   renderer.setSize(40, 10);
-  out.resized = [canvas.width, canvas.height, canvas.style.width, canvas.style.height, renderer.width, renderer.height];
+  out.resized = [
+    canvas.width,
+    canvas.height,
+    canvas.style.width,
+    canvas.style.height,
+    renderer.width,
+    renderer.height,
+  ];
   gl.clearColor(0, 0, 0, 1);
   const scene = new Transform();
-  const program = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT, uniforms: { uColor: { value: [1, 1, 0] } } });
+  const program = new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: [1, 1, 0] } },
+  });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const corner = new Uint8Array(4);
@@ -542,11 +650,26 @@ function renderList() {
   const camera = new Camera(gl, { fov: 45 });
   camera.position.set(0, 0, 10);
   camera.lookAt([0, 0, 0]);
-  const geometry = new Geometry(gl, { position: { size: 3, data: new Float32Array([-0.5, -0.5, 0, 0.5, -0.5, 0, 0, 0.5, 0]) } });
-  const vertex = 'attribute vec3 position; uniform mat4 modelViewMatrix; uniform mat4 projectionMatrix; void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }';
-  const opaque = new Program(gl, { vertex, fragment: 'precision highp float; void main() { gl_FragColor = vec4(1.0); }' });
-  const glass = new Program(gl, { vertex, fragment: 'precision highp float; void main() { gl_FragColor = vec4(0.5); }', transparent: true });
-  const ui = new Program(gl, { vertex, fragment: 'precision highp float; void main() { gl_FragColor = vec4(0.2); }', transparent: true, depthTest: false });
+  const geometry = new Geometry(gl, {
+    position: { size: 3, data: new Float32Array([-0.5, -0.5, 0, 0.5, -0.5, 0, 0, 0.5, 0]) },
+  });
+  const vertex =
+    'attribute vec3 position; uniform mat4 modelViewMatrix; uniform mat4 projectionMatrix; void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }';
+  const opaque = new Program(gl, {
+    vertex,
+    fragment: 'precision highp float; void main() { gl_FragColor = vec4(1.0); }',
+  });
+  const glass = new Program(gl, {
+    vertex,
+    fragment: 'precision highp float; void main() { gl_FragColor = vec4(0.5); }',
+    transparent: true,
+  });
+  const ui = new Program(gl, {
+    vertex,
+    fragment: 'precision highp float; void main() { gl_FragColor = vec4(0.2); }',
+    transparent: true,
+    depthTest: false,
+  });
   const order = [];
   const make = (name, program, z, x = 0) => {
     const m = new Mesh(gl, { geometry, program });
@@ -584,7 +707,8 @@ function instancing(webgl) {
     offset: { size: 2, instanced: 1, data: new Float32Array([-0.5, 0, 0.5, 0]) },
   });
   const program = new Program(gl, {
-    vertex: 'attribute vec2 position; attribute vec2 offset; void main() { gl_Position = vec4(position + offset, 0.0, 1.0); }',
+    vertex:
+      'attribute vec2 position; attribute vec2 offset; void main() { gl_Position = vec4(position + offset, 0.0, 1.0); }',
     fragment: GOOD_FRAGMENT,
     uniforms: { uColor: { value: [0, 1, 0] } },
   });
@@ -604,5 +728,19 @@ function instancing(webgl) {
   return result;
 }
 
-window.core = { instancing, sizes, renderList, uniformTypes, inPlaceChanges, stateCache, brokenShader, failedRecompile, missingUniform, inputErrors, removal, contextRestore, withoutVAO };
+window.core = {
+  instancing,
+  sizes,
+  renderList,
+  uniformTypes,
+  inPlaceChanges,
+  stateCache,
+  brokenShader,
+  failedRecompile,
+  missingUniform,
+  inputErrors,
+  removal,
+  contextRestore,
+  withoutVAO,
+};
 window.coreReady = true;

@@ -77,19 +77,48 @@ const TEX_FRAGMENT = /* glsl */ `
 function cubeData() {
   const faces = [
     // normal, u axis, v axis
-    [[0, 0, 1], [1, 0, 0], [0, 1, 0]],
-    [[0, 0, -1], [-1, 0, 0], [0, 1, 0]],
-    [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
-    [[-1, 0, 0], [0, 0, 1], [0, 1, 0]],
-    [[0, 1, 0], [1, 0, 0], [0, 0, -1]],
-    [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+    [
+      [0, 0, 1],
+      [1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [0, 0, -1],
+      [-1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [1, 0, 0],
+      [0, 0, -1],
+      [0, 1, 0],
+    ],
+    [
+      [-1, 0, 0],
+      [0, 0, 1],
+      [0, 1, 0],
+    ],
+    [
+      [0, 1, 0],
+      [1, 0, 0],
+      [0, 0, -1],
+    ],
+    [
+      [0, -1, 0],
+      [1, 0, 0],
+      [0, 0, 1],
+    ],
   ];
   const position = [];
   const normal = [];
   const uv = [];
   const index = [];
   faces.forEach(([n, u, v], f) => {
-    for (const [a, b] of [[0, 0], [1, 0], [1, 1], [0, 1]]) {
+    for (const [a, b] of [
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+    ]) {
       for (let k = 0; k < 3; k++) position.push(0.5 * n[k] + (a - 0.5) * u[k] + (b - 0.5) * v[k]);
       normal.push(...n);
       uv.push(a, b);
@@ -113,7 +142,8 @@ function canvasFor(name) {
 
 function toBase64(bytes) {
   let s = '';
-  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+  for (let i = 0; i < bytes.length; i += 0x8000)
+    s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
   return btoa(s);
 }
 
@@ -139,7 +169,13 @@ function glErrors(gl) {
 function draw(libName, name, opts = {}) {
   const L = libs[libName];
   const canvas = canvasFor(libName);
-  const renderer = new L.Renderer({ canvas, width: SIZE, height: SIZE, preserveDrawingBuffer: true, webgl: opts.webgl ?? 2 });
+  const renderer = new L.Renderer({
+    canvas,
+    width: SIZE,
+    height: SIZE,
+    preserveDrawingBuffer: true,
+    webgl: opts.webgl ?? 2,
+  });
   const gl = renderer.gl;
   gl.clearColor(1, 1, 1, 1);
   const errors = [];
@@ -161,7 +197,9 @@ function draw(libName, name, opts = {}) {
     new L.Mesh(gl, { geometry, program }).setParent(scene);
   } else if (name === 'solid') {
     // Clip-space triangle in one colour given as a vec3 uniform.
-    const geometry = new L.Geometry(gl, { position: { size: 2, data: new Float32Array([-0.8, -0.8, 0.8, -0.8, 0.0, 0.8]) } });
+    const geometry = new L.Geometry(gl, {
+      position: { size: 2, data: new Float32Array([-0.8, -0.8, 0.8, -0.8, 0.0, 0.8]) },
+    });
     const program = new L.Program(gl, {
       vertex: `attribute vec2 position; void main() { gl_Position = vec4(position, 0.0, 1.0); }`,
       fragment: `precision highp float; uniform vec3 uColor; void main() { gl_FragColor = vec4(uColor, 1.0); }`,
@@ -172,12 +210,15 @@ function draw(libName, name, opts = {}) {
     const texture = new L.Texture(gl);
     texture.image = paintTexture(opts.texW ?? 64, opts.texH ?? 64);
     camera = new L.Camera(gl, { fov: 35 });
-    camera.position.set(0, 0, name === 'quad' ? opts.distance ?? 3.2 : 4);
+    camera.position.set(0, 0, name === 'quad' ? (opts.distance ?? 3.2) : 4);
     camera.lookAt([0, 0, 0]);
     let geometry;
     if (name === 'quad') {
       geometry = new L.Geometry(gl, {
-        position: { size: 3, data: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0]) },
+        position: {
+          size: 3,
+          data: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0]),
+        },
         uv: { size: 2, data: new Float32Array([0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1]) },
         normal: { size: 3, data: new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1]) },
       });

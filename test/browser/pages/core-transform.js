@@ -22,9 +22,12 @@ function meshFor(libName) {
   if (!contexts[libName]) {
     const renderer = new L.Renderer({ width: 16, height: 16 });
     const gl = renderer.gl;
-    const geometry = new L.Geometry(gl, { position: { size: 3, data: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]) } });
+    const geometry = new L.Geometry(gl, {
+      position: { size: 3, data: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]) },
+    });
     const program = new L.Program(gl, {
-      vertex: 'attribute vec3 position; uniform mat4 modelViewMatrix; uniform mat4 projectionMatrix; void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+      vertex:
+        'attribute vec3 position; uniform mat4 modelViewMatrix; uniform mat4 projectionMatrix; void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
       fragment: 'precision mediump float; void main() { gl_FragColor = vec4(1.0); }',
     });
     contexts[libName] = { gl, geometry, program };
@@ -56,7 +59,12 @@ function worldMatrices(libName, cases) {
     if (c.position) mesh.position.set(...c.position);
     if (c.scale) mesh.scale.set(...c.scale);
     root.updateMatrixWorld();
-    return { world: arr(mesh.worldMatrix), local: arr(mesh.matrix), quaternion: arr(mesh.quaternion), rotation: arr(mesh.rotation) };
+    return {
+      world: arr(mesh.worldMatrix),
+      local: arr(mesh.matrix),
+      quaternion: arr(mesh.quaternion),
+      rotation: arr(mesh.rotation),
+    };
   });
 }
 
@@ -66,7 +74,12 @@ function syncSteps(e, q, e2, q2) {
   const out = {};
   const snap = (name) => {
     mesh.updateMatrixWorld();
-    out[name] = { rotation: arr(mesh.rotation), quaternion: arr(mesh.quaternion), world: arr(mesh.worldMatrix), order: mesh.rotation.order };
+    out[name] = {
+      rotation: arr(mesh.rotation),
+      quaternion: arr(mesh.quaternion),
+      world: arr(mesh.worldMatrix),
+      order: mesh.rotation.order,
+    };
   };
   mesh.rotation.x = e[0];
   mesh.rotation.y = e[1];
@@ -154,7 +167,12 @@ function lookAtAndDecompose(libName, target, position) {
   d.matrix.copy(t.worldMatrix);
   d.decompose();
   d.updateMatrix();
-  return { looked, decomposedPosition: arr(d.position), decomposedMatrix: arr(d.matrix), rotationFromQuat: arr(d.rotation) };
+  return {
+    looked,
+    decomposedPosition: arr(d.position),
+    decomposedMatrix: arr(d.matrix),
+    rotationFromQuat: arr(d.rotation),
+  };
 }
 
 function graph() {
@@ -178,7 +196,14 @@ function graph() {
   const afterRemove = { bChildren: b.children.length, cParent: c.parent };
   c.setParent(a);
   c.setParent(b);
-  return { visited, cycle, afterRemove, aChildren: a.children.length, bChildren: b.children.length, cParentIsB: c.parent === b };
+  return {
+    visited,
+    cycle,
+    afterRemove,
+    aChildren: a.children.length,
+    bChildren: b.children.length,
+    cParentIsB: c.parent === b,
+  };
 }
 
 window.core = { worldMatrices, syncSteps, cameras, lookAtAndDecompose, graph };
