@@ -3,6 +3,7 @@
 export const PAGES = [
   {
     name: 'affine',
+    thumbState: { tx: 1.5, alpha: 30, beta: -15, sx: 1.4 },
     title: { en: 'Affine transforms', zh: '仿射变换' },
     line: {
       en: 'Translate, scale and rotate in 3D with one 4×4 matrix, and see why the order of T·R·S matters.',
@@ -11,6 +12,7 @@ export const PAGES = [
   },
   {
     name: 'euler',
+    thumbState: { alpha: 30, beta: 20, gamma: 10 },
     title: { en: 'Euler angles', zh: '欧拉角' },
     line: {
       en: 'Yaw, pitch and roll the airplane with three sliders; the matrix of all 24 conventions, in numbers and symbols.',
@@ -19,6 +21,7 @@ export const PAGES = [
   },
   {
     name: 'gimbal-lock',
+    thumbState: { alpha: 25, beta: 60, gamma: 20 },
     title: { en: 'Gimbal lock', zh: '万向节死锁' },
     line: {
       en: 'Three nested rings show how pitch ±90° makes two angles turn about one axis, and how quaternions avoid it.',
@@ -27,6 +30,7 @@ export const PAGES = [
   },
   {
     name: 'axis-angle',
+    thumbState: { x: 1, y: 1, z: 0, alpha: 60 },
     title: { en: 'Axis-angle and quaternions', zh: '轴角与四元数' },
     line: {
       en: 'Pick an axis and an angle; the quaternion (u·sin(α/2), cos(α/2)) turns the airplane about the red line.',
@@ -35,6 +39,7 @@ export const PAGES = [
   },
   {
     name: 'spinning-top',
+    thumbState: { time: 0.4 },
     title: { en: 'Spinning top', zh: '陀螺' },
     line: {
       en: 'The lesson’s exercise: a top spins about its own axis while that axis precesses, built from affine transforms.',
