@@ -95,7 +95,7 @@ startDemo({
   },
   // The lesson's camera looks straight down -z from (0, 0, 10); a little above and to the
   // side shows all three turns at once. Drag to orbit back to the lesson's view.
-  view: { position: [3.2, 2.4, 8.6], fov: 35 },
+  view: { position: [2.5, 1.9, 6.6], fov: 35 },
 
   async init(ctx) {
     const mesh = await loadAirplane(ctx.gl);

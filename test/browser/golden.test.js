@@ -1,0 +1,57 @@
+// Golden screenshots: each page's picture at a few states, committed under
+// test/browser/golden/ and compared with a tolerance. To re-take them after an intended
+// change of the pictures: UPDATE_GOLDEN=1 npx vitest run --project browser test/browser/golden.test.js
+import { describe, it, expect } from 'vitest';
+import { existsSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
+import { PNG } from 'pngjs';
+import { openPage } from './setup/page.js';
+import { shot, diffRatio } from './setup/pixels.js';
+
+const dir = new URL('./golden/', import.meta.url);
+const update = process.env.UPDATE_GOLDEN === '1';
+const TOLERANCE = 0.01; // fraction of pixels pixelmatch may call different
+
+// States that do not move by themselves (animated pages are paused at a given time).
+const STATES = {
+  affine: [{}, { tx: 1.5, alpha: 30, beta: -15, sx: 1.4 }, { composition: 'RTS', tx: 2, alpha: 45 }],
+  euler: [{}, { alpha: 30, beta: 20, gamma: 10 }, { alpha: 40, beta: 90, gamma: -20, order: 'YXZ' }],
+  'gimbal-lock': [{}, { alpha: 25, beta: 60, gamma: 20 }, { alpha: 0, beta: 90, gamma: 0 }],
+  'axis-angle': [{}, { x: 0, y: 1, z: 0, alpha: 90 }, { x: 1, y: 2, z: 3, alpha: -150 }],
+  'spinning-top': [{ time: 0 }, { time: 0.4 }, { time: 2.5, tilt: 35 }],
+  interpolation: [{ t: 0, playing: false }, { t: 0.5, playing: false }],
+  conversions: [{}, { alpha: 30, beta: 20, gamma: 10 }],
+};
+
+describe.each(Object.keys(STATES))('golden pictures of %s', (name) => {
+  it(`match the committed screenshots at ${STATES[name].length} states`, async () => {
+    const { page, problems, close } = await openPage(`/examples/${name}/index.html`, {
+      width: 1100,
+      height: 620,
+      waitFor: () => window.demo && window.demo.ready,
+    });
+    await page.evaluate(() => localStorage.setItem('gyrogl.lang', 'en'));
+    expect(await page.evaluate(() => window.demo.ready)).toEqual({ ok: true });
+    await page.mouse.move(1099, 619); // keep the pointer off the canvas
+    mkdirSync(dir, { recursive: true });
+    const missing = [];
+    for (const [i, state] of STATES[name].entries()) {
+      await page.evaluate((s) => window.demo.set(s), state);
+      const png = await shot(page);
+      const file = new URL(`${name}-${i}.png`, dir);
+      if (update) {
+        writeFileSync(file, PNG.sync.write(png));
+        continue;
+      }
+      if (!existsSync(file)) {
+        missing.push(file.pathname);
+        continue;
+      }
+      const golden = PNG.sync.read(readFileSync(file));
+      expect([png.width, png.height], `${name}-${i} size`).toEqual([golden.width, golden.height]);
+      expect(diffRatio(png, golden), `${name}-${i} ${JSON.stringify(state)}`).toBeLessThanOrEqual(TOLERANCE);
+    }
+    expect(missing, 'golden files missing: re-take them with UPDATE_GOLDEN=1').toEqual([]);
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
