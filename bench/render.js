@@ -116,6 +116,8 @@ async function benchScene(env, { n, mode, libs, rounds, framesPerRound, warmup, 
   for (let r = 0; r < rounds; r++) {
     for (let j = 0; j < libs.length; j++) {
       const lib = libs[(r + j) % libs.length];
+      // The page being timed is the foreground tab, as a user's page would be.
+      await pages[lib].page.bringToFront();
       const { js, total } = await pages[lib].page.evaluate((f, first) => window.bench.run(f, first), framesPerRound, frameNo);
       result[lib].js.push(...js);
       result[lib].frame.push(...total);

@@ -11,7 +11,7 @@ const DEG = Math.PI / 180;
 export const METHODS = Object.freeze(['euler', 'nlerp', 'slerp']);
 
 /** Scratch storage: the per-frame functions below allocate nothing. */
-const _angles = /* @__PURE__ */ [0, 0, 0];
+const _angles = [0, 0, 0];
 const _qa = /* @__PURE__ */ new Quat();
 const _qb = /* @__PURE__ */ new Quat();
 

@@ -83,8 +83,19 @@ export class Geometry {
     // New element buffers must not end up in whichever vertex array object is bound.
     this.unbindVAO();
 
-    for (const key in attributes) this.addAttribute(key, attributes[key]);
+    this.#generation = gl.renderer.contextGeneration;
+    try {
+      for (const key in attributes) this.addAttribute(key, attributes[key]);
+    } catch (err) {
+      // Buffers of the attributes before the bad one would otherwise leak.
+      this.remove();
+      throw err;
+    }
+    gl.renderer.addResource(this);
   }
+
+  // The renderer's contextGeneration when the buffers were made: older ones belong to a lost context.
+  #generation = 0;
 
   /**
    * Adds (or replaces) an attribute and uploads its data.
@@ -173,7 +184,8 @@ export class Geometry {
     // A data array of another length re-allocates the buffer instead of overflowing it.
     if (isNew || uploadedBytes.get(a.buffer) !== a.data.byteLength) gl.bufferData(a.target, a.data, a.usage);
     else gl.bufferSubData(a.target, 0, a.data);
-    uploadedBytes.set(a.buffer, a.data.byteLength);
+    // createBuffer gives null while the context is lost; restore() uploads again later.
+    if (a.buffer) uploadedBytes.set(a.buffer, a.data.byteLength);
     a.needsUpdate = false;
   }
 
@@ -388,33 +400,63 @@ export class Geometry {
 
   /**
    * Re-creates every buffer from the kept typed arrays and drops the vertex array objects
-   * (after a context restore). Attributes that came with an external `buffer` and no data
-   * cannot be restored and are left alone.
+   * (they are made again at the next draw). The renderer calls it after a context restore;
+   * called by hand on a live context it first deletes the current buffers, and after
+   * {@link Geometry#remove} it brings the geometry back (and into the registry). Attributes
+   * that came with an external `buffer` and no data cannot be restored and are left alone.
    */
   restore() {
-    this.VAOs = {};
+    const r = this.gl.renderer;
+    if (this.#generation === r.contextGeneration) {
+      // Objects of the current context: delete them rather than leak them.
+      this.deleteVAOs();
+      this.unbindVAO();
+      for (const key in this.attributes) {
+        const a = this.attributes[key];
+        if (a.data && a.buffer) this.forgetBuffer(a);
+      }
+    } else {
+      // Objects of a lost context cannot be deleted (nor need to be).
+      this.VAOs = {};
+      this.glState.currentGeometry = null;
+      this.glState.boundBuffer = null;
+      for (const key in this.attributes) if (this.attributes[key].data) this.attributes[key].buffer = null;
+    }
+    this.#generation = r.contextGeneration;
     this.unbindVAO();
     for (const key in this.attributes) {
       const a = this.attributes[key];
-      if (!a.data) continue;
-      a.buffer = null;
-      this.updateAttribute(a);
+      if (a.data) this.updateAttribute(a);
     }
+    r.addResource(this);
   }
 
   /**
-   * Deletes the GL buffers and vertex array objects. The attributes and their data are kept
-   * (so {@link Geometry#restore} can upload them again).
+   * Deletes the GL buffers and vertex array objects and takes the geometry out of the
+   * renderer's registry. The attributes and their data are kept (so {@link Geometry#restore}
+   * can upload them again). Calling it twice is harmless.
    */
   remove() {
-    this.deleteVAOs();
-    this.unbindVAO();
-    for (const key in this.attributes) {
-      const a = this.attributes[key];
-      if (a.buffer) this.gl.deleteBuffer(a.buffer);
-      if (this.glState.boundBuffer === a.buffer) this.glState.boundBuffer = null;
-      a.buffer = null;
+    const r = this.gl.renderer;
+    if (this.#generation === r.contextGeneration) {
+      this.deleteVAOs();
+      this.unbindVAO();
+      for (const key in this.attributes) if (this.attributes[key].buffer) this.forgetBuffer(this.attributes[key]);
+    } else {
+      this.VAOs = {};
+      for (const key in this.attributes) this.attributes[key].buffer = null;
     }
+    r.removeResource(this);
+  }
+
+  /**
+   * @private
+   * @param {Attribute} a
+   */
+  forgetBuffer(a) {
+    this.gl.deleteBuffer(a.buffer);
+    if (this.glState.boundBuffer === a.buffer) this.glState.boundBuffer = null;
+    a.buffer = null;
   }
 
   /** @private */

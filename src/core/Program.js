@@ -191,12 +191,17 @@ export class Program {
     this._warned = new Set();
 
     this.setShaders({ vertex, fragment });
+    gl.renderer.addResource(this);
   }
+
+  // The renderer's contextGeneration when the GL program was made: older ones belong to a lost context.
+  #generation = 0;
 
   /**
    * Compiles and links new shader sources. On success the old GL objects are deleted and the
    * new ones take their place; on failure the new ones are deleted, the old program (if any)
-   * stays in use, and an Error is thrown (see the constructor).
+   * stays in use, and an Error is thrown (see the constructor). While the context is lost
+   * nothing can be compiled: the sources are kept and compiled when the context is restored.
    * @param {{vertex: string, fragment: string}} sources
    * @throws {Error}
    */
@@ -211,6 +216,14 @@ export class Program {
           `gyrogl Program: option '${field}' must be a non-empty GLSL source string (got ${describe(src)})`,
         );
       }
+    }
+
+    if (gl.isContextLost()) {
+      // A lost context reports every compile as failed; restore() compiles these sources.
+      if (this.#generation === gl.renderer.contextGeneration) this.deleteGLObjects();
+      else this.dropGLObjects();
+      this.sources = { vertex, fragment };
+      return;
     }
 
     const vs = compileShader(gl, gl.VERTEX_SHADER, vertex, 'vertex');
@@ -240,6 +253,7 @@ export class Program {
     this.vertexShader = vs;
     this.fragmentShader = fs;
     this.program = program;
+    this.#generation = gl.renderer.contextGeneration;
     this.sources = { vertex, fragment };
     this.introspect();
   }
@@ -387,7 +401,11 @@ export class Program {
   use({ flipFaces = false } = {}) {
     const gl = this.gl;
     const state = gl.renderer.state;
-    if (!this.program) throw new Error(`gyrogl Program: program ${this.id} was removed and cannot be used`);
+    if (!this.program) {
+      // Made while the context was lost: it is compiled on restore, nothing can draw before.
+      if (gl.isContextLost()) return;
+      throw new Error(`gyrogl Program: program ${this.id} was removed and cannot be used`);
+    }
     if (state.currentProgram !== this.id) {
       gl.useProgram(this.program);
       state.currentProgram = this.id;
@@ -544,25 +562,40 @@ export class Program {
   }
 
   /**
-   * Rebuilds the GL program from the kept sources (after a context restore). The uniform
-   * value cache is cleared so that every value is sent again.
+   * Compiles and links the kept sources again, looks up the uniform and attribute locations
+   * anew and clears the uniform value cache, so that every value is sent again. The renderer
+   * calls it after a context restore; called by hand on a live context it replaces (and
+   * deletes) the current GL objects, and after {@link Program#remove} it brings the program
+   * back (and into the registry).
+   * @throws {Error} as the constructor, should the sources no longer compile
    */
   restore() {
-    this.program = null;
-    this.vertexShader = null;
-    this.fragmentShader = null;
+    // GL objects of a lost context cannot be deleted: forget them.
+    if (this.#generation !== this.gl.renderer.contextGeneration) this.dropGLObjects();
     if (this.gl.renderer.state.currentProgram === this.id) this.gl.renderer.state.currentProgram = null;
     this.setShaders(this.sources);
+    this.gl.renderer.addResource(this);
   }
 
   /**
-   * Deletes the GL program and shaders. The Program cannot be used afterwards (until {@link Program#restore}).
+   * Deletes the GL program and shaders and takes the program out of the renderer's registry.
+   * The Program cannot be used afterwards (until {@link Program#restore}). Calling it twice is
+   * harmless.
    */
   remove() {
+    if (this.#generation !== this.gl.renderer.contextGeneration) this.dropGLObjects();
     this.deleteGLObjects();
     this.uniformLocations = new Map();
     this.attributeLocations = new Map();
     this.activeUniforms = [];
+    this.gl.renderer.removeResource(this);
+  }
+
+  /** @private */
+  dropGLObjects() {
+    this.program = null;
+    this.vertexShader = null;
+    this.fragmentShader = null;
   }
 
   /** @private */

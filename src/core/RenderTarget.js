@@ -1,5 +1,5 @@
 // An offscreen framebuffer with colour texture(s) and a depth/stencil attachment, for
-// renderer.render({target}). OGL 1.0.11-compatible API.
+// renderer.render({target}). OGL 1.0.11-compatible API, plus restore() after a context loss.
 import { Texture } from './Texture.js';
 
 /**
@@ -91,8 +91,6 @@ export class RenderTarget {
     /** @type {Texture | undefined} */
     this.depthTexture = undefined;
 
-    r.bindFramebuffer(this);
-    const drawBuffers = [];
     for (let i = 0; i < color; i++) {
       const tex = new Texture(gl, {
         width,
@@ -110,12 +108,10 @@ export class RenderTarget {
         flipY: false,
         generateMipmaps: false,
       });
-      tex.update();
-      gl.framebufferTexture2D(target, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, tex.texture, 0);
+      // The target restores its own textures: they must exist before it re-attaches them.
+      r.removeResource(tex);
       this.textures.push(tex);
-      drawBuffers.push(gl.COLOR_ATTACHMENT0 + i);
     }
-    if (drawBuffers.length > 1) r.drawBuffers(drawBuffers);
     /** The first colour texture. */
     this.texture = this.textures[0];
 
@@ -136,27 +132,63 @@ export class RenderTarget {
         flipY: false,
         generateMipmaps: false,
       });
+      r.removeResource(this.depthTexture);
+    }
+    this.#generation = r.contextGeneration;
+    try {
+      this.attach();
+    } catch (err) {
+      this.remove();
+      throw err;
+    }
+    r.addResource(this);
+  }
+
+  // The renderer's contextGeneration when the framebuffer was made: older ones belong to a lost context.
+  #generation = 0;
+
+  /**
+   * Allocates the textures, makes the renderbuffers and attaches everything to `buffer`.
+   * @private
+   * @throws {Error} when the framebuffer is incomplete
+   */
+  attach() {
+    const gl = this.gl;
+    const r = gl.renderer;
+    const target = this.target;
+    r.bindFramebuffer(this);
+    const drawBuffers = [];
+    for (let i = 0; i < this.textures.length; i++) {
+      const tex = this.textures[i];
+      tex.update();
+      gl.framebufferTexture2D(target, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, tex.texture, 0);
+      drawBuffers.push(gl.COLOR_ATTACHMENT0 + i);
+    }
+    if (drawBuffers.length > 1) r.drawBuffers(drawBuffers);
+
+    if (this.depthTexture) {
       this.depthTexture.update();
       gl.framebufferTexture2D(
         target,
-        stencil ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT,
+        this.stencil ? gl.DEPTH_STENCIL_ATTACHMENT : gl.DEPTH_ATTACHMENT,
         gl.TEXTURE_2D,
         this.depthTexture.texture,
         0,
       );
-    } else if (depth && !stencil) {
+    } else if (this.depth && !this.stencil) {
       this.depthBuffer = this.attachRenderbuffer(gl.DEPTH_COMPONENT16, gl.DEPTH_ATTACHMENT);
-    } else if (stencil && !depth) {
+    } else if (this.stencil && !this.depth) {
       this.stencilBuffer = this.attachRenderbuffer(gl.STENCIL_INDEX8, gl.STENCIL_ATTACHMENT);
-    } else if (depth && stencil) {
+    } else if (this.depth && this.stencil) {
       this.depthStencilBuffer = this.attachRenderbuffer(gl.DEPTH_STENCIL, gl.DEPTH_STENCIL_ATTACHMENT);
     }
 
     const status = gl.checkFramebufferStatus(target);
     r.bindFramebuffer({ target });
-    if (status !== gl.FRAMEBUFFER_COMPLETE) {
+    // A lost context reports every framebuffer as unsupported; restore() attaches again.
+    if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
       throw new Error(
-        `gyrogl RenderTarget: framebuffer incomplete (status 0x${status.toString(16)}) for ${width}×${height}`,
+        `gyrogl RenderTarget: framebuffer incomplete (status 0x${status.toString(16)}) for ${this.width}×${this.height}`,
       );
     }
   }
@@ -221,15 +253,53 @@ export class RenderTarget {
   }
 
   /**
-   * Deletes the framebuffer, its textures and renderbuffers.
+   * Makes the framebuffer, its textures and renderbuffers again, at the current size, and
+   * attaches them. The renderer calls it after a context restore (the picture that was drawn
+   * into the target is gone: draw it again); called by hand on a live context it deletes the
+   * current GL objects first, and after {@link RenderTarget#remove} it brings the target back
+   * (and into the registry).
+   * @throws {Error} when the framebuffer is incomplete
+   */
+  restore() {
+    const gl = this.gl;
+    const r = gl.renderer;
+    if (this.#generation === r.contextGeneration) this.deleteGLObjects();
+    else if (r.state.framebuffer === this.buffer) r.state.framebuffer = null;
+    this.buffer = gl.createFramebuffer();
+    this.depthBuffer = this.stencilBuffer = this.depthStencilBuffer = undefined;
+    for (const tex of this.textures) {
+      tex.restore();
+      r.removeResource(tex);
+    }
+    if (this.depthTexture) {
+      this.depthTexture.restore();
+      r.removeResource(this.depthTexture);
+    }
+    this.#generation = r.contextGeneration;
+    this.attach();
+    r.addResource(this);
+  }
+
+  /**
+   * Deletes the framebuffer, its textures and renderbuffers and takes the target out of the
+   * renderer's registry. Calling it twice is harmless.
    */
   remove() {
-    const gl = this.gl;
-    if (gl.renderer.state.framebuffer === this.buffer) gl.renderer.bindFramebuffer({ target: this.target });
+    const r = this.gl.renderer;
+    if (this.#generation === r.contextGeneration) this.deleteGLObjects();
     for (const tex of this.textures) tex.remove();
     if (this.depthTexture) this.depthTexture.remove();
+    this.buffer = null;
+    this.depthBuffer = this.stencilBuffer = this.depthStencilBuffer = undefined;
+    r.removeResource(this);
+  }
+
+  /** @private */
+  deleteGLObjects() {
+    const gl = this.gl;
+    if (gl.renderer.state.framebuffer === this.buffer) gl.renderer.bindFramebuffer({ target: this.target });
     for (const rb of [this.depthBuffer, this.stencilBuffer, this.depthStencilBuffer])
       if (rb) gl.deleteRenderbuffer(rb);
-    gl.deleteFramebuffer(this.buffer);
+    if (this.buffer) gl.deleteFramebuffer(this.buffer);
   }
 }

@@ -1,5 +1,6 @@
-// The WebGL context, one explicit cache of the GL state, and the draw loop
-// (update matrices, cull, sort, draw). OGL 1.0.11-compatible API.
+// The WebGL context, one explicit cache of the GL state, the draw loop (update matrices, cull,
+// sort, draw), and the registry of live GL resources that rebuilds them after a context loss.
+// OGL 1.0.11-compatible API.
 import { Vec3 } from '../math/Vec3.js';
 
 /**
@@ -57,6 +58,14 @@ import { Vec3 } from '../math/Vec3.js';
  * @property {WebGLPowerPreference} [powerPreference='default']
  * @property {boolean} [autoClear=true] clear colour/depth/stencil at the start of every render
  * @property {1 | 2} [webgl=2] 2 tries WebGL 2 first and falls back to WebGL 1; 1 uses WebGL 1 only
+ */
+
+/**
+ * An object that owns GL objects and can make them again from CPU copies: {@link Geometry},
+ * {@link Program}, {@link Texture}, {@link RenderTarget}. They add themselves to their
+ * renderer's registry when created and leave it in `remove()`.
+ * @typedef {object} Restorable
+ * @property {() => void} restore re-creates the GL objects (after a context restore)
  */
 
 const tempVec3 = /* @__PURE__ */ new Vec3();
@@ -149,7 +158,69 @@ export class Renderer {
     /** @type {RenderState} */
     this.state = null;
     this.resetState();
+    this.initExtensions();
 
+    const aniso = this.getExtension('EXT_texture_filter_anisotropic');
+    /** Device limits. */
+    this.parameters = {
+      /** @type {number} */
+      maxTextureUnits: this.gl.getParameter(this.gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS),
+      /** @type {number} */
+      maxAnisotropy: aniso ? this.gl.getParameter(aniso.MAX_TEXTURE_MAX_ANISOTROPY_EXT) : 0,
+    };
+
+    /** Width in CSS pixels. @type {number} */
+    this.width = width;
+    /** Height in CSS pixels. @type {number} */
+    this.height = height;
+    this.setSize(width, height);
+
+    /** True from 'webglcontextlost' until the context is restored; render() does nothing meanwhile. */
+    this.isContextLost = false;
+    /** How many times the context has been restored. GL objects made before the latest restore are dead. */
+    this.contextGeneration = 0;
+    /**
+     * Called on 'webglcontextlost', after rendering has stopped. @type {((event: Event) => void) | null}
+     */
+    this.onContextLost = null;
+    /**
+     * Called on 'webglcontextrestored', after every registered resource was re-created. GL state
+     * set on the context directly (gl.clearColor, gl.colorMask, gl.lineWidth...) is not in the
+     * state cache and is back at its defaults: set it again here. @type {(() => void) | null}
+     */
+    this.onContextRestored = null;
+    if (typeof canvas.addEventListener === 'function') {
+      canvas.addEventListener('webglcontextlost', this.#onLost);
+      canvas.addEventListener('webglcontextrestored', this.#onRestored);
+    }
+  }
+
+  // Live resources. Weak references, so that an object dropped without remove() can still be
+  // garbage-collected (with its GL objects), as it could without the registry.
+  /** @type {Set<WeakRef<Restorable>>} */
+  #resources = new Set();
+  /** @type {WeakMap<Restorable, WeakRef<Restorable>>} */
+  #refs = new WeakMap();
+  #finalizer = new FinalizationRegistry((/** @type {WeakRef<Restorable>} */ ref) =>
+    this.#resources.delete(ref),
+  );
+
+  /** @param {Event} event */
+  #onLost = (event) => {
+    // Without preventDefault the browser never restores the context.
+    event.preventDefault();
+    this.isContextLost = true;
+    console.info('gyrogl Renderer: the WebGL context was lost; rendering pauses until it is restored');
+    if (this.onContextLost) this.onContextLost(event);
+  };
+
+  #onRestored = () => {
+    this.restore();
+    if (this.onContextRestored) this.onContextRestored();
+  };
+
+  /** @private */
+  initExtensions() {
     // The same extensions OGL enables up front, so that float and compressed formats work alike.
     if (this.isWebgl2) {
       this.getExtension('EXT_color_buffer_float');
@@ -218,31 +289,93 @@ export class Renderer {
     );
     /** @type {Function | null} */
     this.drawBuffers = this.getExtension('WEBGL_draw_buffers', 'drawBuffers', 'drawBuffersWEBGL');
-
-    const aniso = this.getExtension('EXT_texture_filter_anisotropic');
-    /** Device limits. */
-    this.parameters = {
-      /** @type {number} */
-      maxTextureUnits: this.gl.getParameter(this.gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS),
-      /** @type {number} */
-      maxAnisotropy: aniso ? this.gl.getParameter(aniso.MAX_TEXTURE_MAX_ANISOTROPY_EXT) : 0,
-    };
-
-    /** Width in CSS pixels. @type {number} */
-    this.width = width;
-    /** Height in CSS pixels. @type {number} */
-    this.height = height;
-    this.setSize(width, height);
   }
 
   /**
-   * Forgets every cached value and sets the cache to the defaults of a fresh context.
-   * Call it after touching the context behind gyrogl's back, or after a context restore.
+   * Adds a resource to the registry that {@link Renderer#restore} walks. Geometry, Program,
+   * Texture and RenderTarget call this themselves; adding twice has no effect.
+   * @param {Restorable} resource
+   */
+  addResource(resource) {
+    if (this.#refs.has(resource)) return;
+    const ref = new WeakRef(resource);
+    this.#refs.set(resource, ref);
+    this.#resources.add(ref);
+    this.#finalizer.register(resource, ref, ref);
+  }
+
+  /**
+   * Takes a resource out of the registry (their remove() methods call this).
+   * @param {Restorable} resource
+   */
+  removeResource(resource) {
+    const ref = this.#refs.get(resource);
+    if (!ref) return;
+    this.#refs.delete(resource);
+    this.#resources.delete(ref);
+    this.#finalizer.unregister(ref);
+  }
+
+  /**
+   * How many resources are registered: created and not removed (nor garbage-collected).
+   * @type {number}
+   */
+  get resourceCount() {
+    return this.#resources.size;
+  }
+
+  /**
+   * The registered resources, in the order they were added. Allocates a new array.
+   * @returns {Restorable[]}
+   */
+  getResources() {
+    const list = [];
+    for (const ref of this.#resources) {
+      const resource = ref.deref();
+      if (resource) list.push(resource);
+    }
+    return list;
+  }
+
+  /**
+   * Rebuilds everything after the context was restored: resets the state cache, enables the
+   * extensions again and calls `restore()` on every registered resource, so that buffers,
+   * textures, programs and framebuffers are made again from their CPU copies. Runs by itself on
+   * 'webglcontextrestored'; call it only if you handle that event yourself. Contents that exist
+   * only on the GPU (what was drawn into a RenderTarget) are not kept: draw them again.
+   * A resource that fails to restore is reported with console.error; the others still restore.
+   * Does nothing while the context is still lost.
+   */
+  restore() {
+    // Nothing can be made while the context is still gone; the restored event comes later.
+    if (this.gl.isContextLost()) return;
+    this.contextGeneration++;
+    this.isContextLost = false;
+    this.resetState();
+    const requested = Object.keys(this.extensions);
+    this.extensions = {};
+    this.initExtensions();
+    // Extensions the program asked for later (anisotropic filtering...) must be enabled again too.
+    for (const name of requested) this.getExtension(name);
+    for (const resource of this.getResources()) {
+      try {
+        resource.restore();
+      } catch (err) {
+        console.error('gyrogl Renderer: a resource could not be restored after the context loss:', err);
+      }
+    }
+  }
+
+  /**
+   * Forgets every cached value and sets the cache to the defaults of a fresh context (the
+   * `state` object keeps its identity). Call it after touching the context behind gyrogl's
+   * back; {@link Renderer#restore} calls it after a context restore.
    * @returns {this}
    */
   resetState() {
     const gl = this.gl;
-    this.state = {
+    // Geometry and Texture hold on to the state object: refill it rather than replace it.
+    const fresh = {
       blendFunc: { src: gl.ONE, dst: gl.ZERO, srcAlpha: undefined, dstAlpha: undefined },
       blendEquation: { modeRGB: gl.FUNC_ADD, modeAlpha: undefined },
       cullFace: gl.BACK,
@@ -271,6 +404,7 @@ export class Renderer {
       // DITHER is the only capability a fresh context has enabled.
       capabilities: { [gl.DITHER]: true },
     };
+    this.state = Object.assign(this.state || /** @type {RenderState} */ ({}), fresh);
     return this;
   }
 
@@ -596,9 +730,12 @@ export class Renderer {
    * @param {boolean} [options.sort=true] sort opaque / transparent / UI
    * @param {boolean} [options.frustumCull=true] skip meshes outside the camera's frustum
    * @param {boolean} [options.clear] clear first; default: {@link Renderer#autoClear}
+   * While the context is lost, render() returns at once and draws nothing.
    */
   render({ scene, camera, target = null, update = true, sort = true, frustumCull = true, clear }) {
     const gl = this.gl;
+    // The loss event may still be on its way when the context is already gone.
+    if (this.isContextLost || gl.isContextLost()) return;
     if (target === null) {
       this.bindFramebuffer();
       this.setViewport(this.gl.canvas.width, this.gl.canvas.height);

@@ -147,7 +147,12 @@ export class Texture {
      */
     this.state = null;
     this.resetParameterState();
+    this.#generation = gl.renderer.contextGeneration;
+    gl.renderer.addResource(this);
   }
+
+  // The renderer's contextGeneration when the GL texture was made: older ones belong to a lost context.
+  #generation = 0;
 
   /** @private */
   resetParameterState() {
@@ -424,25 +429,35 @@ export class Texture {
   }
 
   /**
-   * Creates a new GL texture and schedules the image for upload (after a context restore).
+   * Creates a new GL texture and schedules the kept `image` (image element, canvas, typed
+   * array...) for upload at the next use. The renderer calls it after a context restore;
+   * called by hand on a live context it deletes the current GL texture first, and after
+   * {@link Texture#remove} it brings the texture back (and into the registry).
    */
   restore() {
+    const gl = this.gl;
     this.forgetBindings();
-    this.texture = this.gl.createTexture();
+    if (this.#generation === gl.renderer.contextGeneration && this.texture) gl.deleteTexture(this.texture);
+    this.texture = gl.createTexture();
+    this.#generation = gl.renderer.contextGeneration;
     this.resetParameterState();
     this.store.image = null;
     this.uploadedPlaceholder = false;
     this.needsUpdate = true;
+    gl.renderer.addResource(this);
   }
 
   /**
-   * Deletes the GL texture. Using the Texture afterwards needs {@link Texture#restore}.
+   * Deletes the GL texture and takes the texture out of the renderer's registry. Using the
+   * Texture afterwards needs {@link Texture#restore}. Calling it twice is harmless.
    */
   remove() {
+    const gl = this.gl;
     this.forgetBindings();
-    this.gl.deleteTexture(this.texture);
+    if (this.#generation === gl.renderer.contextGeneration && this.texture) gl.deleteTexture(this.texture);
     this.texture = null;
     this.store.image = null;
+    gl.renderer.removeResource(this);
   }
 
   /** @private */

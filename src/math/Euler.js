@@ -5,8 +5,8 @@ const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
 const UPPER_3X3 = Object.freeze([0, 1, 2, 4, 5, 6, 8, 9, 10]);
 
 /** Scratch (never escapes this module): angles in sequence order, and a quaternion. */
-const tmpAngles = /* @__PURE__ */ [0, 0, 0];
-const tmpQuat = /* @__PURE__ */ [0, 0, 0, 1];
+const tmpAngles = [0, 0, 0];
+const tmpQuat = [0, 0, 0, 1];
 
 /** The default `onChange`: does nothing. */
 function noop() {}

@@ -1,7 +1,7 @@
 import { Quat } from './Quat.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
-const tmpRot = /* @__PURE__ */ [1, 0, 0, 0, 1, 0, 0, 0, 1];
+const tmpRot = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 const tmpQuat = /* @__PURE__ */ new Quat();
 
 /**

@@ -1,7 +1,7 @@
 import { quatFromEuler } from './conventions.js';
 
 /** Scratch for Euler angles in sequence order; never escapes this module. */
-const tmpAngles = /* @__PURE__ */ [0, 0, 0];
+const tmpAngles = [0, 0, 0];
 const AXIS_NAMES = 'xyz';
 const VALID_ORDER = /^(XYZ|XZY|YXZ|YZX|ZXY|ZYX)$/;
 
