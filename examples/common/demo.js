@@ -299,10 +299,21 @@ export function startDemo(def) {
     def.resize?.(w, h, ctx);
     dirty = true;
   }
-  new ResizeObserver(() => {
+  const onResize = () => {
     resize();
     if (started) renderNow();
-  }).observe(stage);
+  };
+  new ResizeObserver(onResize).observe(stage);
+  // Moving the window to a screen with another pixel ratio (or zooming) changes
+  // devicePixelRatio without resizing the stage: watch for it explicitly.
+  const watchDpr = () => {
+    const query = matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+    query.addEventListener('change', () => {
+      onResize();
+      watchDpr();
+    }, { once: true });
+  };
+  watchDpr();
 
   const lastView = new Float64Array(16);
   function renderNow() {
