@@ -172,3 +172,28 @@ describe('a missing asset', () => {
     await page.close();
   });
 });
+
+describe('the canvas', () => {
+  it('fills its area at the device pixel ratio, and follows a resize', async () => {
+    const { page, problems, close } = await openPage(url('euler'), { width: 1000, height: 640, deviceScaleFactor: 2, waitFor: ready });
+    await waitReady(page);
+    const size = () =>
+      page.$eval('canvas.view', (c) => {
+        const stage = c.parentElement.getBoundingClientRect();
+        return { w: c.width, h: c.height, cssW: Math.floor(stage.width), cssH: Math.floor(stage.height) };
+      });
+    let s = await size();
+    expect(s.w).toBe(s.cssW * 2);
+    expect(s.h).toBe(s.cssH * 2);
+    await page.setViewport({ width: 1200, height: 700, deviceScaleFactor: 1 });
+    await page.waitForFunction(() => {
+      const c = document.querySelector('canvas.view');
+      return c.width === Math.floor(c.parentElement.getBoundingClientRect().width);
+    });
+    s = await size();
+    expect(s.w).toBe(s.cssW);
+    expect(coverage(await shot(page))).toBeGreaterThan(0.01);
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
