@@ -441,7 +441,8 @@ export class Geometry {
     if (this.#generation === r.contextGeneration) {
       this.deleteVAOs();
       this.unbindVAO();
-      for (const key in this.attributes) if (this.attributes[key].buffer) this.forgetBuffer(this.attributes[key]);
+      for (const key in this.attributes)
+        if (this.attributes[key].buffer) this.forgetBuffer(this.attributes[key]);
     } else {
       this.VAOs = {};
       for (const key in this.attributes) this.attributes[key].buffer = null;
