@@ -64,6 +64,14 @@ export function startDemo(def) {
   canvas.setAttribute('role', 'img');
   const message = stage.appendChild(el('div', { className: 'message', hidden: true }));
   message.setAttribute('role', 'alert');
+  // Non-blocking notes (a fallback was used, ...): a strip along the top of the picture.
+  const notices = stage.appendChild(el('div', { className: 'notices' }));
+  notices.setAttribute('role', 'status');
+  notices.setAttribute('aria-live', 'polite');
+  Object.assign(notices.style, {
+    position: 'absolute', top: '8px', left: '8px', right: '8px', zIndex: '1',
+    display: 'flex', flexDirection: 'column', gap: '4px', pointerEvents: 'none',
+  });
   const hint = stage.appendChild(el('p', { className: 'stage-hint' }));
   i18n.push([hint, { en: 'Drag to orbit · wheel or pinch to zoom', zh: '拖动旋转视角 · 滚轮或双指缩放' }]);
 
@@ -149,14 +157,42 @@ export function startDemo(def) {
   let resolveReady;
   const ready = new Promise((r) => (resolveReady = r));
   /** @type {any} */
-  const demo = { ready, state, schema, set: (partial) => set(partial, 'demo'), error: null };
+  const demo = { ready, state, schema, set: (partial) => set(partial, 'demo'), error: null, notices: [] };
   ctx.demo = demo;
+  ctx.notice = (text) => notice(text);
+  activeNotice = ctx.notice;
   // @ts-ignore — the test hook
   window.demo = demo;
 
   function showMessage(text) {
     message.hidden = false;
     message.textContent = text;
+  }
+
+  /** Shows a dismissible note over the top of the picture; `text` is a string or { en, zh }. */
+  function notice(text) {
+    const box = notices.appendChild(el('div', { className: 'notice' }));
+    Object.assign(box.style, {
+      pointerEvents: 'auto', display: 'flex', gap: '8px', alignItems: 'flex-start', padding: '6px 10px',
+      background: 'rgba(255, 247, 230, 0.95)', border: '1px solid var(--warn)', borderRadius: '8px',
+      color: 'var(--ink)', fontSize: '13px', lineHeight: '1.4',
+    });
+    const line = box.appendChild(el('span'));
+    const close = box.appendChild(el('button', { type: 'button', textContent: '×' }));
+    Object.assign(close.style, {
+      marginLeft: 'auto', border: '0', background: 'none', cursor: 'pointer', fontSize: '16px',
+    });
+    const entry = [line, text];
+    i18n.push(entry);
+    const item = { text, get shown() { return box.isConnected; } };
+    demo.notices.push(item);
+    close.addEventListener('click', () => {
+      box.remove();
+      i18n.splice(i18n.indexOf(entry), 1);
+    });
+    close.setAttribute('aria-label', t({ en: 'dismiss this note', zh: '关闭此提示' }));
+    line.textContent = t(text);
+    return box;
   }
 
   try {
@@ -365,6 +401,19 @@ export function startDemo(def) {
     .catch((err) => fail({ en: 'The demo could not start: ', zh: '演示无法启动：' }, err));
 
   return demo;
+}
+
+/** @type {((text: string | Text) => void) | null} the notice function of the frame started last */
+let activeNotice = null;
+
+/**
+ * Shows a non-blocking note in the demo frame on this page (see ctx.notice); without a frame
+ * the note goes to the console. For shared code that has no ctx, such as airplane.js.
+ * @param {string | Text} text
+ */
+export function showNotice(text) {
+  if (activeNotice) activeNotice(text);
+  else console.info(typeof text === 'string' ? text : text.en);
 }
 
 /** Arrow keys on lil-gui's slider bar (which is not focusable by itself) step the value. */
