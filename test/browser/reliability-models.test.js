@@ -1,0 +1,151 @@
+// A bad airplane model in a real demo: the euler page is opened with /assets/airplane.json
+// replaced (puppeteer request interception) by files of the bad-model corpus
+// (test/fixtures/bad-models/, expected.json) and by HTTP errors. The page must stay usable:
+// the documented ModelError is shown in words (file, field, index), the sliders and the
+// language toggle still respond, and nothing is thrown uncaught or logged as an error.
+import { describe, it, expect } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { browser, baseURL } from './setup/page.js';
+
+const DIR = new URL('../fixtures/bad-models/', import.meta.url);
+const manifest = JSON.parse(readFileSync(new URL('expected.json', DIR), 'utf8'));
+const EULER = '/examples/euler/index.html';
+const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
+
+// One of each kind of fault (the unit test runs the whole corpus through loadModel).
+const CASES = [
+  'truncated.json',
+  'null-in-array.json',
+  'nan-bare.json',
+  'infinity-string.json',
+  'length-not-multiple.json',
+  'vertex-count-short-normal.json',
+  'index-out-of-range.json',
+  'empty-position.json',
+  'top-level-array.json',
+  'bom-then-bad-length.json',
+  'utf16le-bom.json',
+  'html-error-page.json',
+  'deep-nesting.json',
+  'html-404.json',
+];
+
+/** Opens the euler page with the airplane model answered by `answer`; collects problems. */
+async function openWithModel(answer, { width = 1100, height = 700 } = {}) {
+  const page = await (await browser()).newPage();
+  await page.setViewport({ width, height });
+  await page.setRequestInterception(true);
+  let modelURL = '';
+  page.on('request', (req) => {
+    if (req.url().endsWith('/assets/airplane.json')) {
+      modelURL = req.url();
+      if (answer === 'abort') req.abort('connectionreset');
+      else req.respond(answer);
+    } else req.continue();
+  });
+  const problems = [];
+  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
+  page.on('console', (msg) => {
+    const type = msg.type();
+    if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
+    const text = msg.text();
+    if (IGNORED.some((re) => re.test(text))) return;
+    // The browser's own line for an HTTP error status we served on purpose.
+    if (/^Failed to load resource/.test(text) && msg.location()?.url === modelURL) return;
+    problems.push(`console.${type}: ${text}`);
+  });
+  await page.goto(baseURL() + EULER, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.demo && window.demo.ready, { timeout: 15_000 });
+  // Nothing hangs: ready settles within a bound, whatever the model is.
+  const ready = await Promise.race([
+    page.evaluate(() => window.demo.ready),
+    new Promise((_, reject) =>
+      setTimeout(() => reject(new Error('demo.ready did not settle in 10 s')), 10_000),
+    ),
+  ]);
+  return { page, problems, ready, modelURL: () => modelURL, close: () => page.close() };
+}
+
+/** Drags the lil-gui slider of `param` with the real mouse from its centre by dx pixels. */
+async function drag(page, param, dx) {
+  const box = await page.evaluate((p) => {
+    const rows = [...document.querySelectorAll('.lil-controller')];
+    const row = rows.find((r) => r.querySelector('.lil-name')?.textContent.startsWith(p));
+    const r = row.querySelector('.lil-slider').getBoundingClientRect();
+    return { x: r.x, y: r.y, w: r.width, h: r.height };
+  }, param);
+  const y = box.y + box.h / 2;
+  await page.mouse.move(box.x + box.w / 2, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.w / 2 + dx, y, { steps: 5 });
+  await page.mouse.up();
+}
+
+describe('the euler page with a bad model stays usable', () => {
+  for (const name of CASES) {
+    const spec = manifest[name];
+    it(name, async () => {
+      const bytes = readFileSync(new URL(spec.file ?? name, DIR));
+      const status = spec.status ?? 200;
+      const { page, problems, ready, modelURL, close } = await openWithModel({
+        status,
+        contentType: 'application/json',
+        body: bytes,
+      });
+      const url = modelURL();
+      expect(url).toMatch(/\/assets\/airplane\.json$/);
+      // The documented error, in words, on the page.
+      expect(ready.ok).toBe(false);
+      const err = await page.evaluate(() => {
+        const e = window.demo.error;
+        return { name: e?.name, url: e?.url, field: e?.field, index: e?.index, message: e?.message };
+      });
+      expect(err).toMatchObject({ name: 'ModelError', url, field: spec.field, index: spec.index });
+      expect(err.message.startsWith(`${url}: `)).toBe(true);
+      expect(err.message.slice(url.length + 2)).toMatch(new RegExp(spec.message));
+      const shown = await page.$eval('.message', (n) => ({
+        hidden: n.hidden,
+        text: n.textContent,
+        role: n.getAttribute('role'),
+      }));
+      expect(shown.hidden).toBe(false);
+      expect(shown.role).toBe('alert');
+      expect(shown.text).toBe(`The demo could not start: ${err.message}`);
+      if (spec.field !== null) {
+        expect(shown.text).toContain(spec.index === null ? `${spec.field}:` : `${spec.field}[${spec.index}]`);
+      }
+      // The sliders still respond, to the mouse and to the keyboard.
+      const before = await page.evaluate(() => window.demo.state.alpha);
+      await drag(page, 'alpha', 60);
+      const dragged = await page.evaluate(() => window.demo.state.alpha);
+      expect(dragged).toBeGreaterThan(before);
+      await page.focus('.lil-controller .lil-slider');
+      await page.keyboard.press('ArrowRight');
+      expect(await page.evaluate(() => window.demo.state.alpha)).toBe(dragged + 1);
+      const box = await page.evaluate(() => document.querySelector('.lil-controller input').value);
+      expect(Number(box)).toBe(dragged + 1);
+      // demo.set too, and the language toggle.
+      expect(await page.evaluate(() => window.demo.set({ beta: 45 }).beta)).toBe(45);
+      await page.click('button.lang');
+      expect(await page.$eval('h1', (n) => n.textContent)).toBe('欧拉角');
+      await page.click('button.lang');
+      await page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
+      expect(problems).toEqual([]);
+      await close();
+    });
+  }
+
+  it('a server error and an abandoned connection are said in words too', async () => {
+    for (const [answer, pattern] of [
+      [{ status: 500, contentType: 'text/plain', body: 'boom' }, /airplane\.json: HTTP 500/],
+      [{ status: 503, contentType: 'text/html', body: '<h1>busy</h1>' }, /airplane\.json: HTTP 503/],
+      ['abort', /airplane\.json: network error: /],
+    ]) {
+      const { page, problems, ready, close } = await openWithModel(answer);
+      expect(ready.ok).toBe(false);
+      expect(await page.$eval('.message', (n) => n.textContent)).toMatch(pattern);
+      expect(problems).toEqual([]);
+      await close();
+    }
+  });
+});
