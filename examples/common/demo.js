@@ -202,7 +202,14 @@ export function startDemo(def) {
     return demo;
   }
   const gl = renderer.gl;
-  gl.clearColor(0.97, 0.97, 0.98, 1);
+  const setClearColor = () => gl.clearColor(0.97, 0.97, 0.98, 1);
+  setClearColor();
+  // After a lost WebGL context the renderer rebuilds its GL objects by itself; the clear colour
+  // (set on the context directly) is ours to set again, and the picture must be drawn anew.
+  renderer.onContextRestored = () => {
+    setClearColor();
+    dirty = true;
+  };
   const view = def.view ?? {};
   camera = new Camera(gl, { fov: view.fov ?? 35 });
   camera.position.set(...(view.position ?? [0, 0, 10]));

@@ -37,9 +37,11 @@ function wrap(target, create, del, kind, glOf) {
   if (typeof originalCreate !== 'function') return;
   target[create] = function (...args) {
     const object = originalCreate.apply(this, args);
-    // A lost context hands out null: nothing was made.
-    if (object) {
-      const b = book(glOf(this));
+    const gl = glOf(this);
+    // A lost context hands out null or (newer browsers) an object that is dead from birth:
+    // nothing was made.
+    if (object && !gl.isContextLost()) {
+      const b = book(gl);
       b.live[kind].add(object);
       b.created[kind]++;
     }
