@@ -21,6 +21,7 @@ export { Polyline } from './extras/Polyline.js';
 export { Orbit } from './extras/Orbit.js';
 export { AxesHelper } from './extras/AxesHelper.js';
 export { GridHelper } from './extras/GridHelper.js';
+export { InstancedMesh } from './extras/InstancedMesh.js';
 export {
   loadModel,
   loadTexture,
