@@ -91,7 +91,8 @@ export class Geometry {
       this.remove();
       throw err;
     }
-    gl.renderer.addResource(this);
+    // A stub renderer (geometry built in Node, as in OGL) may have no registry.
+    gl.renderer.addResource?.(this);
   }
 
   // The renderer's contextGeneration when the buffers were made: older ones belong to a lost context.
@@ -428,7 +429,7 @@ export class Geometry {
       const a = this.attributes[key];
       if (a.data) this.updateAttribute(a);
     }
-    r.addResource(this);
+    r.addResource?.(this);
   }
 
   /**
@@ -447,7 +448,7 @@ export class Geometry {
       this.VAOs = {};
       for (const key in this.attributes) this.attributes[key].buffer = null;
     }
-    r.removeResource(this);
+    r.removeResource?.(this);
   }
 
   /**

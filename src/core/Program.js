@@ -191,7 +191,7 @@ export class Program {
     this._warned = new Set();
 
     this.setShaders({ vertex, fragment });
-    gl.renderer.addResource(this);
+    gl.renderer.addResource?.(this);
   }
 
   // The renderer's contextGeneration when the GL program was made: older ones belong to a lost context.
@@ -574,7 +574,7 @@ export class Program {
     if (this.#generation !== this.gl.renderer.contextGeneration) this.dropGLObjects();
     if (this.gl.renderer.state.currentProgram === this.id) this.gl.renderer.state.currentProgram = null;
     this.setShaders(this.sources);
-    this.gl.renderer.addResource(this);
+    this.gl.renderer.addResource?.(this);
   }
 
   /**
@@ -588,7 +588,7 @@ export class Program {
     this.uniformLocations = new Map();
     this.attributeLocations = new Map();
     this.activeUniforms = [];
-    this.gl.renderer.removeResource(this);
+    this.gl.renderer.removeResource?.(this);
   }
 
   /** @private */

@@ -109,7 +109,7 @@ export class RenderTarget {
         generateMipmaps: false,
       });
       // The target restores its own textures: they must exist before it re-attaches them.
-      r.removeResource(tex);
+      r.removeResource?.(tex);
       this.textures.push(tex);
     }
     /** The first colour texture. */
@@ -132,7 +132,7 @@ export class RenderTarget {
         flipY: false,
         generateMipmaps: false,
       });
-      r.removeResource(this.depthTexture);
+      r.removeResource?.(this.depthTexture);
     }
     this.#generation = r.contextGeneration;
     try {
@@ -141,7 +141,7 @@ export class RenderTarget {
       this.remove();
       throw err;
     }
-    r.addResource(this);
+    r.addResource?.(this);
   }
 
   // The renderer's contextGeneration when the framebuffer was made: older ones belong to a lost context.
@@ -269,15 +269,15 @@ export class RenderTarget {
     this.depthBuffer = this.stencilBuffer = this.depthStencilBuffer = undefined;
     for (const tex of this.textures) {
       tex.restore();
-      r.removeResource(tex);
+      r.removeResource?.(tex);
     }
     if (this.depthTexture) {
       this.depthTexture.restore();
-      r.removeResource(this.depthTexture);
+      r.removeResource?.(this.depthTexture);
     }
     this.#generation = r.contextGeneration;
     this.attach();
-    r.addResource(this);
+    r.addResource?.(this);
   }
 
   /**
@@ -291,7 +291,7 @@ export class RenderTarget {
     if (this.depthTexture) this.depthTexture.remove();
     this.buffer = null;
     this.depthBuffer = this.stencilBuffer = this.depthStencilBuffer = undefined;
-    r.removeResource(this);
+    r.removeResource?.(this);
   }
 
   /** @private */

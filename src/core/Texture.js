@@ -148,7 +148,7 @@ export class Texture {
     this.state = null;
     this.resetParameterState();
     this.#generation = gl.renderer.contextGeneration;
-    gl.renderer.addResource(this);
+    gl.renderer.addResource?.(this);
   }
 
   // The renderer's contextGeneration when the GL texture was made: older ones belong to a lost context.
@@ -444,7 +444,7 @@ export class Texture {
     this.store.image = null;
     this.uploadedPlaceholder = false;
     this.needsUpdate = true;
-    gl.renderer.addResource(this);
+    gl.renderer.addResource?.(this);
   }
 
   /**
@@ -457,7 +457,7 @@ export class Texture {
     if (this.#generation === gl.renderer.contextGeneration && this.texture) gl.deleteTexture(this.texture);
     this.texture = null;
     this.store.image = null;
-    gl.renderer.removeResource(this);
+    gl.renderer.removeResource?.(this);
   }
 
   /** @private */
