@@ -6,6 +6,9 @@ import { Vec3 } from '../math/Vec3.js';
 
 const tempMat4 = /* @__PURE__ */ new Mat4();
 const tempVec3 = /* @__PURE__ */ new Vec3();
+// The frustum planes (−x, +x, +y, −y, far, near) as row 3 ± another row of projectionViewMatrix.
+const PLANE_ROW = [0, 0, 1, 1, 2, 2];
+const PLANE_SIGN = [-1, 1, 1, -1, -1, 1];
 
 /**
  * Options of {@link Camera}. Giving `left` or `right` makes an orthographic camera.
@@ -189,23 +192,16 @@ export class Camera extends Transform {
     }
     const m = this.projectionViewMatrix;
     // Column-major m: row i of the matrix is (m[i], m[4 + i], m[8 + i], m[12 + i]).
-    // Plane = row 3 ± row k.
-    const rows = [
-      [0, -1],
-      [0, 1],
-      [1, 1],
-      [1, -1],
-      [2, -1],
-      [2, 1],
-    ];
+    // Plane p = row 3 + PLANE_SIGN[p] · row PLANE_ROW[p].
     for (let p = 0; p < 6; p++) {
-      const [k, sign] = rows[p];
+      const k = PLANE_ROW[p];
+      const sign = PLANE_SIGN[p];
       const plane = this.frustum[p];
       const x = m[3] + sign * m[k];
       const y = m[7] + sign * m[4 + k];
       const z = m[11] + sign * m[8 + k];
       const w = m[15] + sign * m[12 + k];
-      const inv = 1 / Math.hypot(x, y, z);
+      const inv = 1 / Math.sqrt(x * x + y * y + z * z);
       plane.set(x * inv, y * inv, z * inv);
       plane.constant = w * inv;
     }

@@ -97,6 +97,9 @@ export class Geometry {
 
   // The renderer's contextGeneration when the buffers were made: older ones belong to a lost context.
   #generation = 0;
+  // The attribute order of the last draw and its vertex-array key (see draw).
+  #keyOrder = /** @type {string | null} */ (null);
+  #key = '';
 
   /**
    * Adds (or replaces) an attribute and uploads its data.
@@ -225,7 +228,7 @@ export class Geometry {
     const vao = r.createVertexArray();
     this.VAOs[program.attributeOrder] = vao;
     r.bindVertexArray(vao);
-    this.glState.currentGeometry = `${this.id}_${program.attributeOrder}`;
+    this.glState.currentGeometry = vaoKey(this.id, program.attributeOrder);
     this.bindAttributes(program);
   }
 
@@ -280,19 +283,25 @@ export class Geometry {
     const r = gl.renderer;
 
     // Uploads first: an index upload unbinds the vertex array object.
-    program.attributeLocations.forEach((_location, { name }) => {
-      const attr = this.attributes[name];
+    const names = program.attributeNames;
+    for (let i = 0; i < names.length; i++) {
+      const attr = this.attributes[names[i]];
       if (attr && attr.needsUpdate) this.updateAttribute(attr);
-    });
+    }
     const index = this.attributes.index;
     if (index && index.needsUpdate) this.updateAttribute(index);
 
     if (r.createVertexArray) {
-      const key = `${this.id}_${program.attributeOrder}`;
-      if (this.glState.currentGeometry !== key) {
+      // The state key of this geometry's vertex array object for the program's layout, made
+      // once per layout rather than per draw.
+      if (this.#keyOrder !== program.attributeOrder) {
+        this.#keyOrder = program.attributeOrder;
+        this.#key = vaoKey(this.id, program.attributeOrder);
+      }
+      if (this.glState.currentGeometry !== this.#key) {
         if (!this.VAOs[program.attributeOrder]) this.createVAO(program);
         else r.bindVertexArray(this.VAOs[program.attributeOrder]);
-        this.glState.currentGeometry = key;
+        this.glState.currentGeometry = this.#key;
       }
     } else {
       // No vertex array objects (WebGL 1 without OES_vertex_array_object): bind every time.
@@ -465,7 +474,7 @@ export class Geometry {
   deleteVAOs() {
     const r = this.gl.renderer;
     for (const key in this.VAOs) {
-      if (this.glState.currentGeometry === `${this.id}_${key}`) this.unbindVAO();
+      if (this.glState.currentGeometry === vaoKey(this.id, key)) this.unbindVAO();
       if (r.deleteVertexArray) r.deleteVertexArray(this.VAOs[key]);
       delete this.VAOs[key];
     }
@@ -496,6 +505,16 @@ function glType(gl, data, key) {
   throw new Error(
     `gyrogl Geometry: attribute '${key}' data is a ${data.constructor.name}, which WebGL cannot read (use Float32Array, Uint16Array, Uint32Array, ...)`,
   );
+}
+
+/**
+ * The state-cache key of a geometry's vertex array object for one attribute order.
+ * @param {number} id geometry id
+ * @param {string} order {@link Program#attributeOrder}
+ * @returns {string}
+ */
+function vaoKey(id, order) {
+  return id + '_' + order;
 }
 
 /**

@@ -111,10 +111,21 @@ export class Mesh extends Transform {
    * Draws the mesh. Its world matrix must be up to date (the renderer sees to that).
    * @param {{camera?: import('./Camera.js').Camera}} [options] without a camera, the program's matrix uniforms are left as they are
    */
-  draw({ camera } = {}) {
-    const u = this.program.uniforms;
+  draw(options) {
+    const camera = options ? options.camera : undefined;
+    const program = this.program;
+    const u = program.uniforms;
     if (camera) {
-      for (const name of MATRIX_UNIFORMS) if (!u[name]) u[name] = { value: null };
+      if (
+        !u.modelMatrix ||
+        !u.viewMatrix ||
+        !u.modelViewMatrix ||
+        !u.normalMatrix ||
+        !u.projectionMatrix ||
+        !u.cameraPosition
+      ) {
+        for (const name of MATRIX_UNIFORMS) if (!u[name]) u[name] = { value: null };
+      }
       this.modelViewMatrix.multiply(camera.viewMatrix, this.worldMatrix);
       this.normalMatrix.getNormalMatrix(this.modelViewMatrix);
       u.modelMatrix.value = this.worldMatrix;
@@ -124,14 +135,19 @@ export class Mesh extends Transform {
       u.projectionMatrix.value = camera.projectionMatrix;
       u.cameraPosition.value = camera.worldPosition;
     }
-    for (const f of this.beforeRenderCallbacks) if (f) f({ mesh: this, camera });
+    const before = this.beforeRenderCallbacks;
+    for (let i = 0; i < before.length; i++) if (before[i]) before[i]({ mesh: this, camera });
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
-    const flipFaces = !!this.program.cullFace && this.worldMatrix.determinant() < 0;
-    this.program.use({ flipFaces });
-    this.geometry.draw({ mode: this.mode, program: this.program });
+    USE.flipFaces = !!program.cullFace && mirrors(this.worldMatrix);
+    program.use(USE);
+    DRAW.mode = this.mode;
+    DRAW.program = program;
+    this.geometry.draw(DRAW);
+    DRAW.program = null;
 
-    for (const f of this.afterRenderCallbacks) if (f) f({ mesh: this, camera });
+    const after = this.afterRenderCallbacks;
+    for (let i = 0; i < after.length; i++) if (after[i]) after[i]({ mesh: this, camera });
   }
 
   /**
@@ -146,6 +162,11 @@ export class Mesh extends Transform {
   }
 }
 
+// Option objects reused by every draw (the hot path makes no objects).
+const USE = { flipFaces: false };
+/** @type {{mode: number, program: any}} */
+const DRAW = { mode: 0, program: null };
+
 const MATRIX_UNIFORMS = [
   'modelMatrix',
   'viewMatrix',
@@ -154,3 +175,19 @@ const MATRIX_UNIFORMS = [
   'projectionMatrix',
   'cameraPosition',
 ];
+
+/**
+ * Whether a world matrix mirrors (negative determinant). For the usual affine matrix (last
+ * row 0, 0, 0, 1) that is the sign of the 3×3 part; otherwise the full determinant decides.
+ * @param {Mat4} m
+ * @returns {boolean}
+ */
+function mirrors(m) {
+  if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) return m.determinant() < 0;
+  return (
+    m[0] * (m[5] * m[10] - m[6] * m[9]) -
+      m[4] * (m[1] * m[10] - m[2] * m[9]) +
+      m[8] * (m[1] * m[6] - m[2] * m[5]) <
+    0
+  );
+}

@@ -82,8 +82,11 @@ const LAYOUT = {
  * @property {WebGLUniformLocation} location
  * @property {number} size numbers per element
  * @property {'f' | 'i' | 'u' | 's'} kind float, int/bool, unsigned or sampler
- * @property {Float64Array | null} cache the values last sent (null before the first upload)
- * @property {Float32Array | Int32Array | Uint32Array | null} scratch reused upload buffer for flattened arrays
+ * @property {number} type the GL type (info.type)
+ * @property {Float64Array | null} cache the values last sent, exactly as given (null before the first upload)
+ * @property {Float32Array | Int32Array | Uint32Array | null} data the same values in the typed array
+ *   WebGL takes: a plain Array (Mat4, Vec3 ...) would be converted element by element on every call
+ * @property {Float32Array | Int32Array | Uint32Array | null} scratch reused buffer for flattened arrays of vectors
  */
 
 /**
@@ -181,6 +184,8 @@ export class Program {
     this.attributeLocations = new Map();
     /** Attribute names by location, joined: programs with equal orders can share a vertex array object. */
     this.attributeOrder = '';
+    /** Names of the active attributes (those with a location), for the draw loop. @type {string[]} */
+    this.attributeNames = [];
     /** @type {ActiveUniform[]} */
     this.activeUniforms = [];
     /** GLSL sources, kept so that {@link Program#restore} can rebuild the program. */
@@ -285,7 +290,9 @@ export class Program {
         location,
         size: layout ? layout[0] : 1,
         kind: SAMPLER_TYPES.has(info.type) ? 's' : layout ? layout[1] : 'f',
+        type: info.type,
         cache: null,
+        data: null,
         scratch: null,
       };
       // OGL compatibility: its UniformInfo carries the name parts too.
@@ -294,6 +301,7 @@ export class Program {
     }
 
     this.attributeLocations = new Map();
+    this.attributeNames = [];
     const order = [];
     const numAttribs = gl.getProgramParameter(program, gl.ACTIVE_ATTRIBUTES);
     for (let i = 0; i < numAttribs; i++) {
@@ -303,6 +311,7 @@ export class Program {
       if (location === -1) continue;
       order[location] = info.name;
       this.attributeLocations.set(info, location);
+      this.attributeNames.push(info.name);
     }
     this.attributeOrder = order.join('');
   }
@@ -416,12 +425,12 @@ export class Program {
       const active = this.activeUniforms[i];
       const uniform = this.findUniform(active);
       if (!uniform) {
-        this.warnOnce(active.name, `gyrogl Program: active uniform '${active.name}' has not been supplied`);
+        this.warnOnce(active.name, 'has not been supplied');
         continue;
       }
       const value = uniform.value;
       if (value === undefined || value === null) {
-        this.warnOnce(active.name, `gyrogl Program: uniform '${active.name}' has no value`);
+        this.warnOnce(active.name, 'has no value');
         continue;
       }
 
@@ -463,7 +472,9 @@ export class Program {
    */
   findUniform(active) {
     let node = this.uniforms[active.uniformName];
-    for (const part of active.nameComponents) {
+    const parts = active.nameComponents;
+    for (let i = 0; i < parts.length; i++) {
+      const part = parts[i];
       if (!node) return undefined;
       if (part in node) node = node[part];
       else if (Array.isArray(node.value) || ArrayBuffer.isView(node.value)) break;
@@ -473,14 +484,15 @@ export class Program {
   }
 
   /**
+   * Warns about an active uniform, once per name.
    * @private
    * @param {string} name
-   * @param {string} message
+   * @param {string} problem
    */
-  warnOnce(name, message) {
+  warnOnce(name, problem) {
     if (this._warned.has(name)) return;
     this._warned.add(name);
-    console.warn(message);
+    console.warn(`gyrogl Program: active uniform '${name}' ${problem}`);
   }
 
   /**
@@ -506,24 +518,26 @@ export class Program {
   uploadArray(active, value) {
     const n = value.length;
     let cache = active.cache;
-    if (cache && cache.length === n) {
-      let same = true;
-      for (let i = 0; i < n; i++) {
-        if (cache[i] !== value[i]) {
-          same = false;
-          break;
-        }
-      }
-      if (same) return;
+    let data = /** @type {any} */ (active.data);
+    // Skip the values that equal the last upload; a matrix that moved usually differs at once.
+    let i = 0;
+    if (cache !== null && cache.length === n) {
+      while (i < n && cache[i] === value[i]) i++;
+      if (i === n) return;
     } else {
       cache = active.cache = new Float64Array(n);
+      data = active.data = typedArray(active.kind, n);
     }
-    for (let i = 0; i < n; i++) cache[i] = value[i];
+    // From the first difference on, cache and data take the new values (before it they agree).
+    for (; i < n; i++) {
+      const v = value[i];
+      cache[i] = v;
+      data[i] = v;
+    }
 
     const gl = /** @type {WebGL2RenderingContext} */ (this.gl);
     const loc = active.location;
-    const data = /** @type {any} */ (value);
-    switch (active.info.type) {
+    switch (active.type) {
       case FLOAT:
         return gl.uniform1fv(loc, data);
       case FLOAT_VEC2:
@@ -587,6 +601,7 @@ export class Program {
     this.deleteGLObjects();
     this.uniformLocations = new Map();
     this.attributeLocations = new Map();
+    this.attributeNames = [];
     this.activeUniforms = [];
     this.gl.renderer.removeResource?.(this);
   }
@@ -683,19 +698,22 @@ function flatten(active, value) {
   const per = first.length;
   const n = value.length * per;
   let out = active.scratch;
-  if (!out || out.length !== n) {
-    out = active.scratch =
-      active.kind === 'f'
-        ? new Float32Array(n)
-        : active.kind === 'u'
-          ? new Uint32Array(n)
-          : new Int32Array(n);
-  }
+  if (!out || out.length !== n) out = active.scratch = typedArray(active.kind, n);
   for (let i = 0; i < value.length; i++) {
     const item = value[i];
     for (let j = 0; j < per; j++) out[i * per + j] = item[j];
   }
   return out;
+}
+
+/**
+ * A zeroed typed array of the kind WebGL uploads for a uniform kind.
+ * @param {'f' | 'i' | 'u' | 's'} kind
+ * @param {number} n
+ * @returns {any} Float32Array, Uint32Array or Int32Array
+ */
+function typedArray(kind, n) {
+  return kind === 'f' ? new Float32Array(n) : kind === 'u' ? new Uint32Array(n) : new Int32Array(n);
 }
 
 /**

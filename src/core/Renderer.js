@@ -1,7 +1,6 @@
 // The WebGL context, one explicit cache of the GL state, the draw loop (update matrices, cull,
 // sort, draw), and the registry of live GL resources that rebuilds them after a context loss.
 // OGL 1.0.11-compatible API.
-import { Vec3 } from '../math/Vec3.js';
 
 /**
  * The WebGL context as gyrogl uses it: a WebGL 2 or WebGL 1 context with a back-reference
@@ -68,8 +67,9 @@ import { Vec3 } from '../math/Vec3.js';
  * @property {() => void} restore re-creates the GL objects (after a context restore)
  */
 
-const tempVec3 = /* @__PURE__ */ new Vec3();
 let ID = 1;
+// render() binds the canvas with these.
+const CANVAS = { buffer: null };
 
 /**
  * Creates the WebGL context and draws scenes into it.
@@ -682,41 +682,74 @@ export class Renderer {
    * The meshes render() draws, in order: visible (a hidden node hides its subtree), drawable,
    * not frustum-culled, then sorted into opaque, transparent and UI groups.
    * @param {{scene: import('./Transform.js').Transform, camera?: import('./Camera.js').Camera, frustumCull: boolean, sort: boolean}} options
-   * @returns {any[]} the meshes
+   * @returns {any[]} the meshes, in a new array
    */
   getRenderList({ scene, camera, frustumCull, sort }) {
-    let renderList = [];
-    if (camera && frustumCull) camera.updateFrustum();
+    return this.#collect(scene, camera, frustumCull, sort, false);
+  }
 
-    scene.traverse((node) => {
-      if (!node.visible) return true;
-      const mesh = /** @type {any} */ (node);
-      if (typeof mesh.draw !== 'function') return;
-      if (frustumCull && mesh.frustumCulled && camera && !camera.frustumIntersectsMesh(mesh)) return;
-      renderList.push(mesh);
-    });
+  // The lists render() fills, reused so that a frame makes no arrays (a render started from
+  // inside a draw, e.g. into a RenderTarget from onBeforeRender, makes its own).
+  /** @type {any[][]} */
+  #lists = [[], [], [], []];
+  #rendering = false;
 
-    if (!sort) return renderList;
+  /**
+   * getRenderList into the reused lists, or new ones.
+   * @param {import('./Transform.js').Transform} scene
+   * @param {import('./Camera.js').Camera | undefined} camera
+   * @param {boolean} frustumCull
+   * @param {boolean} sort
+   * @param {boolean} reuse
+   * @returns {any[]}
+   */
+  #collect(scene, camera, frustumCull, sort, reuse) {
+    const cull = !!(camera && frustumCull);
+    if (cull) camera.updateFrustum();
+    const [list, opaque, transparent, ui] = reuse ? this.#lists : [[], [], [], []];
+    const count = collectVisible(scene, cull ? camera : null, list, 0);
+    // Shorter only: setting the length of an array V8 then trims its storage.
+    if (list.length !== count) list.length = count;
+    if (!sort) return list;
 
-    const opaque = [];
-    const transparent = [];
-    const ui = [];
-    for (const node of renderList) {
-      if (!node.program.transparent) opaque.push(node);
-      else if (node.program.depthTest) transparent.push(node);
-      else ui.push(node);
+    let o = 0;
+    let t = 0;
+    let u = 0;
+    const pv = camera ? camera.projectionViewMatrix : null;
+    for (let i = 0; i < count; i++) {
+      const node = list[i];
+      const program = node.program;
+      if (!program.transparent) opaque[o++] = node;
+      else if (program.depthTest) transparent[t++] = node;
+      else ui[u++] = node;
 
       node.zDepth = 0;
       // Depth only matters when nothing else decides the order.
-      if (node.renderOrder !== 0 || !node.program.depthTest || !camera) continue;
-      node.worldMatrix.getTranslation(tempVec3);
-      tempVec3.applyMatrix4(camera.projectionViewMatrix);
-      node.zDepth = tempVec3.z;
+      if (node.renderOrder !== 0 || !program.depthTest || !pv) continue;
+      // Clip-space z / w of the world-space origin of the mesh.
+      const m = node.worldMatrix;
+      const x = m[12];
+      const y = m[13];
+      const z = m[14];
+      const w = pv[3] * x + pv[7] * y + pv[11] * z + pv[15] || 1;
+      node.zDepth = (pv[2] * x + pv[6] * y + pv[10] * z + pv[14]) / w;
     }
-    opaque.sort(this.sortOpaque);
-    transparent.sort(this.sortTransparent);
-    ui.sort(this.sortUI);
-    return opaque.concat(transparent, ui);
+    if (opaque.length !== o) opaque.length = o;
+    if (transparent.length !== t) transparent.length = t;
+    if (ui.length !== u) ui.length = u;
+    sortIfNeeded(opaque, this.sortOpaque);
+    sortIfNeeded(transparent, this.sortTransparent);
+    sortIfNeeded(ui, this.sortUI);
+    let k = 0;
+    for (let i = 0; i < o; i++) list[k++] = opaque[i];
+    for (let i = 0; i < t; i++) list[k++] = transparent[i];
+    for (let i = 0; i < u; i++) list[k++] = ui[i];
+    if (reuse) {
+      opaque.fill(null);
+      transparent.fill(null);
+      ui.fill(null);
+    }
+    return list;
   }
 
   /**
@@ -737,7 +770,7 @@ export class Renderer {
     // The loss event may still be on its way when the context is already gone.
     if (this.isContextLost || gl.isContextLost()) return;
     if (target === null) {
-      this.bindFramebuffer();
+      this.bindFramebuffer(CANVAS);
       this.setViewport(this.gl.canvas.width, this.gl.canvas.height);
     } else {
       this.bindFramebuffer(target);
@@ -761,7 +794,55 @@ export class Renderer {
     // The camera need not be part of the scene graph.
     if (camera) camera.updateMatrixWorld();
 
-    const renderList = this.getRenderList({ scene, camera, frustumCull, sort });
-    for (const node of renderList) node.draw({ camera });
+    const reuse = !this.#rendering;
+    const list = this.#collect(scene, camera, frustumCull, sort, reuse);
+    // One options object per frame, not per mesh.
+    const options = { camera };
+    this.#rendering = true;
+    try {
+      for (let i = 0; i < list.length; i++) list[i].draw(options);
+    } finally {
+      if (reuse) {
+        this.#rendering = false;
+        // The reused list must not keep removed meshes alive until the next render.
+        list.fill(null);
+      }
+    }
+  }
+}
+
+/**
+ * Appends the drawable, visible, not culled meshes of a subtree to `list` from index `count`.
+ * @param {any} node
+ * @param {import('./Camera.js').Camera | null} camera frustum-culls when given
+ * @param {any[]} list
+ * @param {number} count
+ * @returns {number} the new count
+ */
+function collectVisible(node, camera, list, count) {
+  if (!node.visible) return count;
+  if (
+    typeof node.draw === 'function' &&
+    !(camera && node.frustumCulled && !camera.frustumIntersectsMesh(node))
+  ) {
+    list[count++] = node;
+  }
+  const children = node.children;
+  for (let i = 0; i < children.length; i++) count = collectVisible(children[i], camera, list, count);
+  return count;
+}
+
+/**
+ * Sorts in place unless already in order: a frame's order is mostly the last frame's, and
+ * Array#sort copies the array even then.
+ * @param {any[]} list
+ * @param {(a: any, b: any) => number} compare
+ */
+function sortIfNeeded(list, compare) {
+  for (let i = 1; i < list.length; i++) {
+    if (compare(list[i - 1], list[i]) > 0) {
+      list.sort(compare);
+      return;
+    }
   }
 }
