@@ -1,3 +1,9 @@
+// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to take the square root of directly
+// (no overflow; subnormal rounding of a smaller square costs under 2^-75 relative). Outside
+// that range a slow branch divides by the largest |component| first.
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
+
 /**
  * A 2D vector stored as two float64 numbers: `v[0]`, `v[1]`, also `v.x`, `v.y`.
  * API-compatible with OGL 1.0.11's `Vec2`.
@@ -130,9 +136,13 @@ export class Vec2 extends Array {
     return this;
   }
 
-  /** @returns {number} the Euclidean length (`length` is the element count) */
+  /** @returns {number} the Euclidean length (`length` is the element count), for any finite size */
   len() {
-    return Math.sqrt(this[0] * this[0] + this[1] * this[1]);
+    const x = this[0];
+    const y = this[1];
+    const l2 = x * x + y * y;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
+    return hypotScaled(x, y);
   }
 
   /**
@@ -141,7 +151,12 @@ export class Vec2 extends Array {
    * @returns {number}
    */
   distance(v) {
-    return Math.sqrt(this.squaredDistance(v));
+    if (!v) return this.len();
+    const dx = v[0] - this[0];
+    const dy = v[1] - this[1];
+    const d2 = dx * dx + dy * dy;
+    if (d2 >= SQ_MIN && d2 <= SQ_MAX) return Math.sqrt(d2);
+    return hypotScaled(dx, dy);
   }
 
   /** @returns {number} the squared length */
@@ -195,16 +210,28 @@ export class Vec2 extends Array {
   }
 
   /**
-   * Scale to unit length; a zero vector stays zero.
+   * Scale to unit length, for any finite vector (1e300 and subnormal ones included); a zero
+   * vector stays zero, signs of zero included; an infinite or NaN component gives NaN.
    * @returns {this}
    */
   normalize() {
-    const l2 = this[0] * this[0] + this[1] * this[1];
-    if (l2 > 0) {
+    const x = this[0];
+    const y = this[1];
+    const l2 = x * x + y * y;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
       const inv = 1 / Math.sqrt(l2);
-      this[0] *= inv;
-      this[1] *= inv;
+      this[0] = x * inv;
+      this[1] = y * inv;
+      return this;
     }
+    // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 2]).
+    const m = Math.max(Math.abs(x), Math.abs(y));
+    if (m === 0) return this;
+    const u = x / m;
+    const w = y / m;
+    const inv = 1 / Math.sqrt(u * u + w * w);
+    this[0] = u * inv;
+    this[1] = w * inv;
     return this;
   }
 
@@ -304,4 +331,20 @@ export class Vec2 extends Array {
     a[o + 1] = this[1];
     return a;
   }
+}
+
+/**
+ * |(x, y)| when the plain sum of squares would overflow or lose bits to underflow:
+ * m·|(x, y)/m| with m the larger |component|.
+ * @param {number} x
+ * @param {number} y
+ * @returns {number}
+ */
+function hypotScaled(x, y) {
+  const m = Math.max(Math.abs(x), Math.abs(y));
+  if (m === 0) return 0;
+  if (!(m < Infinity)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
+  x /= m;
+  y /= m;
+  return m * Math.sqrt(x * x + y * y);
 }

@@ -1,3 +1,13 @@
+// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to take the square root of directly:
+// no overflow, and subnormal rounding of the smaller squares costs under 2^-75 relative. The
+// common path tests this range and nothing else; outside it (huge, tiny, zero or non-finite
+// components) a slow branch divides by the largest |component| first.
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
+// The same for the product |a|²·|b|² in Vec3#angle: |a|·|b| in [2^-300, 2^300].
+const SQ2_MIN = 2 ** -600;
+const SQ2_MAX = 2 ** 600;
+
 /**
  * A 3D vector stored as three float64 numbers: `v[0]`, `v[1]`, `v[2]`, also readable and
  * writable as `v.x`, `v.y`, `v.z`. API-compatible with OGL 1.0.11's `Vec3`, plus a few
@@ -158,7 +168,12 @@ export class Vec3 extends Array {
    * @returns {number}
    */
   len() {
-    return Math.sqrt(this[0] * this[0] + this[1] * this[1] + this[2] * this[2]);
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const l2 = x * x + y * y + z * z;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
+    return hypotScaled(x, y, z);
   }
 
   /**
@@ -167,7 +182,13 @@ export class Vec3 extends Array {
    * @returns {number}
    */
   distance(v) {
-    return Math.sqrt(this.squaredDistance(v));
+    if (!v) return this.len();
+    const dx = v[0] - this[0];
+    const dy = v[1] - this[1];
+    const dz = v[2] - this[2];
+    const d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 >= SQ_MIN && d2 <= SQ_MAX) return Math.sqrt(d2);
+    return hypotScaled(dx, dy, dz);
   }
 
   /** @returns {number} the squared length */
@@ -238,17 +259,24 @@ export class Vec3 extends Array {
   }
 
   /**
-   * Scale to unit length. A zero vector stays zero (as in OGL and gl-matrix).
+   * Scale to unit length, for any finite vector: a vector of 1e300 or a subnormal one
+   * normalises like its mantissa does. A zero vector stays zero, signs of zero included (as
+   * in OGL and gl-matrix); an infinite or NaN component gives NaN.
    * @returns {this}
    */
   normalize() {
-    const l2 = this[0] * this[0] + this[1] * this[1] + this[2] * this[2];
-    if (l2 > 0) {
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const l2 = x * x + y * y + z * z;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
       const inv = 1 / Math.sqrt(l2);
-      this[0] *= inv;
-      this[1] *= inv;
-      this[2] *= inv;
+      this[0] = x * inv;
+      this[1] = y * inv;
+      this[2] = z * inv;
+      return this;
     }
+    normalizeScaled(this, x, y, z);
     return this;
   }
 
@@ -359,14 +387,25 @@ export class Vec3 extends Array {
   /**
    * Angle between this vector and `v`, in radians in [0, π]. Computed as
    * atan2(|a × b|, a · b), which stays accurate for nearly parallel vectors. 0 if either is zero.
+   * Defined for any finite vectors (1e300 or subnormal ones too).
    * @param {ArrayLike<number>} v
    * @returns {number}
    */
   angle(v) {
-    const cx = this[1] * v[2] - this[2] * v[1];
-    const cy = this[2] * v[0] - this[0] * v[2];
-    const cz = this[0] * v[1] - this[1] * v[0];
-    return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), this.dot(v));
+    const ax = this[0];
+    const ay = this[1];
+    const az = this[2];
+    const bx = v[0];
+    const by = v[1];
+    const bz = v[2];
+    // With |a|·|b| in [2^-300, 2^300] no product below overflows, and none underflows enough
+    // to matter; otherwise the angle is taken between the rescaled vectors.
+    const p = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
+    if (!(p >= SQ2_MIN && p <= SQ2_MAX)) return angleScaled(ax, ay, az, bx, by, bz);
+    const cx = ay * bz - az * by;
+    const cy = az * bx - ax * bz;
+    const cz = ax * by - ay * bx;
+    return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
   }
 
   /**
@@ -432,4 +471,69 @@ export class Vec3 extends Array {
     a[o + 2] = this[2];
     return a;
   }
+}
+
+/**
+ * |(x, y, z)| when the plain sum of squares would overflow or lose bits to underflow: the
+ * components are divided by the largest |component| m first, so |v| = m·|v/m|.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {number}
+ */
+function hypotScaled(x, y, z) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0) return 0;
+  if (!(m < Infinity)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
+  x /= m;
+  y /= m;
+  z /= m;
+  return m * Math.sqrt(x * x + y * y + z * z);
+}
+
+/**
+ * The slow branch of {@link Vec3#normalize}: v = (x, y, z) / m, then normalised, with m the
+ * largest |component| (so that the sum of squares is in [1, 3]). Zero stays as it is.
+ * @param {Vec3} v
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ */
+function normalizeScaled(v, x, y, z) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0) return;
+  x /= m;
+  y /= m;
+  z /= m;
+  const inv = 1 / Math.sqrt(x * x + y * y + z * z);
+  v[0] = x * inv;
+  v[1] = y * inv;
+  v[2] = z * inv;
+}
+
+/**
+ * The slow branch of {@link Vec3#angle}: each vector divided by its largest |component|
+ * (the angle does not depend on the lengths). 0 if either vector is zero.
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @returns {number}
+ */
+function angleScaled(ax, ay, az, bx, by, bz) {
+  const ma = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
+  const mb = Math.max(Math.abs(bx), Math.abs(by), Math.abs(bz));
+  if (ma === 0 || mb === 0) return 0;
+  ax /= ma;
+  ay /= ma;
+  az /= ma;
+  bx /= mb;
+  by /= mb;
+  bz /= mb;
+  const cx = ay * bz - az * by;
+  const cy = az * bx - ax * bz;
+  const cz = ax * by - ay * bx;
+  return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
 }

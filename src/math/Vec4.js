@@ -1,3 +1,9 @@
+// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to take the square root of directly
+// (no overflow; subnormal rounding of a smaller square costs under 2^-75 relative). Outside
+// that range a slow branch divides by the largest |component| first.
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
+
 /**
  * A 4D vector stored as four float64 numbers, also `.x .y .z .w`. API-compatible with
  * OGL 1.0.11's `Vec4` (a small set), plus `add`, `scale`, `len`, `lerp`, `applyMatrix4`,
@@ -120,18 +126,48 @@ export class Vec4 extends Array {
     return this.scale(s);
   }
 
-  /** @returns {number} the Euclidean length */
+  /** @returns {number} the Euclidean length, for any finite size */
   len() {
-    return Math.sqrt(this.dot(this));
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    const l2 = x * x + y * y + z * z + w * w;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
+    // Slow branch: m·|v/m| with m the largest |component|.
+    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+    if (m === 0) return 0;
+    if (!(m < Infinity)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
+    return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
   }
 
   /**
-   * Scale to unit length; a zero vector stays zero.
+   * Scale to unit length, for any finite vector (1e300 and subnormal ones included); a zero
+   * vector stays zero, signs of zero included; an infinite or NaN component gives NaN.
    * @returns {this}
    */
   normalize() {
-    const l2 = this.dot(this);
-    if (l2 > 0) this.scale(1 / Math.sqrt(l2));
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    const l2 = x * x + y * y + z * z + w * w;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const inv = 1 / Math.sqrt(l2);
+      this[0] = x * inv;
+      this[1] = y * inv;
+      this[2] = z * inv;
+      this[3] = w * inv;
+      return this;
+    }
+    // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 4]).
+    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+    if (m === 0) return this;
+    const inv = 1 / Math.sqrt(sumSquaresOver(x, y, z, w, m));
+    this[0] = (x / m) * inv;
+    this[1] = (y / m) * inv;
+    this[2] = (z / m) * inv;
+    this[3] = (w / m) * inv;
     return this;
   }
 
@@ -214,4 +250,21 @@ export class Vec4 extends Array {
     a[o + 3] = this[3];
     return a;
   }
+}
+
+/**
+ * ((x/m)² + (y/m)² + (z/m)² + (w/m)²), which is in [1, 4] when m is the largest |component|.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @param {number} m
+ * @returns {number}
+ */
+function sumSquaresOver(x, y, z, w, m) {
+  x /= m;
+  y /= m;
+  z /= m;
+  w /= m;
+  return x * x + y * y + z * z + w * w;
 }

@@ -62,13 +62,6 @@ const QUICK = { numRuns: 100 };
 
 // Functions known to break the contract above today; each value is the fix for the owner.
 const KNOWN = {
-  'Vec2/Vec3/Vec4.len, distance':
-    'sum of squares overflows above ~1.3e154 (gives Infinity) and underflows below ~1e-162 (gives 0): return Math.hypot(...) when the sum of squares is not in [2^-1022, Infinity)',
-  'Vec2/Vec3/Vec4.normalize':
-    '1e300 vectors become (0, 0, 0) and 1e-200 ones stay unnormalised: when l2 is not in [2^-1022, Infinity), divide the components by their largest absolute value first, then normalise',
-  'Vec3.transformDirection': 'inherits Vec3.normalize (a 1e300 direction becomes 0)',
-  'Vec3.angle':
-    'NaN for (1e300, 1e300, 0) with itself (Inf - Inf in the cross product) and 0 instead of π/2 for 1e-200 vectors: divide each vector by its largest absolute component before the cross and dot products',
   'Quat.normalize':
     '|q| = 1e300 gives (0, 0, 0, 0) and 1e-200 gives the identity: same fix as Vec.normalize (when the sum of squares is not in [2^-1022, Infinity), divide by the largest |component| first)',
   'Quat.inverse':
