@@ -5,6 +5,13 @@ const tmpAngles = [0, 0, 0];
 const AXIS_NAMES = 'xyz';
 const VALID_ORDER = /^(XYZ|XZY|YXZ|YZX|ZXY|ZYX)$/;
 
+// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
+// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
+// 2^-75 relative. The common path tests this range only; outside it (huge, tiny, zero or
+// non-finite components) a slow branch divides by the largest |component| first.
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
+
 /** The default `onChange`: does nothing. */
 function noop() {}
 
@@ -247,7 +254,8 @@ export class Quat extends Array {
   }
 
   /**
-   * `this = q⁻¹ = conj(q) / |q|²`; the zero quaternion gives (0, 0, 0, 0). Notifies.
+   * `this = q⁻¹ = conj(q) / |q|²`, for any finite q whose inverse is representable (|q| of
+   * 1e300 or 1e-300 too); the zero quaternion gives (-0, -0, -0, 0). Notifies.
    * @param {ArrayLike<number>} [q=this]
    * @returns {this}
    */
@@ -257,11 +265,15 @@ export class Quat extends Array {
     const z = q[2];
     const w = q[3];
     const d = x * x + y * y + z * z + w * w;
-    const k = d > 0 ? 1 / d : 0;
-    this[0] = -x * k;
-    this[1] = -y * k;
-    this[2] = -z * k;
-    this[3] = w * k;
+    if (d >= SQ_MIN && d <= SQ_MAX) {
+      const k = 1 / d;
+      this[0] = -x * k;
+      this[1] = -y * k;
+      this[2] = -z * k;
+      this[3] = w * k;
+    } else {
+      inverseScaled(this, x, y, z, w);
+    }
     this.onChange();
     return this;
   }
@@ -290,8 +302,8 @@ export class Quat extends Array {
   }
 
   /**
-   * `this = q / |q|`. The zero quaternion becomes the identity (it has no direction).
-   * Notifies.
+   * `this = q / |q|`, for any finite q (|q| of 1e300 or subnormal too). The zero quaternion
+   * becomes the identity (it has no direction); a non-finite component gives NaN. Notifies.
    * @param {ArrayLike<number>} [q=this]
    * @returns {this}
    */
@@ -300,17 +312,15 @@ export class Quat extends Array {
     const y = q[1];
     const z = q[2];
     const w = q[3];
-    const l = Math.sqrt(x * x + y * y + z * z + w * w);
-    if (l > 0) {
+    const l2 = x * x + y * y + z * z + w * w;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const l = Math.sqrt(l2);
       this[0] = x / l;
       this[1] = y / l;
       this[2] = z / l;
       this[3] = w / l;
     } else {
-      this[0] = 0;
-      this[1] = 0;
-      this[2] = 0;
-      this[3] = 1;
+      normalizeScaled(this, x, y, z, w);
     }
     this.onChange();
     return this;
@@ -325,9 +335,21 @@ export class Quat extends Array {
     return this[0] * q[0] + this[1] * q[1] + this[2] * q[2] + this[3] * q[3];
   }
 
-  /** @returns {number} the norm √(x² + y² + z² + w²) (`length` is the element count, 4) */
+  /**
+   * @returns {number} the norm √(x² + y² + z² + w²) (`length` is the element count, 4), for
+   *   any finite size
+   */
   len() {
-    return Math.sqrt(this.dot(this));
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    const l2 = x * x + y * y + z * z + w * w;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
+    const m = maxAbs4(x, y, z, w);
+    if (m === 0) return 0;
+    if (!(m < Infinity)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
+    return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
   }
 
   /**
@@ -446,26 +468,35 @@ export class Quat extends Array {
    * @throws {RangeError} if the axis is zero-length or not finite, or the angle is not finite
    */
   fromAxisAngle(axis, angle) {
-    const ax = axis[0];
-    const ay = axis[1];
-    const az = axis[2];
-    const l = Math.hypot(ax, ay, az);
-    if (!Number.isFinite(l)) {
-      throw new RangeError(
-        `Quat.fromAxisAngle: axis (${show(ax)}, ${show(ay)}, ${show(az)}) is not finite; expected three finite numbers`,
-      );
-    }
-    if (l === 0) {
-      throw new RangeError(
-        'Quat.fromAxisAngle: axis (0, 0, 0) has zero length, so it has no direction; expected a non-zero vector',
-      );
+    let ax = axis[0];
+    let ay = axis[1];
+    let az = axis[2];
+    let l2 = ax * ax + ay * ay + az * az;
+    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+      // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
+      // by the largest |component| so that l2 is in [1, 3].
+      const m = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
+      if (!(m < Infinity)) {
+        throw new RangeError(
+          `Quat.fromAxisAngle: axis (${show(ax)}, ${show(ay)}, ${show(az)}) is not finite; expected three finite numbers`,
+        );
+      }
+      if (m === 0) {
+        throw new RangeError(
+          'Quat.fromAxisAngle: axis (0, 0, 0) has zero length, so it has no direction; expected a non-zero vector',
+        );
+      }
+      ax /= m;
+      ay /= m;
+      az /= m;
+      l2 = ax * ax + ay * ay + az * az;
     }
     if (!Number.isFinite(angle)) {
       throw new RangeError(
         `Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`,
       );
     }
-    const s = Math.sin(angle / 2) / l;
+    const s = Math.sin(angle / 2) / Math.sqrt(l2);
     this[0] = ax * s;
     this[1] = ay * s;
     this[2] = az * s;
@@ -489,19 +520,14 @@ export class Quat extends Array {
     const y = this[1];
     const z = this[2];
     const w = this[3];
-    if (!Number.isFinite(x + y + z + w)) {
-      throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
+    const v2 = x * x + y * y + z * z;
+    // Outside this range (or with a non-finite w) the slow branch checks and rescales.
+    if (!(v2 >= SQ_MIN && v2 <= SQ_MAX) || !Number.isFinite(w)) {
+      return axisAngleScaled(outAxis, x, y, z, w);
     }
     const out = /** @type {any} */ (outAxis);
-    const vl = Math.hypot(x, y, z);
-    if (vl === 0) {
-      out[0] = 1;
-      out[1] = 0;
-      out[2] = 0;
-      return 0;
-    }
+    const vl = Math.sqrt(v2);
     // q and -q are the same rotation; use the one with w >= 0 so that the angle is <= π.
-    // Divide (not multiply by 1/|v|): the reciprocal of a subnormal |v| overflows.
     const l = w < 0 ? -vl : vl;
     out[0] = x / l;
     out[1] = y / l;
@@ -513,8 +539,10 @@ export class Quat extends Array {
    * Spherical linear interpolation from this rotation to `q`: `this = slerp(this, q, t)`,
    * constant angular speed, result normalised. With `shortest` (the default, OGL's
    * behaviour) the shorter of the two arcs is taken (q is negated if the dot product is
-   * negative). Nearly equal quaternions fall back to normalised lerp; exactly opposite ones
-   * with `shortest = false` turn through a perpendicular quaternion. Notifies.
+   * negative). Nearly equal quaternions (cos > 1 - 1e-6) fall back to normalised lerp.
+   * Without `shortest`, nearly opposite ones (cos < -1 + 1e-6) take the angle from
+   * 2·atan2(|a - q|, |a + q|), which stays accurate next to π where acos does not, and
+   * exactly opposite ones (a + q = 0) turn through a perpendicular quaternion. Notifies.
    * Inner-loop operation: inputs are assumed unit and are not validated.
    * @param {ArrayLike<number>} q target rotation
    * @param {number} t 0 gives this, 1 gives q (or -q on the short path)
@@ -545,16 +573,9 @@ export class Quat extends Array {
       s0 = 1 - t;
       s1 = t;
     } else if (cos < -1 + 1e-6) {
-      // Opposite (only without `shortest`): the great circle is not unique. Go through
-      // p ⟂ this, p = (-ay, ax, -aw, az), along a → p → -a (K. Shoemake's construction).
-      const c = Math.cos(Math.PI * t);
-      const s = Math.sin(Math.PI * t);
-      bx = -ay;
-      by = ax;
-      bz = -aw;
-      bw = az;
-      s0 = c;
-      s1 = s;
+      // Nearly or exactly opposite: only without `shortest` (or for non-unit input).
+      slerpOpposite(this, bx, by, bz, bw, t);
+      return this;
     } else {
       const theta = Math.acos(cos);
       const sin = Math.sin(theta);
@@ -631,4 +652,175 @@ export class Quat extends Array {
   clone() {
     return new Quat(this[0], this[1], this[2], this[3]);
   }
+}
+
+/**
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @returns {number} the largest absolute value of the four (NaN if one is NaN)
+ */
+function maxAbs4(x, y, z, w) {
+  return Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+}
+
+/**
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @param {number} m the largest |component|, not 0
+ * @returns {number} |(x, y, z, w) / m|², in [1, 4]
+ */
+function sumSquaresOver(x, y, z, w, m) {
+  x /= m;
+  y /= m;
+  z /= m;
+  w /= m;
+  return x * x + y * y + z * z + w * w;
+}
+
+/**
+ * The slow branch of {@link Quat#normalize}: u = q / m with m the largest |component|, then
+ * u / |u|. Zero gives the identity. Does not notify.
+ * @param {Quat} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function normalizeScaled(out, x, y, z, w) {
+  const m = maxAbs4(x, y, z, w);
+  if (m === 0) {
+    out[0] = 0;
+    out[1] = 0;
+    out[2] = 0;
+    out[3] = 1;
+    return;
+  }
+  const l = Math.sqrt(sumSquaresOver(x, y, z, w, m));
+  out[0] = x / m / l;
+  out[1] = y / m / l;
+  out[2] = z / m / l;
+  out[3] = w / m / l;
+}
+
+/**
+ * The slow branch of {@link Quat#inverse}: with m the largest |component| and u = q / m,
+ * q⁻¹ = conj(u) / (|u|²·m), divided in that order so that nothing overflows before the end.
+ * Zero gives (-0, -0, -0, 0). Does not notify.
+ * @param {Quat} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function inverseScaled(out, x, y, z, w) {
+  const m = maxAbs4(x, y, z, w);
+  if (m === 0) {
+    out[0] = -x;
+    out[1] = -y;
+    out[2] = -z;
+    out[3] = w;
+    return;
+  }
+  const d = sumSquaresOver(x, y, z, w, m);
+  out[0] = -(x / m / d) / m;
+  out[1] = -(y / m / d) / m;
+  out[2] = -(z / m / d) / m;
+  out[3] = w / m / d / m;
+}
+
+/**
+ * The slow branch of {@link Quat#toAxisAngle}: checks that the components are finite, then
+ * axis = (v / mv) / |v / mv| with mv the largest |x|, |y|, |z|, and angle =
+ * 2·atan2(|v| / M, |w| / M) with M the largest of all four, so that neither a huge nor a
+ * subnormal quaternion loses the direction or the angle.
+ * @param {ArrayLike<number>} outAxis
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @returns {number} the angle in [0, π]
+ */
+function axisAngleScaled(outAxis, x, y, z, w) {
+  if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z) || !Number.isFinite(w)) {
+    throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
+  }
+  const out = /** @type {any} */ (outAxis);
+  const mv = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (mv === 0) {
+    out[0] = 1;
+    out[1] = 0;
+    out[2] = 0;
+    return 0;
+  }
+  const ux = x / mv;
+  const uy = y / mv;
+  const uz = z / mv;
+  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz); // in [1, √3]
+  const l = w < 0 ? -ul : ul;
+  out[0] = ux / l;
+  out[1] = uy / l;
+  out[2] = uz / l;
+  const aw = Math.abs(w);
+  const big = mv > aw ? mv : aw;
+  return 2 * Math.atan2(ul * (mv / big), aw / big);
+}
+
+/**
+ * The nearly-opposite branch of {@link Quat#slerp} (a · b < -1 + 1e-6, reached only without
+ * `shortest`): out = slerp(out, b, t), normalised, then notifies.
+ * The angle θ between a and b is 2·atan2(|a - b|, |a + b|), accurate next to π (acos of a
+ * cosine near -1 loses half the digits). The result is then as good as the input allows:
+ * near π the arc itself moves by ε/|a + b| when a or b moves by one rounding error ε.
+ * For a + b = 0 exactly the great circle is not unique: the path goes through
+ * p = (-ay, ax, -aw, az) ⟂ a, along a → p → -a (K. Shoemake's construction).
+ * @param {Quat} out holds a
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @param {number} bw
+ * @param {number} t
+ */
+function slerpOpposite(out, bx, by, bz, bw, t) {
+  const ax = out[0];
+  const ay = out[1];
+  const az = out[2];
+  const aw = out[3];
+  const px = ax + bx;
+  const py = ay + by;
+  const pz = az + bz;
+  const pw = aw + bw;
+  const sum = Math.sqrt(px * px + py * py + pz * pz + pw * pw);
+  let s0;
+  let s1;
+  if (sum === 0) {
+    s0 = Math.cos(Math.PI * t);
+    s1 = Math.sin(Math.PI * t);
+    bx = -ay;
+    by = ax;
+    bz = -aw;
+    bw = az;
+  } else {
+    const mx = ax - bx;
+    const my = ay - by;
+    const mz = az - bz;
+    const mw = aw - bw;
+    const theta = 2 * Math.atan2(Math.sqrt(mx * mx + my * my + mz * mz + mw * mw), sum);
+    const sin = Math.sin(theta);
+    s0 = Math.sin((1 - t) * theta) / sin;
+    s1 = Math.sin(t * theta) / sin;
+  }
+  const x = s0 * ax + s1 * bx;
+  const y = s0 * ay + s1 * by;
+  const z = s0 * az + s1 * bz;
+  const w = s0 * aw + s1 * bw;
+  const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
+  out[0] = x / l;
+  out[1] = y / l;
+  out[2] = z / l;
+  out[3] = w / l;
+  out.onChange();
 }

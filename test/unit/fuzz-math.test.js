@@ -62,14 +62,6 @@ const QUICK = { numRuns: 100 };
 
 // Functions known to break the contract above today; each value is the fix for the owner.
 const KNOWN = {
-  'Quat.normalize':
-    '|q| = 1e300 gives (0, 0, 0, 0) and 1e-200 gives the identity: same fix as Vec.normalize (when the sum of squares is not in [2^-1022, Infinity), divide by the largest |component| first)',
-  'Quat.inverse':
-    '|q| > 1.3e154 gives 0 and |q| < 1e-154 gives ±Infinity/NaN (1/d with d subnormal): rescale by m = largest |component|, u = q/m, then q⁻¹ = conj(u) / (|u|²·m)',
-  'Quat.fromAxisAngle':
-    'a subnormal axis gives Infinity/NaN (sin/l overflows): compute (ax / l) * sin(angle/2), with l the hypot of the axis divided by its largest component',
-  'Quat.toAxisAngle':
-    'subnormal components: hypot rounds to the subnormal grid (hypot(MIN, MIN) = MIN), so the axis is not unit and the angle is wrong: divide x, y, z, w by m = max(|x|, |y|, |z|, |w|) first, then axis = (v/m) / hypot(v/m) and angle = 2·atan2(hypot(v/m), |w|/m)',
   'Mat4.rotate':
     'a subnormal axis is normalised by a rounded hypot, so the matrix is not orthonormal: divide the axis by its largest absolute component before hypot',
   'Mat4.getRotation, decompose':
@@ -82,8 +74,6 @@ const KNOWN = {
     'near = 1e299, far = 1e300 gives -Infinity in m[14] (2·far·near overflows before the divide): write this[14] = 2 * near * (far * nf)',
   'eulerFromMat4, Euler.fromRotationMatrix':
     'subnormal columns are normalised by a rounded hypot; divide each column by its largest absolute component before hypot',
-  'Quat.slerp':
-    'with shortest = false and nearly opposite inputs (cos < -1 + 1e-6, within 1.4e-3 rad of opposite) it takes the perpendicular detour meant for exactly opposite inputs and ends at -a, missing b by up to 1.4e-3: take θ = 2·atan2(|a - b|, |a + b|) (accurate near 0 and π, unlike acos), use the lerp branch when |a - b| < 1e-8 and the perpendicular construction only when |a + b| = 0',
   'Mat4.lookAt':
     'a subnormal up vector or eye - target is normalised by a rounded hypot, and up × z can underflow per component, so the basis is not orthonormal (errors up to 7e-8): divide eye - target and up each by their largest absolute component before normalising and crossing',
 };
