@@ -270,8 +270,9 @@ export class Mat3 extends Array {
   }
 
   /**
-   * `this = m⁻¹`. A singular matrix (determinant exactly 0) or a non-finite determinant
-   * gives the zero matrix, never the previous contents (documented, as in three.js).
+   * `this = m⁻¹`, also for a subnormal or huge determinant (the cofactors are then divided by
+   * it). A singular matrix (determinant exactly 0) or a non-finite determinant gives the zero
+   * matrix, never the previous contents (documented, as in three.js).
    * @param {ArrayLike<number>} [m=this]
    * @returns {this}
    */
@@ -337,6 +338,11 @@ export class Mat3 extends Array {
   }
 }
 
+// |det| in [DET_MIN, DET_MAX]: its reciprocal is a normal number, so multiplying by it is as
+// good as dividing.
+const DET_MIN = 2 ** -1000;
+const DET_MAX = 2 ** 1000;
+
 /**
  * out = a · b for column-major 3x3 arrays; out may alias a or b.
  * @template {ArrayLike<number>} T
@@ -386,11 +392,18 @@ function invert3(out, m, transposed) {
   const r2y = az * bx - ax * bz;
   const r2z = ax * by - ay * bx;
   const det = ax * r0x + ay * r0y + az * r0z;
-  if (det === 0 || !Number.isFinite(det)) {
-    for (let i = 0; i < 9; i++) o[i] = 0;
-    return out;
+  const ad = Math.abs(det);
+  let k = 1 / det;
+  // Outside [DET_MIN, DET_MAX] (a subnormal or huge determinant) write the cofactors and
+  // divide them by det at the end.
+  const rare = !(ad >= DET_MIN && ad <= DET_MAX);
+  if (rare) {
+    if (ad === 0 || !(ad < Infinity)) {
+      for (let i = 0; i < 9; i++) o[i] = 0;
+      return out;
+    }
+    k = 1;
   }
-  const k = 1 / det;
   if (transposed) {
     // Columns of (m⁻¹)ᵀ are the rows of m⁻¹.
     o[0] = r0x * k;
@@ -413,5 +426,6 @@ function invert3(out, m, transposed) {
     o[5] = r2y * k;
     o[8] = r2z * k;
   }
+  if (rare) for (let i = 0; i < 9; i++) o[i] /= det;
   return out;
 }

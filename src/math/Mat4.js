@@ -2,7 +2,16 @@ import { Quat } from './Quat.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+const tmpScale = [1, 1, 1];
+const tmpVec = [0, 0, 0];
 const tmpQuat = /* @__PURE__ */ new Quat();
+
+// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
+// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
+// 2^-75 relative. The common path tests this range only; outside it a slow branch divides
+// by the largest |component| first. The same bounds serve for |det| in `inverse`.
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
 
 /**
  * A 4x4 matrix of float64 numbers in column-major order, as WebGL expects: element (row r,
@@ -244,10 +253,20 @@ export class Mat4 extends Array {
     let x = axis[0];
     let y = axis[1];
     let z = axis[2];
-    const len = Math.hypot(x, y, z);
-    if (!(len > 0) || !Number.isFinite(len)) {
-      throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${x}, ${y}, ${z})`);
+    let l2 = x * x + y * y + z * z;
+    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+      // Zero, not finite, or of a size whose squares over- or underflow: check, then divide
+      // by the largest |component| so that l2 is in [1, 3].
+      const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+      if (!(big > 0 && big < Infinity)) {
+        throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${x}, ${y}, ${z})`);
+      }
+      x /= big;
+      y /= big;
+      z /= big;
+      l2 = x * x + y * y + z * z;
     }
+    const len = Math.sqrt(l2);
     x /= len;
     y /= len;
     z /= len;
@@ -327,7 +346,9 @@ export class Mat4 extends Array {
   }
 
   /**
-   * `this = m⁻¹`.
+   * `this = m⁻¹`, also when the determinant is subnormal or huge (each cofactor is then
+   * divided by it: its reciprocal would over- or underflow). Entries can still honestly
+   * overflow to ±Infinity when the inverse is not representable.
    *
    * A singular matrix (determinant exactly 0) or one whose determinant is not finite (NaN or
    * infinite elements) has no inverse: the result is then the zero matrix (as in three.js),
@@ -358,11 +379,17 @@ export class Mat4 extends Array {
     const c1 = a20 * a32 - a30 * a22;
     const c0 = a20 * a31 - a30 * a21;
     const det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-    if (det === 0 || !Number.isFinite(det)) {
-      for (let i = 0; i < 16; i++) this[i] = 0;
-      return this;
+    const ad = Math.abs(det);
+    let k = 1 / det;
+    const rare = !(ad >= SQ_MIN && ad <= SQ_MAX);
+    if (rare) {
+      if (ad === 0 || !(ad < Infinity)) {
+        for (let i = 0; i < 16; i++) this[i] = 0;
+        return this;
+      }
+      // 1/det would over- or underflow: write the cofactors, then divide them by det below.
+      k = 1;
     }
-    const k = 1 / det;
     this[0] = (a11 * c5 - a12 * c4 + a13 * c3) * k;
     this[1] = (-a01 * c5 + a02 * c4 - a03 * c3) * k;
     this[2] = (a31 * s5 - a32 * s4 + a33 * s3) * k;
@@ -379,6 +406,7 @@ export class Mat4 extends Array {
     this[13] = (a00 * c3 - a01 * c1 + a02 * c0) * k;
     this[14] = (-a30 * s3 + a31 * s1 - a32 * s0) * k;
     this[15] = (a20 * s3 - a21 * s1 + a22 * s0) * k;
+    if (rare) for (let i = 0; i < 16; i++) this[i] /= det;
     return this;
   }
 
@@ -455,8 +483,9 @@ export class Mat4 extends Array {
 
   /**
    * Split this affine matrix (last row 0 0 0 1, no shear) into translation, rotation and
-   * scale so that `compose(q, pos, scale)` rebuilds it. When the determinant is negative
-   * (a mirror), `scale.x` is negative, as in three.js. Writes `q`, `pos` and `scale`
+   * scale so that `compose(q, pos, scale)` rebuilds it, for column lengths of any finite
+   * size (subnormal ones included). When the upper 3x3 is a mirror (negative triple product
+   * of its columns), `scale.x` is negative, as in three.js. Writes `q`, `pos` and `scale`
    * (and calls `q.onChange()` once when `q` is a {@link Quat}); leaves this matrix unchanged.
    * @param {ArrayLike<number>} q receives the unit quaternion [x, y, z, w]
    * @param {ArrayLike<number>} pos receives the translation
@@ -464,37 +493,33 @@ export class Mat4 extends Array {
    * @returns {this}
    */
   decompose(q, pos, scale) {
-    let sx = Math.hypot(this[0], this[1], this[2]);
-    const sy = Math.hypot(this[4], this[5], this[6]);
-    const sz = Math.hypot(this[8], this[9], this[10]);
-    if (this.determinant() < 0) sx = -sx;
-    const m = /** @type {any} */ (this);
+    unitColumns(this);
     const p = /** @type {any} */ (pos);
     const s = /** @type {any} */ (scale);
-    p[0] = m[12];
-    p[1] = m[13];
-    p[2] = m[14];
-    writeRotation(q, this, sx, sy, sz);
-    s[0] = sx;
-    s[1] = sy;
-    s[2] = sz;
+    p[0] = this[12];
+    p[1] = this[13];
+    p[2] = this[14];
+    writeRotation(q);
+    s[0] = tmpScale[0];
+    s[1] = tmpScale[1];
+    s[2] = tmpScale[2];
     return this;
   }
 
   /**
    * The rotation of this matrix as a unit quaternion, correct under non-uniform scale: each
    * column is divided by its length first (OGL's version mixes rows and columns and returns a
-   * non-unit quaternion for scale (2, 3, 4)). For a mirror (negative determinant) the x column
-   * is negated first, consistent with {@link Mat4#decompose}. The result is normalised.
+   * non-unit quaternion for scale (2, 3, 4)), for column lengths of any finite size. For a
+   * mirror (negative triple product of the unit columns) the x column is negated first,
+   * consistent with {@link Mat4#decompose}. The result is normalised; a zero column is left
+   * zero, which still gives a finite unit quaternion.
    * Calls `q.onChange()` once when `q` is a {@link Quat}.
    * @param {ArrayLike<number>} q receives [x, y, z, w]
    * @returns {this}
    */
   getRotation(q) {
-    const sx = Math.hypot(this[0], this[1], this[2]);
-    const sy = Math.hypot(this[4], this[5], this[6]);
-    const sz = Math.hypot(this[8], this[9], this[10]);
-    writeRotation(q, this, this.determinant() < 0 ? -sx : sx, sy, sz);
+    unitColumns(this);
+    writeRotation(q);
     return this;
   }
 
@@ -512,24 +537,30 @@ export class Mat4 extends Array {
   }
 
   /**
-   * Write the lengths of the three basis columns (always ≥ 0) into `scale`.
+   * Write the lengths of the three basis columns (always ≥ 0, any finite size) into `scale`.
    * @param {ArrayLike<number>} scale
    * @returns {this}
    */
   getScaling(scale) {
     const s = /** @type {any} */ (scale);
-    s[0] = Math.hypot(this[0], this[1], this[2]);
-    s[1] = Math.hypot(this[4], this[5], this[6]);
-    s[2] = Math.hypot(this[8], this[9], this[10]);
+    s[0] = len3(this[0], this[1], this[2]);
+    s[1] = len3(this[4], this[5], this[6]);
+    s[2] = len3(this[8], this[9], this[10]);
     return this;
   }
 
-  /** @returns {number} the largest basis-column length */
+  /** @returns {number} the largest basis-column length (any finite size) */
   getMaxScaleOnAxis() {
     const x = this[0] * this[0] + this[1] * this[1] + this[2] * this[2];
     const y = this[4] * this[4] + this[5] * this[5] + this[6] * this[6];
     const z = this[8] * this[8] + this[9] * this[9] + this[10] * this[10];
-    return Math.sqrt(Math.max(x, y, z));
+    const big = Math.max(x, y, z);
+    if (big >= SQ_MIN && big <= SQ_MAX) return Math.sqrt(big);
+    return Math.max(
+      len3(this[0], this[1], this[2]),
+      len3(this[4], this[5], this[6]),
+      len3(this[8], this[9], this[10]),
+    );
   }
 
   /**
@@ -564,7 +595,9 @@ export class Mat4 extends Array {
     } else {
       const nf = 1 / (near - far);
       this[10] = (far + near) * nf;
-      this[14] = 2 * far * near * nf;
+      // near · (far / (near - far)), not (far · near) / (near - far): the product of two
+      // distances above ~1e154 overflows even when the quotient is ordinary.
+      this[14] = 2 * near * (far * nf);
     }
     return this;
   }
@@ -592,7 +625,8 @@ export class Mat4 extends Array {
    * An object (or camera) matrix placed at `eye` whose -Z axis points at `target` and whose
    * +Y is as close to `up` as possible (OGL's `lookAt`, gl-matrix's `targetTo`; the inverse of
    * a view matrix). If eye equals target, +Z is used as the backward axis; if `up` is parallel
-   * to the view direction, another up is chosen.
+   * to the view direction (or zero), another up is chosen. `eye - target` and `up` may have
+   * any finite size, subnormal included; the basis is orthonormal either way.
    * @param {ArrayLike<number>} eye
    * @param {ArrayLike<number>} target
    * @param {ArrayLike<number>} up
@@ -603,43 +637,42 @@ export class Mat4 extends Array {
     const ey = eye[1];
     const ez = eye[2];
     // z: backward axis, from target towards eye.
-    let zx = ex - target[0];
-    let zy = ey - target[1];
-    let zz = ez - target[2];
-    let l = Math.hypot(zx, zy, zz);
-    if (l === 0) {
-      zx = 0;
-      zy = 0;
-      zz = 1;
-    } else {
-      zx /= l;
-      zy /= l;
-      zz /= l;
+    let zx = 0;
+    let zy = 0;
+    let zz = 1;
+    if (unit3(ex - target[0], ey - target[1], ez - target[2])) {
+      zx = tmpVec[0];
+      zy = tmpVec[1];
+      zz = tmpVec[2];
     }
     let ux = up[0];
     let uy = up[1];
     let uz = up[2];
+    const u2 = ux * ux + uy * uy + uz * uz;
+    if (!(u2 >= SQ_MIN && u2 <= SQ_MAX)) {
+      // A huge or tiny up: rescale it (its length does not matter), so that up × z neither
+      // overflows nor underflows component by component.
+      const big = Math.max(Math.abs(ux), Math.abs(uy), Math.abs(uz));
+      if (big > 0) {
+        ux /= big;
+        uy /= big;
+        uz /= big;
+      }
+    }
     // x = up × z
-    let xx = uy * zz - uz * zy;
-    let xy = uz * zx - ux * zz;
-    let xz = ux * zy - uy * zx;
-    l = Math.hypot(xx, xy, xz);
-    if (l === 0) {
-      // up is parallel to z: take the world axis least aligned with z as up instead.
+    if (!unit3(uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx)) {
+      // up is parallel to z (or zero): take the world axis least aligned with z as up instead.
       const ax = Math.abs(zx);
       const ay = Math.abs(zy);
       const az = Math.abs(zz);
       ux = ax <= ay && ax <= az ? 1 : 0;
       uy = ux === 0 && ay <= az ? 1 : 0;
       uz = ux === 0 && uy === 0 ? 1 : 0;
-      xx = uy * zz - uz * zy;
-      xy = uz * zx - ux * zz;
-      xz = ux * zy - uy * zx;
-      l = Math.hypot(xx, xy, xz);
+      unit3(uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx);
     }
-    xx /= l;
-    xy /= l;
-    xz /= l;
+    const xx = tmpVec[0];
+    const xy = tmpVec[1];
+    const xz = tmpVec[2];
     this[0] = xx;
     this[1] = xy;
     this[2] = xz;
@@ -732,27 +765,114 @@ function mul4(out, a, b) {
 }
 
 /**
- * Write into q the rotation of the upper 3x3 of m with its columns divided by sx, sy, sz.
- * @param {ArrayLike<number>} q
- * @param {ArrayLike<number>} m
- * @param {number} sx
- * @param {number} sy
- * @param {number} sz
+ * |(x, y, z)| for any finite components: the plain sum of squares when it is in the safe
+ * range, else m·|(x, y, z)/m| with m the largest |component|.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {number}
  */
-function writeRotation(q, m, sx, sy, sz) {
-  // A zero column has no direction; leaving it zero still yields a finite quaternion.
-  const ix = sx ? 1 / sx : 0;
-  const iy = sy ? 1 / sy : 0;
-  const iz = sz ? 1 / sz : 0;
-  tmpRot[0] = m[0] * ix;
-  tmpRot[1] = m[1] * ix;
-  tmpRot[2] = m[2] * ix;
-  tmpRot[3] = m[4] * iy;
-  tmpRot[4] = m[5] * iy;
-  tmpRot[5] = m[6] * iy;
-  tmpRot[6] = m[8] * iz;
-  tmpRot[7] = m[9] * iz;
-  tmpRot[8] = m[10] * iz;
+function len3(x, y, z) {
+  const l2 = x * x + y * y + z * z;
+  if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0) return 0;
+  if (!(m < Infinity)) return Math.hypot(x, y, z); // Infinity wins over NaN
+  x /= m;
+  y /= m;
+  z /= m;
+  return m * Math.sqrt(x * x + y * y + z * z);
+}
+
+/**
+ * Write the unit vector of (x, y, z) into tmpVec and return true, or return false (tmpVec
+ * untouched) for a zero vector. Any finite size: outside the safe range the components are
+ * divided by the largest |component| before the length is taken, so that a subnormal vector
+ * keeps its direction (its length rounded to the subnormal grid would not).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {boolean}
+ */
+function unit3(x, y, z) {
+  let l2 = x * x + y * y + z * z;
+  if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+    if (m === 0) return false;
+    x /= m;
+    y /= m;
+    z /= m;
+    l2 = x * x + y * y + z * z;
+  }
+  const l = Math.sqrt(l2);
+  tmpVec[0] = x / l;
+  tmpVec[1] = y / l;
+  tmpVec[2] = z / l;
+  return true;
+}
+
+/**
+ * Unit columns of the upper 3x3 of m into tmpRot (column-major 3x3) and the column lengths
+ * into tmpScale. A zero column stays zero with length 0. If the unit columns form a mirror
+ * (negative triple product) column 0 and its length are negated, so that tmpRot is a
+ * rotation for an affine matrix without shear and tmpRot·diag(tmpScale) is m's upper 3x3.
+ * @param {ArrayLike<number>} m
+ */
+function unitColumns(m) {
+  for (let c = 0; c < 3; c++) {
+    const x = m[4 * c];
+    const y = m[4 * c + 1];
+    const z = m[4 * c + 2];
+    const l2 = x * x + y * y + z * z;
+    const o = 3 * c;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const l = Math.sqrt(l2);
+      const k = 1 / l;
+      tmpRot[o] = x * k;
+      tmpRot[o + 1] = y * k;
+      tmpRot[o + 2] = z * k;
+      tmpScale[c] = l;
+    } else {
+      // Divide by the largest |component| first, then by the length of the result (in
+      // [1, √3]): 1/length itself overflows for a subnormal column.
+      const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+      if (big === 0) {
+        tmpRot[o] = 0;
+        tmpRot[o + 1] = 0;
+        tmpRot[o + 2] = 0;
+        tmpScale[c] = 0;
+      } else {
+        const ux = x / big;
+        const uy = y / big;
+        const uz = z / big;
+        const l = Math.sqrt(ux * ux + uy * uy + uz * uz);
+        tmpRot[o] = ux / l;
+        tmpRot[o + 1] = uy / l;
+        tmpRot[o + 2] = uz / l;
+        tmpScale[c] = big * l;
+      }
+    }
+  }
+  // c0 · (c1 × c2) of unit columns: in [-1, 1], so it cannot overflow or underflow to NaN.
+  const r = tmpRot;
+  const det =
+    r[0] * (r[4] * r[8] - r[5] * r[7]) +
+    r[1] * (r[5] * r[6] - r[3] * r[8]) +
+    r[2] * (r[3] * r[7] - r[4] * r[6]);
+  if (det < 0) {
+    r[0] = -r[0];
+    r[1] = -r[1];
+    r[2] = -r[2];
+    tmpScale[0] = -tmpScale[0];
+  }
+}
+
+/**
+ * Write into q the rotation of tmpRot (filled by unitColumns), normalised; notifies once
+ * when q is a {@link Quat}.
+ * @param {ArrayLike<number>} q
+ */
+function writeRotation(q) {
   if (q instanceof Quat) {
     q.fromMatrix3(tmpRot);
   } else {

@@ -62,20 +62,8 @@ const QUICK = { numRuns: 100 };
 
 // Functions known to break the contract above today; each value is the fix for the owner.
 const KNOWN = {
-  'Mat4.rotate':
-    'a subnormal axis is normalised by a rounded hypot, so the matrix is not orthonormal: divide the axis by its largest absolute component before hypot',
-  'Mat4.getRotation, decompose':
-    'a column of subnormal length throws "Quat.fromMatrix3: m[0] is Infinity" (1/sx overflows), and the 4x4 determinant used for the mirror test is NaN for entries ~1e200: in writeRotation divide each column by its own length (m[i] / sx, computed after scaling by the largest component) instead of multiplying by 1/sx, and take the mirror sign from the triple product of the unit columns',
-  'Mat4.getMaxScaleOnAxis':
-    'squares overflow: Math.max(Math.hypot(m0, m1, m2), Math.hypot(m4, m5, m6), Math.hypot(m8, m9, m10))',
-  'Mat3/Mat4.inverse, getNormalMatrix':
-    'a subnormal determinant (e.g. scale 2^-345 on each axis) gives ±Infinity/NaN because k = 1/det overflows: divide each cofactor by det instead of multiplying by k',
-  'Mat4.fromPerspective':
-    'near = 1e299, far = 1e300 gives -Infinity in m[14] (2·far·near overflows before the divide): write this[14] = 2 * near * (far * nf)',
   'eulerFromMat4, Euler.fromRotationMatrix':
     'subnormal columns are normalised by a rounded hypot; divide each column by its largest absolute component before hypot',
-  'Mat4.lookAt':
-    'a subnormal up vector or eye - target is normalised by a rounded hypot, and up × z can underflow per component, so the basis is not orthonormal (errors up to 7e-8): divide eye - target and up each by their largest absolute component before normalising and crossing',
 };
 
 /** `it`, or `it.fails` for a property listed in KNOWN (see the header). */
