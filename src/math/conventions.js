@@ -269,6 +269,41 @@ export function mat4FromEuler(out, angles, seq) {
   return out;
 }
 
+// A sum of squares in [SQ_MIN, SQ_MAX] is exact enough to take the square root of directly
+// (no overflow; subnormal rounding of a smaller square costs under 2^-75 relative).
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
+
+/**
+ * Writes column c of the upper 3x3 of the column-major 4x4 m, divided by its length, into
+ * _m[3c..3c+2], and returns true; returns false for a zero column. Any finite size: outside
+ * the safe range the column is divided by its largest |entry| before its length is taken,
+ * so that a subnormal column keeps its direction (its length rounded to the subnormal grid
+ * would not).
+ * @param {ArrayLike<number>} m
+ * @param {number} c
+ * @returns {boolean}
+ */
+function unitColumn(m, c) {
+  let x = m[4 * c];
+  let y = m[4 * c + 1];
+  let z = m[4 * c + 2];
+  let l2 = x * x + y * y + z * z;
+  if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+    const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+    if (big === 0) return false;
+    x /= big;
+    y /= big;
+    z /= big;
+    l2 = x * x + y * y + z * z;
+  }
+  const l = Math.sqrt(l2);
+  _m[3 * c] = x / l;
+  _m[3 * c + 1] = y / l;
+  _m[3 * c + 2] = z / l;
+  return true;
+}
+
 /** @param {number} a wraps an angle in [-2π, 2π] into [-π, π] */
 function wrap(a) {
   if (a > Math.PI) return a - TWO_PI;
@@ -448,25 +483,23 @@ export function eulerFromMat4(out, m, seq) {
       }
     }
   }
-  // normalised columns; Rrc = row r, column c
-  const n0 = Math.hypot(m[0], m[1], m[2]);
-  const n1 = Math.hypot(m[4], m[5], m[6]);
-  const n2 = Math.hypot(m[8], m[9], m[10]);
-  const zero = n0 === 0 ? 0 : n1 === 0 ? 1 : n2 === 0 ? 2 : -1;
-  if (zero >= 0) {
-    throw new RangeError(
-      `eulerFromMat4: column ${zero} of m (m[${4 * zero}..${4 * zero + 2}]) has zero length; expected a rotation`,
-    );
+  // normalised columns into _m (column-major 3x3); Rrc = row r, column c
+  for (let c = 0; c < 3; c++) {
+    if (!unitColumn(m, c)) {
+      throw new RangeError(
+        `eulerFromMat4: column ${c} of m (m[${4 * c}..${4 * c + 2}]) has zero length; expected a rotation`,
+      );
+    }
   }
-  const R00 = m[0] / n0;
-  const R10 = m[1] / n0;
-  const R20 = m[2] / n0;
-  const R01 = m[4] / n1;
-  const R11 = m[5] / n1;
-  const R21 = m[6] / n1;
-  const R02 = m[8] / n2;
-  const R12 = m[9] / n2;
-  const R22 = m[10] / n2;
+  const R00 = _m[0];
+  const R10 = _m[1];
+  const R20 = _m[2];
+  const R01 = _m[3];
+  const R11 = _m[4];
+  const R21 = _m[5];
+  const R02 = _m[6];
+  const R12 = _m[7];
+  const R22 = _m[8];
 
   // From LESSON.md §6: 4w² = 1 + tr, 4x² = 1 + R00 - R11 - R22 (and cyclic),
   // R21 - R12 = 4xw, R02 - R20 = 4yw, R10 - R01 = 4zw, R01 + R10 = 4xy, R02 + R20 = 4xz,

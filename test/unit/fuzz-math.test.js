@@ -61,10 +61,7 @@ const RUNS = { numRuns: 300 };
 const QUICK = { numRuns: 100 };
 
 // Functions known to break the contract above today; each value is the fix for the owner.
-const KNOWN = {
-  'eulerFromMat4, Euler.fromRotationMatrix':
-    'subnormal columns are normalised by a rounded hypot; divide each column by its largest absolute component before hypot',
-};
+const KNOWN = {};
 
 /** `it`, or `it.fails` for a property listed in KNOWN (see the header). */
 const prop = (key) => {
