@@ -370,7 +370,10 @@ function eulerFromQuatParts(out, x, y, z, w, p) {
     c = qj + w;
     d = e * qk - qi;
   }
-  const middle = 2 * Math.atan2(Math.hypot(c, d), Math.hypot(a, b));
+  // |a|..|d| ≤ 2 here and (a, b, c, d) is not small, so plain square roots serve (no
+  // allocation, unlike Math.hypot): a pair below ~1e-154, whose squares underflow, means a
+  // middle angle within ~1e-154 of 0 or π, which the lock tests below treat the same way.
+  const middle = 2 * Math.atan2(Math.sqrt(c * c + d * d), Math.sqrt(a * a + b * b));
   let alpha; // extrinsic first (applied first)
   let gamma; // extrinsic last
   if (middle <= LOCK_EPSILON) {
