@@ -47,15 +47,15 @@ export class ModelError extends Error {
 }
 
 /**
- * A texture that could not be loaded: HTTP failure, an undecodable image, or an image
- * larger than the GPU's MAX_TEXTURE_SIZE. The message starts with the URL.
+ * A texture that could not be loaded: HTTP failure, an undecodable image, an image larger
+ * than the GPU's MAX_TEXTURE_SIZE, or a lost WebGL context. The message starts with the URL.
  */
 export class TextureError extends Error {
   /**
    * @param {string} message the full message (already names the url)
    * @param {object} [details]
    * @param {string} [details.url] the texture's URL
-   * @param {'http'|'network'|'decode'|'size'} [details.reason] which check failed
+   * @param {'http'|'network'|'decode'|'size'|'context'} [details.reason] which check failed
    * @param {unknown} [details.cause] the underlying error
    */
   constructor(message, { url = '', reason = undefined, cause = undefined } = {}) {
@@ -617,8 +617,8 @@ async function decodeImage(blob, flipY, premultiplyAlpha) {
  *   then rejects with the signal's reason
  * @param {typeof fetch} [options.fetch=globalThis.fetch] the fetch implementation (for tests)
  * @returns {Promise<Texture>}
- * @throws {TextureError} on HTTP or network failure, an image that cannot be decoded, or
- *   an image wider or taller than gl.MAX_TEXTURE_SIZE
+ * @throws {TextureError} on HTTP or network failure, an image that cannot be decoded, an
+ *   image wider or taller than gl.MAX_TEXTURE_SIZE, or a WebGL context that is lost
  */
 export async function loadTexture(gl, url, options = {}) {
   const { signal, fetch: fetchImpl = globalThis.fetch, ...rest } = options;
@@ -668,6 +668,13 @@ export async function loadTexture(gl, url, options = {}) {
         url: name,
         reason: 'decode',
       },
+    );
+  }
+  // A lost context answers getParameter with null: say what is wrong instead of comparing to it.
+  if (gl.isContextLost()) {
+    throw new TextureError(
+      `${name}: the WebGL context is lost, so no texture can be made (load it again after 'webglcontextrestored')`,
+      { url: name, reason: 'context' },
     );
   }
   const limit = gl.getParameter(gl.MAX_TEXTURE_SIZE);

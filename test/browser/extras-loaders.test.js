@@ -139,6 +139,32 @@ describe('loadTexture in a browser', () => {
     expect(r.errors).toEqual([]);
   });
 
+  it('while the context is lost → an error that says so (not "MAX_TEXTURE_SIZE of null")', async () => {
+    const url = M + 'good-red-over-blue.png';
+    // A string, so that the test runner does not rewrite the page's dynamic imports.
+    const r = await h.page.evaluate(`(async () => {
+      const { Renderer } = await import('/src/core/Renderer.js');
+      const { loadTexture } = await import('/src/extras/loaders.js');
+      const renderer = new Renderer({ width: 4, height: 4 });
+      const ext = renderer.gl.getExtension('WEBGL_lose_context');
+      ext.loseContext();
+      try {
+        await loadTexture(renderer.gl, ${JSON.stringify(url)});
+        return { resolved: true };
+      } catch (err) {
+        return { name: err.name, message: err.message, reason: err.reason, url: err.url };
+      } finally {
+        ext.restoreContext();
+      }
+    })()`);
+    expect(r).toEqual({
+      name: 'TextureError',
+      message: `${url}: the WebGL context is lost, so no texture can be made (load it again after 'webglcontextrestored')`,
+      reason: 'context',
+      url,
+    });
+  });
+
   it('no unexpected page errors', () => {
     expect(h.problems.filter((p) => !expectedProblem(p))).toEqual([]);
   });
