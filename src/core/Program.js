@@ -3,66 +3,36 @@
 
 let ID = 1;
 
-// GL enums of the active-uniform types (WebGL 1 and 2 share the numbers).
-const FLOAT = 0x1406;
-const FLOAT_VEC2 = 0x8b50;
-const FLOAT_VEC3 = 0x8b51;
-const FLOAT_VEC4 = 0x8b52;
-const INT = 0x1404;
-const INT_VEC2 = 0x8b53;
-const INT_VEC3 = 0x8b54;
-const INT_VEC4 = 0x8b55;
-const BOOL = 0x8b56;
-const BOOL_VEC2 = 0x8b57;
-const BOOL_VEC3 = 0x8b58;
-const BOOL_VEC4 = 0x8b59;
-const FLOAT_MAT2 = 0x8b5a;
-const FLOAT_MAT3 = 0x8b5b;
-const FLOAT_MAT4 = 0x8b5c;
-const UNSIGNED_INT = 0x1405;
-const UNSIGNED_INT_VEC2 = 0x8dc6;
-const UNSIGNED_INT_VEC3 = 0x8dc7;
-const UNSIGNED_INT_VEC4 = 0x8dc8;
-const SAMPLER_TYPES = new Set([
-  0x8b5e, // SAMPLER_2D
-  0x8b60, // SAMPLER_CUBE
-  0x8b5f, // SAMPLER_3D
-  0x8b62, // SAMPLER_2D_SHADOW
-  0x8dc1, // SAMPLER_2D_ARRAY
-  0x8dc4, // SAMPLER_2D_ARRAY_SHADOW
-  0x8dc5, // SAMPLER_CUBE_SHADOW
-  0x8dca, // INT_SAMPLER_2D
-  0x8dcb, // INT_SAMPLER_3D
-  0x8dcc, // INT_SAMPLER_CUBE
-  0x8dcf, // INT_SAMPLER_2D_ARRAY
-  0x8dd2, // UNSIGNED_INT_SAMPLER_2D
-  0x8dd3, // UNSIGNED_INT_SAMPLER_3D
-  0x8dd4, // UNSIGNED_INT_SAMPLER_CUBE
-  0x8dd7, // UNSIGNED_INT_SAMPLER_2D_ARRAY
-]);
-
-// How many numbers one element of each type holds, and which array type uploads it.
-/** @type {Record<number, [number, 'f' | 'i' | 'u']>} */
-const LAYOUT = {
-  [FLOAT]: [1, 'f'],
-  [FLOAT_VEC2]: [2, 'f'],
-  [FLOAT_VEC3]: [3, 'f'],
-  [FLOAT_VEC4]: [4, 'f'],
-  [FLOAT_MAT2]: [4, 'f'],
-  [FLOAT_MAT3]: [9, 'f'],
-  [FLOAT_MAT4]: [16, 'f'],
-  [INT]: [1, 'i'],
-  [INT_VEC2]: [2, 'i'],
-  [INT_VEC3]: [3, 'i'],
-  [INT_VEC4]: [4, 'i'],
-  [BOOL]: [1, 'i'],
-  [BOOL_VEC2]: [2, 'i'],
-  [BOOL_VEC3]: [3, 'i'],
-  [BOOL_VEC4]: [4, 'i'],
-  [UNSIGNED_INT]: [1, 'u'],
-  [UNSIGNED_INT_VEC2]: [2, 'u'],
-  [UNSIGNED_INT_VEC3]: [3, 'u'],
-  [UNSIGNED_INT_VEC4]: [4, 'u'],
+// The uniform*v method that uploads each uniform type, by GL enum (WebGL 1 and 2 share the
+// numbers); the non-square matrices exist in WebGL 2 only. Every type not listed is a sampler,
+// set with uniform1iv to texture units.
+/** @type {Record<number, string>} */
+const SETTERS = {
+  0x1406: 'uniform1fv', // FLOAT
+  0x8b50: 'uniform2fv',
+  0x8b51: 'uniform3fv',
+  0x8b52: 'uniform4fv',
+  0x1404: 'uniform1iv', // INT
+  0x8b53: 'uniform2iv',
+  0x8b54: 'uniform3iv',
+  0x8b55: 'uniform4iv',
+  0x8b56: 'uniform1iv', // BOOL
+  0x8b57: 'uniform2iv',
+  0x8b58: 'uniform3iv',
+  0x8b59: 'uniform4iv',
+  0x1405: 'uniform1uiv', // UNSIGNED_INT
+  0x8dc6: 'uniform2uiv',
+  0x8dc7: 'uniform3uiv',
+  0x8dc8: 'uniform4uiv',
+  0x8b5a: 'uniformMatrix2fv', // FLOAT_MAT2
+  0x8b5b: 'uniformMatrix3fv',
+  0x8b5c: 'uniformMatrix4fv',
+  0x8b65: 'uniformMatrix2x3fv', // FLOAT_MAT2x3
+  0x8b66: 'uniformMatrix2x4fv',
+  0x8b67: 'uniformMatrix3x2fv',
+  0x8b68: 'uniformMatrix3x4fv',
+  0x8b69: 'uniformMatrix4x2fv',
+  0x8b6a: 'uniformMatrix4x3fv',
 };
 
 /**
@@ -80,9 +50,9 @@ const LAYOUT = {
  * @property {string} uniformName the first name component, the key into `program.uniforms`
  * @property {string[]} nameComponents the other components, e.g. ['0', 'color']
  * @property {WebGLUniformLocation} location
- * @property {number} size numbers per element
  * @property {'f' | 'i' | 'u' | 's'} kind float, int/bool, unsigned or sampler
- * @property {number} type the GL type (info.type)
+ * @property {string} setter name of the context's uniform*v method for the type
+ * @property {boolean} matrix whether the setter takes the transpose argument
  * @property {Float64Array | null} cache the values last sent, exactly as given (null before the first upload)
  * @property {Float32Array | Int32Array | Uint32Array | null} data the same values in the typed array
  *   WebGL takes: a plain Array (Mat4, Vec3 ...) would be converted element by element on every call
@@ -280,7 +250,7 @@ export class Program {
       if (location === null) continue;
       this.uniformLocations.set(info, location);
       const parts = info.name.match(/\w+/g);
-      const layout = LAYOUT[info.type];
+      const setter = SETTERS[info.type] || 'uniform1iv';
       /** @type {ActiveUniform} */
       const uniform = {
         info,
@@ -288,9 +258,9 @@ export class Program {
         uniformName: parts[0],
         nameComponents: parts.slice(1),
         location,
-        size: layout ? layout[0] : 1,
-        kind: SAMPLER_TYPES.has(info.type) ? 's' : layout ? layout[1] : 'f',
-        type: info.type,
+        kind: !SETTERS[info.type] ? 's' : setter.endsWith('fv') ? 'f' : setter.endsWith('uiv') ? 'u' : 'i',
+        setter,
+        matrix: setter.startsWith('uniformM'),
         cache: null,
         data: null,
         scratch: null,
@@ -535,44 +505,10 @@ export class Program {
       data[i] = v;
     }
 
-    const gl = /** @type {WebGL2RenderingContext} */ (this.gl);
-    const loc = active.location;
-    switch (active.type) {
-      case FLOAT:
-        return gl.uniform1fv(loc, data);
-      case FLOAT_VEC2:
-        return gl.uniform2fv(loc, data);
-      case FLOAT_VEC3:
-        return gl.uniform3fv(loc, data);
-      case FLOAT_VEC4:
-        return gl.uniform4fv(loc, data);
-      case FLOAT_MAT2:
-        return gl.uniformMatrix2fv(loc, false, data);
-      case FLOAT_MAT3:
-        return gl.uniformMatrix3fv(loc, false, data);
-      case FLOAT_MAT4:
-        return gl.uniformMatrix4fv(loc, false, data);
-      case INT_VEC2:
-      case BOOL_VEC2:
-        return gl.uniform2iv(loc, data);
-      case INT_VEC3:
-      case BOOL_VEC3:
-        return gl.uniform3iv(loc, data);
-      case INT_VEC4:
-      case BOOL_VEC4:
-        return gl.uniform4iv(loc, data);
-      case UNSIGNED_INT:
-        return gl.uniform1uiv(loc, data);
-      case UNSIGNED_INT_VEC2:
-        return gl.uniform2uiv(loc, data);
-      case UNSIGNED_INT_VEC3:
-        return gl.uniform3uiv(loc, data);
-      case UNSIGNED_INT_VEC4:
-        return gl.uniform4uiv(loc, data);
-      default:
-        // INT, BOOL and every sampler type
-        return gl.uniform1iv(loc, data);
-    }
+    // Looked up at each call, so that wrappers installed on the context later (tools, tests) see it.
+    const gl = /** @type {any} */ (this.gl);
+    if (active.matrix) gl[active.setter](active.location, false, data);
+    else gl[active.setter](active.location, data);
   }
 
   /**

@@ -688,14 +688,23 @@ export class Renderer {
     return this.#collect(scene, camera, frustumCull, sort, false);
   }
 
-  // The lists render() fills, reused so that a frame makes no arrays (a render started from
+  // The list render() fills, reused so that a frame makes no array (a render started from
   // inside a draw, e.g. into a RenderTarget from onBeforeRender, makes its own).
-  /** @type {any[][]} */
-  #lists = [[], [], [], []];
+  /** @type {any[]} */
+  #list = [];
   #rendering = false;
 
+  // Opaque, then transparent, then UI meshes, each group in the order of its sort method.
+  /** @type {(a: any, b: any) => number} */
+  #compare = (a, b) => {
+    const group = renderGroup(a);
+    if (group !== renderGroup(b)) return group - renderGroup(b);
+    if (group === 0) return this.sortOpaque(a, b);
+    return group === 1 ? this.sortTransparent(a, b) : this.sortUI(a, b);
+  };
+
   /**
-   * getRenderList into the reused lists, or new ones.
+   * getRenderList into the reused list, or a new one.
    * @param {import('./Transform.js').Transform} scene
    * @param {import('./Camera.js').Camera | undefined} camera
    * @param {boolean} frustumCull
@@ -706,26 +715,17 @@ export class Renderer {
   #collect(scene, camera, frustumCull, sort, reuse) {
     const cull = !!(camera && frustumCull);
     if (cull) camera.updateFrustum();
-    const [list, opaque, transparent, ui] = reuse ? this.#lists : [[], [], [], []];
+    const list = reuse ? this.#list : [];
     const count = collectVisible(scene, cull ? camera : null, list, 0);
     // Shorter only: setting the length of an array V8 then trims its storage.
     if (list.length !== count) list.length = count;
     if (!sort) return list;
-
-    let o = 0;
-    let t = 0;
-    let u = 0;
     const pv = camera ? camera.projectionViewMatrix : null;
     for (let i = 0; i < count; i++) {
       const node = list[i];
-      const program = node.program;
-      if (!program.transparent) opaque[o++] = node;
-      else if (program.depthTest) transparent[t++] = node;
-      else ui[u++] = node;
-
       node.zDepth = 0;
       // Depth only matters when nothing else decides the order.
-      if (node.renderOrder !== 0 || !program.depthTest || !pv) continue;
+      if (node.renderOrder !== 0 || !node.program.depthTest || !pv) continue;
       // Clip-space z / w of the world-space origin of the mesh.
       const m = node.worldMatrix;
       const x = m[12];
@@ -734,20 +734,12 @@ export class Renderer {
       const w = pv[3] * x + pv[7] * y + pv[11] * z + pv[15] || 1;
       node.zDepth = (pv[2] * x + pv[6] * y + pv[10] * z + pv[14]) / w;
     }
-    if (opaque.length !== o) opaque.length = o;
-    if (transparent.length !== t) transparent.length = t;
-    if (ui.length !== u) ui.length = u;
-    sortIfNeeded(opaque, this.sortOpaque);
-    sortIfNeeded(transparent, this.sortTransparent);
-    sortIfNeeded(ui, this.sortUI);
-    let k = 0;
-    for (let i = 0; i < o; i++) list[k++] = opaque[i];
-    for (let i = 0; i < t; i++) list[k++] = transparent[i];
-    for (let i = 0; i < u; i++) list[k++] = ui[i];
-    if (reuse) {
-      opaque.fill(null);
-      transparent.fill(null);
-      ui.fill(null);
+    // A frame's order is mostly the last frame's, and Array#sort copies the array even then.
+    for (let i = 1; i < count; i++) {
+      if (this.#compare(list[i - 1], list[i]) > 0) {
+        list.sort(this.#compare);
+        break;
+      }
     }
     return list;
   }
@@ -833,16 +825,12 @@ function collectVisible(node, camera, list, count) {
 }
 
 /**
- * Sorts in place unless already in order: a frame's order is mostly the last frame's, and
- * Array#sort copies the array even then.
- * @param {any[]} list
- * @param {(a: any, b: any) => number} compare
+ * 0 for opaque meshes, 1 for transparent depth-tested ones, 2 for transparent ones without
+ * depth test ("UI").
+ * @param {any} node
+ * @returns {number}
  */
-function sortIfNeeded(list, compare) {
-  for (let i = 1; i < list.length; i++) {
-    if (compare(list[i - 1], list[i]) > 0) {
-      list.sort(compare);
-      return;
-    }
-  }
+function renderGroup(node) {
+  const program = node.program;
+  return !program.transparent ? 0 : program.depthTest ? 1 : 2;
 }
