@@ -139,7 +139,7 @@ export class Mesh extends Transform {
     for (let i = 0; i < before.length; i++) if (before[i]) before[i]({ mesh: this, camera });
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
-    USE.flipFaces = !!program.cullFace && mirrors(this.worldMatrix);
+    USE.flipFaces = !!program.cullFace && this.worldMatrix.determinant() < 0;
     program.use(USE);
     DRAW.mode = this.mode;
     DRAW.program = program;
@@ -175,19 +175,3 @@ const MATRIX_UNIFORMS = [
   'projectionMatrix',
   'cameraPosition',
 ];
-
-/**
- * Whether a world matrix mirrors (negative determinant). For the usual affine matrix (last
- * row 0, 0, 0, 1) that is the sign of the 3×3 part; otherwise the full determinant decides.
- * @param {Mat4} m
- * @returns {boolean}
- */
-function mirrors(m) {
-  if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) return m.determinant() < 0;
-  return (
-    m[0] * (m[5] * m[10] - m[6] * m[9]) -
-      m[4] * (m[1] * m[10] - m[2] * m[9]) +
-      m[8] * (m[1] * m[6] - m[2] * m[5]) <
-    0
-  );
-}

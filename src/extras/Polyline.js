@@ -12,7 +12,8 @@ import { Color } from '../math/Color.js';
 // the perpendicular of the mean of the incoming and outgoing directions, lengthened by
 // 1/cos of half the joint angle (capped at 1/0.3) when uMiter is 1. The offset is scaled by
 // w so that it is uThickness CSS pixels wide after the perspective division, whatever the
-// depth. The arithmetic matches OGL 1.0.11's Polyline so that both draw the same pixels.
+// depth (`pixel` is one CSS pixel in clip units at the vertex's depth: the viewport is 2
+// units tall). The arithmetic matches OGL 1.0.11's Polyline so that both draw the same pixels.
 const defaultVertex = /* glsl */ `
 precision highp float;
 
@@ -53,7 +54,6 @@ void main() {
     offset /= mix(1.0, cosHalf, uMiter);
     offset /= stretch;
 
-    // One CSS pixel in clip units at this vertex's depth (the viewport is 2 units tall).
     float pixel = here.w * (1.0 / (uResolution.y / uDPR));
     offset *= pixel * uThickness;
     here.xy -= offset * side;
