@@ -3,6 +3,8 @@
 // state lives in the URL hash; English and Chinese text with a remembered toggle; and the
 // test hook window.demo. A page describes itself with a definition object (see startDemo).
 import GUI from 'lil-gui';
+// lil-gui's package exports no CSS entry, hence the path (the same version as the 'lil-gui' import).
+import guiStyles from '../../node_modules/lil-gui/dist/lil-gui.css?inline';
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import './demo.css';
@@ -104,7 +106,8 @@ export function startDemo(def) {
   }
 
   // ---- GUI ----
-  const gui = new GUI({ container: guiBox, title: t({ en: 'Parameters', zh: '参数' }) });
+  injectGuiStyles();
+  const gui = new GUI({ container: guiBox, title: t({ en: 'Parameters', zh: '参数' }), injectStyles: false });
   const controllers = {};
   for (const [key, spec] of Object.entries(schema)) {
     let c;
@@ -408,6 +411,22 @@ export function startDemo(def) {
     .catch((err) => fail({ en: 'The demo could not start: ', zh: '演示无法启动：' }, err));
 
   return demo;
+}
+
+let guiStylesInjected = false;
+
+/**
+ * lil-gui's stylesheet, injected by us: lil-gui embeds its icon font as a data: URL, which the
+ * site's Content-Security-Policy (font-src 'self') refuses. Without that @font-face the
+ * icons (▾, ✓) are drawn with the system fonts. First in <head>, as lil-gui does, so that
+ * demo.css wins.
+ */
+function injectGuiStyles() {
+  if (guiStylesInjected) return;
+  guiStylesInjected = true;
+  const style = document.createElement('style');
+  style.textContent = guiStyles.replace(/@font-face\s*\{[^}]*\}/g, '');
+  document.head.insertBefore(style, document.head.firstChild);
 }
 
 /** @type {((text: string | Text) => void) | null} the notice function of the frame started last */

@@ -1,0 +1,218 @@
+// The built site under a strict Content-Security-Policy. `vite build` (the project's
+// vite.config.js, outDir overridden to a temp folder) is served twice:
+// 1. by `vite preview` (preview() API, 127.0.0.1, a free port) with the header
+//    Content-Security-Policy: default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'
+//    — every page (the gallery and every page of examples/common/pages.js) loads with zero
+//    'securitypolicyviolation' events, no console errors, and demo.ready resolving ok; a
+//    deliberate inline script and eval prove that the policy is enforced and the listener hears;
+// 2. by a tiny node:http static server under /some/base/ (same header), which proves that the
+//    relative base ('./') works when the site is not at the root of its host.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { build, preview } from 'vite';
+import { createServer } from 'node:http';
+import { mkdtempSync, rmSync, readFileSync, statSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve, extname, normalize, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { PAGES } from '../../examples/common/pages.js';
+import { browser } from './setup/page.js';
+import { shot, coverage } from './setup/pixels.js';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const CSP = "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'";
+const BASE = '/some/base/';
+const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
+
+let outDir;
+let previewServer;
+let previewURL;
+let staticServer;
+let staticURL;
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+};
+
+/** Serves `dir` under `base` only (anything else is a 404), with the CSP header. */
+function serveUnder(dir, base) {
+  return createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (!path.startsWith(base)) {
+      res.writeHead(404, { 'content-type': 'text/plain' }).end('not under the base path');
+      return;
+    }
+    let file = normalize(join(dir, path.slice(base.length)));
+    if (!(file + sep).startsWith(dir + sep) && file !== dir) {
+      res.writeHead(403).end();
+      return;
+    }
+    if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+    if (!existsSync(file)) {
+      res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
+      return;
+    }
+    res.writeHead(200, {
+      'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
+      'content-security-policy': CSP,
+    });
+    res.end(readFileSync(file));
+  });
+}
+
+beforeAll(async () => {
+  outDir = mkdtempSync(join(tmpdir(), 'gyrogl-csp-'));
+  await build({
+    configFile: resolve(ROOT, 'vite.config.js'),
+    logLevel: 'error',
+    build: { outDir, emptyOutDir: true },
+  });
+  previewServer = await preview({
+    configFile: resolve(ROOT, 'vite.config.js'),
+    logLevel: 'error',
+    build: { outDir },
+    preview: {
+      host: '127.0.0.1',
+      port: 0,
+      strictPort: false,
+      open: false,
+      headers: { 'Content-Security-Policy': CSP },
+    },
+  });
+  previewURL = `http://127.0.0.1:${previewServer.httpServer.address().port}/`;
+  staticServer = serveUnder(outDir, BASE);
+  await new Promise((r) => staticServer.listen(0, '127.0.0.1', r));
+  staticURL = `http://127.0.0.1:${staticServer.address().port}${BASE}`;
+}, 240_000);
+
+afterAll(async () => {
+  await previewServer?.close();
+  await new Promise((r) => (staticServer ? staticServer.close(r) : r()));
+  if (outDir) rmSync(outDir, { recursive: true, force: true });
+});
+
+/**
+ * Opens `url` recording CSP violations (from the first script on), console errors and
+ * warnings, page errors and failed or non-2xx responses.
+ */
+async function open(url, { width = 1100, height = 800 } = {}) {
+  const page = await (await browser()).newPage();
+  await page.setViewport({ width, height });
+  await page.evaluateOnNewDocument(() => {
+    window.__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => {
+      window.__csp.push(`${e.violatedDirective} blocked ${e.blockedURI} (${e.sourceFile}:${e.lineNumber})`);
+    });
+  });
+  const problems = [];
+  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
+  page.on('console', (msg) => {
+    const type = msg.type();
+    if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
+    if (IGNORED.some((re) => re.test(msg.text()))) return;
+    problems.push(`console.${type}: ${msg.text()}`);
+  });
+  page.on('requestfailed', (req) => problems.push(`requestfailed: ${req.url()} ${req.failure()?.errorText}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
+  const response = await page.goto(url, { waitUntil: 'load' });
+  return { page, problems, response, close: () => page.close() };
+}
+
+/** Checks a demo page: CSP header, ready ok, drawn, no violations or problems. */
+async function checkDemo(base, name) {
+  const { page, problems, response, close } = await open(`${base}${name}/index.html`);
+  expect(response.status()).toBe(200);
+  expect(response.headers()['content-security-policy']).toBe(CSP);
+  await page.waitForFunction(() => window.demo && window.demo.ready, { timeout: 30_000 });
+  expect(await page.evaluate(() => window.demo.ready), name).toEqual({ ok: true });
+  // KaTeX (fonts, inline styles) and lil-gui (an injected <style>) have run by now.
+  expect(await page.$$('.formula .katex')).not.toHaveLength(0);
+  expect(await page.$$('.lil-gui')).not.toHaveLength(0);
+  expect(coverage(await shot(page)), name).toBeGreaterThan(0.01);
+  // Let late work (lazy fonts, the first animation frames) happen before counting.
+  await new Promise((r) => setTimeout(r, 300));
+  expect(await page.evaluate(() => window.__csp), name).toEqual([]);
+  expect(problems, name).toEqual([]);
+  const back = await page.$eval('a.back', (a) => a.href);
+  await close();
+  return { back };
+}
+
+describe('the built site under vite preview with a strict CSP', () => {
+  it('the gallery: no violations, every card and thumbnail', async () => {
+    const { page, problems, response, close } = await open(previewURL, { width: 1200, height: 2400 });
+    expect(response.headers()['content-security-policy']).toBe(CSP);
+    const cards = await page.$$eval('.card a', (as) => as.map((a) => a.href));
+    expect(cards).toEqual(PAGES.map((p) => `${previewURL}${p.name}/index.html`));
+    // The thumbnails (lazy images) are loaded from the built assets.
+    await page.waitForFunction(() => [...document.images].every((i) => i.complete && i.naturalWidth > 0), {
+      timeout: 20_000,
+    });
+    expect(await page.evaluate(() => window.__csp)).toEqual([]);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  for (const { name } of PAGES) {
+    it(`${name}: demo.ready ok, zero CSP violations`, async () => {
+      const { back } = await checkDemo(previewURL, name);
+      expect(back).toBe(`${previewURL}index.html`);
+    });
+  }
+
+  it('the policy is enforced and heard: an inline script and eval are blocked and reported', async () => {
+    const { page, close } = await open(`${previewURL}euler/index.html`);
+    await page.waitForFunction(() => window.demo && window.demo.ready);
+    // Strings, so that the test's own code has no eval in it (and no transform touches them).
+    const ran = await page.evaluate(
+      "(() => { window.__inline = false; const s = document.createElement('script'); s.textContent = 'window.__inline = true'; document.head.appendChild(s); return window.__inline; })()",
+    );
+    expect(ran).toBe(false);
+    // A string timer is compiled in the page's own realm, where the policy forbids eval.
+    await page.evaluate("(() => { window.__timer = false; setTimeout('window.__timer = true', 0); })()");
+    await new Promise((r) => setTimeout(r, 200));
+    expect(await page.evaluate(() => window.__timer)).toBe(false);
+    await page.waitForFunction(() => window.__csp.length >= 2);
+    const violations = await page.evaluate(() => window.__csp);
+    expect(violations.some((v) => /^script-src/.test(v) && /inline/.test(v))).toBe(true);
+    expect(violations.some((v) => /^script-src/.test(v) && /eval/.test(v))).toBe(true);
+    await close();
+  });
+});
+
+describe(`the built site under a non-root base path (${BASE})`, () => {
+  it('the static server serves only under the base', async () => {
+    const res = await fetch(staticURL.replace(BASE, '/') + 'index.html');
+    expect(res.status).toBe(404);
+  });
+
+  it('the gallery links and thumbnails resolve under the base', async () => {
+    const { page, problems, close } = await open(staticURL, { width: 1200, height: 2400 });
+    const cards = await page.$$eval('.card a', (as) => as.map((a) => a.href));
+    expect(cards).toEqual(PAGES.map((p) => `${staticURL}${p.name}/index.html`));
+    await page.waitForFunction(() => [...document.images].every((i) => i.complete && i.naturalWidth > 0), {
+      timeout: 20_000,
+    });
+    const srcs = await page.evaluate(() => [...document.images].map((i) => i.src));
+    for (const s of srcs) expect(s.startsWith(staticURL)).toBe(true);
+    expect(await page.evaluate(() => window.__csp)).toEqual([]);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  for (const { name } of PAGES) {
+    it(`${name} works under the base`, async () => {
+      const { back } = await checkDemo(staticURL, name);
+      expect(back).toBe(`${staticURL}index.html`);
+    });
+  }
+});
