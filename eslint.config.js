@@ -6,11 +6,17 @@ const noCodeFromData = {
   'no-eval': 'error',
   'no-implied-eval': 'error',
   'no-new-func': 'error',
+  'no-script-url': 'error',
   'no-restricted-properties': [
     'error',
     { property: 'innerHTML', message: 'Build DOM nodes or use textContent instead of innerHTML.' },
     { property: 'outerHTML', message: 'Build DOM nodes instead of outerHTML.' },
     { property: 'insertAdjacentHTML', message: 'Build DOM nodes instead of insertAdjacentHTML.' },
+    { object: 'document', property: 'writeln', message: 'document.writeln is banned.' },
+    { property: 'srcdoc', message: 'srcdoc parses HTML; build DOM nodes instead.' },
+    { property: 'createContextualFragment', message: 'createContextualFragment parses HTML; build DOM nodes instead.' },
+    { property: 'setHTMLUnsafe', message: 'setHTMLUnsafe parses HTML; build DOM nodes instead.' },
+    { property: 'parseHTMLUnsafe', message: 'parseHTMLUnsafe parses HTML; build DOM nodes instead.' },
   ],
   'no-restricted-syntax': [
     'error',
@@ -23,6 +29,10 @@ const noCodeFromData = {
       message: 'Assigning outerHTML is banned.',
     },
     { selector: "CallExpression[callee.property.name='write'][callee.object.name='document']", message: 'document.write is banned.' },
+    {
+      selector: "CallExpression[callee.property.name='setAttribute'][arguments.0.value=/^on/i]",
+      message: 'Inline event-handler attributes are banned; use addEventListener.',
+    },
   ],
 };
 

@@ -33,6 +33,8 @@ export default defineConfig({
     outDir: resolve(here, 'dist'),
     emptyOutDir: true,
     target: 'es2022',
+    // Fonts stay files: the strict CSP (font-src 'self') refuses data: URLs for fonts.
+    assetsInlineLimit: (file) => (/\.(woff2?|ttf|otf|eot)$/.test(file) ? false : undefined),
     rollupOptions: { input: pages() },
   },
 });

@@ -114,7 +114,8 @@ export function startDemo(def) {
     // gui: false keeps a parameter in the state, the URL and set() but off the panel (a page
     // may edit it with its own inputs).
     if (spec.gui === false) continue;
-    if (spec.type === 'number') c = gui.add(state, key, spec.min, spec.max, spec.step ?? 1);
+    // slider: false keeps a plain number box even when the value has a range (e.g. a clock).
+    if (spec.type === 'number') c = spec.slider === false ? gui.add(state, key).min(spec.min).max(spec.max).step(spec.step ?? 1) : gui.add(state, key, spec.min, spec.max, spec.step ?? 1);
     else if (spec.type === 'boolean') c = gui.add(state, key);
     else if (spec.type === 'select') c = gui.add(state, key, spec.options);
     else continue;

@@ -134,7 +134,7 @@ startDemo({
     precession: { type: 'number', min: -360, max: 360, step: 5, default: 60, label: label('precession ωp (°/s)', '进动速度 ωp（°/秒）') },
     tilt: { type: 'number', min: 0, max: 60, step: 1, default: 20, label: label('tilt θ (°)', '倾角 θ（°）') },
     playing: { type: 'boolean', default: true, label: label('playing', '播放中') },
-    time: { type: 'number', min: 0, step: 0.01, decimals: 3, default: 0, label: label('time t (s)', '时间 t（秒）') },
+    time: { type: 'number', min: 0, max: 86400, slider: false, step: 0.01, decimals: 3, default: 0, label: label('time t (s)', '时间 t（秒）') },
   },
   view: { position: [4.5, 3.6, 6.5], target: [0, 1, 0], fov: 40, axesSize: 2.5 },
 
