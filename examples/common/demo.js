@@ -115,14 +115,19 @@ export function startDemo(def) {
     // may edit it with its own inputs).
     if (spec.gui === false) continue;
     // slider: false keeps a plain number box even when the value has a range (e.g. a clock).
-    if (spec.type === 'number') c = spec.slider === false ? gui.add(state, key).min(spec.min).max(spec.max).step(spec.step ?? 1) : gui.add(state, key, spec.min, spec.max, spec.step ?? 1);
+    if (spec.type === 'number') c = spec.slider === false ? gui.add(state, key).min(spec.min).step(spec.step ?? 1) : gui.add(state, key, spec.min, spec.max, spec.step ?? 1);
     else if (spec.type === 'boolean') c = gui.add(state, key);
     else if (spec.type === 'select') c = gui.add(state, key, spec.options);
     else continue;
     if (spec.readonly) c.disable();
     if (spec.decimals !== undefined) c.decimals(spec.decimals);
     // lil-gui has already written the value; passing it on lets beforeSet see what moved.
-    c.onChange((v) => commit({ [key]: v }, 'gui'));
+    // A typed value goes through the same range check as the URL and demo.set.
+    c.onChange((v) => {
+      const clean = coerce(spec, v);
+      commit({ [key]: clean === undefined ? spec.default : clean }, 'gui');
+      if (clean !== v) c.updateDisplay();
+    });
     controllers[key] = c;
     makeSliderKeyboard(c, spec);
   }
