@@ -671,7 +671,8 @@ export async function loadTexture(gl, url, options = {}) {
     );
   }
   // A lost context answers getParameter with null: say what is wrong instead of comparing to it.
-  if (gl.isContextLost()) {
+  // (Optional call: a stub context, as in Node tests, may not have the method.)
+  if (gl.isContextLost?.()) {
     throw new TextureError(
       `${name}: the WebGL context is lost, so no texture can be made (load it again after 'webglcontextrestored')`,
       { url: name, reason: 'context' },
