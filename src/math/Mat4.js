@@ -554,13 +554,12 @@ export class Mat4 extends Array {
     const x = this[0] * this[0] + this[1] * this[1] + this[2] * this[2];
     const y = this[4] * this[4] + this[5] * this[5] + this[6] * this[6];
     const z = this[8] * this[8] + this[9] * this[9] + this[10] * this[10];
-    const big = Math.max(x, y, z);
-    if (big >= SQ_MIN && big <= SQ_MAX) return Math.sqrt(big);
-    return Math.max(
-      len3(this[0], this[1], this[2]),
-      len3(this[4], this[5], this[6]),
-      len3(this[8], this[9], this[10]),
-    );
+    // A sum in the safe range means a largest square within a factor of 3 of it, safe too;
+    // the sum is also NaN when one square is, which the comparisons below (cheaper than
+    // Math.max) would let through.
+    const sum = x + y + z;
+    if (sum >= SQ_MIN && sum <= SQ_MAX) return Math.sqrt(x > y ? (x > z ? x : z) : y > z ? y : z);
+    return maxColumnLength(this);
   }
 
   /**
@@ -782,6 +781,16 @@ function len3(x, y, z) {
   y /= m;
   z /= m;
   return m * Math.sqrt(x * x + y * y + z * z);
+}
+
+/**
+ * The slow branch of {@link Mat4#getMaxScaleOnAxis}: the largest of the three column
+ * lengths, each found by {@link len3} (no squares that over- or underflow).
+ * @param {ArrayLike<number>} m
+ * @returns {number}
+ */
+function maxColumnLength(m) {
+  return Math.max(len3(m[0], m[1], m[2]), len3(m[4], m[5], m[6]), len3(m[8], m[9], m[10]));
 }
 
 /**
