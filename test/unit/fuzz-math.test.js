@@ -810,7 +810,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
           expect(allFinite(m)).toBe(true);
           expect(orthoError(upper(m))).toBeLessThanOrEqual(1e-13);
           expect(det3(upper(m))).toBeGreaterThan(0);
-          const back = eye.map((x, i) => x / 2 - target[i] / 2); // halves: the difference cannot overflow
+          const back = eye.map((x, i) => x - target[i]); // within ±1e300 the difference cannot overflow
           if (back.some((x) => x !== 0)) {
             expect(
               maxAbsDiff([m[8], m[9], m[10]], unit(back.map((x) => x / Math.max(...back.map(Math.abs))))),

@@ -22,6 +22,23 @@ import {
 
 glMatrix.setMatrixArrayType(Array);
 
+/**
+ * a / |a| written out on a copy rescaled by its largest |component| (zero stays zero): the
+ * oracle where gl-matrix's a / √(a·a) is not one, because a·a underflows (|a|² < 2^-1000).
+ */
+const unitOf = (a) => {
+  const m = Math.max(...a.map(Math.abs));
+  if (m === 0) return a;
+  const u = a.map((x) => x / m);
+  const l = Math.sqrt(u.reduce((s, x) => s + x * x, 0));
+  return u.map((x) => x / l);
+};
+/** |m·v|² for the upper 3x3 of a column-major 4x4 (the direction transformDirection normalises). */
+const dirLen2 = (m, v) =>
+  (m[0] * v[0] + m[4] * v[1] + m[8] * v[2]) ** 2 +
+  (m[1] * v[0] + m[5] * v[1] + m[9] * v[2]) ** 2 +
+  (m[2] * v[0] + m[6] * v[1] + m[10] * v[2]) ** 2;
+
 const RUNS = { numRuns: 2000 };
 
 describe('Vec3 storage', () => {
@@ -104,7 +121,8 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
         expect([...new Vec3(...a).negate()]).toEqual(glv.negate([], a));
         expect([...new Vec3().inverse(V)]).toEqual(glv.inverse([], a));
         expect([...new Vec3(...a).inverse()]).toEqual(glv.inverse([], a));
-        expect(closeTo(new Vec3(...a).normalize(), glv.normalize([], a))).toBe(true);
+        const wantUnit = glv.squaredLength(a) >= 2 ** -1000 ? glv.normalize([], a) : unitOf(a);
+        expect(closeTo(new Vec3(...a).normalize(), wantUnit)).toBe(true);
         expect(closeTo(new Vec3(...a).lerp(b, t), glv.lerp([], a, b, t))).toBe(true);
         expect([...V]).toEqual(a);
       }),
@@ -155,7 +173,8 @@ describe('Vec3 transforms', () => {
         expect(closeTo(new Vec3(...v).applyMatrix4(m), [t.x, t.y, t.z], 1e-9)).toBe(true);
         expect(closeTo(new Vec3(...v).applyMatrix3(m3), glv.transformMat3([], v, m3))).toBe(true);
         const d = new THREE.Vector3(...v).transformDirection(new THREE.Matrix4().fromArray(m));
-        fc.pre(d.length() > 0.5);
+        // three.js squares the components: below |m·v|² = 2^-1000 its result is not unit.
+        fc.pre(d.length() > 0.5 && dirLen2(m, v) >= 2 ** -1000);
         expect(closeTo(new Vec3(...v).transformDirection(m), [d.x, d.y, d.z], 1e-9)).toBe(true);
         const o = new OGL.Vec3(...v).scaleRotateMatrix4(m);
         expect(closeTo(new Vec3(...v).scaleRotateMatrix4(m), o, 1e-12)).toBe(true);
@@ -169,6 +188,8 @@ describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
   it("every OGL Vec3 method gives OGL's numbers", () => {
     fc.assert(
       fc.property(nzVec3(), nzVec3(), arbMat4(1), unitQuat(), num(1), (a, b, m, q, t) => {
+        // OGL squares the components: below |m·a|² = 2^-1000 its transformDirection is not unit.
+        fc.pre(dirLen2(m, a) >= 2 ** -1000);
         const run = (V) => {
           const out = [];
           const v = () => new V(...a);
