@@ -2,7 +2,9 @@ import { quatFromEuler, eulerFromQuat, eulerFromMat4 } from './conventions.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
-const UPPER_3X3 = Object.freeze([0, 1, 2, 4, 5, 6, 8, 9, 10]);
+// Sums of squares in this range are safe to use directly (no overflow or underflow).
+const SQ_MIN = 2 ** -1000;
+const SQ_MAX = 2 ** 1000;
 
 /** Scratch (never escapes this module): angles in sequence order, and a quaternion. */
 const tmpAngles = [0, 0, 0];
@@ -207,9 +209,38 @@ export class Euler extends Array {
    */
   fromRotationMatrix(m, order = this.#order) {
     const next = checkOrder(order, 'Euler.fromRotationMatrix');
-    for (const i of UPPER_3X3) {
-      if (!Number.isFinite(m[i])) {
-        throw new RangeError(`Euler.fromRotationMatrix: m[${i}] is ${show(m[i])}; expected a finite number`);
+    // v - v is 0 for a finite v and NaN otherwise: one sum tests the nine entries.
+    const f = m[0] - m[0] + (m[1] - m[1]) + (m[2] - m[2]) + (m[4] - m[4]) + (m[5] - m[5]);
+    if (f + (m[6] - m[6]) + (m[8] - m[8]) + (m[9] - m[9]) + (m[10] - m[10]) !== 0) {
+      badMatrix(m);
+    }
+    // Axes of the sequence R = Ri(α)·Rj(β)·Rk(γ); e = +1 when (i, j, k) is cyclic (xyz, yzx,
+    // zxy). Expanding the product (LESSON.md §3) with Rrc = row r, column c of the rotation:
+    // Rik = e·sin β, Rii = cos β cos γ, Rij = -e·cos β sin γ, Rjk = -e·cos β sin α,
+    // Rkk = cos β cos α.
+    const i = next.charCodeAt(0) - 88;
+    const j = next.charCodeAt(1) - 88;
+    const k = next.charCodeAt(2) - 88;
+    const e = j - i === 1 || j - i === -2 ? 1 : -1;
+    const li = m[4 * i] * m[4 * i] + m[4 * i + 1] * m[4 * i + 1] + m[4 * i + 2] * m[4 * i + 2];
+    const lj = m[4 * j] * m[4 * j] + m[4 * j + 1] * m[4 * j + 1] + m[4 * j + 2] * m[4 * j + 2];
+    const lk = m[4 * k] * m[4 * k] + m[4 * k + 1] * m[4 * k + 1] + m[4 * k + 2] * m[4 * k + 2];
+    if (li >= SQ_MIN && li <= SQ_MAX && lj >= SQ_MIN && lj <= SQ_MAX && lk >= SQ_MIN && lk <= SQ_MAX) {
+      const ni = Math.sqrt(li);
+      const nk = Math.sqrt(lk);
+      const sin = (e * m[4 * k + i]) / nk;
+      // Away from the lock (cos β > 0.0045) the three atan2 lose at most ~1e-13 rad to the
+      // rounding of the entries; nearer, the quaternion path of eulerFromMat4 is exact to
+      // the lock and sets the third angle to 0 there.
+      if (sin < 0.99999 && sin > -0.99999) {
+        const rii = m[5 * i] / ni;
+        const rij = m[4 * j + i] / Math.sqrt(lj);
+        this[i] = Math.atan2(-e * m[4 * k + j], m[5 * k]) + 0;
+        this[j] = Math.atan2(sin, Math.sqrt(rii * rii + rij * rij)) + 0;
+        this[k] = Math.atan2(-e * rij, rii) + 0;
+        this.#order = next;
+        this.onChange();
+        return this;
       }
     }
     eulerFromMat4(tmpAngles, m, next);
@@ -303,5 +334,18 @@ export class Euler extends Array {
     this[order.charCodeAt(1) - 88] = angles[1];
     this[order.charCodeAt(2) - 88] = angles[2];
     this.#order = order;
+  }
+}
+
+/**
+ * Throws the error for the first non-finite entry of the upper 3x3 of `m` (out of line: only
+ * reached when the sum test of {@link Euler#fromRotationMatrix} failed).
+ * @param {ArrayLike<number>} m
+ */
+function badMatrix(m) {
+  for (let i = 0; i < 11; i++) {
+    if ((i & 3) !== 3 && !Number.isFinite(m[i])) {
+      throw new RangeError(`Euler.fromRotationMatrix: m[${i}] is ${show(m[i])}; expected a finite number`);
+    }
   }
 }

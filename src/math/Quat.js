@@ -1,9 +1,4 @@
-import { quatFromEuler } from './conventions.js';
-
-/** Scratch for Euler angles in sequence order; never escapes this module. */
-const tmpAngles = [0, 0, 0];
 const AXIS_NAMES = 'xyz';
-const VALID_ORDER = /^(XYZ|XZY|YXZ|YZX|ZXY|ZYX)$/;
 
 // Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
 // reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
@@ -371,11 +366,6 @@ export class Quat extends Array {
    * @throws {RangeError} if an element is not a finite number
    */
   fromMatrix3(m) {
-    for (let i = 0; i < 9; i++) {
-      if (!Number.isFinite(m[i])) {
-        throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
-      }
-    }
     // mRC = row R, column C = m[3C + R]
     const m00 = m[0];
     const m10 = m[1];
@@ -386,6 +376,9 @@ export class Quat extends Array {
     const m02 = m[6];
     const m12 = m[7];
     const m22 = m[8];
+    // v - v is 0 for a finite v and NaN for ±Infinity or NaN, so one sum tests all nine.
+    const f = m00 - m00 + (m10 - m10) + (m20 - m20) + (m01 - m01) + (m11 - m11);
+    if (f + (m21 - m21) + (m02 - m02) + (m12 - m12) + (m22 - m22) !== 0) badMatrix3(m);
     const trace = m00 + m11 + m22;
     let x;
     let y;
@@ -426,10 +419,11 @@ export class Quat extends Array {
   }
 
   /**
-   * The rotation of Euler angles, through {@link quatFromEuler} of conventions.js: an Euler
-   * (x, y, z, order) is the intrinsic sequence `order` with angles taken in the order of its
-   * letters, e.g. 'YXZ' gives R = Ry(y)·Rx(x)·Rz(z) (LESSON.md §3). A plain array is read as
-   * [x, y, z] in order 'YXZ'.
+   * The rotation of Euler angles: an Euler (x, y, z, order) is the intrinsic sequence
+   * `order` with angles taken in the order of its letters, e.g. 'YXZ' gives
+   * R = Ry(y)·Rx(x)·Rz(z) (LESSON.md §3), so q = qy·qx·qz. A plain array is read as [x, y, z]
+   * in order 'YXZ'. The six orders are closed forms of that product (other conventions:
+   * `quatFromEuler` of conventions.js). Notifies unless `isInternal`.
    * @param {ArrayLike<number> & {order?: string}} euler angles by axis, radians
    * @param {boolean} [isInternal=false] true skips `onChange` (used by an Euler's own sync)
    * @returns {this}
@@ -437,23 +431,75 @@ export class Quat extends Array {
    */
   fromEuler(euler, isInternal = false) {
     const order = euler.order === undefined ? 'YXZ' : euler.order;
-    for (let i = 0; i < 3; i++) {
-      if (!Number.isFinite(euler[i])) {
+    const ex = euler[0];
+    const ey = euler[1];
+    const ez = euler[2];
+    // One test for all three: the sum of finite numbers is finite or ±Infinity, never NaN
+    // from finite terms, and ex - ex is NaN for ±Infinity and NaN alike.
+    if (ex - ex + (ey - ey) + (ez - ez) !== 0) badEulerAngle(euler);
+    // Half-angle cosines and sines, then the products that every order shares: the Hamilton
+    // product of three elementary quaternions (cos(a/2), sin(a/2)·axis), LESSON.md §6, gives
+    // x = sx·cy·cz ± cx·sy·sz, y = cx·sy·cz ± sx·cy·sz, z = cx·cy·sz ± sx·sy·cz,
+    // w = cx·cy·cz ± sx·sy·sz. A sign is + where the two axes of the cross term come in
+    // cyclic order in the product, and w's sign is the product of the other three.
+    const cx = Math.cos(ex / 2);
+    const sx = Math.sin(ex / 2);
+    const cy = Math.cos(ey / 2);
+    const sy = Math.sin(ey / 2);
+    const cz = Math.cos(ez / 2);
+    const sz = Math.sin(ez / 2);
+    const ax = sx * cy * cz;
+    const bx = cx * sy * sz;
+    const ay = cx * sy * cz;
+    const by = sx * cy * sz;
+    const az = cx * cy * sz;
+    const bz = sx * sy * cz;
+    const aw = cx * cy * cz;
+    const bw = sx * sy * sz;
+    let px; // signs of the cross terms of x, y, z
+    let py;
+    let pz;
+    switch (order) {
+      case 'YXZ':
+        px = 1;
+        py = -1;
+        pz = -1;
+        break;
+      case 'XYZ':
+        px = 1;
+        py = -1;
+        pz = 1;
+        break;
+      case 'XZY':
+        px = -1;
+        py = -1;
+        pz = 1;
+        break;
+      case 'YZX':
+        px = 1;
+        py = 1;
+        pz = -1;
+        break;
+      case 'ZXY':
+        px = -1;
+        py = 1;
+        pz = 1;
+        break;
+      case 'ZYX':
+        px = -1;
+        py = 1;
+        pz = -1;
+        break;
+      default:
         throw new RangeError(
-          `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${show(euler[i])}; expected a finite number of radians`,
+          `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
         );
-      }
     }
-    if (typeof order !== 'string' || !VALID_ORDER.test(order)) {
-      throw new RangeError(
-        `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
-      );
-    }
-    // Angles in the letter order of the sequence; 'X' is char code 88, so code - 88 is the axis.
-    tmpAngles[0] = euler[order.charCodeAt(0) - 88];
-    tmpAngles[1] = euler[order.charCodeAt(1) - 88];
-    tmpAngles[2] = euler[order.charCodeAt(2) - 88];
-    quatFromEuler(this, tmpAngles, order);
+    // A product with ±1 is exact: the same bits as writing each sign out.
+    this[0] = ax + px * bx;
+    this[1] = ay + py * by;
+    this[2] = az + pz * bz;
+    this[3] = aw + px * py * pz * bw;
     if (!isInternal) this.onChange();
     return this;
   }
@@ -550,43 +596,41 @@ export class Quat extends Array {
    * @returns {this}
    */
   slerp(q, t, shortest = true) {
+    // Kept under V8's inlining limit (460 bytes of bytecode): a slerp that is not inlined
+    // gets `t` as a heap-allocated number from a caller's double array.
     const ax = this[0];
     const ay = this[1];
     const az = this[2];
     const aw = this[3];
-    let bx = q[0];
-    let by = q[1];
-    let bz = q[2];
-    let bw = q[3];
-    let cos = ax * bx + ay * by + az * bz + aw * bw;
+    let cos = ax * q[0] + ay * q[1] + az * q[2] + aw * q[3];
+    let sign = 1; // -1: interpolate towards -q, the shorter arc
     if (shortest && cos < 0) {
       cos = -cos;
-      bx = -bx;
-      by = -by;
-      bz = -bz;
-      bw = -bw;
+      sign = -1;
     }
-    let s0;
-    let s1;
-    if (cos > 1 - 1e-6) {
-      // Nearly parallel: sin θ → 0 and the slerp weights lose precision; lerp is exact enough.
-      s0 = 1 - t;
-      s1 = t;
-    } else if (cos < -1 + 1e-6) {
+    if (cos < -1 + 1e-6) {
       // Nearly or exactly opposite: only without `shortest` (or for non-unit input).
-      slerpOpposite(this, bx, by, bz, bw, t);
+      slerpOpposite(this, q, t);
       return this;
-    } else {
+    }
+    // Nearly parallel (cos > 1 - 1e-6): sin θ → 0 and the slerp weights lose precision;
+    // lerp is exact enough.
+    let s0 = 1 - t;
+    let s1 = t;
+    if (cos <= 1 - 1e-6) {
       const theta = Math.acos(cos);
       const sin = Math.sin(theta);
-      s0 = Math.sin((1 - t) * theta) / sin;
+      s0 = Math.sin(s0 * theta) / sin;
       s1 = Math.sin(t * theta) / sin;
     }
-    const x = s0 * ax + s1 * bx;
-    const y = s0 * ay + s1 * by;
-    const z = s0 * az + s1 * bz;
-    const w = s0 * aw + s1 * bw;
-    const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
+    s1 *= sign;
+    const x = s0 * ax + s1 * q[0];
+    const y = s0 * ay + s1 * q[1];
+    const z = s0 * az + s1 * q[2];
+    const w = s0 * aw + s1 * q[3];
+    // Unit inputs give l ≈ 1; only a zero input gives 0 (and then 0 / 0 is NaN, as it
+    // should be for an undefined interpolation).
+    const l = Math.sqrt(x * x + y * y + z * z + w * w);
     this[0] = x / l;
     this[1] = y / l;
     this[2] = z / l;
@@ -778,13 +822,14 @@ function axisAngleScaled(outAxis, x, y, z, w) {
  * For a + b = 0 exactly the great circle is not unique: the path goes through
  * p = (-ay, ax, -aw, az) ⟂ a, along a → p → -a (K. Shoemake's construction).
  * @param {Quat} out holds a
- * @param {number} bx
- * @param {number} by
- * @param {number} bz
- * @param {number} bw
+ * @param {ArrayLike<number>} b
  * @param {number} t
  */
-function slerpOpposite(out, bx, by, bz, bw, t) {
+function slerpOpposite(out, b, t) {
+  let bx = b[0];
+  let by = b[1];
+  let bz = b[2];
+  let bw = b[3];
   const ax = out[0];
   const ay = out[1];
   const az = out[2];
@@ -823,4 +868,31 @@ function slerpOpposite(out, bx, by, bz, bw, t) {
   out[2] = z / l;
   out[3] = w / l;
   out.onChange();
+}
+
+/**
+ * Throws the error for the first non-finite angle of {@link Quat#fromEuler} (out of line, so
+ * that the message code stays off the fast path).
+ * @param {ArrayLike<number>} euler
+ */
+function badEulerAngle(euler) {
+  for (let i = 0; i < 3; i++) {
+    if (!Number.isFinite(euler[i])) {
+      throw new RangeError(
+        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${show(euler[i])}; expected a finite number of radians`,
+      );
+    }
+  }
+}
+
+/**
+ * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}.
+ * @param {ArrayLike<number>} m
+ */
+function badMatrix3(m) {
+  for (let i = 0; i < 9; i++) {
+    if (!Number.isFinite(m[i])) {
+      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
+    }
+  }
 }
