@@ -208,7 +208,8 @@ export class Euler extends Array {
    * @throws {Error} on an unknown order; {RangeError} on a non-finite entry or a zero column
    */
   fromRotationMatrix(m, order = this.#order) {
-    const next = checkOrder(order, 'Euler.fromRotationMatrix');
+    // The current order was checked when it was set.
+    const next = order === this.#order ? this.#order : checkOrder(order, 'Euler.fromRotationMatrix');
     // v - v is 0 for a finite v and NaN otherwise: one sum tests the nine entries.
     const f = m[0] - m[0] + (m[1] - m[1]) + (m[2] - m[2]) + (m[4] - m[4]) + (m[5] - m[5]);
     if (f + (m[6] - m[6]) + (m[8] - m[8]) + (m[9] - m[9]) + (m[10] - m[10]) !== 0) {
@@ -226,18 +227,16 @@ export class Euler extends Array {
     const lj = m[4 * j] * m[4 * j] + m[4 * j + 1] * m[4 * j + 1] + m[4 * j + 2] * m[4 * j + 2];
     const lk = m[4 * k] * m[4 * k] + m[4 * k + 1] * m[4 * k + 1] + m[4 * k + 2] * m[4 * k + 2];
     if (li >= SQ_MIN && li <= SQ_MAX && lj >= SQ_MIN && lj <= SQ_MAX && lk >= SQ_MIN && lk <= SQ_MAX) {
-      const ni = Math.sqrt(li);
-      const nk = Math.sqrt(lk);
-      const sin = (e * m[4 * k + i]) / nk;
-      // Away from the lock (cos β > 0.0045) the three atan2 lose at most ~1e-13 rad to the
-      // rounding of the entries; nearer, the quaternion path of eulerFromMat4 is exact to
-      // the lock and sets the third angle to 0 there.
+      const sin = (e * m[4 * k + i]) / Math.sqrt(lk);
+      // Away from the lock (|sin β| < 0.99999, cos β > 0.0045) asin and the two atan2 lose
+      // at most ~1e-13 rad to the rounding of the entries; nearer, the quaternion path of
+      // eulerFromMat4 stays exact up to the lock and sets the third angle to 0 there.
       if (sin < 0.99999 && sin > -0.99999) {
-        const rii = m[5 * i] / ni;
-        const rij = m[4 * j + i] / Math.sqrt(lj);
+        // α from row j and column k (both entries of column k: no normalisation needed);
+        // γ from row i, columns i and j, rescaled by |column i| / |column j|.
         this[i] = Math.atan2(-e * m[4 * k + j], m[5 * k]) + 0;
-        this[j] = Math.atan2(sin, Math.sqrt(rii * rii + rij * rij)) + 0;
-        this[k] = Math.atan2(-e * rij, rii) + 0;
+        this[j] = Math.asin(sin) + 0;
+        this[k] = Math.atan2(-e * m[4 * j + i] * Math.sqrt(li / lj), m[5 * i]) + 0;
         this.#order = next;
         this.onChange();
         return this;
