@@ -233,10 +233,11 @@ export class Euler extends Array {
       // eulerFromMat4 stays exact up to the lock and sets the third angle to 0 there.
       if (sin < 0.99999 && sin > -0.99999) {
         // α from row j and column k (both entries of column k: no normalisation needed);
-        // γ from row i, columns i and j, rescaled by |column i| / |column j|.
+        // γ from row i, columns i and j, rescaled by |column i| / |column j| (a quotient of
+        // square roots: li / lj itself can be subnormal for columns of very different size).
         this[i] = Math.atan2(-e * m[4 * k + j], m[5 * k]) + 0;
         this[j] = Math.asin(sin) + 0;
-        this[k] = Math.atan2(-e * m[4 * j + i] * Math.sqrt(li / lj), m[5 * i]) + 0;
+        this[k] = Math.atan2(-e * m[4 * j + i] * (Math.sqrt(li) / Math.sqrt(lj)), m[5 * i]) + 0;
         this.#order = next;
         this.onChange();
         return this;

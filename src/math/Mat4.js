@@ -1,8 +1,8 @@
 import { Quat } from './Quat.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
-const tmpRot = [1, 0, 0, 0, 1, 0, 0, 0, 1];
-const tmpScale = [1, 1, 1];
+const tmpRot = /* @__PURE__ */ new Float64Array(9);
+const tmpScale = /* @__PURE__ */ new Float64Array(3);
 const tmpVec = [0, 0, 0];
 const tmpQuat = /* @__PURE__ */ new Quat();
 

@@ -384,36 +384,42 @@ export class Quat extends Array {
     let y;
     let z;
     let w;
+    // Each branch: t = 2|q_n| for the largest component q_n, r = 1 / (2t) = 1 / (4 q_n);
+    // reciprocals once, then products (a division costs several multiplications).
     if (trace > 0) {
-      const s = 2 * Math.sqrt(trace + 1); // 4w
-      w = s / 4;
-      x = (m21 - m12) / s;
-      y = (m02 - m20) / s;
-      z = (m10 - m01) / s;
+      const t = Math.sqrt(trace + 1);
+      const r = 0.5 / t;
+      w = 0.5 * t;
+      x = (m21 - m12) * r;
+      y = (m02 - m20) * r;
+      z = (m10 - m01) * r;
     } else if (m00 > m11 && m00 > m22) {
-      const s = 2 * Math.sqrt(1 + m00 - m11 - m22); // 4x
-      w = (m21 - m12) / s;
-      x = s / 4;
-      y = (m01 + m10) / s;
-      z = (m02 + m20) / s;
+      const t = Math.sqrt(1 + m00 - m11 - m22);
+      const r = 0.5 / t;
+      w = (m21 - m12) * r;
+      x = 0.5 * t;
+      y = (m01 + m10) * r;
+      z = (m02 + m20) * r;
     } else if (m11 > m22) {
-      const s = 2 * Math.sqrt(1 + m11 - m00 - m22); // 4y
-      w = (m02 - m20) / s;
-      x = (m01 + m10) / s;
-      y = s / 4;
-      z = (m12 + m21) / s;
+      const t = Math.sqrt(1 + m11 - m00 - m22);
+      const r = 0.5 / t;
+      w = (m02 - m20) * r;
+      x = (m01 + m10) * r;
+      y = 0.5 * t;
+      z = (m12 + m21) * r;
     } else {
-      const s = 2 * Math.sqrt(1 + m22 - m00 - m11); // 4z
-      w = (m10 - m01) / s;
-      x = (m02 + m20) / s;
-      y = (m12 + m21) / s;
-      z = s / 4;
+      const t = Math.sqrt(1 + m22 - m00 - m11);
+      const r = 0.5 / t;
+      w = (m10 - m01) * r;
+      x = (m02 + m20) * r;
+      y = (m12 + m21) * r;
+      z = 0.5 * t;
     }
-    const l = Math.sqrt(x * x + y * y + z * z + w * w);
-    this[0] = x / l;
-    this[1] = y / l;
-    this[2] = z / l;
-    this[3] = w / l;
+    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+    this[0] = x * k;
+    this[1] = y * k;
+    this[2] = z * k;
+    this[3] = w * k;
     this.onChange();
     return this;
   }
