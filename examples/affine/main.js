@@ -6,6 +6,7 @@ import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';
 import { Mat4, Mesh, Program, AxesHelper, GridHelper, quatFromEuler } from '../../src/index.js';
 import { ORDERS, ORDER_TEXT, blockLatex, productLatex, columnsOrthogonal } from './orders.js';
+import { NORMAL_VERTEX } from '../common/shaders.js';
 
 const DEG = Math.PI / 180;
 
@@ -22,18 +23,7 @@ const Z_AXIS = [0, 0, 1];
 const quaternion = [0, 0, 0, 1];
 const angles = [0, 0, 0];
 
-const GHOST_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec3 vNormal;
-void main() {
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+const GHOST_VERTEX = NORMAL_VERTEX;
 
 const GHOST_FRAGMENT = /* glsl */ `
 precision highp float;

@@ -4,6 +4,7 @@
 // Because each ring is the child of the previous one, the mount's world rotation is the
 // intrinsic product R_a(θ0) · R_b(θ1) · R_c(θ2) — the Euler angles, built physically.
 import { Transform, Mesh, Program, Torus, Cylinder } from '../../src/index.js';
+import { NORMAL_VERTEX } from '../common/shaders.js';
 
 /** Axis colours, as the axes helper draws them: x red, y green, z blue (CSS in demo.css). */
 export const AXIS_HEX = ['#d43c3c', '#2f9e44', '#2f6fd6'];
@@ -15,18 +16,7 @@ const UNIT = [
   [0, 0, 1],
 ];
 
-const VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec3 vNormal;
-void main() {
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+const VERTEX = NORMAL_VERTEX;
 
 const FRAGMENT = /* glsl */ `
 precision highp float;

@@ -8,6 +8,7 @@ import { el } from '../common/dom.js';
 import { Mesh, Program, Transform, Polyline, Sphere, Color, Quat, Vec3 } from '../../src/index.js';
 import { METHODS, makeKeys, orientationAt, turnedAngle, fillNosePath, nosePoint, speedCurves } from './interpolate.js';
 import { drawSpeedChart } from './chart.js';
+import { NORMAL_VERTEX } from '../common/shaders.js';
 
 const DEG = Math.PI / 180;
 const SPACING = 3.9; // x distance between the three airplanes
@@ -25,18 +26,7 @@ const NAMES = {
   slerp: { en: 'quaternion slerp', zh: '四元数 slerp' },
 };
 
-const COLOR_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec3 vNormal;
-void main() {
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+const COLOR_VERTEX = NORMAL_VERTEX;
 const COLOR_FRAGMENT = /* glsl */ `
 precision highp float;
 uniform vec3 uColor;
