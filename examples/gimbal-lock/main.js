@@ -5,7 +5,7 @@
 // axis, and the Jacobian of (α, β, γ) → R has rank 2. A quaternion (slerp) path still
 // reaches any orientation smoothly.
 import { startDemo } from '../common/demo.js';
-import { loadAirplane } from '../common/airplane.js';
+import { loadAirplane, LIT_TEXTURED_VERTEX } from '../common/airplane.js';
 import { symbolicEulerMatrix } from '../common/symbolic.js';
 import { upper3x3 } from '../common/format.js';
 import { Mesh, Program, Polyline, Quat, quatFromEuler, eulerFromQuat } from '../../src/index.js';
@@ -121,21 +121,8 @@ function hexRgb(h) {
   return [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16) / 255);
 }
 
-const GHOST_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-attribute vec2 uv;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec2 vUv;
-varying vec3 vNormal;
-void main() {
-  vUv = uv;
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+// The ghost shares the airplane's vertex shader; only its colour differs.
+const GHOST_VERTEX = LIT_TEXTURED_VERTEX;
 
 const GHOST_FRAGMENT = /* glsl */ `
 precision highp float;
