@@ -1,17 +1,6 @@
 import { Geometry } from '../core/Geometry.js';
+import { checkFinite, checkSegments } from './options.js';
 import { Plane } from './Plane.js';
-
-function checkFinite(name, value) {
-  if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`Box: option "${name}" must be a finite number, got ${String(value)}`);
-  }
-}
-
-function checkSegments(name, value) {
-  if (!Number.isInteger(value) || value < 1) {
-    throw new Error(`Box: option "${name}" must be an integer >= 1, got ${String(value)}`);
-  }
-}
 
 /**
  * An axis-aligned box centred on the origin (OGL 1.0.11's Box): six separate faces, each
@@ -80,12 +69,12 @@ export class Box extends Geometry {
     heightSegments = 1,
     depthSegments = 1,
   } = {}) {
-    checkFinite('width', width);
-    checkFinite('height', height);
-    checkFinite('depth', depth);
-    checkSegments('widthSegments', widthSegments);
-    checkSegments('heightSegments', heightSegments);
-    checkSegments('depthSegments', depthSegments);
+    checkFinite('Box', 'width', width);
+    checkFinite('Box', 'height', height);
+    checkFinite('Box', 'depth', depth);
+    checkSegments('Box', 'widthSegments', widthSegments);
+    checkSegments('Box', 'heightSegments', heightSegments);
+    checkSegments('Box', 'depthSegments', depthSegments);
     const ws = widthSegments;
     const hs = heightSegments;
     const ds = depthSegments;

@@ -1,16 +1,5 @@
 import { Geometry } from '../core/Geometry.js';
-
-function checkFinite(owner, name, value) {
-  if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`${owner}: option "${name}" must be a finite number, got ${String(value)}`);
-  }
-}
-
-function checkSegments(owner, name, value) {
-  if (!Number.isInteger(value) || value < 1) {
-    throw new Error(`${owner}: option "${name}" must be an integer >= 1, got ${String(value)}`);
-  }
-}
+import { checkFinite, checkSegments } from './options.js';
 
 /**
  * A cylinder or truncated cone around the y axis, centred on the origin (OGL 1.0.11's

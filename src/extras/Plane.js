@@ -1,4 +1,5 @@
 import { Geometry } from '../core/Geometry.js';
+import { checkFinite, checkSegments } from './options.js';
 
 /**
  * @typedef {object} PrimitiveData
@@ -9,20 +10,6 @@ import { Geometry } from '../core/Geometry.js';
  * @property {Uint16Array|Uint32Array} index 3 vertex indices per triangle, counter-clockwise
  *   seen from the side the normals point to; Uint32Array only when there are more than 65536 vertices.
  */
-
-// Option checks shared in spirit with the other primitives (each file keeps its own copy so
-// that no helper leaks into the public API).
-function checkFinite(name, value) {
-  if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`Plane: option "${name}" must be a finite number, got ${String(value)}`);
-  }
-}
-
-function checkSegments(name, value) {
-  if (!Number.isInteger(value) || value < 1) {
-    throw new Error(`Plane: option "${name}" must be an integer >= 1, got ${String(value)}`);
-  }
-}
 
 /**
  * A flat rectangle in the xy-plane, centred on the origin, facing +z (OGL 1.0.11's Plane).
@@ -66,10 +53,10 @@ export class Plane extends Geometry {
    * @throws {Error} for invalid options
    */
   static build({ width = 1, height = 1, widthSegments = 1, heightSegments = 1 } = {}) {
-    checkFinite('width', width);
-    checkFinite('height', height);
-    checkSegments('widthSegments', widthSegments);
-    checkSegments('heightSegments', heightSegments);
+    checkFinite('Plane', 'width', width);
+    checkFinite('Plane', 'height', height);
+    checkSegments('Plane', 'widthSegments', widthSegments);
+    checkSegments('Plane', 'heightSegments', heightSegments);
     const count = (widthSegments + 1) * (heightSegments + 1);
     const position = new Float32Array(count * 3);
     const normal = new Float32Array(count * 3);

@@ -1,16 +1,5 @@
 import { Geometry } from '../core/Geometry.js';
-
-function checkFinite(name, value) {
-  if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`Sphere: option "${name}" must be a finite number, got ${String(value)}`);
-  }
-}
-
-function checkSegments(name, value) {
-  if (!Number.isInteger(value) || value < 1) {
-    throw new Error(`Sphere: option "${name}" must be an integer >= 1, got ${String(value)}`);
-  }
-}
+import { checkFinite, checkSegments } from './options.js';
 
 /**
  * A UV sphere centred on the origin (OGL 1.0.11's Sphere), or a part of one.
@@ -94,13 +83,13 @@ export class Sphere extends Geometry {
     thetaStart = 0,
     thetaLength = Math.PI,
   } = {}) {
-    checkFinite('radius', radius);
-    checkSegments('widthSegments', widthSegments);
-    checkSegments('heightSegments', heightSegments);
-    checkFinite('phiStart', phiStart);
-    checkFinite('phiLength', phiLength);
-    checkFinite('thetaStart', thetaStart);
-    checkFinite('thetaLength', thetaLength);
+    checkFinite('Sphere', 'radius', radius);
+    checkSegments('Sphere', 'widthSegments', widthSegments);
+    checkSegments('Sphere', 'heightSegments', heightSegments);
+    checkFinite('Sphere', 'phiStart', phiStart);
+    checkFinite('Sphere', 'phiLength', phiLength);
+    checkFinite('Sphere', 'thetaStart', thetaStart);
+    checkFinite('Sphere', 'thetaLength', thetaLength);
     const cols = widthSegments;
     const rows = heightSegments;
     const stride = cols + 1;

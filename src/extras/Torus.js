@@ -1,16 +1,5 @@
 import { Geometry } from '../core/Geometry.js';
-
-function checkFinite(name, value) {
-  if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`Torus: option "${name}" must be a finite number, got ${String(value)}`);
-  }
-}
-
-function checkSegments(name, value) {
-  if (!Number.isInteger(value) || value < 1) {
-    throw new Error(`Torus: option "${name}" must be an integer >= 1, got ${String(value)}`);
-  }
-}
+import { checkFinite, checkSegments } from './options.js';
 
 /**
  * A torus around the z axis, centred on the origin (OGL 1.0.11's Torus): a tube of radius
@@ -75,11 +64,11 @@ export class Torus extends Geometry {
     tubularSegments = 6,
     arc = Math.PI * 2,
   } = {}) {
-    checkFinite('radius', radius);
-    checkFinite('tube', tube);
-    checkSegments('radialSegments', radialSegments);
-    checkSegments('tubularSegments', tubularSegments);
-    checkFinite('arc', arc);
+    checkFinite('Torus', 'radius', radius);
+    checkFinite('Torus', 'tube', tube);
+    checkSegments('Torus', 'radialSegments', radialSegments);
+    checkSegments('Torus', 'tubularSegments', tubularSegments);
+    checkFinite('Torus', 'arc', arc);
     const rings = radialSegments;
     const steps = tubularSegments;
     const stride = steps + 1;
