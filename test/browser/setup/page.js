@@ -23,7 +23,10 @@ const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
  */
 export async function openPage(path, { width = 640, height = 480, waitFor = null, deviceScaleFactor = 1 } = {}) {
   const b = await browser();
-  const page = await b.newPage();
+  // A fresh browser context per page: its own localStorage (the remembered language) and
+  // cookies, so no test depends on what an earlier test left behind.
+  const context = await b.createBrowserContext();
+  const page = await context.newPage();
   await page.setViewport({ width, height, deviceScaleFactor });
   const problems = [];
   page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
@@ -41,5 +44,5 @@ export async function openPage(path, { width = 640, height = 480, waitFor = null
   });
   await page.goto(baseURL() + path, { waitUntil: 'load' });
   if (waitFor) await page.waitForFunction(waitFor, { timeout: 30_000 });
-  return { page, problems, close: () => page.close() };
+  return { page, problems, close: () => context.close() };
 }
