@@ -8,7 +8,7 @@ import os from 'node:os';
 import { resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runRender, RENDER_LIBS, INSTANCED_LIBS } from './render.js';
-import { runSize, sizeTable } from './size.js';
+import { runSize, sizeTable, fileTable } from './size.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const quick = process.argv.includes('--quick');
@@ -227,6 +227,12 @@ if (results.size) {
   md.push('');
   md.push(sizeTable(results.size));
   md.push('');
+  if (results.size[0].byFile) {
+    md.push('Where the minified bytes are, per source file (from the build\'s source map), gyrogl and OGL:');
+    md.push('');
+    md.push(fileTable(results.size.filter((r) => r.lib === 'gyrogl' || r.lib === 'ogl')));
+    md.push('');
+  }
 }
 md.push('## Goals');
 md.push('');

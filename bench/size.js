@@ -80,7 +80,8 @@ export async function runSize({ log = () => {} } = {}) {
         emptyOutDir: true,
         target: 'es2022',
         minify: true,
-        sourcemap: false,
+        // The map attributes every minified byte to its source file (byFile below).
+        sourcemap: true,
         reportCompressedSize: false,
         lib: { entry, formats: ['es'], fileName: () => `${name}.js` },
         // Library mode keeps whitespace in ES output (for other bundlers' sake); a size
@@ -92,11 +93,77 @@ export async function runSize({ log = () => {} } = {}) {
     // Library mode may split shared chunks; count them all.
     const code = Buffer.concat(files.map((f) => readFileSync(resolve(outDir, f))));
     const gz = gzipSync(code, { level: constants.Z_BEST_COMPRESSION });
-    const row = { set: s.set, lib: s.lib, what: s.what, minBytes: code.length, gzipBytes: gz.length };
+    const byFile = {};
+    for (const f of files) {
+      const map = JSON.parse(readFileSync(resolve(outDir, f + '.map'), 'utf8'));
+      for (const [file, n] of Object.entries(attribute(readFileSync(resolve(outDir, f), 'utf8'), map))) byFile[file] = (byFile[file] || 0) + n;
+    }
+    const row = { set: s.set, lib: s.lib, what: s.what, minBytes: code.length, gzipBytes: gz.length, byFile };
     rows.push(row);
     log(`  ${s.set} ${s.lib}: ${(row.minBytes / 1024).toFixed(1)} KB min, ${(row.gzipBytes / 1024).toFixed(2)} KB min+gzip`);
   }
   return rows;
+}
+
+const B64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
+
+/**
+ * Minified characters per source file, from a source map (version 3): every generated
+ * segment up to the next one belongs to the source its mapping names. File names are made
+ * relative to src/ or to the package folder in node_modules.
+ * @param {string} code
+ * @param {{sources: string[], mappings: string}} map
+ * @returns {Record<string, number>}
+ */
+export function attribute(code, map) {
+  const lines = code.split('\n');
+  const names = map.sources.map((p) => p.replace(/^.*?\/(src|node_modules)\//, '').replace(/^ogl\/src\//, 'ogl/'));
+  const out = {};
+  let source = 0;
+  map.mappings.split(';').forEach((group, lineNo) => {
+    const line = lines[lineNo] || '';
+    let col = 0;
+    let prevCol = 0;
+    let prevSource = -1;
+    for (const seg of group ? group.split(',') : []) {
+      // base64 VLQ: 5 bits per character, bit 5 continues, the lowest bit of a value is its sign
+      const fields = [];
+      let value = 0;
+      let shift = 0;
+      for (const ch of seg) {
+        const d = B64.indexOf(ch);
+        value += (d & 31) << shift;
+        if (d & 32) shift += 5;
+        else {
+          fields.push(value & 1 ? -(value >>> 1) : value >>> 1);
+          value = 0;
+          shift = 0;
+        }
+      }
+      col += fields[0];
+      if (prevSource >= 0) out[names[prevSource]] = (out[names[prevSource]] || 0) + col - prevCol;
+      if (fields.length > 1) source += fields[1];
+      prevSource = fields.length > 1 ? source : -1;
+      prevCol = col;
+    }
+    if (prevSource >= 0) out[names[prevSource]] = (out[names[prevSource]] || 0) + line.length - prevCol;
+  });
+  return out;
+}
+
+/**
+ * Markdown table: minified KB per source file for the given rows (the files of each library
+ * side by side, largest first), e.g. gyrogl's and OGL's core sets.
+ * @param {{lib: string, byFile: Record<string, number>}[]} rows
+ */
+export function fileTable(rows) {
+  const lines = [];
+  for (const r of rows) {
+    const entries = Object.entries(r.byFile).sort((a, b) => b[1] - a[1]);
+    const total = entries.reduce((a, [, n]) => a + n, 0);
+    lines.push(`${r.lib}: ` + entries.map(([file, n]) => `${file} ${(n / 1024).toFixed(1)}`).join(', ') + ` (KB min; mapped ${(total / 1024).toFixed(1)} KB)`);
+  }
+  return lines.join('\n\n');
 }
 
 /** Markdown table of the size rows. */
@@ -109,4 +176,6 @@ export function sizeTable(rows) {
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const rows = await runSize();
   console.log(sizeTable(rows));
+  console.log('\nMinified KB per source file (from the source maps):\n');
+  console.log(fileTable(rows.filter((r) => r.lib === 'gyrogl' || r.lib === 'ogl')));
 }
