@@ -70,7 +70,18 @@ async function main() {
       }
       return { js: Array.from(js), total: Array.from(total) };
     },
-    /** One frame's draw calls (count=1 pages only), GL error and share of non-black pixels. */
+    /**
+     * Draws frame t and reads the whole canvas back (RGBA rows from the bottom, base64), for
+     * tests that check every library's scene draws the same picture.
+     */
+    pixels(t = 1) {
+      scene.frame(t);
+      const px = new Uint8Array(WIDTH * HEIGHT * 4);
+      gl.readPixels(0, 0, WIDTH, HEIGHT, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      let s = '';
+      for (let i = 0; i < px.length; i += 0x8000) s += String.fromCharCode(...px.subarray(i, i + 0x8000));
+      return { width: WIDTH, height: HEIGHT, error: gl.getError(), data: btoa(s) };
+    },
     /** Compares gl.finish with a 1-pixel readPixels (which must wait for every pixel). */
     syncCost(frames = 5) {
       const px = new Uint8Array(4);
@@ -86,6 +97,7 @@ async function main() {
       }
       return { isolated: crossOriginIsolated, out };
     },
+    /** One frame's draw calls (count=1 pages only), GL error and share of non-black pixels. */
     check(t = 1) {
       draws = 0;
       scene.frame(t);
