@@ -25,41 +25,20 @@ const LOCK_EPSILON = 1e-10;
 /** next axis in cyclic order x→y→z→x */
 const NEXT = [1, 2, 0];
 
-const VALID_FORMS =
-  'expected 3 axis letters, all uppercase (intrinsic: XYZ, YZX, ZXY, XZY, ZYX, YXZ, ZXZ, XYX, YZY, ZYZ, XZX, YXY) ' +
-  'or all lowercase (extrinsic: xyz, yzx, zxy, xzy, zyx, yxz, zxz, xyx, yzy, zyz, xzx, yxy), no two neighbouring letters equal';
+const INTRINSIC = 'XYZ YZX ZXY XZY ZYX YXZ ZXZ XYX YZY ZYZ XZX YXY';
 
 /**
  * All 24 Euler sequences: the 12 intrinsic ones (uppercase: 6 Tait-Bryan, then 6 proper)
  * followed by the same 12 in lowercase (extrinsic).
  * @type {ReadonlyArray<string>}
  */
-export const EULER_SEQUENCES = Object.freeze([
-  'XYZ',
-  'YZX',
-  'ZXY',
-  'XZY',
-  'ZYX',
-  'YXZ',
-  'ZXZ',
-  'XYX',
-  'YZY',
-  'ZYZ',
-  'XZX',
-  'YXY',
-  'xyz',
-  'yzx',
-  'zxy',
-  'xzy',
-  'zyx',
-  'yxz',
-  'zxz',
-  'xyx',
-  'yzy',
-  'zyz',
-  'xzx',
-  'yxy',
-]);
+export const EULER_SEQUENCES = /* @__PURE__ */ Object.freeze(
+  (INTRINSIC + ' ' + INTRINSIC.toLowerCase()).split(' '),
+);
+
+const VALID_FORMS =
+  `expected 3 axis letters, all uppercase (intrinsic: ${INTRINSIC.replace(/ /g, ', ')}) ` +
+  `or all lowercase (extrinsic: ${INTRINSIC.toLowerCase().replace(/ /g, ', ')}), no two neighbouring letters equal`;
 
 /**
  * A parsed Euler sequence.
