@@ -1,10 +1,7 @@
-import { Quat } from './Quat.js';
-
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
 const tmpScale = /* @__PURE__ */ new Float64Array(3);
 const tmpVec = [0, 0, 0];
-const tmpQuat = /* @__PURE__ */ new Quat();
 
 // Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
 // reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
@@ -12,6 +9,10 @@ const tmpQuat = /* @__PURE__ */ new Quat();
 // by the largest |component| first. The same bounds serve for |det| in `inverse`.
 const SQ_MIN = 2 ** -1000;
 const SQ_MAX = 2 ** 1000;
+// Narrower bounds for the squared column lengths on decompose's fast path, where products
+// of three lengths must stay normal numbers.
+const LEN_MIN = 2 ** -300;
+const LEN_MAX = 2 ** 300;
 
 /**
  * A 4x4 matrix of float64 numbers in column-major order, as WebGL expects: element (row r,
@@ -498,23 +499,107 @@ export class Mat4 extends Array {
    * scale so that `compose(q, pos, scale)` rebuilds it, for column lengths of any finite
    * size (subnormal ones included). When the upper 3x3 is a mirror (negative triple product
    * of its columns), `scale.x` is negative, as in three.js. Writes `q`, `pos` and `scale`
-   * (and calls `q.onChange()` once when `q` is a {@link Quat}); leaves this matrix unchanged.
+   * (and calls `q.onChange()` once when `q` has one, as a `Quat` does); leaves this matrix
+   * unchanged.
    * @param {ArrayLike<number>} q receives the unit quaternion [x, y, z, w]
    * @param {ArrayLike<number>} pos receives the translation
    * @param {ArrayLike<number>} scale receives the scale
    * @returns {this}
+   * @throws {RangeError} if an entry of the upper 3x3 is not a finite number
    */
   decompose(q, pos, scale) {
-    unitColumns(this);
+    const o = /** @type {any} */ (q);
     const p = /** @type {any} */ (pos);
     const s = /** @type {any} */ (scale);
+    // mRC = row R, column C
+    let m00 = this[0], m10 = this[1], m20 = this[2]; // prettier-ignore
+    let m01 = this[4], m11 = this[5], m21 = this[6]; // prettier-ignore
+    let m02 = this[8], m12 = this[9], m22 = this[10]; // prettier-ignore
+    const l0 = m00 * m00 + m10 * m10 + m20 * m20;
+    const l1 = m01 * m01 + m11 * m11 + m21 * m21;
+    const l2 = m02 * m02 + m12 * m12 + m22 * m22;
+    let s0 = 1;
+    let s1 = 1;
+    let s2 = 1;
+    let k0 = 1;
+    let k1 = 1;
+    let k2 = 1;
+    let one = 1;
+    if (l0 >= LEN_MIN && l0 <= LEN_MAX && l1 >= LEN_MIN && l1 <= LEN_MAX && l2 >= LEN_MIN && l2 <= LEN_MAX) {
+      s0 = Math.sqrt(l0);
+      s1 = Math.sqrt(l1);
+      s2 = Math.sqrt(l2);
+      // The rotation is R = M·diag(1/s). Rather than divide, scale R by s0·s1·s2 (> 0): column
+      // c of M times the product of the other two lengths. The quaternion is normalised at the
+      // end, so that common factor drops out; in this range it neither over- nor underflows.
+      k0 = s1 * s2;
+      k1 = s0 * s2;
+      k2 = s0 * s1;
+      one = s0 * k0;
+    } else {
+      // Subnormal, huge, zero or non-finite columns: unit columns (and lengths) computed
+      // with a rescaling first, out of line.
+      unitColumns(this);
+      m00 = tmpRot[0], m10 = tmpRot[1], m20 = tmpRot[2]; // prettier-ignore
+      m01 = tmpRot[3], m11 = tmpRot[4], m21 = tmpRot[5]; // prettier-ignore
+      m02 = tmpRot[6], m12 = tmpRot[7], m22 = tmpRot[8]; // prettier-ignore
+      s0 = tmpScale[0];
+      s1 = tmpScale[1];
+      s2 = tmpScale[2];
+    }
+    // A mirror (negative triple product c0 · (c1 × c2)) goes into column 0 and scale.x.
+    if (m00 * (m11 * m22 - m21 * m12) + m10 * (m21 * m02 - m01 * m22) + m20 * (m01 * m12 - m11 * m02) < 0) {
+      k0 = -k0;
+      s0 = -s0;
+    }
+    const r00 = m00 * k0, r10 = m10 * k0, r20 = m20 * k0; // prettier-ignore
+    const r01 = m01 * k1, r11 = m11 * k1, r21 = m21 * k1; // prettier-ignore
+    const r02 = m02 * k2, r12 = m12 * k2, r22 = m22 * k2; // prettier-ignore
+    // Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
+    // Control 1(3), 1978): the largest of 4w², 4x², 4y², 4z² comes from the diagonal, the
+    // other components from sums and differences of off-diagonal pairs; all four are here
+    // multiplied by 4·q_n (q_n the largest), which the normalisation removes, so no square
+    // root or division is needed before it. `one` is 1 times the common factor of r.
+    const trace = r00 + r11 + r22;
+    let x;
+    let y;
+    let z;
+    let w;
+    if (trace > 0) {
+      w = one + trace;
+      x = r21 - r12;
+      y = r02 - r20;
+      z = r10 - r01;
+    } else if (r00 > r11 && r00 > r22) {
+      w = r21 - r12;
+      x = one + r00 - r11 - r22;
+      y = r01 + r10;
+      z = r02 + r20;
+    } else if (r11 > r22) {
+      w = r02 - r20;
+      x = r01 + r10;
+      y = one + r11 - r00 - r22;
+      z = r12 + r21;
+    } else {
+      w = r10 - r01;
+      x = r02 + r20;
+      y = r12 + r21;
+      z = one + r22 - r00 - r11;
+    }
+    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+    o[0] = x * k;
+    o[1] = y * k;
+    o[2] = z * k;
+    o[3] = w * k;
     p[0] = this[12];
     p[1] = this[13];
     p[2] = this[14];
-    writeRotation(q);
-    s[0] = tmpScale[0];
-    s[1] = tmpScale[1];
-    s[2] = tmpScale[2];
+    s[0] = s0;
+    s[1] = s1;
+    s[2] = s2;
+    // A property test, not `instanceof Quat`: that costs more than the rest of the
+    // arithmetic here (measured), and Mat4 then needs no import of Quat.
+    if (o.onChange) o.onChange();
     return this;
   }
 
@@ -522,17 +607,17 @@ export class Mat4 extends Array {
    * The rotation of this matrix as a unit quaternion, correct under non-uniform scale: each
    * column is divided by its length first (OGL's version mixes rows and columns and returns a
    * non-unit quaternion for scale (2, 3, 4)), for column lengths of any finite size. For a
-   * mirror (negative triple product of the unit columns) the x column is negated first,
+   * mirror (negative triple product of the columns) the x column is negated first,
    * consistent with {@link Mat4#decompose}. The result is normalised; a zero column is left
    * zero, which still gives a finite unit quaternion.
-   * Calls `q.onChange()` once when `q` is a {@link Quat}.
+   * Calls `q.onChange()` once when `q` has one (a `Quat`).
    * @param {ArrayLike<number>} q receives [x, y, z, w]
    * @returns {this}
+   * @throws {RangeError} (from decompose, which it runs) if an entry of the upper 3x3 is not
+   *   a finite number
    */
   getRotation(q) {
-    unitColumns(this);
-    writeRotation(q);
-    return this;
+    return this.decompose(q, tmpVec, tmpScale);
   }
 
   /**
@@ -833,75 +918,35 @@ function unit3(x, y, z) {
 }
 
 /**
- * Unit columns of the upper 3x3 of m into tmpRot (column-major 3x3) and the column lengths
- * into tmpScale. A zero column stays zero with length 0. If the unit columns form a mirror
- * (negative triple product) column 0 and its length are negated, so that tmpRot is a
- * rotation for an affine matrix without shear and tmpRot·diag(tmpScale) is m's upper 3x3.
+ * The slow branch of {@link Mat4#decompose}: unit columns of the upper 3x3 of m into tmpRot
+ * (column-major 3x3) and the column lengths into tmpScale, for columns of any finite size
+ * (each is divided by its largest |component| first: 1/length itself overflows for a
+ * subnormal column). A zero column stays zero with length 0.
  * @param {ArrayLike<number>} m
+ * @throws {RangeError} if an entry is not a finite number
  */
 function unitColumns(m) {
   for (let c = 0; c < 3; c++) {
     const x = m[4 * c];
     const y = m[4 * c + 1];
     const z = m[4 * c + 2];
-    const l2 = x * x + y * y + z * z;
-    const o = 3 * c;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-      const l = Math.sqrt(l2);
-      const k = 1 / l;
-      tmpRot[o] = x * k;
-      tmpRot[o + 1] = y * k;
-      tmpRot[o + 2] = z * k;
-      tmpScale[c] = l;
-    } else {
-      // Divide by the largest |component| first, then by the length of the result (in
-      // [1, √3]): 1/length itself overflows for a subnormal column.
-      const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (big === 0) {
-        tmpRot[o] = 0;
-        tmpRot[o + 1] = 0;
-        tmpRot[o + 2] = 0;
-        tmpScale[c] = 0;
-      } else {
-        const ux = x / big;
-        const uy = y / big;
-        const uz = z / big;
-        const l = Math.sqrt(ux * ux + uy * uy + uz * uz);
-        tmpRot[o] = ux / l;
-        tmpRot[o + 1] = uy / l;
-        tmpRot[o + 2] = uz / l;
-        tmpScale[c] = big * l;
-      }
+    const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+    if (!(big < Infinity)) {
+      const i = 4 * c + (x - x === 0 ? (y - y === 0 ? 2 : 1) : 0);
+      throw new RangeError(`Mat4.decompose: m[${i}] is ${m[i]}; expected a finite number`);
     }
-  }
-  // c0 · (c1 × c2) of unit columns: in [-1, 1], so it cannot overflow or underflow to NaN.
-  const r = tmpRot;
-  const det =
-    r[0] * (r[4] * r[8] - r[5] * r[7]) +
-    r[1] * (r[5] * r[6] - r[3] * r[8]) +
-    r[2] * (r[3] * r[7] - r[4] * r[6]);
-  if (det < 0) {
-    r[0] = -r[0];
-    r[1] = -r[1];
-    r[2] = -r[2];
-    tmpScale[0] = -tmpScale[0];
-  }
-}
-
-/**
- * Write into q the rotation of tmpRot (filled by unitColumns), normalised; notifies once
- * when q is a {@link Quat}.
- * @param {ArrayLike<number>} q
- */
-function writeRotation(q) {
-  if (q instanceof Quat) {
-    q.fromMatrix3(tmpRot);
-  } else {
-    tmpQuat.fromMatrix3(tmpRot);
-    const o = /** @type {any} */ (q);
-    o[0] = tmpQuat[0];
-    o[1] = tmpQuat[1];
-    o[2] = tmpQuat[2];
-    o[3] = tmpQuat[3];
+    let l = 0;
+    if (big > 0) {
+      const ux = x / big;
+      const uy = y / big;
+      const uz = z / big;
+      l = Math.sqrt(ux * ux + uy * uy + uz * uz); // in [1, √3]
+      tmpRot[3 * c] = ux / l;
+      tmpRot[3 * c + 1] = uy / l;
+      tmpRot[3 * c + 2] = uz / l;
+    } else {
+      tmpRot[3 * c] = tmpRot[3 * c + 1] = tmpRot[3 * c + 2] = 0;
+    }
+    tmpScale[c] = big * l;
   }
 }
