@@ -2,9 +2,12 @@ import { quatFromEuler, eulerFromQuat, eulerFromMat4 } from './conventions.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
-// Sums of squares in this range are safe to use directly (no overflow or underflow).
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+// Squared column lengths in this range are safe to use directly in fromRotationMatrix: their
+// products of two stay normal numbers. Outside it the general path (conventions.js) runs.
+const LEN_MIN = 2 ** -300;
+const LEN_MAX = 2 ** 300;
+// cos² β / sin² β at |sin β| = 0.99999, the limit of fromRotationMatrix's closed form.
+const LOCK = 1 / 0.99999 ** 2 - 1;
 
 /** Scratch (never escapes this module): angles in sequence order, and a quaternion. */
 const tmpAngles = [0, 0, 0];
@@ -210,39 +213,41 @@ export class Euler extends Array {
   fromRotationMatrix(m, order = this.#order) {
     // The current order was checked when it was set.
     const next = order === this.#order ? this.#order : checkOrder(order, 'Euler.fromRotationMatrix');
-    // v - v is 0 for a finite v and NaN otherwise: one sum tests the nine entries.
-    const f = m[0] - m[0] + (m[1] - m[1]) + (m[2] - m[2]) + (m[4] - m[4]) + (m[5] - m[5]);
-    if (f + (m[6] - m[6]) + (m[8] - m[8]) + (m[9] - m[9]) + (m[10] - m[10]) !== 0) {
-      badMatrix(m);
-    }
     // Axes of the sequence R = Ri(α)·Rj(β)·Rk(γ); e = +1 when (i, j, k) is cyclic (xyz, yzx,
     // zxy). Expanding the product (LESSON.md §3) with Rrc = row r, column c of the rotation:
     // Rik = e·sin β, Rii = cos β cos γ, Rij = -e·cos β sin γ, Rjk = -e·cos β sin α,
-    // Rkk = cos β cos α.
+    // Rkk = cos β cos α. Column c of m is Rc times its length; atan2 does not care about a
+    // common positive factor of its two arguments.
     const i = next.charCodeAt(0) - 88;
     const j = next.charCodeAt(1) - 88;
     const k = next.charCodeAt(2) - 88;
     const e = j - i === 1 || j - i === -2 ? 1 : -1;
+    const mii = m[5 * i];
+    const mij = m[4 * j + i];
+    const mik = m[4 * k + i];
+    const mjk = m[4 * k + j];
+    const mkk = m[5 * k];
     const li = m[4 * i] * m[4 * i] + m[4 * i + 1] * m[4 * i + 1] + m[4 * i + 2] * m[4 * i + 2];
     const lj = m[4 * j] * m[4 * j] + m[4 * j + 1] * m[4 * j + 1] + m[4 * j + 2] * m[4 * j + 2];
-    const lk = m[4 * k] * m[4 * k] + m[4 * k + 1] * m[4 * k + 1] + m[4 * k + 2] * m[4 * k + 2];
-    if (li >= SQ_MIN && li <= SQ_MAX && lj >= SQ_MIN && lj <= SQ_MAX && lk >= SQ_MIN && lk <= SQ_MAX) {
-      const sin = (e * m[4 * k + i]) / Math.sqrt(lk);
-      // Away from the lock (|sin β| < 0.99999, cos β > 0.0045) asin and the two atan2 lose
-      // at most ~1e-13 rad to the rounding of the entries; nearer, the quaternion path of
-      // eulerFromMat4 stays exact up to the lock and sets the third angle to 0 there.
-      if (sin < 0.99999 && sin > -0.99999) {
-        // α from row j and column k (both entries of column k: no normalisation needed);
-        // γ from row i, columns i and j, rescaled by |column i| / |column j| (a quotient of
-        // square roots: li / lj itself can be subnormal for columns of very different size).
-        this[i] = Math.atan2(-e * m[4 * k + j], m[5 * k]) + 0;
-        this[j] = Math.asin(sin) + 0;
-        this[k] = Math.atan2(-e * m[4 * j + i] * (Math.sqrt(li) / Math.sqrt(lj)), m[5 * i]) + 0;
-        this.#order = next;
-        this.onChange();
-        return this;
-      }
+    const cos2 = mjk * mjk + mkk * mkk; // |column k|² cos² β
+    // The closed form below needs li, lj and cos2 in [2^-300, 2^300] (so li·lj and mij·li
+    // stay normal numbers; this also rules out non-finite entries: their comparisons are
+    // false) and a matrix away from the lock: |sin β| < 0.99999, i.e. mik² < 0.99999²·(mik² +
+    // cos2). There atan2 of the entries loses at most ~1e-13 rad (rounding of the entries over
+    // cos β ≥ 0.0045); nearer, the quaternion path of eulerFromMat4 stays exact up to the lock
+    // and sets the third angle to 0 there.
+    const safe = li >= LEN_MIN && li <= LEN_MAX && lj >= LEN_MIN && lj <= LEN_MAX;
+    if (safe && cos2 >= LEN_MIN && cos2 <= LEN_MAX && cos2 > LOCK * mik * mik) {
+      this[i] = angle(-e * mjk, mkk);
+      this[j] = Math.asin((e * mik) / Math.sqrt(mik * mik + cos2)) + 0;
+      // γ from row i of columns i and j, each divided by its length: multiplied by
+      // |column i|·|column j| / |column i|, that is the angle of (-e·mij·li, mii·√(li·lj)).
+      this[k] = angle(-e * mij * li, mii * Math.sqrt(li * lj));
+      this.#order = next;
+      this.onChange();
+      return this;
     }
+    badMatrix(m);
     eulerFromMat4(tmpAngles, m, next);
     this._fromSequence(tmpAngles, next);
     this.onChange();
@@ -338,8 +343,24 @@ export class Euler extends Array {
 }
 
 /**
- * Throws the error for the first non-finite entry of the upper 3x3 of `m` (out of line: only
- * reached when the sum test of {@link Euler#fromRotationMatrix} failed).
+ * atan2(y, x) for finite y and x, with -0 turned into 0: from Math.atan(y / x), which costs
+ * about 60% of Math.atan2 in V8 (measured), plus π or -π for x < 0 (the sign of y, -0
+ * included, picks which, as atan2 does). x = ±0 goes to Math.atan2 itself. The quotient's
+ * rounding moves the angle by at most an ulp of it.
+ * @param {number} y
+ * @param {number} x
+ * @returns {number} radians in [-π, π]
+ */
+function angle(y, x) {
+  const t = Math.atan(y / x);
+  if (x > 0) return t + 0;
+  if (x < 0) return y < 0 || 1 / y < 0 ? t - Math.PI : t + Math.PI;
+  return Math.atan2(y, x) + 0;
+}
+
+/**
+ * Throws the error for the first non-finite entry of the upper 3x3 of `m`, if there is one
+ * (out of line: only reached off the fast path of {@link Euler#fromRotationMatrix}).
  * @param {ArrayLike<number>} m
  */
 function badMatrix(m) {
