@@ -354,11 +354,13 @@ export class Mat4 extends Array {
    * A singular matrix (determinant exactly 0) or one whose determinant is not finite (NaN or
    * infinite elements) has no inverse: the result is then the zero matrix (as in three.js),
    * never the previous contents (OGL keeps the stale matrix). Check `determinant()` first if
-   * you need to tell the cases apart.
+   * you need to tell the cases apart. An affine matrix (last row 0 0 0 1) takes a shorter
+   * path: the 3x3 inverse and -A⁻¹·t.
    * @param {ArrayLike<number>} [m=this]
    * @returns {this}
    */
   inverse(m = this) {
+    if (m[3] === 0 && m[7] === 0 && m[11] === 0 && m[15] === 1 && invAffine(this, m)) return this;
     // Laplace expansion by 2x2 minors of rows (0,1) and (2,3): D. Eberly, "The Laplace
     // Expansion Theorem: Computing the Determinants and Inverses of Matrices", Geometric Tools.
     // The identity holds for the transpose too, so reading column-major storage as if it were
@@ -832,7 +834,63 @@ const ZERO3 = /* @__PURE__ */ Object.freeze([0, 0, 0]);
 const ONE3 = /* @__PURE__ */ Object.freeze([1, 1, 1]);
 
 /**
- * out = a · b for column-major 4x4 arrays; out may alias a or b.
+ * out = m⁻¹ for an affine m = [A t; 0 1] (the caller checked the last row): [A⁻¹, -A⁻¹·t;
+ * 0 1], about half the products of the general inverse. Returns false, writing nothing, when
+ * det A is outside [SQ_MIN, SQ_MAX] (zero, subnormal, huge or not finite) or t is not finite:
+ * the general path then handles it. out may be m.
+ * @param {Mat4} out
+ * @param {ArrayLike<number>} m
+ * @returns {boolean}
+ */
+function invAffine(out, m) {
+  // Storage read as a row-major B = Aᵀ, whose inverse written back row-major is A⁻¹ in
+  // column-major order (as in Mat4#inverse). Adjugate: cofactors over the determinant.
+  const b00 = m[0], b01 = m[1], b02 = m[2]; // prettier-ignore
+  const b10 = m[4], b11 = m[5], b12 = m[6]; // prettier-ignore
+  const b20 = m[8], b21 = m[9], b22 = m[10]; // prettier-ignore
+  const t0 = m[12], t1 = m[13], t2 = m[14]; // prettier-ignore
+  const c00 = b11 * b22 - b12 * b21;
+  const c10 = b12 * b20 - b10 * b22;
+  const c20 = b10 * b21 - b11 * b20;
+  const det = b00 * c00 + b01 * c10 + b02 * c20;
+  const ad = Math.abs(det);
+  // t - t is NaN for a non-finite t.
+  if (!(ad >= SQ_MIN && ad <= SQ_MAX) || t0 - t0 + (t1 - t1) + (t2 - t2) !== 0) return false;
+  const k = 1 / det;
+  const i00 = c00 * k;
+  const i01 = (b02 * b21 - b01 * b22) * k;
+  const i02 = (b01 * b12 - b02 * b11) * k;
+  const i10 = c10 * k;
+  const i11 = (b00 * b22 - b02 * b20) * k;
+  const i12 = (b02 * b10 - b00 * b12) * k;
+  const i20 = c20 * k;
+  const i21 = (b01 * b20 - b00 * b21) * k;
+  const i22 = (b00 * b11 - b01 * b10) * k;
+  out[0] = i00;
+  out[1] = i01;
+  out[2] = i02;
+  out[3] = 0;
+  out[4] = i10;
+  out[5] = i11;
+  out[6] = i12;
+  out[7] = 0;
+  out[8] = i20;
+  out[9] = i21;
+  out[10] = i22;
+  out[11] = 0;
+  out[12] = -(i00 * t0 + i10 * t1 + i20 * t2);
+  out[13] = -(i01 * t0 + i11 * t1 + i21 * t2);
+  out[14] = -(i02 * t0 + i12 * t1 + i22 * t2);
+  out[15] = 1;
+  return true;
+}
+
+/**
+ * out = a · b for column-major 4x4 arrays; out may alias a or b. When both are affine (last
+ * row exactly 0 0 0 1, as every TRS model matrix is) the product skips the terms known to be
+ * zero: 36 multiplications instead of 64, the same sums in the same order otherwise (so the
+ * same bits, but for the sign of a zero and for a non-finite entry, which then does not
+ * spread NaN through a 0 · Infinity into entries it does not touch).
  * @template {ArrayLike<number>} T
  * @param {T} out
  * @param {ArrayLike<number>} a
@@ -845,8 +903,28 @@ function mul4(out, a, b) {
   const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7]; // prettier-ignore
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
+  const affine = a03 === 0 && a13 === 0 && a23 === 0 && a33 === 1;
   // Column c of the product is a applied to column c of b; b is read one column at a time,
   // before that column of out is written, which keeps out === b safe.
+  if (affine && b[3] === 0 && b[7] === 0 && b[11] === 0 && b[15] === 1) {
+    for (let c = 0; c < 12; c += 4) {
+      const b0 = b[c];
+      const b1 = b[c + 1];
+      const b2 = b[c + 2];
+      o[c] = a00 * b0 + a10 * b1 + a20 * b2;
+      o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2;
+      o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2;
+      o[c + 3] = 0;
+    }
+    const b0 = b[12];
+    const b1 = b[13];
+    const b2 = b[14];
+    o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30;
+    o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31;
+    o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32;
+    o[15] = 1;
+    return out;
+  }
   for (let c = 0; c < 16; c += 4) {
     const b0 = b[c];
     const b1 = b[c + 1];
