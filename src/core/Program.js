@@ -377,7 +377,8 @@ export class Program {
    * An active uniform without a value is skipped with a console warning (once per name).
    * @param {{flipFaces?: boolean}} [options] flipFaces swaps the front face (for meshes with a negative determinant)
    */
-  use({ flipFaces = false } = {}) {
+  use(options) {
+    const flipFaces = !!(options && options.flipFaces);
     const gl = this.gl;
     const state = gl.renderer.state;
     if (!this.program) {
@@ -390,10 +391,14 @@ export class Program {
       state.currentProgram = this.id;
     }
 
+    const uniforms = this.uniforms;
+    const actives = this.activeUniforms;
     let textureUnit = -1;
-    for (let i = 0; i < this.activeUniforms.length; i++) {
-      const active = this.activeUniforms[i];
-      const uniform = this.findUniform(active);
+    for (let i = 0; i < actives.length; i++) {
+      const active = actives[i];
+      // Most uniforms are plain names: one lookup, no walk through array indices and fields.
+      const uniform =
+        active.nameComponents.length === 0 ? uniforms[active.uniformName] : this.findUniform(active);
       if (!uniform) {
         this.warnOnce(active.name, 'has not been supplied');
         continue;
@@ -403,7 +408,10 @@ export class Program {
         this.warnOnce(active.name, 'has no value');
         continue;
       }
-
+      if (typeof value === 'number' || typeof value === 'boolean') {
+        this.uploadScalar(active, +value);
+        continue;
+      }
       if (value.texture) {
         textureUnit++;
         value.update(textureUnit);
@@ -425,7 +433,10 @@ export class Program {
         this.uploadArray(active, units);
         continue;
       }
-      if (typeof value === 'number' || typeof value === 'boolean') this.uploadScalar(active, +value);
+      const first = value[0];
+      // Arrays of vectors are flattened first; flat values go as they are.
+      if (first === undefined || typeof first === 'number' || typeof first === 'boolean')
+        this.uploadArray(active, value);
       else this.uploadArray(active, flatten(active, value));
     }
 
@@ -505,10 +516,15 @@ export class Program {
       data[i] = v;
     }
 
-    // Looked up at each call, so that wrappers installed on the context later (tools, tests) see it.
+    // Looked up at each call, so that wrappers installed on the context later (tools, tests) see
+    // it. The two matrix types every mesh sends get call sites of their own: a site that calls
+    // one known method is much cheaper than one whose method varies.
     const gl = /** @type {any} */ (this.gl);
-    if (active.matrix) gl[active.setter](active.location, false, data);
-    else gl[active.setter](active.location, data);
+    const setter = active.setter;
+    if (setter === 'uniformMatrix4fv') gl.uniformMatrix4fv(active.location, false, data);
+    else if (setter === 'uniformMatrix3fv') gl.uniformMatrix3fv(active.location, false, data);
+    else if (active.matrix) gl[setter](active.location, false, data);
+    else gl[setter](active.location, data);
   }
 
   /**

@@ -147,8 +147,10 @@ export class Transform {
   updateMatrixWorld(force) {
     if (this.matrixAutoUpdate) this.updateMatrix();
     if (this.worldMatrixNeedsUpdate || force) {
-      if (this.parent === null) this.worldMatrix.copy(this.matrix);
-      else this.worldMatrix.multiply(this.parent.worldMatrix, this.matrix);
+      const parent = this.parent;
+      // I · M is M exactly; a scene root is usually the identity, and its children many.
+      if (parent === null || isIdentity(parent.worldMatrix)) this.worldMatrix.copy(this.matrix);
+      else this.worldMatrix.multiply(parent.worldMatrix, this.matrix);
       this.worldMatrixNeedsUpdate = false;
       // Children must follow a moved parent.
       force = true;
@@ -194,6 +196,20 @@ export class Transform {
     this.matrix.getRotation(this.#quaternion);
     this.#onQuaternionChange();
   }
+}
+
+/**
+ * Whether m is exactly the identity matrix (-0 counts as 0). Stops at the first difference.
+ * @param {ArrayLike<number>} m
+ * @returns {boolean}
+ */
+function isIdentity(m) {
+  return (
+    m[0] === 1 && m[1] === 0 && m[2] === 0 && m[3] === 0 &&
+    m[4] === 0 && m[5] === 1 && m[6] === 0 && m[7] === 0 &&
+    m[8] === 0 && m[9] === 0 && m[10] === 1 && m[11] === 0 &&
+    m[12] === 0 && m[13] === 0 && m[14] === 0 && m[15] === 1
+  ); // prettier-ignore
 }
 
 /**
