@@ -624,23 +624,24 @@ export class Quat extends Array {
     let s0 = 1 - t;
     let s1 = t;
     if (cos <= 1 - 1e-6) {
+      // The slerp weights are sin((1 - t)θ) / sin θ and sin(tθ) / sin θ; the common factor
+      // 1 / sin θ is left out, since the result is normalised below anyway.
       const theta = Math.acos(cos);
-      const sin = Math.sin(theta);
-      s0 = Math.sin(s0 * theta) / sin;
-      s1 = Math.sin(t * theta) / sin;
+      s0 = Math.sin(s0 * theta);
+      s1 = Math.sin(t * theta);
     }
     s1 *= sign;
     const x = s0 * ax + s1 * q[0];
     const y = s0 * ay + s1 * q[1];
     const z = s0 * az + s1 * q[2];
     const w = s0 * aw + s1 * q[3];
-    // Unit inputs give l ≈ 1; only a zero input gives 0 (and then 0 / 0 is NaN, as it
-    // should be for an undefined interpolation).
-    const l = Math.sqrt(x * x + y * y + z * z + w * w);
-    this[0] = x / l;
-    this[1] = y / l;
-    this[2] = z / l;
-    this[3] = w / l;
+    // Unit inputs give a length ≈ 1; only a zero input gives 0 (and then 0 · Infinity is
+    // NaN, as it should be for an undefined interpolation).
+    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+    this[0] = x * k;
+    this[1] = y * k;
+    this[2] = z * k;
+    this[3] = w * k;
     this.onChange();
     return this;
   }
