@@ -360,7 +360,7 @@ export class Mat4 extends Array {
    * @returns {this}
    */
   inverse(m = this) {
-    if (m[3] === 0 && m[7] === 0 && m[11] === 0 && m[15] === 1 && invAffine(this, m)) return this;
+    if (isAffine(m) && invAffine(this, m)) return this;
     // Laplace expansion by 2x2 minors of rows (0,1) and (2,3): D. Eberly, "The Laplace
     // Expansion Theorem: Computing the Determinants and Inverses of Matrices", Geometric Tools.
     // The identity holds for the transpose too, so reading column-major storage as if it were
@@ -834,6 +834,14 @@ const ZERO3 = /* @__PURE__ */ Object.freeze([0, 0, 0]);
 const ONE3 = /* @__PURE__ */ Object.freeze([1, 1, 1]);
 
 /**
+ * @param {ArrayLike<number>} m column-major 4x4
+ * @returns {boolean} whether the last row is exactly 0 0 0 1
+ */
+function isAffine(m) {
+  return m[3] === 0 && m[7] === 0 && m[11] === 0 && m[15] === 1;
+}
+
+/**
  * out = m⁻¹ for an affine m = [A t; 0 1] (the caller checked the last row): [A⁻¹, -A⁻¹·t;
  * 0 1], about half the products of the general inverse. Returns false, writing nothing, when
  * det A is outside [SQ_MIN, SQ_MAX] (zero, subnormal, huge or not finite) or t is not finite:
@@ -887,10 +895,9 @@ function invAffine(out, m) {
 
 /**
  * out = a · b for column-major 4x4 arrays; out may alias a or b. When both are affine (last
- * row exactly 0 0 0 1, as every TRS model matrix is) the product skips the terms known to be
- * zero: 36 multiplications instead of 64, the same sums in the same order otherwise (so the
- * same bits, but for the sign of a zero and for a non-finite entry, which then does not
- * spread NaN through a 0 · Infinity into entries it does not touch).
+ * row exactly 0 0 0 1, as every TRS model matrix is), {@link mulAffine} skips the terms
+ * known to be zero. Three small functions rather than one, so that V8 inlines them (its limit
+ * is 460 bytes of bytecode per function).
  * @template {ArrayLike<number>} T
  * @param {T} out
  * @param {ArrayLike<number>} a
@@ -898,33 +905,25 @@ function invAffine(out, m) {
  * @returns {T}
  */
 function mul4(out, a, b) {
+  return isAffine(a) && isAffine(b) ? mulAffine(out, a, b) : mulFull(out, a, b);
+}
+
+/**
+ * out = a · b for any column-major 4x4 arrays; out may alias a or b.
+ * @template {ArrayLike<number>} T
+ * @param {T} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ * @returns {T}
+ */
+function mulFull(out, a, b) {
   const o = /** @type {any} */ (out);
   const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3]; // prettier-ignore
   const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7]; // prettier-ignore
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
-  const affine = a03 === 0 && a13 === 0 && a23 === 0 && a33 === 1;
   // Column c of the product is a applied to column c of b; b is read one column at a time,
   // before that column of out is written, which keeps out === b safe.
-  if (affine && b[3] === 0 && b[7] === 0 && b[11] === 0 && b[15] === 1) {
-    for (let c = 0; c < 12; c += 4) {
-      const b0 = b[c];
-      const b1 = b[c + 1];
-      const b2 = b[c + 2];
-      o[c] = a00 * b0 + a10 * b1 + a20 * b2;
-      o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2;
-      o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2;
-      o[c + 3] = 0;
-    }
-    const b0 = b[12];
-    const b1 = b[13];
-    const b2 = b[14];
-    o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30;
-    o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31;
-    o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32;
-    o[15] = 1;
-    return out;
-  }
   for (let c = 0; c < 16; c += 4) {
     const b0 = b[c];
     const b1 = b[c + 1];
@@ -935,6 +934,56 @@ function mul4(out, a, b) {
     o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
     o[c + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
   }
+  return out;
+}
+
+/**
+ * out = a · b for affine a and b (last row 0 0 0 1); out may alias a or b. 36
+ * multiplications instead of 64, the other sums in the same order as {@link mulFull} (so the
+ * same bits, but for the sign of a zero, and for a non-finite entry, which here does not
+ * spread NaN through a 0 · Infinity into entries it does not touch).
+ * @template {ArrayLike<number>} T
+ * @param {T} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ * @returns {T}
+ */
+function mulAffine(out, a, b) {
+  const o = /** @type {any} */ (out);
+  const a00 = a[0], a01 = a[1], a02 = a[2]; // prettier-ignore
+  const a10 = a[4], a11 = a[5], a12 = a[6]; // prettier-ignore
+  const a20 = a[8], a21 = a[9], a22 = a[10]; // prettier-ignore
+  const a30 = a[12], a31 = a[13], a32 = a[14]; // prettier-ignore
+  // Unrolled, so that every index is a constant; b is read one column at a time, before that
+  // column of out is written (out === b is safe).
+  let b0 = b[0];
+  let b1 = b[1];
+  let b2 = b[2];
+  o[0] = a00 * b0 + a10 * b1 + a20 * b2;
+  o[1] = a01 * b0 + a11 * b1 + a21 * b2;
+  o[2] = a02 * b0 + a12 * b1 + a22 * b2;
+  o[3] = 0;
+  b0 = b[4];
+  b1 = b[5];
+  b2 = b[6];
+  o[4] = a00 * b0 + a10 * b1 + a20 * b2;
+  o[5] = a01 * b0 + a11 * b1 + a21 * b2;
+  o[6] = a02 * b0 + a12 * b1 + a22 * b2;
+  o[7] = 0;
+  b0 = b[8];
+  b1 = b[9];
+  b2 = b[10];
+  o[8] = a00 * b0 + a10 * b1 + a20 * b2;
+  o[9] = a01 * b0 + a11 * b1 + a21 * b2;
+  o[10] = a02 * b0 + a12 * b1 + a22 * b2;
+  o[11] = 0;
+  b0 = b[12];
+  b1 = b[13];
+  b2 = b[14];
+  o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30;
+  o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31;
+  o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32;
+  o[15] = 1;
   return out;
 }
 
