@@ -216,12 +216,17 @@ export class Camera extends Transform {
    */
   frustumIntersectsMesh(node, worldMatrix = node.worldMatrix) {
     const geometry = node.geometry;
-    if (!geometry || !geometry.attributes.position || !geometry.attributes.position.data) return true;
-    if (!geometry.bounds || geometry.bounds.radius === Infinity) geometry.computeBoundingSphere();
-    if (!geometry.bounds) return true;
-    const center = tempVec3.copy(geometry.bounds.center).applyMatrix4(worldMatrix);
-    const radius = geometry.bounds.radius * worldMatrix.getMaxScaleOnAxis();
-    return this.frustumIntersectsSphere(center, radius);
+    if (!geometry) return true;
+    const position = geometry.attributes.position;
+    if (!position || !position.data) return true;
+    let bounds = geometry.bounds;
+    if (!bounds || bounds.radius === Infinity) {
+      geometry.computeBoundingSphere();
+      bounds = geometry.bounds;
+      if (!bounds) return true;
+    }
+    const center = tempVec3.copy(bounds.center).applyMatrix4(worldMatrix);
+    return this.frustumIntersectsSphere(center, bounds.radius * worldMatrix.getMaxScaleOnAxis());
   }
 
   /**
@@ -231,9 +236,13 @@ export class Camera extends Transform {
    * @returns {boolean}
    */
   frustumIntersectsSphere(center, radius) {
+    const frustum = this.frustum;
+    const x = center[0];
+    const y = center[1];
+    const z = center[2];
     for (let i = 0; i < 6; i++) {
-      const p = this.frustum[i];
-      if (p[0] * center[0] + p[1] * center[1] + p[2] * center[2] + p.constant < -radius) return false;
+      const p = frustum[i];
+      if (p[0] * x + p[1] * y + p[2] * z + p.constant < -radius) return false;
     }
     return true;
   }

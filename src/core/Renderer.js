@@ -708,7 +708,8 @@ export class Renderer {
   /** @type {(a: any, b: any) => number} */
   #compare = (a, b) => {
     const group = renderGroup(a);
-    if (group !== renderGroup(b)) return group - renderGroup(b);
+    const other = renderGroup(b);
+    if (group !== other) return group - other;
     if (group === 0) return this.sortOpaque(a, b);
     return group === 1 ? this.sortTransparent(a, b) : this.sortUI(a, b);
   };

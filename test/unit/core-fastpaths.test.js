@@ -1,0 +1,220 @@
+// The shortcuts taken in the per-frame path of src/core for speed (issue #6), each against an
+// independent oracle: a child of an identity parent copies its local matrix (oracle: gl-matrix's
+// product), Mesh decides the face flip from a 3x3 determinant for affine world matrices and
+// from the 4x4 one otherwise (oracle: gl-matrix's determinant), and the renderer's
+// enable/disable cache skips repeated calls and forgets everything on resetState (oracle: the
+// calls a recording stub context receives).
+import { describe, it, expect } from 'vitest';
+import fc from 'fast-check';
+import { glMatrix, mat4 as glm } from 'gl-matrix';
+import { Transform } from '../../src/core/Transform.js';
+import { Mesh } from '../../src/core/Mesh.js';
+import { Renderer } from '../../src/core/Renderer.js';
+import { unitQuat, vec3, posScale } from './helpers/matchers.js';
+
+glMatrix.setMatrixArrayType(Array); // float64 oracle
+
+const DEPTH_TEST = 0x0b71;
+const CULL_FACE = 0x0b44;
+const BLEND = 0x0be2;
+const DITHER = 0x0bd0;
+
+/**
+ * A WebGL context stand-in that records every call: upper-case names are distinct numbers
+ * (enums), everything else is a function that logs its name and returns null.
+ */
+function recordingContext() {
+  const calls = [];
+  const enums = new Map([
+    ['DEPTH_TEST', DEPTH_TEST],
+    ['CULL_FACE', CULL_FACE],
+    ['BLEND', BLEND],
+    ['DITHER', DITHER],
+  ]);
+  const canvas = { width: 0, height: 0, style: {}, addEventListener() {}, getContext: () => gl };
+  const target = { canvas };
+  const gl = new Proxy(target, {
+    get(t, key) {
+      if (key in t) return t[key];
+      if (typeof key !== 'string') return undefined;
+      if (/^[A-Z0-9_]+$/.test(key)) {
+        if (!enums.has(key)) enums.set(key, 0x10000 + enums.size);
+        return enums.get(key);
+      }
+      // WebGL 2 natives the renderer binds (createVertexArray...) must exist as functions.
+      return (...args) => {
+        calls.push([key, ...args]);
+        return key === 'getParameter' ? 16 : null;
+      };
+    },
+    set(t, key, value) {
+      t[key] = value;
+      return true;
+    },
+  });
+  return { gl, canvas, calls };
+}
+
+describe('Transform: a child of an identity parent', () => {
+  const trs = fc.tuple(unitQuat(), vec3(), fc.tuple(posScale(), posScale(), posScale()));
+
+  it('gets world = parent · local exactly as gl-matrix multiplies them (identity and general parents)', () => {
+    fc.assert(
+      fc.property(trs, trs, fc.boolean(), ([q, p, s], [pq, pp, ps], identityParent) => {
+        const root = new Transform();
+        const parent = new Transform();
+        parent.setParent(root);
+        if (!identityParent) {
+          parent.quaternion.set(pq[0], pq[1], pq[2], pq[3]);
+          parent.position.set(pp[0], pp[1], pp[2]);
+          parent.scale.set(ps[0], ps[1], ps[2]);
+        }
+        const child = new Transform();
+        child.setParent(parent);
+        child.quaternion.set(q[0], q[1], q[2], q[3]);
+        child.position.set(p[0], p[1], p[2]);
+        child.scale.set(s[0], s[1], s[2]);
+        root.updateMatrixWorld();
+        const local = glm.fromRotationTranslationScale([], q, p, s);
+        const parentWorld = identityParent
+          ? glm.identity([])
+          : glm.fromRotationTranslationScale([], pq, pp, ps);
+        const expected = glm.multiply([], parentWorld, local);
+        for (let i = 0; i < 16; i++) {
+          // identity parent: the copy must be the product bit for bit (up to the sign of zero)
+          if (identityParent) expect(child.worldMatrix[i] === expected[i]).toBe(true);
+          else
+            expect(Math.abs(child.worldMatrix[i] - expected[i])).toBeLessThanOrEqual(
+              1e-12 * (1 + Math.abs(expected[i])),
+            );
+        }
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('an identity written with -0 entries counts as the identity; a near-identity does not', () => {
+    const parent = new Transform();
+    parent.matrixAutoUpdate = false;
+    parent.matrix.set(1, -0, 0, 0, -0, 1, 0, 0, 0, 0, 1, -0, 0, -0, 0, 1);
+    parent.worldMatrixNeedsUpdate = true;
+    const child = new Transform();
+    child.setParent(parent);
+    child.position.set(1, 2, 3);
+    child.rotation.set(0.3, -0.2, 0.1);
+    parent.updateMatrixWorld();
+    expect(Array.from(child.worldMatrix)).toEqual(Array.from(child.matrix));
+
+    // 1 + 2^-52 in one entry: the product, not the copy (its translation picks up 1 + 2^-52 times x)
+    parent.matrix[0] = 1 + 2 ** -52;
+    parent.worldMatrixNeedsUpdate = true;
+    parent.updateMatrixWorld();
+    const expected = glm.multiply([], Array.from(parent.matrix), Array.from(child.matrix));
+    expect(Array.from(child.worldMatrix)).toEqual(expected);
+    expect(child.worldMatrix[12]).not.toBe(child.matrix[12]);
+  });
+});
+
+describe('Mesh: the face flip of a mirroring world matrix', () => {
+  const gl = /** @type {any} */ ({ canvas: {}, renderer: {}, TRIANGLES: 4 });
+  /** Draws the mesh with stub program and geometry, returning the flipFaces the program got. */
+  function flipOf(mesh) {
+    let flip = null;
+    mesh.program.use = (o) => (flip = o.flipFaces);
+    mesh.draw();
+    return flip;
+  }
+  const make = () =>
+    new Mesh(gl, {
+      geometry: /** @type {any} */ ({ draw() {} }),
+      program: /** @type {any} */ ({ use() {}, cullFace: 0x0405, uniforms: {} }),
+    });
+
+  it('affine world matrices: flips exactly when gl-matrix says det < 0', () => {
+    fc.assert(
+      fc.property(
+        unitQuat(),
+        vec3(),
+        fc.tuple(posScale(), posScale(), posScale()),
+        fc.tuple(fc.boolean(), fc.boolean(), fc.boolean()),
+        (q, p, s, signs) => {
+          const scale = s.map((v, i) => (signs[i] ? -v : v));
+          const mesh = make();
+          mesh.quaternion.set(q[0], q[1], q[2], q[3]);
+          mesh.position.set(p[0], p[1], p[2]);
+          mesh.scale.set(scale[0], scale[1], scale[2]);
+          mesh.updateMatrixWorld();
+          const det = glm.determinant(glm.fromRotationTranslationScale([], q, p, scale));
+          expect(flipOf(mesh)).toBe(det < 0);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  it('a non-affine world matrix uses the 4x4 determinant (its 3x3 part has the other sign)', () => {
+    const mesh = make();
+    mesh.matrixAutoUpdate = false;
+    // upper 3x3 = identity (det +1), but the last row makes the 4x4 determinant -1
+    mesh.worldMatrix.set(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0);
+    expect(glm.determinant(Array.from(mesh.worldMatrix))).toBe(-1);
+    expect(flipOf(mesh)).toBe(true);
+    mesh.worldMatrix.set(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2);
+    expect(flipOf(mesh)).toBe(false);
+  });
+
+  it('no flip without face culling, whatever the determinant', () => {
+    const mesh = make();
+    mesh.program.cullFace = false;
+    mesh.scale.set(-1, 1, 1);
+    mesh.updateMatrixWorld();
+    expect(flipOf(mesh)).toBe(false);
+  });
+});
+
+describe('Renderer: the enable/disable cache', () => {
+  function setup() {
+    const { gl, canvas, calls } = recordingContext();
+    const renderer = new Renderer({ canvas: /** @type {any} */ (canvas) });
+    calls.length = 0;
+    const toggles = () => calls.filter(([name]) => name === 'enable' || name === 'disable');
+    return { renderer, gl, calls, toggles };
+  }
+
+  it('sends a change once, skips repeats, and mirrors the value in state.capabilities', () => {
+    const { renderer, toggles } = setup();
+    renderer.enable(DEPTH_TEST);
+    renderer.enable(DEPTH_TEST);
+    renderer.disable(BLEND); // a fresh context has BLEND off, but the cache has not seen it yet
+    renderer.disable(BLEND);
+    renderer.enable(CULL_FACE);
+    renderer.disable(DEPTH_TEST);
+    renderer.disable(DEPTH_TEST);
+    expect(toggles()).toEqual([
+      ['enable', DEPTH_TEST],
+      ['disable', BLEND],
+      ['enable', CULL_FACE],
+      ['disable', DEPTH_TEST],
+    ]);
+    expect(renderer.state.capabilities[DEPTH_TEST]).toBe(false);
+    expect(renderer.state.capabilities[CULL_FACE]).toBe(true);
+    expect(renderer.state.capabilities[BLEND]).toBe(false);
+  });
+
+  it('starts with DITHER on (the WebGL default) and forgets everything on resetState', () => {
+    const { renderer, toggles } = setup();
+    renderer.enable(DITHER);
+    expect(toggles()).toEqual([]);
+    renderer.enable(DEPTH_TEST);
+    renderer.disable(DITHER);
+    renderer.resetState();
+    expect(renderer.state.capabilities).toEqual({ [DITHER]: true });
+    renderer.enable(DEPTH_TEST);
+    renderer.enable(DITHER);
+    expect(toggles()).toEqual([
+      ['enable', DEPTH_TEST],
+      ['disable', DITHER],
+      ['enable', DEPTH_TEST],
+    ]);
+  });
+});
