@@ -276,3 +276,55 @@ describe('Euler.fromRotationMatrix fast path', () => {
     }
   });
 });
+
+describe('Quat.fromEuler from quarter-angle tangents', () => {
+  /** Hamilton product, [x, y, z, w]. */
+  const mul = (a, b) => [
+    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
+  ];
+  /** The elementary quaternion of angle a about axis i, from Math.sin / Math.cos. */
+  const elem = (i, a) => {
+    const q = [0, 0, 0, Math.cos(a / 2)];
+    q[i] = Math.sin(a / 2);
+    return q;
+  };
+  const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+  const anyAngle = fc.oneof(
+    num(Math.PI),
+    num(50),
+    fc.double({ min: -1e300, max: 1e300, noNaN: true }),
+    fc.integer({ min: -8, max: 8 }).map((k) => (k * Math.PI) / 2),
+    fc.constantFrom(0, -0, 1e-300, -5e-324, Math.PI, -Math.PI, 2 * Math.PI),
+  );
+
+  it('equals the product of the three elementary quaternions in the order, to ~1e-15, and is unit', () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...ORDERS), anyAngle, anyAngle, anyAngle, (order, x, y, z) => {
+        const angles = [x, y, z];
+        const axes = [...order].map((c) => c.charCodeAt(0) - 88);
+        const want = mul(
+          mul(elem(axes[0], angles[axes[0]]), elem(axes[1], angles[axes[1]])),
+          elem(axes[2], angles[axes[2]]),
+        );
+        const q = new Quat().fromEuler(new Euler(x, y, z, order));
+        for (let i = 0; i < 4; i++) expect(Math.abs(q[i] - want[i])).toBeLessThanOrEqual(2e-15);
+        expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThanOrEqual(2e-15);
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  it('gives the identity for zero angles and exact quarter and half turns about one axis', () => {
+    const q = new Quat().fromEuler(new Euler(-0, 0, 0, 'XYZ'));
+    expect([...q].map(Math.abs)).toEqual([0, 0, 0, 1]);
+    const h = new Quat().fromEuler(new Euler(0, Math.PI / 2, 0));
+    expect(Math.abs(h[1] - Math.SQRT1_2)).toBeLessThanOrEqual(2 ** -53);
+    expect(Math.abs(h[3] - Math.SQRT1_2)).toBeLessThanOrEqual(2 ** -53);
+    const p = new Quat().fromEuler(new Euler(0, 0, Math.PI));
+    expect(Math.abs(p[2] - 1)).toBeLessThanOrEqual(2 ** -52);
+    expect(Math.abs(p[3])).toBeLessThanOrEqual(2e-16);
+  });
+});
