@@ -343,19 +343,18 @@ export class Euler extends Array {
 }
 
 /**
- * atan2(y, x) for finite y and x, with -0 turned into 0: from Math.atan(y / x), which costs
- * about 60% of Math.atan2 in V8 (measured), plus π or -π for x < 0 (the sign of y, -0
- * included, picks which, as atan2 does). x = ±0 goes to Math.atan2 itself. The quotient's
- * rounding moves the angle by at most an ulp of it.
+ * atan2(y, x) for finite y and x, with -0 (and the 0 / 0 of x = y = 0) turned into 0: 2·atan
+ * of the tangent of the half angle, y / (r + x) for x ≥ 0 and (r - x) / y otherwise
+ * (r = |(x, y)|; neither form cancels where it is used, and y = ±0 with x < 0 gives ±π as
+ * atan2 does). One call of Math.atan, which costs about 60% of Math.atan2 in V8 (measured),
+ * and no quadrant branches.
  * @param {number} y
  * @param {number} x
  * @returns {number} radians in [-π, π]
  */
 function angle(y, x) {
-  const t = Math.atan(y / x);
-  if (x > 0) return t + 0;
-  if (x < 0) return y < 0 || 1 / y < 0 ? t - Math.PI : t + Math.PI;
-  return Math.atan2(y, x) + 0;
+  const r = Math.sqrt(x * x + y * y);
+  return 2 * Math.atan(x >= 0 ? y / (r + x) : (r - x) / y) || 0;
 }
 
 /**

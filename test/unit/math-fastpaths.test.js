@@ -328,3 +328,13 @@ describe('Quat.fromEuler from quarter-angle tangents', () => {
     expect(Math.abs(p[3])).toBeLessThanOrEqual(2e-16);
   });
 });
+
+describe('Euler.fromRotationMatrix on matrices that are not rotations', () => {
+  it('a zero row i in columns i and j (the γ entries) gives γ = 0, not NaN', () => {
+    // 'YXZ': i = y. Column y (m[4..6]) has its y entry m[5] = 0, column x has m[1] = 0.
+    const m = new Mat4(1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0, 1);
+    const e = new Euler(0, 0, 0, 'YXZ').fromRotationMatrix(m);
+    for (const v of e) expect(Number.isFinite(v)).toBe(true);
+    expect(e.z).toBe(0);
+  });
+});
