@@ -236,13 +236,17 @@ export class Euler extends Array {
     // cos2). There atan2 of the entries loses at most ~1e-13 rad (rounding of the entries over
     // cos β ≥ 0.0045); nearer, the quaternion path of eulerFromMat4 stays exact up to the lock
     // and sets the third angle to 0 there.
-    const safe = li >= LEN_MIN && li <= LEN_MAX && lj >= LEN_MIN && lj <= LEN_MAX;
+    // γ from row i of columns i and j, each divided by its length: multiplied by
+    // |column i|·|column j| / |column i|, that is the angle of (gx, gy) below; g2 = 0 only
+    // for a matrix that is not a rotation (then the general path decides).
+    const gx = mii * Math.sqrt(li * lj);
+    const gy = -e * mij * li;
+    const g2 = gx * gx + gy * gy;
+    const safe = li >= LEN_MIN && li <= LEN_MAX && lj >= LEN_MIN && lj <= LEN_MAX && g2 > 0;
     if (safe && cos2 >= LEN_MIN && cos2 <= LEN_MAX && cos2 > LOCK * mik * mik) {
-      this[i] = angle(-e * mjk, mkk);
+      this[i] = angle(-e * mjk, mkk, Math.sqrt(cos2));
       this[j] = Math.asin((e * mik) / Math.sqrt(mik * mik + cos2)) + 0;
-      // γ from row i of columns i and j, each divided by its length: multiplied by
-      // |column i|·|column j| / |column i|, that is the angle of (-e·mij·li, mii·√(li·lj)).
-      this[k] = angle(-e * mij * li, mii * Math.sqrt(li * lj));
+      this[k] = angle(gy, gx, Math.sqrt(g2));
       this.#order = next;
       this.onChange();
       return this;
@@ -343,18 +347,18 @@ export class Euler extends Array {
 }
 
 /**
- * atan2(y, x) for finite y and x, with -0 (and the 0 / 0 of x = y = 0) turned into 0: 2·atan
- * of the tangent of the half angle, y / (r + x) for x ≥ 0 and (r - x) / y otherwise
- * (r = |(x, y)|; neither form cancels where it is used, and y = ±0 with x < 0 gives ±π as
- * atan2 does). One call of Math.atan, which costs about 60% of Math.atan2 in V8 (measured),
- * and no quadrant branches.
+ * atan2(y, x) with -0 turned into 0, given r = |(x, y)| > 0: 2·atan of the tangent of the
+ * half angle, y / (r + x) for x ≥ 0 and (r - x) / y otherwise (neither form cancels, and
+ * y = ±0 with x < 0 gives ±π as atan2 does). One call of Math.atan, which costs about 60% of
+ * Math.atan2 in V8 (measured), and no quadrant branches (they mispredict on input of random
+ * sign).
  * @param {number} y
  * @param {number} x
+ * @param {number} r √(x² + y²), not 0
  * @returns {number} radians in [-π, π]
  */
-function angle(y, x) {
-  const r = Math.sqrt(x * x + y * y);
-  return 2 * Math.atan(x >= 0 ? y / (r + x) : (r - x) / y) || 0;
+function angle(y, x, r) {
+  return 2 * Math.atan(x >= 0 ? y / (r + x) : (r - x) / y) + 0;
 }
 
 /**

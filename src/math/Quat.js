@@ -450,9 +450,10 @@ export class Quat extends Array {
     // cyclic order in the product, and w's sign is the product of the other three.
     // Each pair comes from one tangent of the quarter angle, t = tan(a/4):
     // sin(a/2) = 2t / (1 + t²), cos(a/2) = (1 - t)(1 + t) / (1 + t²) — three calls of
-    // Math.tan instead of six of Math.sin and Math.cos (measured about 25% faster in V8). Any
-    // finite a gives a finite t (tan never reaches a pole at a double); the pair is within a
-    // few ulps of Math.sin / Math.cos (absolute, next to a zero of the cosine).
+    // Math.tan instead of six of Math.sin and Math.cos (the whole conversion measured ~20%
+    // faster in V8). Any finite a gives a finite t (tan never reaches a pole at a double);
+    // the pair is within a few ulps of Math.sin / Math.cos (absolute, next to a zero of the
+    // cosine).
     const tx = Math.tan(ex / 4);
     const ty = Math.tan(ey / 4);
     const tz = Math.tan(ez / 4);
@@ -646,8 +647,9 @@ export class Quat extends Array {
     const y = s0 * ay + s1 * q[1];
     const z = s0 * az + s1 * q[2];
     const w = s0 * aw + s1 * q[3];
-    // Unit inputs give a length ≈ 1; only a zero input gives 0 (and then 0 · Infinity is
-    // NaN, as it should be for an undefined interpolation).
+    // For unit inputs the length is about sin θ (1 on the lerp branch), at least ~0.0014;
+    // only a zero input gives 0 (and then 0 · Infinity is NaN, as it should be for an
+    // undefined interpolation).
     const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
     this[0] = x * k;
     this[1] = y * k;
