@@ -896,8 +896,8 @@ function invAffine(out, m) {
 /**
  * out = a · b for column-major 4x4 arrays; out may alias a or b. When both are affine (last
  * row exactly 0 0 0 1, as every TRS model matrix is), {@link mulAffine} skips the terms
- * known to be zero. Three small functions rather than one, so that V8 inlines them (its limit
- * is 460 bytes of bytecode per function).
+ * known to be zero. Separate functions rather than one, so that each stays small for V8's
+ * inlining (460 bytes of bytecode per function).
  * @template {ArrayLike<number>} T
  * @param {T} out
  * @param {ArrayLike<number>} a
@@ -954,32 +954,20 @@ function mulAffine(out, a, b) {
   const a10 = a[4], a11 = a[5], a12 = a[6]; // prettier-ignore
   const a20 = a[8], a21 = a[9], a22 = a[10]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14]; // prettier-ignore
-  // Unrolled, so that every index is a constant; b is read one column at a time, before that
-  // column of out is written (out === b is safe).
-  let b0 = b[0];
-  let b1 = b[1];
-  let b2 = b[2];
-  o[0] = a00 * b0 + a10 * b1 + a20 * b2;
-  o[1] = a01 * b0 + a11 * b1 + a21 * b2;
-  o[2] = a02 * b0 + a12 * b1 + a22 * b2;
-  o[3] = 0;
-  b0 = b[4];
-  b1 = b[5];
-  b2 = b[6];
-  o[4] = a00 * b0 + a10 * b1 + a20 * b2;
-  o[5] = a01 * b0 + a11 * b1 + a21 * b2;
-  o[6] = a02 * b0 + a12 * b1 + a22 * b2;
-  o[7] = 0;
-  b0 = b[8];
-  b1 = b[9];
-  b2 = b[10];
-  o[8] = a00 * b0 + a10 * b1 + a20 * b2;
-  o[9] = a01 * b0 + a11 * b1 + a21 * b2;
-  o[10] = a02 * b0 + a12 * b1 + a22 * b2;
-  o[11] = 0;
-  b0 = b[12];
-  b1 = b[13];
-  b2 = b[14];
+  // Column c of the product is a applied to column c of b, read before that column of out
+  // is written (out === b is safe); b's last row is 0 0 0 1.
+  for (let c = 0; c < 12; c += 4) {
+    const b0 = b[c];
+    const b1 = b[c + 1];
+    const b2 = b[c + 2];
+    o[c] = a00 * b0 + a10 * b1 + a20 * b2;
+    o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2;
+    o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2;
+    o[c + 3] = 0;
+  }
+  const b0 = b[12];
+  const b1 = b[13];
+  const b2 = b[14];
   o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30;
   o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31;
   o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32;
