@@ -36,7 +36,7 @@ function rng(seed) {
 /** Plain-number inputs shared by all libraries. */
 function makeData() {
   const r = rng(20240611);
-  const data = { quats: [], quats2: [], pos: [], scl: [], mats: [], mats2: [], eulers: [], vecs: [], ts: [], rotMats: [] };
+  const data = { quats: [], quats2: [], pos: [], scl: [], mats: [], mats2: [], eulers: [], vecs: [], ts: [], rotMats: [], projs: [], projMats: [] };
   const unitQuat = () => {
     // Uniform random rotation (K. Shoemake, "Uniform random rotations", Graphics Gems III).
     const u1 = r();
@@ -67,6 +67,14 @@ function makeData() {
     data.mats.push(compose(q, p, s));
     data.mats2.push(compose(q2, [r(), r(), r()], [1 + r(), 1 + r(), 1 + r()]));
     data.rotMats.push(compose(q, [0, 0, 0], [1, 1, 1]));
+    // Projective (not affine) matrices, last row not (0, 0, 0, 1): a perspective projection
+    // (OpenGL clip space) and its product with a model matrix, as a camera's viewProjection.
+    const f = 1 / Math.tan((0.5 + r()) / 2);
+    const near = 0.1 + r();
+    const far = 50 + 100 * r();
+    const proj = [f / (1 + r()), 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, (2 * far * near) / (near - far), 0];
+    data.projs.push(proj);
+    data.projMats.push(mul(proj, data.mats[i]));
     // Euler angles away from the gimbal lock (|x| < 80°), any y and z.
     data.eulers.push([(r() * 2 - 1) * 1.4, (r() * 2 - 1) * Math.PI, (r() * 2 - 1) * Math.PI]);
     data.vecs.push([r() * 10 - 5, r() * 10 - 5, r() * 10 - 5]);
@@ -118,6 +126,28 @@ export const OPS = [
       three: { setup: (d) => ({ A: d.mats.map(M.three.mat4), B: d.mats2.map(M.three.mat4), o: new THREE.Matrix4() }), body: 'o.multiplyMatrices(A[i], B[i]);', read: (c) => c.o.elements },
     },
     check: (d) => mul(d.mats[LOOP - 1], d.mats2[LOOP - 1]),
+  },
+  {
+    id: 'mat4.multiplyProjective',
+    label: 'mat4 multiply (projective × affine)',
+    libs: {
+      gyrogl: { setup: (d) => ({ A: d.projs.map(M.gyrogl.mat4), B: d.mats2.map(M.gyrogl.mat4), o: new gy.Mat4() }), body: 'o.multiply(A[i], B[i]);' },
+      'gl-matrix': { setup: (d) => ({ A: d.projs.map(M['gl-matrix'].mat4), B: d.mats2.map(M['gl-matrix'].mat4), o: glm.mat4.create(), f: glm.mat4.multiply }), body: 'f(o, A[i], B[i]);' },
+      ogl: { setup: (d) => ({ A: d.projs.map(M.ogl.mat4), B: d.mats2.map(M.ogl.mat4), o: new ogl.Mat4() }), body: 'o.multiply(A[i], B[i]);' },
+      three: { setup: (d) => ({ A: d.projs.map(M.three.mat4), B: d.mats2.map(M.three.mat4), o: new THREE.Matrix4() }), body: 'o.multiplyMatrices(A[i], B[i]);', read: (c) => c.o.elements },
+    },
+    check: (d) => mul(d.projs[LOOP - 1], d.mats2[LOOP - 1]),
+  },
+  {
+    id: 'mat4.invertProjective',
+    label: 'mat4 invert (projective)',
+    libs: {
+      gyrogl: { setup: (d) => ({ A: d.projMats.map(M.gyrogl.mat4), o: new gy.Mat4() }), body: 'o.inverse(A[i]);' },
+      'gl-matrix': { setup: (d) => ({ A: d.projMats.map(M['gl-matrix'].mat4), o: glm.mat4.create(), f: glm.mat4.invert }), body: 'f(o, A[i]);' },
+      ogl: { setup: (d) => ({ A: d.projMats.map(M.ogl.mat4), o: new ogl.Mat4() }), body: 'o.inverse(A[i]);' },
+      three: { setup: (d) => ({ A: d.projMats.map(M.three.mat4), o: new THREE.Matrix4() }), body: 'o.copy(A[i]).invert();', read: (c) => c.o.elements },
+    },
+    check: (d) => inv(d.projMats[LOOP - 1]),
   },
   {
     id: 'mat4.invert',
