@@ -191,6 +191,10 @@ describe('interpolation page', () => {
     expect(await other.page.evaluate(() => location.hash)).toBe(hash);
     // Switching language changes the labels and the chart caption.
     await other.page.click('button.lang');
+    // The canvas labels are rewritten on the next drawn frame, which can come late under load.
+    await other.page
+      .waitForFunction(() => /[\u4e00-\u9fff]/.test(document.querySelector('.interp-label')?.textContent ?? ''), { timeout: 10_000 })
+      .catch(() => {});
     expect(await other.page.$eval('.interp-label', (n) => n.textContent)).toMatch(/[\u4e00-\u9fff]/);
     expect(await other.page.$eval('.chart-caption', (n) => n.textContent)).toMatch(/角速度/);
     await other.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
