@@ -234,7 +234,7 @@ if (results.size) {
   if (results.size[0].byFile) {
     md.push('Where the minified bytes are, per source file (from the build\'s source map), gyrogl and OGL:');
     md.push('');
-    md.push(fileTable(results.size.filter((r) => r.lib === 'gyrogl' || r.lib === 'ogl')));
+    md.push(fileTable(results.size.filter((r) => (r.lib === 'gyrogl' || r.lib === 'ogl') && r.set !== 'vec3+mat4+quat')));
     md.push('');
   }
 }

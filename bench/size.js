@@ -31,6 +31,11 @@ export const SETS = [
     what: 'Vector2, Vector3, Vector4, Matrix3, Matrix4, Quaternion, Euler, Color',
     source: `export { Vector2, Vector3, Vector4, Matrix3, Matrix4, Quaternion, Euler, Color } from 'three';`,
   },
+  // The three types most programs import, in each library (gl-matrix's set above is exactly these).
+  { set: 'vec3+mat4+quat', lib: 'gyrogl', what: 'Vec3, Mat4, Quat', source: `export { Vec3, Mat4, Quat } from ${JSON.stringify(resolve(root, 'src/math/index.js'))};` },
+  { set: 'vec3+mat4+quat', lib: 'ogl', what: 'Vec3, Mat4, Quat', source: `export { Vec3, Mat4, Quat } from 'ogl';` },
+  { set: 'vec3+mat4+quat', lib: 'gl-matrix', what: 'vec3, mat4, quat', source: `export { vec3, mat4, quat } from 'gl-matrix';` },
+  { set: 'vec3+mat4+quat', lib: 'three', what: 'Vector3, Matrix4, Quaternion', source: `export { Vector3, Matrix4, Quaternion } from 'three';` },
   { set: 'core', lib: 'gyrogl', what: CORE.join(', '), source: `export { ${CORE.join(', ')} } from ${JSON.stringify(resolve(root, 'src/index.js'))};` },
   { set: 'core', lib: 'ogl', what: CORE.join(', '), source: `export { ${CORE.join(', ')} } from 'ogl';` },
   {
@@ -161,7 +166,7 @@ export function fileTable(rows) {
   for (const r of rows) {
     const entries = Object.entries(r.byFile).sort((a, b) => b[1] - a[1]);
     const total = entries.reduce((a, [, n]) => a + n, 0);
-    lines.push(`${r.lib}: ` + entries.map(([file, n]) => `${file} ${(n / 1024).toFixed(1)}`).join(', ') + ` (KB min; mapped ${(total / 1024).toFixed(1)} KB)`);
+    lines.push(`${r.lib}, ${r.set} set: ` + entries.map(([file, n]) => `${file} ${(n / 1024).toFixed(1)}`).join(', ') + ` (KB min; mapped ${(total / 1024).toFixed(1)} KB)`);
   }
   return lines.join('\n\n');
 }
@@ -177,5 +182,5 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const rows = await runSize();
   console.log(sizeTable(rows));
   console.log('\nMinified KB per source file (from the source maps):\n');
-  console.log(fileTable(rows.filter((r) => r.lib === 'gyrogl' || r.lib === 'ogl')));
+  console.log(fileTable(rows.filter((r) => (r.lib === 'gyrogl' || r.lib === 'ogl') && r.set !== 'vec3+mat4+quat')));
 }
