@@ -139,7 +139,7 @@ export class Mesh extends Transform {
     for (let i = 0; i < before.length; i++) if (before[i]) before[i]({ mesh: this, camera });
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
-    USE.flipFaces = !!program.cullFace && determinant(this.worldMatrix) < 0;
+    USE.flipFaces = !!program.cullFace && this.worldMatrix.determinant() < 0;
     program.use(USE);
     DRAW.mode = this.mode;
     DRAW.program = program;
@@ -160,21 +160,6 @@ export class Mesh extends Transform {
     if (geometry) this.geometry.remove();
     if (program) this.program.remove();
   }
-}
-
-/**
- * The determinant of a 4x4 matrix; for an affine one (last row 0 0 0 1, the usual case) that
- * of its upper 3x3, the same number with a quarter of the products.
- * @param {Mat4} m
- * @returns {number}
- */
-function determinant(m) {
-  if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) return m.determinant();
-  return (
-    m[0] * (m[5] * m[10] - m[6] * m[9]) -
-    m[4] * (m[1] * m[10] - m[2] * m[9]) +
-    m[8] * (m[1] * m[6] - m[2] * m[5])
-  );
 }
 
 // Option objects reused by every draw (the hot path makes no objects).

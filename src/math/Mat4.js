@@ -1,3 +1,5 @@
+import { quatFromScaledRotation } from './shepperd.js';
+
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
 const tmpScale = /* @__PURE__ */ new Float64Array(3);
@@ -422,8 +424,18 @@ export class Mat4 extends Array {
     return this.inverse(m);
   }
 
-  /** @returns {number} the determinant */
+  /**
+   * @returns {number} the determinant; for an affine matrix (last row 0 0 0 1, the usual
+   *   case) that of its upper 3x3, the same number from a quarter of the products
+   */
   determinant() {
+    if (isAffine(this)) {
+      return (
+        this[0] * (this[5] * this[10] - this[6] * this[9]) -
+        this[4] * (this[1] * this[10] - this[2] * this[9]) +
+        this[8] * (this[1] * this[6] - this[2] * this[5])
+      );
+    }
     const a00 = this[0], a01 = this[1], a02 = this[2], a03 = this[3]; // prettier-ignore
     const a10 = this[4], a11 = this[5], a12 = this[6], a13 = this[7]; // prettier-ignore
     const a20 = this[8], a21 = this[9], a22 = this[10], a23 = this[11]; // prettier-ignore
@@ -557,42 +569,8 @@ export class Mat4 extends Array {
     const r00 = m00 * k0, r10 = m10 * k0, r20 = m20 * k0; // prettier-ignore
     const r01 = m01 * k1, r11 = m11 * k1, r21 = m21 * k1; // prettier-ignore
     const r02 = m02 * k2, r12 = m12 * k2, r22 = m22 * k2; // prettier-ignore
-    // Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
-    // Control 1(3), 1978): the largest of 4w², 4x², 4y², 4z² comes from the diagonal, the
-    // other components from sums and differences of off-diagonal pairs; all four are here
-    // multiplied by 4·q_n (q_n the largest), which the normalisation removes, so no square
-    // root or division is needed before it. `one` is 1 times the common factor of r.
-    const trace = r00 + r11 + r22;
-    let x;
-    let y;
-    let z;
-    let w;
-    if (trace > 0) {
-      w = one + trace;
-      x = r21 - r12;
-      y = r02 - r20;
-      z = r10 - r01;
-    } else if (r00 > r11 && r00 > r22) {
-      w = r21 - r12;
-      x = one + r00 - r11 - r22;
-      y = r01 + r10;
-      z = r02 + r20;
-    } else if (r11 > r22) {
-      w = r02 - r20;
-      x = r01 + r10;
-      y = one + r11 - r00 - r22;
-      z = r12 + r21;
-    } else {
-      w = r10 - r01;
-      x = r02 + r20;
-      y = r12 + r21;
-      z = one + r22 - r00 - r11;
-    }
-    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-    o[0] = x * k;
-    o[1] = y * k;
-    o[2] = z * k;
-    o[3] = w * k;
+    // Shepperd's method on r, whose common factor is `one` (src/math/shepperd.js).
+    quatFromScaledRotation(o, r00, r10, r20, r01, r11, r21, r02, r12, r22, one);
     p[0] = this[12];
     p[1] = this[13];
     p[2] = this[14];

@@ -1,3 +1,5 @@
+import { quatFromScaledRotation } from './shepperd.js';
+
 const AXIS_NAMES = 'xyz';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
@@ -358,9 +360,8 @@ export class Quat extends Array {
 
   /**
    * The rotation of a 3x3 rotation matrix (column-major, 9 numbers), normalised.
-   * Shepperd's method: S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
-   * Control 1(3), 1978 — the largest of 4w², 4x², 4y², 4z² is taken by square root, so no
-   * component is found by cancellation. Notifies.
+   * Shepperd's method (src/math/shepperd.js): no component is found by cancellation.
+   * Notifies.
    * @param {ArrayLike<number>} m an orthonormal matrix with determinant +1
    * @returns {this}
    * @throws {RangeError} if an element is not a finite number
@@ -379,47 +380,7 @@ export class Quat extends Array {
     // v - v is 0 for a finite v and NaN for ±Infinity or NaN, so one sum tests all nine.
     const f = m00 - m00 + (m10 - m10) + (m20 - m20) + (m01 - m01) + (m11 - m11);
     if (f + (m21 - m21) + (m02 - m02) + (m12 - m12) + (m22 - m22) !== 0) badMatrix3(m);
-    const trace = m00 + m11 + m22;
-    let x;
-    let y;
-    let z;
-    let w;
-    // Each branch: t = 2|q_n| for the largest component q_n, r = 1 / (2t) = 1 / (4 q_n);
-    // reciprocals once, then products (a division costs several multiplications).
-    if (trace > 0) {
-      const t = Math.sqrt(trace + 1);
-      const r = 0.5 / t;
-      w = 0.5 * t;
-      x = (m21 - m12) * r;
-      y = (m02 - m20) * r;
-      z = (m10 - m01) * r;
-    } else if (m00 > m11 && m00 > m22) {
-      const t = Math.sqrt(1 + m00 - m11 - m22);
-      const r = 0.5 / t;
-      w = (m21 - m12) * r;
-      x = 0.5 * t;
-      y = (m01 + m10) * r;
-      z = (m02 + m20) * r;
-    } else if (m11 > m22) {
-      const t = Math.sqrt(1 + m11 - m00 - m22);
-      const r = 0.5 / t;
-      w = (m02 - m20) * r;
-      x = (m01 + m10) * r;
-      y = 0.5 * t;
-      z = (m12 + m21) * r;
-    } else {
-      const t = Math.sqrt(1 + m22 - m00 - m11);
-      const r = 0.5 / t;
-      w = (m10 - m01) * r;
-      x = (m02 + m20) * r;
-      y = (m12 + m21) * r;
-      z = 0.5 * t;
-    }
-    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-    this[0] = x * k;
-    this[1] = y * k;
-    this[2] = z * k;
-    this[3] = w * k;
+    quatFromScaledRotation(this, m00, m10, m20, m01, m11, m21, m02, m12, m22, 1);
     this.onChange();
     return this;
   }
