@@ -255,33 +255,7 @@ export class Texture {
         );
     } else if (this.width) {
       // Storage without contents, e.g. for a RenderTarget.
-      const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
-      if (this.target === gl.TEXTURE_2D) {
-        g2.texImage2D(
-          this.target,
-          this.level,
-          this.internalFormat,
-          this.width,
-          this.height,
-          0,
-          this.format,
-          this.type,
-          null,
-        );
-      } else {
-        g2.texImage3D(
-          this.target,
-          this.level,
-          this.internalFormat,
-          this.width,
-          this.height,
-          this.length,
-          0,
-          this.format,
-          this.type,
-          null,
-        );
-      }
+      this.uploadSized(null);
     } else {
       this.uploadPlaceholder();
     }
@@ -372,32 +346,7 @@ export class Texture {
         );
       }
     } else if (ArrayBuffer.isView(image)) {
-      if (this.target === gl.TEXTURE_2D) {
-        g2.texImage2D(
-          this.target,
-          this.level,
-          this.internalFormat,
-          this.width,
-          this.height,
-          0,
-          this.format,
-          this.type,
-          image,
-        );
-      } else {
-        g2.texImage3D(
-          this.target,
-          this.level,
-          this.internalFormat,
-          this.width,
-          this.height,
-          this.length,
-          0,
-          this.format,
-          this.type,
-          image,
-        );
-      }
+      this.uploadSized(image);
     } else if (image.isCompressedTexture) {
       for (let level = 0; level < image.length; level++) {
         gl.compressedTexImage2D(
@@ -413,6 +362,31 @@ export class Texture {
     } else if (this.target === gl.TEXTURE_2D) {
       g2.texImage2D(this.target, this.level, this.internalFormat, this.format, this.type, image);
     } else {
+      this.uploadSized(image);
+    }
+  }
+
+  /**
+   * Uploads `data` (a typed array, an image source for 3D / array targets, or null to
+   * allocate) with the texture's own width, height and, for 3D and array targets, length.
+   * @private
+   * @param {any} data
+   */
+  uploadSized(data) {
+    const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (this.gl));
+    if (this.target === g2.TEXTURE_2D) {
+      g2.texImage2D(
+        this.target,
+        this.level,
+        this.internalFormat,
+        this.width,
+        this.height,
+        0,
+        this.format,
+        this.type,
+        data,
+      );
+    } else {
       g2.texImage3D(
         this.target,
         this.level,
@@ -423,7 +397,7 @@ export class Texture {
         0,
         this.format,
         this.type,
-        image,
+        data,
       );
     }
   }
