@@ -295,11 +295,11 @@ function qmul(a, b) {
   ];
 }
 function eulerYXZToQuat([x, y, z]) {
-  // LESSON.md §3: R = Ry(y) · Rx(x) · Rz(z), as a product of elementary half-angle quaternions.
+  // docs/lesson.md#yxz-matrix: R = Ry(y) · Rx(x) · Rz(z), as a product of elementary half-angle quaternions.
   return qmul(qmul([0, Math.sin(y / 2), 0, Math.cos(y / 2)], [Math.sin(x / 2), 0, 0, Math.cos(x / 2)]), [0, 0, Math.sin(z / 2), Math.cos(z / 2)]);
 }
 function quatToEulerYXZ(q) {
-  // LESSON.md §3: R[1][2] = -sin b, R[0][2] / R[2][2] = tan a, R[1][0] / R[1][1] = tan g.
+  // docs/lesson.md#yxz-matrix: R[1][2] = -sin b, R[0][2] / R[2][2] = tan a, R[1][0] / R[1][1] = tan g.
   const [x, y, z, w] = q;
   const m12 = 2 * (y * z - x * w);
   const m02 = 2 * (x * z + y * w);

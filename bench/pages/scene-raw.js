@@ -1,6 +1,6 @@
 // Raw WebGL 2, the floor: the same shader and buffers, state set once, and per airplane
 // only what must change: its modelView and normal matrices and the draw call. The model
-// matrix T(p) · Ry(a) · Rx(TILT) is written in closed form (LESSON.md §2) into scratch
+// matrix T(p) · Ry(a) · Rx(TILT) is written in closed form (docs/lesson.md#elementary-rotations) into scratch
 // Float32Arrays; no objects are made per frame.
 import { VERTEX, FRAGMENT, TILT, FOV, rate, layout } from './common.js';
 
@@ -82,7 +82,7 @@ export function setup({ canvas, width, height, n, model, image, range }) {
         const a = t * rate(i);
         const ca = Math.cos(a);
         const sa = Math.sin(a);
-        // Ry(a) · Rx(b), columns (LESSON.md §2)
+        // Ry(a) · Rx(b), columns (docs/lesson.md#elementary-rotations)
         const m00 = ca, m10 = 0, m20 = -sa; // prettier-ignore
         const m01 = sa * sb, m11 = cb, m21 = ca * sb; // prettier-ignore
         const m02 = sa * cb, m12 = -sb, m22 = ca * cb; // prettier-ignore

@@ -1,4 +1,4 @@
-// LESSON.md §1: translation, scaling and rotation of a mesh as one 4×4 homogeneous model
+// docs/lesson.md#affine-transforms: translation, scaling and rotation of a mesh as one 4×4 homogeneous model
 // matrix. The page builds T, R = Ry(α)·Rx(β)·Rz(γ) and S itself, multiplies them in the
 // selected order and writes the product into mesh.matrix (matrixAutoUpdate off), so the
 // student sees that the order of the factors matters. A faint ghost shows T·R·S.

@@ -1,4 +1,4 @@
-// Axis-angle and quaternions (LESSON.md §6-§7), the lesson's second demo: three sliders give
+// Axis-angle and quaternions (docs/lesson.md#quaternions, #axis-angle), the lesson's second demo: three sliders give
 // an axis, which is normalised and drawn as a red thick line from the origin to 10·u; a
 // fourth gives the angle α; the quaternion q = (u·sin(α/2), cos(α/2)) is assigned to the
 // airplane, which turns about the drawn axis.
@@ -30,12 +30,12 @@ let axisIsZero = false;
 let notice = null;
 
 /**
- * The rotation matrix of a unit quaternion, LESSON.md §6, column-major 3x3.
+ * The rotation matrix of a unit quaternion, docs/lesson.md#quaternion-matrix, column-major 3x3.
  * @param {ArrayLike<number>} q [x, y, z, w]
  */
 function matrixOfQuat(q) {
   const [x, y, z, w] = [q[0], q[1], q[2], q[3]];
-  // rows of §6, stored by column
+  // rows of R(q) (docs/lesson.md#quaternion-matrix), stored by column
   return [
     1 - 2 * y * y - 2 * z * z, 2 * x * y + 2 * z * w, 2 * x * z - 2 * y * w,
     2 * x * y - 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z + 2 * x * w,
@@ -79,7 +79,7 @@ startDemo({
       ],
       see: [
         'q has four numbers: the vector part u·sin(α/2) lies along the axis, the scalar part is cos(α/2); x² + y² + z² + w² = 1.',
-        'The matrix is LESSON.md §6 evaluated at q. Every entry is quadratic in q, which is why −q gives the same matrix.',
+        'The matrix is R(q) of the notes (section “The quaternion’s matrix”) evaluated at q. Every entry is quadratic in q, which is why −q gives the same matrix.',
         'R·u = u: points on the axis do not move; that is what makes u the axis.',
       ],
       canvasLabel: 'The airplane turned about the red axis by the angle alpha',
@@ -97,7 +97,7 @@ startDemo({
       ],
       see: [
         'q 有四个数：向量部分 u·sin(α/2) 沿着轴，标量部分为 cos(α/2)；x² + y² + z² + w² = 1。',
-        '矩阵就是 LESSON.md §6 中的公式在 q 处的取值。每一项都是 q 的二次式，所以 −q 给出同一个矩阵。',
+        '矩阵就是讲义“四元数的矩阵”一节的 R(q) 在 q 处的取值。每一项都是 q 的二次式，所以 −q 给出同一个矩阵。',
         'R·u = u：轴上的点不动，这正是 u 被称为转轴的原因。',
       ],
       canvasLabel: '飞机绕红色轴转过角度 α',
@@ -242,7 +242,7 @@ startDemo({
         label: { en: '−q: the same rotation (angle α ± 360° about u, or −α about −u)', zh: '−q：同一个旋转（绕 u 转 α ± 360°，或绕 −u 转 −α）' },
         value: q.map((v) => -v),
       },
-      { id: 'matrix', kind: 'matrix', size: 3, label: { en: 'R(q), LESSON.md §6 (same for −q)', zh: 'R(q)，LESSON.md §6（−q 也一样）' }, value: m },
+      { id: 'matrix', kind: 'matrix', size: 3, label: { en: 'R(q) (same for −q)', zh: 'R(q)（−q 也一样）' }, notes: { anchor: 'quaternion-matrix', text: { en: 'notes §quaternion matrix', zh: '讲义 §四元数矩阵' } }, value: m },
       { id: 'Ru', kind: 'vector', wide: true, label: { en: 'R·u (equals u: the axis stays put)', zh: 'R·u（等于 u：转轴不动）' }, value: mulMV(m, u) },
     );
     return out;

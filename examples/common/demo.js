@@ -57,6 +57,8 @@ export function startDemo(def) {
   i18n.push([back, { en: '← all demos', zh: '← 全部演示' }]);
   const h1 = header.appendChild(el('h1'));
   i18n.push([h1, { en: def.text.en.title, zh: def.text.zh.title }]);
+  const notesLink = header.appendChild(el('a', { href: '../notes/index.html', className: 'notes' }));
+  i18n.push([notesLink, { en: 'Notes', zh: '讲义' }]);
   const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
   langButton.addEventListener('click', () => setLang(lang === 'en' ? 'zh' : 'en'));
 
@@ -322,6 +324,11 @@ export function startDemo(def) {
     if (r.wide) box.classList.add('readout-wide'); // spans both columns of the readout grid
     const label = box.appendChild(el('div', { className: 'readout-label' }));
     label.textContent = t(r.label);
+    // A readout may cite its formula: a link to that section of the Notes page.
+    if (r.notes) {
+      const a = label.appendChild(el('a', { href: `../notes/#${r.notes.anchor}`, className: 'notes-link' }));
+      a.textContent = t(r.notes.text);
+    }
     if (r.kind === 'matrix') {
       const n = r.size ?? 4;
       const table = box.appendChild(el('table', { className: 'matrix' }));

@@ -59,7 +59,7 @@ function elementary(axis, i) {
   const c = poly([[`c${i}`, 1]]);
   const s = poly([[`s${i}`, 1]]);
   const ms = poly([[`s${i}`, -1]]);
-  // Right-handed rotations, column vectors (LESSON.md §2).
+  // Right-handed rotations, column vectors (docs/lesson.md#elementary-rotations).
   if (axis === 0) return [[one, zero, zero], [zero, c, ms], [zero, s, c]];
   if (axis === 1) return [[c, zero, s], [zero, one, zero], [ms, zero, c]];
   return [[c, ms, zero], [s, c, zero], [zero, zero, one]];

@@ -1,4 +1,4 @@
-// Beyond the lesson (LESSON.md §10): one orientation held four ways — Euler angles in any of
+// Beyond the lesson (docs/lesson.md#conversions): one orientation held four ways — Euler angles in any of
 // the 24 conventions, quaternion, rotation matrix, axis-angle. Edit any one; the others
 // follow through gyrogl's conversions. Round-trip errors, a gimbal-lock warning, the same
 // orientation in all 24 conventions, and the orientation as code for three libraries.

@@ -1,4 +1,4 @@
-// The lesson's first demo (LESSON.md §3-§4): the textured airplane turned by three Euler
+// The lesson's first demo (docs/lesson.md#euler-angles, #euler-demo): the textured airplane turned by three Euler
 // angles, for any of the 24 conventions, with the composed matrix in numbers and symbols.
 import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';

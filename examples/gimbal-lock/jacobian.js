@@ -29,7 +29,7 @@ const AXIS = { x: 0, y: 1, z: 2, X: 0, Y: 1, Z: 2 };
 
 /**
  * Rotates the vector v (3 numbers, overwritten) about coordinate axis `axis` (0 = x, 1 = y,
- * 2 = z) by angle t (radians), right-handed (LESSON.md §2).
+ * 2 = z) by angle t (radians), right-handed (docs/lesson.md#elementary-rotations).
  * @param {number[]} v  mutated in place
  * @param {number} axis
  * @param {number} t

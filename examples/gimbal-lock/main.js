@@ -1,4 +1,4 @@
-// Gimbal lock (LESSON.md §5): the airplane inside three nested rings, one per Euler angle.
+// Gimbal lock (docs/lesson.md#gimbal-lock): the airplane inside three nested rings, one per Euler angle.
 // The rings are a scene graph — outer ring → middle ring → inner ring → airplane — so the
 // airplane's world rotation is the Euler product built physically. At β = ±90° the inner
 // ring's axis lines up with the outer ring's: α and γ then turn the airplane about the same

@@ -166,7 +166,7 @@ export function angularSpeed(method, keys, t, h = 1e-5) {
 
 /**
  * Where the nose of the airplane points, scaled to `radius`: the model's nose is +z, so this
- * is radius times the third column of R(q) (LESSON.md §6).
+ * is radius times the third column of R(q) (docs/lesson.md#quaternion-matrix).
  * @param {number[] | Float32Array} out receives [x, y, z]
  * @param {ArrayLike<number>} q unit [x, y, z, w]
  * @param {number} radius

@@ -1,4 +1,4 @@
-// LESSON.md §8, the exercise: a spinning top built from affine transforms. The top's model
+// docs/lesson.md#spinning-top, the exercise: a spinning top built from affine transforms. The top's model
 // matrix is M(t) = Ry(φ) · Rx(θ) · Ry(ψ) with spin angle ψ = ωs·t and precession angle
 // φ = ωp·t, pivot at the tip (the origin of the top's model space). The pose is a pure
 // function of the simulated time t, so it is the same at any frame rate.

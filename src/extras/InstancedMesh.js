@@ -13,7 +13,7 @@ const tempCenter = /* @__PURE__ */ new Vec3();
 /**
  * GLSL (ES 1.00 and 3.00) of `vec3 rotateByQuaternion(vec3 v, vec4 q)`: v rotated by the unit
  * quaternion q = (x, y, z, w), v' = v + 2 u × (u × v + w v) with u = q.xyz (the expanded
- * sandwich product q v q*, LESSON.md §6). Paste it into a vertex shader that reads the
+ * sandwich product q v q*, docs/lesson.md#quaternion-matrix). Paste it into a vertex shader that reads the
  * `instancePosition` and `instanceQuaternion` attributes.
  */
 const ROTATE_GLSL = /* glsl */ `

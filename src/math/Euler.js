@@ -56,7 +56,7 @@ function checkFinite(a, n, where, name) {
  * Euler angles in radians, stored by axis: `e[0]` = `e.x` (about X), `e[1]` = `e.y`,
  * `e[2]` = `e.z`, plus an `order`, one of the six intrinsic Tait-Bryan sequences exactly as
  * OGL and three.js define them: order 'YXZ' (the default, the lesson's) means
- * R = Ry(y) · Rx(x) · Rz(z) (LESSON.md §3); 'XYZ' means Rx · Ry · Rz, and so on.
+ * R = Ry(y) · Rx(x) · Rz(z) (docs/lesson.md#yxz-matrix); 'XYZ' means Rx · Ry · Rz, and so on.
  * API-compatible with OGL 1.0.11's `Euler`, without its Proxy.
  *
  * Conversions go through conventions.js: the angles, taken in the letter order of `order`,
@@ -214,7 +214,7 @@ export class Euler extends Array {
     // The current order was checked when it was set.
     const next = order === this.#order ? this.#order : checkOrder(order, 'Euler.fromRotationMatrix');
     // Axes of the sequence R = Ri(α)·Rj(β)·Rk(γ); e = +1 when (i, j, k) is cyclic (xyz, yzx,
-    // zxy). Expanding the product (LESSON.md §3) with Rrc = row r, column c of the rotation:
+    // zxy). Expanding the product (docs/lesson.md#yxz-matrix) with Rrc = row r, column c of the rotation:
     // Rik = e·sin β, Rii = cos β cos γ, Rij = -e·cos β sin γ, Rjk = -e·cos β sin α,
     // Rkk = cos β cos α. Column c of m is Rc times its length; atan2 does not care about a
     // common positive factor of its two arguments.

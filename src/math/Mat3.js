@@ -206,7 +206,7 @@ export class Mat3 extends Array {
   }
 
   /**
-   * Rotation matrix of a unit quaternion [x, y, z, w] (LESSON.md §6); not normalised here.
+   * Rotation matrix of a unit quaternion [x, y, z, w] (docs/lesson.md#quaternion-matrix); not normalised here.
    * @param {ArrayLike<number>} q
    * @returns {this}
    */

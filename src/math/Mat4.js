@@ -451,7 +451,7 @@ export class Mat4 extends Array {
   }
 
   /**
-   * Rotation matrix of a unit quaternion [x, y, z, w] (LESSON.md §6); translation zero.
+   * Rotation matrix of a unit quaternion [x, y, z, w] (docs/lesson.md#quaternion-matrix); translation zero.
    * The quaternion is assumed unit and is not normalised.
    * @param {ArrayLike<number>} q
    * @returns {this}
@@ -476,7 +476,7 @@ export class Mat4 extends Array {
     const sx = scale[0];
     const sy = scale[1];
     const sz = scale[2];
-    // LESSON.md §6, R(q), columns scaled by (sx, sy, sz); the doubled products once.
+    // docs/lesson.md#quaternion-matrix, R(q), columns scaled by (sx, sy, sz); the doubled products once.
     const x2 = x + x;
     const y2 = y + y;
     const z2 = z + z;

@@ -21,7 +21,7 @@ function show(v) {
 }
 
 /**
- * A quaternion [x, y, z, w] = w + xi + yj + zk (LESSON.md §6), stored as four float64
+ * A quaternion [x, y, z, w] = w + xi + yj + zk (docs/lesson.md#quaternions), stored as four float64
  * numbers: `q[0..3]`, also `q.x`, `q.y`, `q.z`, `q.w`. Unit quaternions are rotations.
  * API-compatible with OGL 1.0.11's `Quat`, without its Proxy.
  *
@@ -388,7 +388,7 @@ export class Quat extends Array {
   /**
    * The rotation of Euler angles: an Euler (x, y, z, order) is the intrinsic sequence
    * `order` with angles taken in the order of its letters, e.g. 'YXZ' gives
-   * R = Ry(y)·Rx(x)·Rz(z) (LESSON.md §3), so q = qy·qx·qz. A plain array is read as [x, y, z]
+   * R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix), so q = qy·qx·qz. A plain array is read as [x, y, z]
    * in order 'YXZ'. The six orders are closed forms of that product (other conventions:
    * `quatFromEuler` of conventions.js). Notifies unless `isInternal`.
    * @param {ArrayLike<number> & {order?: string}} euler angles by axis, radians
@@ -405,7 +405,7 @@ export class Quat extends Array {
     // from finite terms, and ex - ex is NaN for ±Infinity and NaN alike.
     if (ex - ex + (ey - ey) + (ez - ez) !== 0) badEulerAngle(euler);
     // Half-angle cosines and sines, then the products that every order shares: the Hamilton
-    // product of three elementary quaternions (cos(a/2), sin(a/2)·axis), LESSON.md §6, gives
+    // product of three elementary quaternions (cos(a/2), sin(a/2)·axis), docs/lesson.md#conversions, gives
     // x = sx·cy·cz ± cx·sy·sz, y = cx·sy·cz ± sx·cy·sz, z = cx·cy·sz ± sx·sy·cz,
     // w = cx·cy·cz ± sx·sy·sz. A sign is + where the two axes of the cross term come in
     // cyclic order in the product, and w's sign is the product of the other three.
@@ -484,7 +484,7 @@ export class Quat extends Array {
   }
 
   /**
-   * The rotation by `angle` about `axis` (LESSON.md §7): q = (u sin(t/2), cos(t/2)) with
+   * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle): q = (u sin(t/2), cos(t/2)) with
    * u = axis / |axis|. The axis is normalised here (OGL and three.js expect a unit axis and
    * return a non-unit quaternion otherwise). Notifies.
    * @param {ArrayLike<number>} axis any non-zero finite length

@@ -9,8 +9,8 @@
 // - Lowercase = extrinsic (each rotation about the fixed world axes):
 //   R = R_seq[2](angles[2]) · R_seq[1](angles[1]) · R_seq[0](angles[0]).
 //   So extrinsic 'abc' with [p, q, r] is intrinsic 'CBA' with [r, q, p].
-// - Column vectors, right-handed, elementary rotations as in LESSON.md §2; quaternions are
-//   [x, y, z, w] with the matrix of LESSON.md §6; matrices are column-major 4x4.
+// - Column vectors, right-handed, elementary rotations as in docs/lesson.md#elementary-rotations; quaternions are
+//   [x, y, z, w] with the matrix of docs/lesson.md#quaternion-matrix; matrices are column-major 4x4.
 
 const HALF_PI = Math.PI / 2;
 const TWO_PI = 2 * Math.PI;
@@ -483,7 +483,7 @@ export function eulerFromMat4(out, m, seq) {
   const R12 = _m[7];
   const R22 = _m[8];
 
-  // From LESSON.md §6: 4w² = 1 + tr, 4x² = 1 + R00 - R11 - R22 (and cyclic),
+  // From docs/lesson.md#quaternion-matrix: 4w² = 1 + tr, 4x² = 1 + R00 - R11 - R22 (and cyclic),
   // R21 - R12 = 4xw, R02 - R20 = 4yw, R10 - R01 = 4zw, R01 + R10 = 4xy, R02 + R20 = 4xz,
   // R12 + R21 = 4yz. Each branch takes one row of 4·q·qᵀ, i.e. 4·q_n·q: q up to a positive
   // or negative factor, which eulerFromQuatParts ignores, so no square root is needed. The
@@ -517,7 +517,7 @@ export function eulerFromMat4(out, m, seq) {
 
 /**
  * Whether Euler angles sit at their gimbal lock, where the first and third rotations turn
- * about the same axis and one degree of freedom is lost (LESSON.md §5).
+ * about the same axis and one degree of freedom is lost (docs/lesson.md#gimbal-lock).
  * @param {ArrayLike<number>} angles  [first, second, third] in radians, letter order of `seq`;
  *   only the second angle decides, taken modulo 2π (so 3π/2 counts as -π/2)
  * @param {string} seq  one of {@link EULER_SEQUENCES}

@@ -2,7 +2,7 @@
 // frame of each bench page (bench/pages, N = 100 full airplanes) and checks that gyrogl, OGL,
 // three.js, the raw WebGL loop and the three instanced scenes all draw the same picture, with
 // the expected number of draw calls and no GL error. The raw loop is the oracle: its model
-// matrices are written in closed form (LESSON.md §2) in bench/pages/scene-raw.js.
+// matrices are written in closed form (docs/lesson.md#elementary-rotations) in bench/pages/scene-raw.js.
 import { describe, it, expect, afterAll } from 'vitest';
 import { PNG } from 'pngjs';
 import { openPage } from './setup/page.js';

@@ -13,9 +13,9 @@ afterAll(async () => {
   await handle?.close();
 });
 
-// --- independent oracles (LESSON.md §2, §3, §6), 3x3 as rows -----------------------------
+// --- independent oracles (docs/lesson.md#elementary-rotations, #yxz-matrix, #quaternion-matrix), 3x3 as rows -----------------------------
 
-// R = Ry(a) · Rx(b) · Rz(g), written out as in LESSON.md §3.
+// R = Ry(a) · Rx(b) · Rz(g), written out as in docs/lesson.md#yxz-matrix.
 function eulerYXZ(a, b, g) {
   const [c1, s1, c2, s2, c3, s3] = [
     Math.cos(a),
@@ -31,7 +31,7 @@ function eulerYXZ(a, b, g) {
     [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
   ];
 }
-// R(q), LESSON.md §6.
+// R(q), docs/lesson.md#quaternion-matrix.
 function quatMatrix([x, y, z, w]) {
   return [
     [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],

@@ -1,4 +1,4 @@
-// The axis-angle page (LESSON.md §6-§7): the quaternion assigned to the airplane against
+// The axis-angle page (docs/lesson.md#quaternions, #axis-angle): the quaternion assigned to the airplane against
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
@@ -7,7 +7,7 @@ import { shot, diffRatio, coverage } from './setup/pixels.js';
 
 const DEG = Math.PI / 180;
 
-/** q = (u sin(α/2), cos(α/2)) with u = v / |v| (LESSON.md §7), computed here. */
+/** q = (u sin(α/2), cos(α/2)) with u = v / |v| (docs/lesson.md#axis-angle), computed here. */
 function lessonQuat([x, y, z], alphaDeg) {
   const l = Math.hypot(x, y, z);
   const s = Math.sin((alphaDeg * DEG) / 2);
@@ -78,7 +78,7 @@ describe('axis-angle page', () => {
       const l = Math.hypot(...v);
       const R = rodrigues(v.map((c) => c / l), alpha * DEG);
       for (let row = 0; row < 3; row++) for (let col = 0; col < 3; col++) expect(Math.abs(r.world[col * 4 + row] / r.scale - R[row][col])).toBeLessThan(1e-12);
-      // the §6 matrix shown equals the rotation the mesh really has (3 decimals, row by row)
+      // the R(q) matrix shown (#quaternion-matrix) equals the rotation the mesh really has (3 decimals, row by row)
       const shown = r.matrixText.map(Number);
       for (let i = 0; i < 9; i++) expect(Math.abs(shown[i] - R[Math.floor(i / 3)][i % 3])).toBeLessThanOrEqual(0.0005 + 1e-12);
       // and −q is shown as the negation

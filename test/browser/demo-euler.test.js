@@ -1,4 +1,4 @@
-// The Euler-angle page (LESSON.md §3-§5): matrices against the lesson's closed form, the
+// The Euler-angle page (docs/lesson.md#euler-angles, #euler-demo, #gimbal-lock): matrices against the lesson's closed form, the
 // symbolic matrix against the lesson's, and gimbal lock seen in pixels.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
@@ -6,7 +6,7 @@ import { shot, diffRatio } from './setup/pixels.js';
 
 const DEG = Math.PI / 180;
 
-// LESSON.md §3, typed in: R = Ry(a)·Rx(b)·Rz(g), row-major.
+// docs/lesson.md#yxz-matrix, typed in: R = Ry(a)·Rx(b)·Rz(g), row-major.
 function lessonR(a, b, g) {
   const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
   return [

@@ -1,4 +1,4 @@
-// The gimbal-lock page (LESSON.md §5): the nested rings as a scene graph, the lock identity
+// The gimbal-lock page (docs/lesson.md#gimbal-lock): the nested rings as a scene graph, the lock identity
 // R(α + δ, 90°, γ + δ) = R(α, 90°, γ) seen in matrices and pixels, the degrees of freedom,
 // the lock indicator, and the two animations.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
@@ -7,7 +7,7 @@ import { shot, diffRatio, coverage } from './setup/pixels.js';
 
 const DEG = Math.PI / 180;
 
-// Oracles written here: LESSON.md §2 elementary rotations (row-major) and products.
+// Oracles written here: docs/lesson.md#elementary-rotations (row-major) and products.
 const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
 const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
 const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];

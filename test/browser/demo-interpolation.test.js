@@ -8,7 +8,7 @@ import { shot, diffRatio, coverage } from './setup/pixels.js';
 const DEG = Math.PI / 180;
 const URL_PATH = '/examples/interpolation/index.html';
 
-// LESSON.md §3, rows.
+// docs/lesson.md#yxz-matrix, rows.
 function lessonR(a, b, g) {
   const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
   return [

@@ -1,6 +1,6 @@
-// The spinning-top page (issue 4, page 6; LESSON.md §8): the pose is M(t) = Ry(ωp·t)·Rx(θ)·Ry(ωs·t),
+// The spinning-top page (docs/lesson.md#spinning-top): the pose is M(t) = Ry(ωp·t)·Rx(θ)·Ry(ωs·t),
 // a pure function of the simulated time, so 30 and 60 frames per second draw the same
-// picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
+// picture at the same time. The oracle is the lesson's elementary rotations (docs/lesson.md#elementary-rotations), here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
@@ -9,7 +9,7 @@ const DEG = Math.PI / 180;
 const PAGE = '/examples/spinning-top/index.html';
 const ready = () => window.demo && window.demo.ready;
 
-// ---- the oracle: row-major 3×3 rotations from LESSON.md §2 ----
+// ---- the oracle: row-major 3×3 rotations from docs/lesson.md#elementary-rotations ----
 const Ry = (a) => [
   [Math.cos(a), 0, Math.sin(a)],
   [0, 1, 0],
@@ -34,7 +34,7 @@ function maxDiff(r, m) {
   return Math.max(d, Math.abs(m[15] - 1));
 }
 
-/** LESSON.md §6: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
+/** docs/lesson.md#quaternion-matrix: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
 const quatMatrix = ([x, y, z, w]) => [
   [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
   [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
@@ -89,7 +89,7 @@ describe('spinning-top page', () => {
       expect(Math.abs(Math.hypot(...axis) - 1)).toBeLessThan(1e-12);
       // The spin drops out of the axis, the precession does not.
       expect(oracle[1]).toBeCloseTo(Math.cos(p.tilt * DEG), 12);
-      // The quaternion readout (3 decimals) is the same rotation (LESSON.md §6).
+      // The quaternion readout (3 decimals) is the same rotation (docs/lesson.md#quaternions).
       const q = await page.$eval('[data-readout="quaternion"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
       const Rq = quatMatrix(q);
       const Ro = model(s);

@@ -43,7 +43,7 @@ async function draw(opts) {
   return compare(out);
 }
 
-// The lesson's axis (LESSON.md §7): from the origin to 10·u, u = normalize(x, y, z).
+// The lesson's axis (docs/lesson.md#axis-angle): from the origin to 10·u, u = normalize(x, y, z).
 function axisPoints(x, y, z) {
   const n = Math.hypot(x, y, z);
   return [

@@ -237,7 +237,7 @@ describe.each(PAGES.map((p, i) => [p.name, i]))('demo page %s under fuzz', (name
 
 describe('the spinning top for ten simulated minutes', () => {
   const DEG = Math.PI / 180;
-  /** Column-major Ry(a)·Rx(b)·Ry(c) (degrees), the closed form of LESSON.md §8. */
+  /** Column-major Ry(a)·Rx(b)·Ry(c) (degrees), the closed form of docs/lesson.md#spinning-top. */
   function closedForm(phi, theta, psi) {
     const ry = (a) => [Math.cos(a), 0, -Math.sin(a), 0, 1, 0, Math.sin(a), 0, Math.cos(a)];
     const rx = (a) => [1, 0, 0, 0, Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a)];

@@ -133,7 +133,7 @@ function expectColor(pixels, at, rgb) {
   for (let k = 0; k < 3; k++) expect(Math.abs(got[k] - rgb[k] * 255), `pixel ${at} = ${got}, want ${rgb}`).toBeLessThanOrEqual(2);
 }
 
-// Closed-form quaternions (LESSON.md §7: q = (u sin(t/2), cos(t/2))) and where they send the
+// Closed-form quaternions (docs/lesson.md#axis-angle: q = (u sin(t/2), cos(t/2))) and where they send the
 // bar's centre (ARM, 0, 0): an independent oracle, not the code under test.
 const s = Math.SQRT1_2;
 const INSTANCES = [

@@ -1,5 +1,5 @@
 // The lesson's two OGL programs, pasted with only their import line changed, must run on
-// gyrogl and draw the same picture as on OGL (LESSON.md §4 and §7).
+// gyrogl and draw the same picture as on OGL (docs/lesson.md#euler-demo and #axis-angle).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import pixelmatch from 'pixelmatch';

@@ -1,6 +1,6 @@
 // conventions.js against independent oracles: products of the elementary rotation matrices
-// of LESSON.md §2 written here, the lesson's YXZ closed form (§3), the gimbal identities
-// (§5), the quaternion matrix (§6), and three.js for the six intrinsic Tait-Bryan orders.
+// of docs/lesson.md#elementary-rotations written here, the lesson's YXZ closed form (#yxz-matrix), the gimbal identities
+// (#gimbal-lock), the quaternion matrix (#quaternion-matrix), and three.js for the six intrinsic Tait-Bryan orders.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
@@ -34,7 +34,7 @@ const ALL = [
 ];
 const TAIT_BRYAN_INTRINSIC = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ'];
 
-// --- the oracle: LESSON.md §2, row-major 3x3 arrays -------------------------------------
+// --- the oracle: docs/lesson.md#elementary-rotations, row-major 3x3 arrays -------------------------------------
 const Rx = (b) => [
   [1, 0, 0],
   [0, Math.cos(b), -Math.sin(b)],
@@ -66,7 +66,7 @@ function oracleMatrix(angles, seq) {
   const R = [0, 1, 2].map((n) => ELEMENTARY[seq[n].toLowerCase()](angles[n]));
   return seq === seq.toUpperCase() ? mul3(mul3(R[0], R[1]), R[2]) : mul3(mul3(R[2], R[1]), R[0]);
 }
-/** LESSON.md §6, after normalising q */
+/** docs/lesson.md#quaternion-matrix, after normalising q */
 function quatMatrix(q) {
   const n = Math.hypot(q[0], q[1], q[2], q[3]);
   const [x, y, z, w] = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
@@ -96,7 +96,7 @@ const angle = fc.double({ min: -4 * Math.PI, max: 4 * Math.PI, noNaN: true });
 const angles3 = fc.tuple(angle, angle, angle);
 const seqArb = fc.constantFrom(...ALL);
 
-describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () => {
+describe('elementary-rotation products (docs/lesson.md#elementary-rotations), all 24 sequences', () => {
   it('mat4FromEuler equals R1·R2·R3 (intrinsic) / R3·R2·R1 (extrinsic), column-major, no translation', () => {
     const m = new Array(16);
     fc.assert(
@@ -109,7 +109,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
     );
   });
 
-  it('the matrix of quatFromEuler (LESSON.md §6) equals the same product, and q is unit', () => {
+  it('the matrix of quatFromEuler (docs/lesson.md#quaternion-matrix) equals the same product, and q is unit', () => {
     const q = [0, 0, 0, 0];
     fc.assert(
       fc.property(seqArb, angles3, (seq, a) => {
@@ -134,7 +134,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
   });
 });
 
-describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
+describe("the lesson's y-x-z sequence (docs/lesson.md#yxz-matrix)", () => {
   // typed in from the lesson, with c1 = cos a, s1 = sin a, c2 = cos b, ...
   function lessonYXZ(a, b, g) {
     const [c1, s1, c2, s2, c3, s3] = [
@@ -193,7 +193,7 @@ describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
   });
 });
 
-describe('gimbal lock identities (LESSON.md §5)', () => {
+describe('gimbal lock identities (docs/lesson.md#gimbal-lock)', () => {
   const q1 = [0, 0, 0, 0];
   const q2 = [0, 0, 0, 0];
   const out = [0, 0, 0];

@@ -1,7 +1,7 @@
 // Round trips through conventions.js for all 24 sequences: quaternion → angles → quaternion,
 // angles → quaternion → angles (canonical form), and the matrix paths, over uniform random
 // rotations and at/near the gimbal-lock singularity. Start rotations come from oracles written
-// here (a product of axis-angle quaternions, a product of LESSON.md §2 matrices), so the code
+// here (a product of axis-angle quaternions, a product of docs/lesson.md#elementary-rotations matrices), so the code
 // under test is never its own reference. The worst errors are printed per family.
 import { describe, it, expect, afterAll } from 'vitest';
 import fc from 'fast-check';
@@ -50,7 +50,7 @@ function hamilton(a, b) {
     a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
   ];
 }
-/** LESSON.md §7: q = (u sin(t/2), cos(t/2)) */
+/** docs/lesson.md#axis-angle: q = (u sin(t/2), cos(t/2)) */
 function axisAngle(letter, t) {
   const u = AXIS[letter.toLowerCase()];
   const s = Math.sin(t / 2);
@@ -86,7 +86,7 @@ function oracleMatrix(angles, seq) {
   const R = [0, 1, 2].map((n) => ELEMENTARY[seq[n].toLowerCase()](angles[n]));
   return isIntrinsic(seq) ? mul3(mul3(R[0], R[1]), R[2]) : mul3(mul3(R[2], R[1]), R[0]);
 }
-/** LESSON.md §6 as a column-major 4x4 (with junk translation, which must be ignored) */
+/** docs/lesson.md#quaternion-matrix as a column-major 4x4 (with junk translation, which must be ignored) */
 function quatToMat4(q) {
   const n = Math.hypot(...q);
   const [x, y, z, w] = q.map((v) => v / n);

@@ -41,7 +41,7 @@ function threeQuat(x, y, z, order) {
   return [t.x, t.y, t.z, t.w];
 }
 
-/** The rotation matrix (rows) of Euler(x, y, z, order) as the product of LESSON.md §2 matrices. */
+/** The rotation matrix (rows) of Euler(x, y, z, order) as the product of docs/lesson.md#elementary-rotations matrices. */
 function productMatrix(x, y, z, order) {
   const by = { X: x, Y: y, Z: z };
   return mul3rows(...[...order].map((a) => ELEMENTARY[a](by[a])));
@@ -99,7 +99,7 @@ describe('Euler construction and order', () => {
 });
 
 describe('Euler → quaternion: the six Tait-Bryan orders', () => {
-  it("'YXZ' is the lesson's matrix R = Ry(a)·Rx(b)·Rz(g) (LESSON.md §3), closed form typed here", () => {
+  it("'YXZ' is the lesson's matrix R = Ry(a)·Rx(b)·Rz(g) (docs/lesson.md#yxz-matrix), closed form typed here", () => {
     fc.assert(
       fc.property(angle(), angle(), angle(), (b, a, g) => {
         const [c1, s1, c2, s2, c3, s3] = [
@@ -135,7 +135,7 @@ describe('Euler → quaternion: the six Tait-Bryan orders', () => {
     );
   });
 
-  it('gimbal lock (LESSON.md §5): R(a + d, 90°, g + d) = R(a, 90°, g) and R(a + d, -90°, g - d) = R(a, -90°, g)', () => {
+  it('gimbal lock (docs/lesson.md#gimbal-lock): R(a + d, 90°, g + d) = R(a, 90°, g) and R(a + d, -90°, g - d) = R(a, -90°, g)', () => {
     const h = Math.PI / 2;
     fc.assert(
       fc.property(angle(), angle(), angle(), (a, g, d) => {

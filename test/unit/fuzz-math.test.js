@@ -142,7 +142,7 @@ const unit = (d) => d.map((x) => x / hyp(d));
 const allFinite = (a) => Array.from(a).every((x) => Number.isFinite(x));
 const maxAbsDiff = (a, b) => Math.max(...Array.from(a, (x, i) => Math.abs(x - b[i])));
 
-/** Column-major 3x3 of a unit quaternion (LESSON.md §6). */
+/** Column-major 3x3 of a unit quaternion (docs/lesson.md#quaternion-matrix). */
 function rotOfQuat([x, y, z, w]) {
   return [
     1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),
@@ -150,7 +150,7 @@ function rotOfQuat([x, y, z, w]) {
     2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y),
   ]; // prettier-ignore
 }
-/** Elementary rotation about axis k (0 = x) by t, column-major 3x3 (LESSON.md §3). */
+/** Elementary rotation about axis k (0 = x) by t, column-major 3x3 (docs/lesson.md#elementary-rotations). */
 function elementary(k, t) {
   const c = Math.cos(t);
   const s = Math.sin(t);

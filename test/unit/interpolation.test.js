@@ -18,7 +18,7 @@ import { Quat } from '../../src/index.js';
 
 const DEG = Math.PI / 180;
 
-// LESSON.md §3: R = Ry(a)·Rx(b)·Rz(g), rows.
+// docs/lesson.md#yxz-matrix: R = Ry(a)·Rx(b)·Rz(g), rows.
 function lessonR(a, b, g) {
   const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
   return [
@@ -27,7 +27,7 @@ function lessonR(a, b, g) {
     [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
   ];
 }
-// LESSON.md §6: the matrix of a unit quaternion, rows.
+// docs/lesson.md#quaternion-matrix: the matrix of a unit quaternion, rows.
 function quatR([x, y, z, w]) {
   return [
     [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],

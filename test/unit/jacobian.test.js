@@ -2,7 +2,7 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { rotationAxes, singularValues3, degreesOfFreedom, LOCK_SIGMA } from '../../examples/gimbal-lock/jacobian.js';
 
-// Oracles written here: elementary rotations of LESSON.md §2 (row-major 3x3) and their products.
+// Oracles written here: elementary rotations of docs/lesson.md#elementary-rotations (row-major 3x3) and their products.
 const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
 const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
 const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];

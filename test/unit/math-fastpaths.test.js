@@ -113,7 +113,7 @@ describe('Mat4.inverse of affine matrices', () => {
 });
 
 describe('Mat4.decompose fast path and its boundary', () => {
-  /** R(q)·diag(s) with translation p, as a column-major 4x4, written out from LESSON.md §6. */
+  /** R(q)·diag(s) with translation p, as a column-major 4x4, written out from docs/lesson.md#quaternion-matrix. */
   const rotScale = (q, s, p) => {
     const R = lessonQuatMatrix(q);
     const m = new Array(16).fill(0);

@@ -39,7 +39,7 @@ function eulerR(deg, seq) {
   const R = axes.map((a, i) => E[a](deg[i] * DEG));
   return seq === seq.toUpperCase() ? mul(mul(R[0], R[1]), R[2]) : mul(mul(R[2], R[1]), R[0]);
 }
-/** LESSON.md §6. */
+/** docs/lesson.md#quaternion-matrix. */
 function quatR([x, y, z, w]) {
   return [
     [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],

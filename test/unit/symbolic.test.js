@@ -8,14 +8,14 @@ import {
   matrixToLatex,
 } from '../../examples/common/symbolic.js';
 
-// LESSON.md §3, typed in as the lesson prints it.
+// docs/lesson.md#yxz-matrix, typed in as the lesson prints it.
 const LESSON_YXZ = [
   ['c1c3 + s1s2s3', 'c3s1s2 - c1s3', 'c2s1'],
   ['c2s3', 'c2c3', '-s2'],
   ['c1s2s3 - s1c3', 's1s3 + c1c3s2', 'c1c2'],
 ];
 
-// Numeric elementary rotations written here (LESSON.md §2), row-major 3x3.
+// Numeric elementary rotations written here (docs/lesson.md#elementary-rotations), row-major 3x3.
 const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
 const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
 const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];

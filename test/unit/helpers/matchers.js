@@ -4,7 +4,7 @@
 //   expect(actual).toBeCloseToArray(expected, tol = 1e-12)   element-wise |a - e| <= tol·max(1, |e|)
 //   expect(q).toEqualRotation(r, tol = 1e-12)                quaternions equal up to sign (q ~ -q)
 // and exports the plain functions behind them for use in fast-check properties, plus shared
-// fast-check arbitraries and closed forms from LESSON.md typed out for the tests.
+// fast-check arbitraries and closed forms from docs/lesson.md typed out for the tests.
 import { expect } from 'vitest';
 import fc from 'fast-check';
 
@@ -150,13 +150,13 @@ export function hamilton(a, b) {
   ];
 }
 
-/** LESSON.md §7: q = (u sin(t/2), cos(t/2)) for a unit axis u. */
+/** docs/lesson.md#axis-angle: q = (u sin(t/2), cos(t/2)) for a unit axis u. */
 export function axisAngleQuat(u, t) {
   const s = Math.sin(t / 2);
   return [u[0] * s, u[1] * s, u[2] * s, Math.cos(t / 2)];
 }
 
-/** LESSON.md §6: the rotation matrix of a unit quaternion, as rows (row-major 3x3 nested). */
+/** docs/lesson.md#quaternion-matrix: the rotation matrix of a unit quaternion, as rows (row-major 3x3 nested). */
 export function lessonQuatMatrix([x, y, z, w]) {
   return [
     [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
@@ -165,7 +165,7 @@ export function lessonQuatMatrix([x, y, z, w]) {
   ];
 }
 
-/** LESSON.md §2 elementary rotations, as rows. */
+/** docs/lesson.md#elementary-rotations, as rows. */
 export const Rx = (b) => [
   [1, 0, 0],
   [0, Math.cos(b), -Math.sin(b)],

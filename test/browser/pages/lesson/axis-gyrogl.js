@@ -1,7 +1,7 @@
 import { Renderer, Camera, Transform, Geometry, Program, Mesh, Texture, Polyline, Vec3, Quat, Color, Orbit } from '/src/index.js';
 import GUI from 'lil-gui';
 
-// The lesson's second program (LESSON.md §7), as the course wrote it for OGL.
+// The lesson's second program (docs/lesson.md#axis-angle), as the course wrote it for OGL.
 const canvas = document.querySelector('canvas');
 const renderer = new Renderer({ canvas, width: 512, height: 512 });
 const gl = renderer.gl;

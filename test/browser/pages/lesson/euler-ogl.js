@@ -1,7 +1,7 @@
 import { Renderer, Camera, Transform, Geometry, Program, Mesh, Texture } from '/node_modules/ogl/src/index.js';
 import GUI from 'lil-gui';
 
-// The lesson's first program (LESSON.md §4), as the course wrote it for OGL.
+// The lesson's first program (docs/lesson.md#euler-demo), as the course wrote it for OGL.
 const canvas = document.querySelector('canvas');
 const renderer = new Renderer({ canvas, width: 512, height: 512 });
 const gl = renderer.gl;
