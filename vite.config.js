@@ -1,7 +1,8 @@
 import { defineConfig } from 'vite';
-import { readdirSync, existsSync } from 'node:fs';
+import { readdirSync, existsSync, readFileSync } from 'node:fs';
 import { resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { renderNotes } from './scripts/notes-markdown.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const examples = resolve(here, 'examples');
@@ -16,8 +17,46 @@ function pages() {
   return input;
 }
 
+// The Notes page (examples/notes/) imports 'virtual:gyrogl-notes': the documents of docs/
+// converted to HTML here, at build and dev time, so the page needs no Markdown or TeX code
+// at run time. rotations.md is listed when it exists; a missing .zh.md falls back to English.
+const NOTES = 'virtual:gyrogl-notes';
+const NOTES_DOCUMENTS = ['lesson', 'rotations'];
+
+/** A link in a note: to another note, an anchor on the Notes page; to any other file, none. */
+function notesLink(href) {
+  const m = /^(?:\.{0,2}\/)*(?:docs\/)?([\w-]+)(?:\.zh)?\.md(#[\w-]+)?$/.exec(href);
+  if (m) return m[2] ?? `#notes-${m[1]}`;
+  return /^(https?:|#)/.test(href) ? href : null;
+}
+
+function notesPlugin() {
+  return {
+    name: 'gyrogl-notes',
+    resolveId: (id) => (id === NOTES ? `\0${NOTES}` : undefined),
+    load(id) {
+      if (id !== `\0${NOTES}`) return undefined;
+      const documents = [];
+      for (const name of NOTES_DOCUMENTS) {
+        const doc = { name };
+        for (const [lang, suffix] of [['en', ''], ['zh', '.zh']]) {
+          const file = resolve(here, 'docs', `${name}${suffix}.md`);
+          if (!existsSync(file)) continue;
+          this.addWatchFile(file);
+          const notes = renderNotes(readFileSync(file, 'utf8'), { file: `docs/${name}${suffix}.md`, link: notesLink });
+          for (const problem of notes.problems) this.warn(problem);
+          doc[lang] = notes;
+        }
+        if (doc.en) documents.push(doc);
+      }
+      return `export default ${JSON.stringify(documents)};`;
+    },
+  };
+}
+
 export default defineConfig({
   root: examples,
+  plugins: [notesPlugin()],
   // Relative base: the built site works under any path it is served from.
   base: './',
   publicDir: false,

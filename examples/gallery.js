@@ -11,12 +11,14 @@ const TEXT = {
     zh: '关于仿射变换、欧拉角、万向节死锁、四元数和轴角的交互式课程。拖动滑块，查看矩阵，用链接分享一个姿态。',
   },
   switch: { en: '中文', zh: 'English' },
+  notes: { en: 'Notes: the lesson’s formulas and derivations', zh: '讲义：本课的公式与推导' },
 };
 
 let lang = readLang();
 const app = document.getElementById('app');
 const header = app.appendChild(el('header', { className: 'gallery-header' }));
 const h1 = header.appendChild(el('h1'));
+const notesLink = header.appendChild(el('a', { href: './notes/index.html', className: 'notes' }));
 const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
 const lead = app.appendChild(el('p', { className: 'gallery-lead' }));
 const grid = app.appendChild(el('ul', { className: 'cards' }));
@@ -37,6 +39,7 @@ function render() {
   document.title = TEXT.title[lang];
   h1.textContent = TEXT.title[lang];
   lead.textContent = TEXT.lead[lang];
+  notesLink.textContent = TEXT.notes[lang];
   langButton.textContent = TEXT.switch[lang];
   for (const { page, img, h2, p } of cards) {
     h2.textContent = page.title[lang];
