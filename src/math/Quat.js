@@ -1,4 +1,6 @@
 import { quatFromScaledRotation } from './shepperd.js';
+import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
+import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
 
@@ -8,6 +10,14 @@ const AXIS_NAMES = 'xyz';
 // non-finite components) a slow branch divides by the largest |component| first.
 const SQ_MIN = 2 ** -1000;
 const SQ_MAX = 2 ** 1000;
+
+// Scratch for the rotation toolkit's methods (no allocation per call).
+const UA = /* @__PURE__ */ new Float64Array(3);
+const UB = /* @__PURE__ */ new Float64Array(3);
+const LOG = /* @__PURE__ */ new Float64Array(3);
+const STEP = /* @__PURE__ */ new Float64Array(4);
+const UP = Object.freeze([0, 1, 0]);
+const PLUS_Z = Object.freeze([0, 0, 1]);
 
 /** The default `onChange`: does nothing. */
 function noop() {}
@@ -677,6 +687,256 @@ export class Quat extends Array {
   clone() {
     return new Quat(this[0], this[1], this[2], this[3]);
   }
+
+  // ---- The rotation toolkit (docs/rotations.md) ----
+
+  /**
+   * The shortest-arc rotation that turns the direction of `from` onto the direction of `to`
+   * (docs/rotations.md#shortest-arc). Both are normalised first (any non-zero finite length).
+   * With â, b̂ the unit vectors and h = â + b̂ (twice the half-way vector), q is
+   * (â × h, 1 + cos θ) normalised, the product ĥ·â* of the two pure quaternions. The sum h
+   * is exact where â and b̂ nearly cancel, and 1 + cos θ is taken as |h|²/2 up to 90° and as
+   * |â × h|²/(1 − cos θ) beyond, so nearly opposite directions keep full accuracy (the
+   * textbook (â × b̂, 1 + â · b̂) loses it).
+   * - Parallel (b̂ = â after normalisation): the identity, exactly.
+   * - Opposite (b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the
+   *   coordinate axis along which â has its smallest |component| (x first on ties): from +z
+   *   that is a half turn about +y, from +x one about +z.
+   * Notifies.
+   * @param {ArrayLike<number>} from any non-zero finite length
+   * @param {ArrayLike<number>} to any non-zero finite length
+   * @returns {this}
+   * @throws {RangeError} if either vector is zero or has a non-finite component
+   */
+  fromUnitVectors(from, to) {
+    unitInto(UA, from, 'Quat.fromUnitVectors', 'from');
+    unitInto(UB, to, 'Quat.fromUnitVectors', 'to');
+    const ax = UA[0];
+    const ay = UA[1];
+    const az = UA[2];
+    const hx = ax + UB[0];
+    const hy = ay + UB[1];
+    const hz = az + UB[2];
+    const x = ay * hz - az * hy;
+    const y = az * hx - ax * hz;
+    const z = ax * hy - ay * hx;
+    const vv = x * x + y * y + z * z;
+    const hh = hx * hx + hy * hy + hz * hz;
+    const c = ax * UB[0] + ay * UB[1] + az * UB[2];
+    // w = 1 + cos θ in whichever exact form has no cancellation: |h|²/2 up to 90°, and
+    // |â × h|² / (1 − cos θ) beyond, where h is small and 1 + â · b̂ would cancel.
+    let w;
+    if (c >= 0) {
+      w = hh / 2;
+    } else if (vv > 1e-30 * hh) {
+      w = vv / (1 - c);
+    } else {
+      // â × h is rounding noise (or 0): opposite directions, to within |h| < 1e-15
+      oppositeArc(this, ax, ay, az);
+      this.onChange();
+      return this;
+    }
+    const k = 1 / Math.sqrt(vv + w * w);
+    this[0] = x * k;
+    this[1] = y * k;
+    this[2] = z * k;
+    this[3] = w * k;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The angle in radians, in [0, π], of the rotation that takes `q` to this one
+   * (docs/rotations.md#angle-between): with r = q⁻¹·this, 2·atan2(|vec r|, |w r|). Accurate
+   * for tiny angles, where 2·acos(|dot|) loses half the digits, and never NaN from finite
+   * input. q and −q give the same angle; lengths are ignored. Does not modify this.
+   * Inner-loop operation: no validation.
+   * @param {ArrayLike<number>} q
+   * @returns {number}
+   */
+  angleTo(q) {
+    const px = this[0];
+    const py = this[1];
+    const pz = this[2];
+    const pw = this[3];
+    const qx = q[0];
+    const qy = q[1];
+    const qz = q[2];
+    const qw = q[3];
+    // conj(q)·p = (qw pv − pw qv − qv × pv, qw pw + qv · pv)
+    const x = qw * px - pw * qx - (qy * pz - qz * py);
+    const y = qw * py - pw * qy - (qz * px - qx * pz);
+    const z = qw * pz - pw * qz - (qx * py - qy * px);
+    const w = qw * pw + qx * px + qy * py + qz * pz;
+    const s2 = x * x + y * y + z * z;
+    // Below 2^-1000 the squares lose digits (angles under ~1e-150 rad): rescale first.
+    const s = s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z);
+    return 2 * Math.atan2(s, Math.abs(w));
+  }
+
+  /**
+   * Turn this rotation towards `q` by at most `maxStep` radians, along the shortest arc
+   * (docs/rotations.md#rotate-towards); once within `maxStep` it becomes a copy of `q`
+   * (and stays there). The step is the slerp from this to ±q (the nearer sign) by the
+   * half-angle φ = maxStep/2: (sin(Ω − φ)·p ± sin(φ)·q) / sin Ω, Ω half the angle between
+   * them, then normalised. Notifies. Inputs are assumed unit (not validated).
+   * @param {ArrayLike<number>} q target rotation
+   * @param {number} maxStep radians, >= 0 (Infinity: jump to q)
+   * @returns {this}
+   * @throws {RangeError} if maxStep is negative or NaN
+   */
+  rotateTowards(q, maxStep) {
+    if (!(maxStep >= 0)) {
+      throw new RangeError(
+        `Quat.rotateTowards: maxStep is ${show(maxStep)}; expected a number of radians >= 0`,
+      );
+    }
+    const px = this[0];
+    const py = this[1];
+    const pz = this[2];
+    const pw = this[3];
+    const qx = q[0];
+    const qy = q[1];
+    const qz = q[2];
+    const qw = q[3];
+    const x = qw * px - pw * qx - (qy * pz - qz * py);
+    const y = qw * py - pw * qy - (qz * px - qx * pz);
+    const z = qw * pz - pw * qz - (qx * py - qy * px);
+    const c = qw * pw + qx * px + qy * py + qz * pz;
+    const s2 = x * x + y * y + z * z;
+    const half = Math.atan2(s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z), Math.abs(c)); // Ω in [0, π/2]
+    if (2 * half <= maxStep) return this.copy(q);
+    const phi = maxStep / 2;
+    const sin = Math.sin(half);
+    const s0 = Math.sin(half - phi) / sin;
+    const s1 = (c < 0 ? -Math.sin(phi) : Math.sin(phi)) / sin;
+    const rx = s0 * px + s1 * qx;
+    const ry = s0 * py + s1 * qy;
+    const rz = s0 * pz + s1 * qz;
+    const rw = s0 * pw + s1 * qw;
+    const k = 1 / Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
+    this[0] = rx * k;
+    this[1] = ry * k;
+    this[2] = rz * k;
+    this[3] = rw * k;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The exponential map (docs/rotations.md#rotation-vectors): the rotation by θ = |v| radians
+   * about v / |v|, q = (v · sin(θ/2)/θ, cos(θ/2)), with the Taylor series of sin(θ/2)/θ below
+   * θ = 1e-3 (so v = 0 gives the identity, without dividing by 0). Notifies.
+   * @param {ArrayLike<number>} v rotation vector, radians
+   * @returns {this}
+   * @throws {RangeError} if a component is not finite
+   */
+  fromRotationVector(v) {
+    expInto(this, v[0], v[1], v[2], 'Quat.fromRotationVector', 'v');
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The logarithm map (docs/rotations.md#rotation-vectors): writes into `out` the rotation
+   * vector θ·u of this rotation, the angle θ = 2·atan2(|v|, |w|) in [0, π] (q and −q give the
+   * same vector; at exactly π the sign of v is kept), with a series for tiny angles. The
+   * length of this quaternion is ignored. Does not modify this.
+   * @template {{ [index: number]: number }} T
+   * @param {T} out receives (x, y, z); may be any 3-array
+   * @returns {T} out
+   * @throws {RangeError} if a component is not finite, or this is the zero quaternion
+   */
+  toRotationVector(out) {
+    logInto(out, this[0], this[1], this[2], this[3], 'Quat.toRotationVector', 'this');
+    return out;
+  }
+
+  /**
+   * `this = exp(t · log this)` (docs/rotations.md#pow): the rotation by t·θ about the same
+   * axis, θ in [0, π] the angle of this rotation (so q and −q give the same result, and
+   * t = 0.5 is the half-way rotation of the shorter arc). The length of this is ignored; the
+   * result is unit. Notifies.
+   * @param {number} t any finite exponent
+   * @returns {this}
+   * @throws {RangeError} if t is not finite, or this is zero or not finite
+   */
+  pow(t) {
+    checkNumber('Quat.pow', 't', t);
+    logInto(LOG, this[0], this[1], this[2], this[3], 'Quat.pow', 'this');
+    expInto(this, LOG[0] * t, LOG[1] * t, LOG[2] * t, 'Quat.pow', 't · log(this)');
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * One exact step of the rotation's motion under the constant angular velocity `omega`
+   * (rad/s) for `dt` seconds (docs/rotations.md#integrate): Δq = exp(omega·dt), then
+   * `this = Δq · this` for an `omega` in world axes, or `this = this · Δq` in body (local)
+   * axes. Exact for a constant omega, so one step of dt and n steps of dt/n agree (to
+   * rounding). The product is renormalised, so that rounding does not drift off unit length
+   * over a long run. Notifies.
+   * @param {ArrayLike<number>} omega angular velocity, rad/s
+   * @param {number} dt seconds (negative steps back)
+   * @param {'world' | 'body'} [frame='world'] the axes omega is given in
+   * @returns {this}
+   * @throws {RangeError} if omega or dt is not finite, or frame is not 'world' or 'body'
+   */
+  integrate(omega, dt, frame = 'world') {
+    if (frame !== 'world' && frame !== 'body') {
+      throw new RangeError(`Quat.integrate: frame is ${show(frame)}; expected 'world' or 'body'`);
+    }
+    checkNumber('Quat.integrate', 'dt', dt);
+    const ox = omega[0];
+    const oy = omega[1];
+    const oz = omega[2];
+    if (ox - ox + (oy - oy) + (oz - oz) !== 0) checkFinite3('Quat.integrate', 'omega', omega);
+    expInto(STEP, ox * dt, oy * dt, oz * dt, 'Quat.integrate', 'omega · dt');
+    if (frame === 'world') productNormalized(this, STEP, this);
+    else productNormalized(this, this, STEP);
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The rotation whose +z axis points along `forward` and whose +y axis leans towards `up`
+   * (docs/rotations.md#look-rotation), as Unity's LookRotation: z = forward/|forward|,
+   * x = (up × z)/|up × z|, y = z × x, and this is the rotation with columns (x, y, z). (A
+   * camera looks along its −z: OGL's and three.js's lookAt matrices differ from this by a
+   * half turn about y.)
+   * When up is parallel to forward (|û × ẑ| < 1e-12: no direction left for x) the result is
+   * the shortest arc from +z to forward, `fromUnitVectors([0, 0, 1], forward)`. Notifies.
+   * @param {ArrayLike<number>} forward any non-zero finite length
+   * @param {ArrayLike<number>} [up=[0, 1, 0]] any non-zero finite length
+   * @returns {this}
+   * @throws {RangeError} if forward or up is zero or not finite
+   */
+  lookRotation(forward, up = UP) {
+    unitInto(UA, forward, 'Quat.lookRotation', 'forward');
+    unitInto(UB, up, 'Quat.lookRotation', 'up');
+    const zx = UA[0];
+    const zy = UA[1];
+    const zz = UA[2];
+    const ux = UB[0];
+    const uy = UB[1];
+    const uz = UB[2];
+    let xx = uy * zz - uz * zy;
+    let xy = uz * zx - ux * zz;
+    let xz = ux * zy - uy * zx;
+    const xl2 = xx * xx + xy * xy + xz * xz;
+    if (!(xl2 >= 1e-24)) return this.fromUnitVectors(PLUS_Z, forward);
+    const k = 1 / Math.sqrt(xl2);
+    xx *= k;
+    xy *= k;
+    xz *= k;
+    // y = z × x, unit since z ⟂ x
+    const yx = zy * xz - zz * xy;
+    const yy = zz * xx - zx * xz;
+    const yz = zx * xy - zy * xx;
+    quatFromScaledRotation(this, xx, xy, xz, yx, yy, yz, zx, zy, zz, 1);
+    this.onChange();
+    return this;
+  }
 }
 
 /**
@@ -876,4 +1136,87 @@ function badMatrix3(m) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
     }
   }
+}
+
+/**
+ * The opposite branch of {@link Quat#fromUnitVectors} (â × (â + b̂) is rounding noise, so
+ * b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the coordinate axis of
+ * â's smallest |component| (x first on ties). Does not notify.
+ * @param {Quat} out
+ * @param {number} ax unit from
+ * @param {number} ay
+ * @param {number} az
+ */
+function oppositeArc(out, ax, ay, az) {
+  const bx = Math.abs(ax);
+  const by = Math.abs(ay);
+  const bz = Math.abs(az);
+  let x;
+  let y;
+  let z;
+  if (bx <= by && bx <= bz) {
+    // â × (1, 0, 0)
+    x = 0;
+    y = az;
+    z = -ay;
+  } else if (by <= bz) {
+    // â × (0, 1, 0)
+    x = -az;
+    y = 0;
+    z = ax;
+  } else {
+    // â × (0, 0, 1)
+    x = ay;
+    y = -ax;
+    z = 0;
+  }
+  const k = 1 / Math.sqrt(x * x + y * y + z * z);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = 0;
+}
+
+/**
+ * out = normalize(a · b) (Hamilton product), read before written so that out may be a or b.
+ * Does not notify.
+ * @param {{ [index: number]: number }} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ */
+function productNormalized(out, a, b) {
+  const ax = a[0];
+  const ay = a[1];
+  const az = a[2];
+  const aw = a[3];
+  const bx = b[0];
+  const by = b[1];
+  const bz = b[2];
+  const bw = b[3];
+  const x = aw * bx + ax * bw + ay * bz - az * by;
+  const y = aw * by + ay * bw + az * bx - ax * bz;
+  const z = aw * bz + az * bw + ax * by - ay * bx;
+  const w = aw * bw - ax * bx - ay * by - az * bz;
+  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
+}
+
+/**
+ * |(x, y, z)| without underflow or overflow: the largest |component| times the length of
+ * the vector divided by it.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {number}
+ */
+function norm3Scaled(x, y, z) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0 || !(m < Infinity)) return m;
+  const a = x / m;
+  const b = y / m;
+  const c = z / m;
+  return m * Math.sqrt(a * a + b * b + c * c);
 }

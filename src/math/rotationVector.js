@@ -1,0 +1,104 @@
+// The exponential and logarithm maps between rotation vectors and unit quaternions
+// (docs/rotations.md#rotation-vectors). Internal: Quat#fromRotationVector,
+// Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp and RotationSpline share them.
+import { SQ_MIN, SQ_MAX, checkFinite3, checkQuat } from './rotationInput.js';
+
+/**
+ * exp: writes into out[0..3] the unit quaternion of the rotation vector (x, y, z), i.e. the
+ * rotation by θ = |(x, y, z)| radians about (x, y, z) / θ:
+ * q = (v · sin(θ/2)/θ, cos(θ/2)). Below θ = 1e-3 the factor sin(θ/2)/θ is its Taylor series
+ * 1/2 − θ²/48 + θ⁴/3840 (the next term, θ⁶/645120, is under 2e-24), so θ = 0 needs no
+ * division.
+ * @param {{ [index: number]: number }} out receives [x, y, z, w]
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {string} fn the public function, for the error message
+ * @param {string} name its argument
+ * @throws {RangeError} if a component is not finite
+ */
+export function expInto(out, x, y, z, fn, name) {
+  const t2 = x * x + y * y + z * z;
+  if (!(t2 <= SQ_MAX)) {
+    expScaled(out, x, y, z, fn, name);
+    return;
+  }
+  const theta = Math.sqrt(t2);
+  const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = Math.cos(theta / 2);
+}
+
+/**
+ * The slow branch of {@link expInto}, for NaN, ±Infinity or a vector whose squared length
+ * overflows: checks, then takes θ/2 = (m/2)·|v/m| with m the largest |component|, which is
+ * finite even where θ itself would overflow.
+ * @param {{ [index: number]: number }} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {string} fn
+ * @param {string} name
+ */
+function expScaled(out, x, y, z, fn, name) {
+  checkFinite3(fn, name, [x, y, z]);
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  const ux = x / m;
+  const uy = y / m;
+  const uz = z / m;
+  const l = Math.sqrt(ux * ux + uy * uy + uz * uz);
+  const half = (m / 2) * l;
+  const k = Math.sin(half) / l;
+  out[0] = ux * k;
+  out[1] = uy * k;
+  out[2] = uz * k;
+  out[3] = Math.cos(half);
+}
+
+/**
+ * log: writes into out[0..2] the rotation vector θ·u of the rotation q = (x, y, z, w), with
+ * the angle θ = 2·atan2(|v|, |w|) in [0, π] (q and −q give the same vector) and u the unit
+ * axis. q need not be unit: its length is ignored. With r = |v|/|w| below 1e-3 the factor
+ * θ/|v| is (2/|w|)·(1 − r²/3 + r⁴/5), the series of 2·atan(r)/(r·|w|) (next term r⁶/7, under
+ * 1.5e-19), so the identity needs no division by |v| = 0.
+ * @param {{ [index: number]: number }} out receives (x, y, z)
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @param {string} fn the public function, for the error message
+ * @param {string} name its argument
+ * @throws {RangeError} if a component is not finite, or q is zero
+ */
+export function logInto(out, x, y, z, w, fn, name) {
+  let s2 = x * x + y * y + z * z;
+  let n2 = s2 + w * w;
+  if (!(n2 >= SQ_MIN && n2 <= SQ_MAX)) {
+    // Not finite, zero, or huge or tiny: check, then divide all four by the largest |one|
+    // (the rotation does not change).
+    checkQuat(fn, name, [x, y, z, w]);
+    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+    x /= m;
+    y /= m;
+    z /= m;
+    w /= m;
+    s2 = x * x + y * y + z * z;
+    n2 = s2 + w * w;
+  }
+  const s = Math.sqrt(s2);
+  const aw = Math.abs(w);
+  let k;
+  if (s < 1e-3 * aw) {
+    const r2 = s2 / (w * w);
+    k = (2 / aw) * (1 - r2 / 3 + (r2 * r2) / 5);
+  } else {
+    k = (2 * Math.atan2(s, aw)) / s;
+  }
+  // The sign of −q, if w < 0, so that the angle is at most π.
+  if (w < 0) k = -k;
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+}
