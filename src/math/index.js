@@ -16,3 +16,9 @@ export {
   parseSequence,
   EULER_SEQUENCES,
 } from './conventions.js';
+export { swingTwist } from './swingTwist.js';
+export { quatMean } from './quatMean.js';
+export { alignVectors } from './alignVectors.js';
+export { randomQuat } from './randomQuat.js';
+export { Slerp } from './Slerp.js';
+export { RotationSpline } from './RotationSpline.js';
