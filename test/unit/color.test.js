@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import * as OGL from 'ogl';
 import { Color } from '../../src/math/Color.js';
 
@@ -48,7 +49,7 @@ describe('Color', () => {
   });
 
   it('hex numbers and strings agree for every 24-bit value', () => {
-    fc.assert(
+    property(
       fc.property(fc.integer({ min: 0, max: 0xffffff }), (n) => {
         const s = '#' + n.toString(16).padStart(6, '0');
         const c = new Color(n);

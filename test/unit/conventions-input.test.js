@@ -2,6 +2,7 @@
 // aliasing of out with an input, finite output for extreme finite input, isGimbalLocked.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import {
   EULER_SEQUENCES,
   parseSequence,
@@ -185,7 +186,7 @@ describe('aliasing: out may be an input', () => {
   const seqArb = fc.constantFrom(...ALL);
 
   it('quatFromEuler(a, a, seq) with a of length 4 equals the separate-output result; inputs untouched otherwise', () => {
-    fc.assert(
+    property(
       fc.property(seqArb, angleArb, angleArb, angleArb, (seq, x, y, z) => {
         const angles = [x, y, z];
         const out = [9, 9, 9, 9];
@@ -200,7 +201,7 @@ describe('aliasing: out may be an input', () => {
   });
 
   it('mat4FromEuler(m, m, seq) with the angles in m[0..2] equals the separate-output result', () => {
-    fc.assert(
+    property(
       fc.property(seqArb, angleArb, angleArb, angleArb, (seq, x, y, z) => {
         const out = new Array(16).fill(7);
         expect(mat4FromEuler(out, [x, y, z], seq)).toBe(out);
@@ -214,7 +215,7 @@ describe('aliasing: out may be an input', () => {
 
   it('eulerFromQuat(q, q, seq) and eulerFromMat4(m, m, seq) read everything before writing', () => {
     const unit = fc.double({ min: -1, max: 1, noNaN: true });
-    fc.assert(
+    property(
       fc.property(seqArb, unit, unit, unit, unit, (seq, a, b, c, d) => {
         fc.pre(Math.hypot(a, b, c, d) > 1e-3);
         const q = [a, b, c, d];
@@ -264,7 +265,7 @@ describe('finite input never gives NaN', () => {
     const q = [0, 0, 0, 0];
     const m = new Array(16);
     const e = [0, 0, 0];
-    fc.assert(
+    property(
       fc.property(seqArb, wild, wild, wild, (seq, a, b, c) => {
         quatFromEuler(q, [a, b, c], seq);
         expect(q.every(Number.isFinite)).toBe(true);
@@ -285,7 +286,7 @@ describe('finite input never gives NaN', () => {
       fc.double({ noNaN: true, noDefaultInfinity: true }),
       fc.constantFrom(0, -0, Number.MIN_VALUE, -Number.MIN_VALUE, 1e-300, 1e300, Number.MAX_VALUE),
     );
-    fc.assert(
+    property(
       fc.property(seqArb, comp, comp, comp, comp, (seq, x, y, z, w) => {
         fc.pre(x !== 0 || y !== 0 || z !== 0 || w !== 0);
         expect(eulerFromQuat(e, [x, y, z, w], seq).every(Number.isFinite)).toBe(true);
@@ -339,7 +340,7 @@ describe('isGimbalLocked', () => {
 
   it('agrees with the distance to the nearest singular value, computed with sin/cos', () => {
     const seqArb = fc.constantFrom(...ALL);
-    fc.assert(
+    property(
       fc.property(
         seqArb,
         fc.double({ min: -10, max: 10, noNaN: true }),

@@ -3,6 +3,7 @@
 // (§5), the quaternion matrix (§6), and three.js for the six intrinsic Tait-Bryan orders.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import * as THREE from 'three';
 import { quatFromEuler, mat4FromEuler, eulerFromQuat } from '../../src/math/conventions.js';
 
@@ -99,7 +100,7 @@ const seqArb = fc.constantFrom(...ALL);
 describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () => {
   it('mat4FromEuler equals R1·R2·R3 (intrinsic) / R3·R2·R1 (extrinsic), column-major, no translation', () => {
     const m = new Array(16);
-    fc.assert(
+    property(
       fc.property(seqArb, angles3, (seq, a) => {
         mat4FromEuler(m, a, seq);
         expect(maxDiff(upper3(m), oracleMatrix(a, seq))).toBeLessThan(1e-14);
@@ -111,7 +112,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
 
   it('the matrix of quatFromEuler (LESSON.md §6) equals the same product, and q is unit', () => {
     const q = [0, 0, 0, 0];
-    fc.assert(
+    property(
       fc.property(seqArb, angles3, (seq, a) => {
         quatFromEuler(q, a, seq);
         expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThan(1e-15);
@@ -155,7 +156,7 @@ describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
   it("'YXZ' with [a, b, g] is the closed form R = Ry(a)·Rx(b)·Rz(g)", () => {
     const m = new Array(16);
     const q = [0, 0, 0, 0];
-    fc.assert(
+    property(
       fc.property(angle, angle, angle, (a, b, g) => {
         const R = lessonYXZ(a, b, g);
         expect(maxDiff(upper3(mat4FromEuler(m, [a, b, g], 'YXZ')), R)).toBeLessThan(1e-14);
@@ -170,7 +171,7 @@ describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
     const q2 = [0, 0, 0, 0];
     const m1 = new Array(16);
     const m2 = new Array(16);
-    fc.assert(
+    property(
       fc.property(angle, angle, angle, (a, b, g) => {
         quatFromEuler(q1, [a, b, g], 'YXZ');
         quatFromEuler(q2, [g, b, a], 'zxy');
@@ -201,7 +202,7 @@ describe('gimbal lock identities (LESSON.md §5)', () => {
   it('b = +90°: R(a + d, 90°, g + d) = R(a, 90°, g); b = -90°: R(a + d, -90°, g - d) = R(a, -90°, g)', () => {
     const m1 = new Array(16);
     const m2 = new Array(16);
-    fc.assert(
+    property(
       fc.property(angle, angle, angle, fc.boolean(), (a, g, d, up) => {
         const b = up ? Math.PI / 2 : -Math.PI / 2;
         const moved = [a + d, b, up ? g + d : g - d];
@@ -219,7 +220,7 @@ describe('gimbal lock identities (LESSON.md §5)', () => {
   });
 
   it('eulerFromQuat at the lock gives third = 0 and first = a - g (b = +90°) or a + g (b = -90°)', () => {
-    fc.assert(
+    property(
       fc.property(angle, angle, fc.boolean(), (a, g, up) => {
         const b = up ? Math.PI / 2 : -Math.PI / 2;
         eulerFromQuat(out, quatFromEuler(q1, [a, b, g], 'YXZ'), 'YXZ');
@@ -240,7 +241,7 @@ describe('three.js as oracle for the 6 intrinsic Tait-Bryan orders', () => {
   const byAxis = (e, seq) => [0, 1, 2].map((n) => e[seq[n].toLowerCase()]);
 
   it('THREE.Euler(x, y, z, order) → Quaternion equals quatFromEuler with the angles in letter order', () => {
-    fc.assert(
+    property(
       fc.property(fc.constantFrom(...TAIT_BRYAN_INTRINSIC), angles3, (order, [x, y, z]) => {
         tq.setFromEuler(te.set(x, y, z, order));
         quatFromEuler(q, byAxis({ x, y, z }, order), order);
@@ -256,7 +257,7 @@ describe('three.js as oracle for the 6 intrinsic Tait-Bryan orders', () => {
 
   it('away from the lock, eulerFromQuat gives the angles of THREE.Euler.setFromQuaternion', () => {
     const unit = fc.double({ min: -1, max: 1, noNaN: true });
-    fc.assert(
+    property(
       fc.property(fc.constantFrom(...TAIT_BRYAN_INTRINSIC), unit, unit, unit, unit, (order, a, b, c, d) => {
         const n = Math.hypot(a, b, c, d);
         fc.pre(n > 1e-3);

@@ -5,6 +5,7 @@
 // under test is never its own reference. The worst errors are printed per family.
 import { describe, it, expect, afterAll } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { quatFromEuler, eulerFromQuat, mat4FromEuler, eulerFromMat4 } from '../../src/math/conventions.js';
 
 const ALL = [
@@ -184,7 +185,7 @@ describe('quaternion → Euler → quaternion, all 24 sequences', () => {
   const q2 = [0, 0, 0, 0];
 
   it(`uniform random rotations come back within ${GOAL_DEG}° and the angles are canonical`, () => {
-    fc.assert(
+    property(
       fc.property(seqArb, uniformQuat, scale, fc.boolean(), (seq, q, s, flip) => {
         const input = q.map((v) => (flip ? -s : s) * v); // any scale, either sign
         eulerFromQuat(e, input, seq);
@@ -199,7 +200,7 @@ describe('quaternion → Euler → quaternion, all 24 sequences', () => {
   });
 
   it(`near the singularity (±1e-2 … ±1e-9 rad) and exactly at it: back within ${GOAL_DEG}°`, () => {
-    fc.assert(
+    property(
       fc.property(seqNear, scale, ({ seq, angles, k }, s) => {
         const q = oracleQuat(angles, seq).map((v) => v * s);
         eulerFromQuat(e, q, seq);
@@ -240,7 +241,7 @@ describe('quaternion → Euler → quaternion, all 24 sequences', () => {
   });
 
   it('exactly at the singularity the third angle is 0 and the first carries the whole turn', () => {
-    fc.assert(
+    property(
       fc.property(seqArb, fc.boolean(), turn, turn, (seq, hi, a, c) => {
         const sing = isProper(seq) ? (hi ? Math.PI : 0) : hi ? Math.PI / 2 : -Math.PI / 2;
         const q = oracleQuat([a, sing, c], seq);
@@ -272,7 +273,7 @@ describe('Euler → quaternion → Euler returns the canonical form', () => {
   const pr = fc.double({ min: margin, max: Math.PI - margin, noNaN: true });
 
   it('angles already canonical and non-singular come back unchanged (the canonical form is unique there)', () => {
-    fc.assert(
+    property(
       fc.property(seqArb, inner, tb, pr, inner, (seq, a, bt, bp, c) => {
         const angles = [a, isProper(seq) ? bp : bt, c];
         eulerFromQuat(e, quatFromEuler(q, angles, seq), seq);
@@ -286,7 +287,7 @@ describe('Euler → quaternion → Euler returns the canonical form', () => {
 
   it('any angles (±20 rad) come back canonical and as the same rotation as the oracle product', () => {
     const wide = fc.double({ min: -20, max: 20, noNaN: true });
-    fc.assert(
+    property(
       fc.property(seqArb, wide, wide, wide, (seq, a, b, c) => {
         eulerFromQuat(e, quatFromEuler(q, [a, b, c], seq), seq);
         expectCanonical(e, seq);
@@ -297,7 +298,7 @@ describe('Euler → quaternion → Euler returns the canonical form', () => {
   });
 
   it('known canonicalisations: Tait-Bryan (a, π - b, c) ≡ (a + π, b, c + π); proper (a, -b, c) ≡ (a + π, b, c + π)', () => {
-    fc.assert(
+    property(
       fc.property(seqArb, inner, tb, pr, inner, (seq, a, bt, bp, c) => {
         const b = isProper(seq) ? bp : bt;
         const other = [a + Math.PI, isProper(seq) ? -b : Math.PI - b, c + Math.PI];
@@ -321,7 +322,7 @@ describe('matrix paths', () => {
       fc.tuple(seqArb, turn, turn, turn).map(([seq, a, b, c]) => ({ seq, angles: [a, b, c] })),
       seqNear,
     );
-    fc.assert(
+    property(
       fc.property(caseArb, scale, scale, scale, ({ seq, angles }, s0, s1, s2) => {
         const R = oracleMatrix(angles, seq);
         const s = [s0, s1, s2];
@@ -339,7 +340,7 @@ describe('matrix paths', () => {
   });
 
   it('near-singular rotations through the matrix path come back within the goal', () => {
-    fc.assert(
+    property(
       fc.property(seqNear, ({ seq, angles }) => {
         const q = oracleQuat(angles, seq);
         eulerFromMat4(e, quatToMat4(q), seq);
@@ -354,7 +355,7 @@ describe('matrix paths', () => {
 
   it('mat4FromEuler → eulerFromMat4 agrees with quatFromEuler → eulerFromQuat', () => {
     const e2 = [0, 0, 0];
-    fc.assert(
+    property(
       fc.property(seqArb, turn, turn, turn, (seq, a, b, c) => {
         eulerFromMat4(e, mat4FromEuler(m, [a, b, c], seq), seq);
         eulerFromQuat(e2, quatFromEuler(q2, [a, b, c], seq), seq);

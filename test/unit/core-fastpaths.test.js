@@ -6,6 +6,7 @@
 // calls a recording stub context receives).
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, mat4 as glm } from 'gl-matrix';
 import { Transform } from '../../src/core/Transform.js';
 import { Mesh } from '../../src/core/Mesh.js';
@@ -59,7 +60,7 @@ describe('Transform: a child of an identity parent', () => {
   const trs = fc.tuple(unitQuat(), vec3(), fc.tuple(posScale(), posScale(), posScale()));
 
   it('gets world = parent · local exactly as gl-matrix multiplies them (identity and general parents)', () => {
-    fc.assert(
+    property(
       fc.property(trs, trs, fc.boolean(), ([q, p, s], [pq, pp, ps], identityParent) => {
         const root = new Transform();
         const parent = new Transform();
@@ -131,7 +132,7 @@ describe('Mesh: the face flip of a mirroring world matrix', () => {
     });
 
   it('affine world matrices: flips exactly when gl-matrix says det < 0', () => {
-    fc.assert(
+    property(
       fc.property(
         unitQuat(),
         vec3(),

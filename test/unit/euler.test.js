@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import * as THREE from 'three';
 import * as OGL from 'ogl';
 import { Euler } from '../../src/math/Euler.js';
@@ -79,7 +80,7 @@ describe('Euler construction and order', () => {
   });
 
   it('assigning order relabels (angles unchanged); reorder keeps the orientation', () => {
-    fc.assert(
+    property(
       fc.property(angle(), angle(), angle(), orderArb, orderArb, (x, y, z, from, to) => {
         const e = new Euler(x, y, z, from);
         e.order = to;
@@ -100,7 +101,7 @@ describe('Euler construction and order', () => {
 
 describe('Euler → quaternion: the six Tait-Bryan orders', () => {
   it("'YXZ' is the lesson's matrix R = Ry(a)·Rx(b)·Rz(g) (LESSON.md §3), closed form typed here", () => {
-    fc.assert(
+    property(
       fc.property(angle(), angle(), angle(), (b, a, g) => {
         const [c1, s1, c2, s2, c3, s3] = [
           Math.cos(a),
@@ -123,7 +124,7 @@ describe('Euler → quaternion: the six Tait-Bryan orders', () => {
   });
 
   it('every order equals the product of elementary rotations in that order, three.js and OGL', () => {
-    fc.assert(
+    property(
       fc.property(angle(), angle(), angle(), orderArb, (x, y, z, order) => {
         const q = new Quat().fromEuler(new Euler(x, y, z, order));
         expect(closeTo(lessonQuatMatrix(q).flat(), productMatrix(x, y, z, order).flat(), 1e-14)).toBe(true);
@@ -137,7 +138,7 @@ describe('Euler → quaternion: the six Tait-Bryan orders', () => {
 
   it('gimbal lock (LESSON.md §5): R(a + d, 90°, g + d) = R(a, 90°, g) and R(a + d, -90°, g - d) = R(a, -90°, g)', () => {
     const h = Math.PI / 2;
-    fc.assert(
+    property(
       fc.property(angle(), angle(), angle(), (a, g, d) => {
         // Euler(x = beta, y = alpha, z = gamma, 'YXZ')
         const up = new Quat().fromEuler(new Euler(h, a, g));
@@ -157,7 +158,7 @@ describe('Euler → quaternion: the six Tait-Bryan orders', () => {
 
 describe('quaternion / matrix → Euler', () => {
   it('fromQuaternion gives canonical angles that rebuild the rotation; matches three.js away from the lock', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), orderArb, (q, order) => {
         const e = new Euler(0, 0, 0, 'XYZ');
         expect(e.fromQuaternion(q, order)).toBe(e);
@@ -178,7 +179,7 @@ describe('quaternion / matrix → Euler', () => {
   });
 
   it('fromRotationMatrix (also with scale) matches three.js setFromRotationMatrix', () => {
-    fc.assert(
+    property(
       fc.property(
         unitQuat(),
         orderArb,
@@ -258,7 +259,7 @@ describe('Euler change notification and sync', () => {
   });
 
   it("OGL Transform's two-way sync works without loops, and a set quaternion reads back bit-for-bit", () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), angle(), angle(), (q, a, b) => {
         const quaternion = new Quat();
         const rotation = new Euler();

@@ -34,6 +34,7 @@
 // the math owner to move the entry out of KNOWN) as soon as the fix lands.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, vec2, vec3, vec4, mat3, mat4, quat } from 'gl-matrix';
 import {
   Vec2,
@@ -204,7 +205,7 @@ function inCanonicalRange(a, s) {
 
 describe('copies and setters keep every finite value bit for bit', () => {
   it('Vec2/Vec3/Vec4/Quat/Euler/Color: set, copy, fromArray, toArray, clone, equals', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(anyFinite, { minLength: 4, maxLength: 4 }), (a) => {
         const same = (x, n) =>
           Array.from(x)
@@ -236,7 +237,7 @@ describe('copies and setters keep every finite value bit for bit', () => {
   });
 
   it('Mat3/Mat4: set, copy, fromArray, toArray, clone, transpose twice, identity', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(anyFinite, { minLength: 16, maxLength: 16 }), (a) => {
         for (const [C, n] of [
           [Mat3, 9],
@@ -257,7 +258,7 @@ describe('copies and setters keep every finite value bit for bit', () => {
   });
 
   it('negate, conjugate and Vec inverse are exact; Euler order is kept', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(anyFinite, { minLength: 4, maxLength: 4 }), order, (a, o) => {
         expect(Array.from(new Vec3(...a.slice(0, 3)).negate())).toEqual(a.slice(0, 3).map((x) => -x));
         expect(Array.from(new Quat(...a).conjugate())).toEqual([-a[0], -a[1], -a[2], a[3]]);
@@ -284,7 +285,7 @@ describe('inner-loop arithmetic with |x| ≤ 1e75 is finite and matches gl-matri
   };
 
   it('Vec2, Vec3, Vec4: add, sub, multiply, divide, scale, dot, cross, lerp, negate, squaredLen, squaredDistance', () => {
-    fc.assert(
+    property(
       fc.property(mvec(4), mvec(4), moderate, fc.double({ min: -1, max: 2, noNaN: true }), (a, b, s, t) => {
         for (const [C, gl, n] of [
           [Vec2, vec2, 2],
@@ -331,7 +332,7 @@ describe('inner-loop arithmetic with |x| ≤ 1e75 is finite and matches gl-matri
 
   it('applyMatrix3/4, scaleRotateMatrix4, applyQuaternion, smoothLerp', () => {
     const small = fc.double({ min: -1e50, max: 1e50, noNaN: true });
-    fc.assert(
+    property(
       fc.property(
         fc.array(small, { minLength: 3, maxLength: 3 }),
         fc.array(fc.double({ min: -1e20, max: 1e20, noNaN: true }), { minLength: 16, maxLength: 16 }),
@@ -368,7 +369,7 @@ describe('inner-loop arithmetic with |x| ≤ 1e75 is finite and matches gl-matri
 
   it('Mat3 and Mat4: multiply, premultiply, add, sub, multiplyScalar, translate, scale, determinant', () => {
     const entry = fc.double({ min: -1e75, max: 1e75, noNaN: true });
-    fc.assert(
+    property(
       fc.property(
         fc.array(entry, { minLength: 16, maxLength: 16 }),
         fc.array(entry, { minLength: 16, maxLength: 16 }),
@@ -418,7 +419,7 @@ describe('inner-loop arithmetic with |x| ≤ 1e75 is finite and matches gl-matri
   });
 
   it('Quat multiply, premultiply and dot of unit quaternions stay unit and match gl-matrix', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat, unitQuat, (a, b) => {
         const p = new Quat(...a).multiply(b);
         expect(maxAbsDiff(p, quat.multiply(quat.create(), a, b))).toBeLessThanOrEqual(4e-15);
@@ -437,7 +438,7 @@ describe('inner-loop arithmetic with |x| ≤ 1e75 is finite and matches gl-matri
 
 describe('scale-free functions are defined over the whole finite range', () => {
   prop('Vec2/Vec3/Vec4.len, distance')('Vec2/Vec3/Vec4.len, distance of 2^e·d equal 2^e·|d|', () => {
-    fc.assert(
+    property(
       fc.property(dir(4), pow2, (d, s) => {
         for (const [C, n] of [
           [Vec2, 2],
@@ -465,7 +466,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Vec2/Vec3/Vec4.normalize')('Vec2/Vec3/Vec4.normalize of 2^e·d is the unit vector of d', () => {
-    fc.assert(
+    property(
       fc.property(dir(4), pow2, (d, s) => {
         for (const [C, n] of [
           [Vec2, 2],
@@ -489,7 +490,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Vec2/Vec3/Vec4.normalize')('normalize of subnormal k·MIN vectors is the unit vector of k', () => {
-    fc.assert(
+    property(
       fc.property(subnormalInts(3), (k) => {
         const v = new Vec3(...k.map((x) => x * MIN)).normalize();
         expect(maxAbsDiff(v, unit(k))).toBeLessThanOrEqual(1e-15);
@@ -505,7 +506,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Vec3.transformDirection')('Vec3.transformDirection of a 2^e direction is unit', () => {
-    fc.assert(
+    property(
       fc.property(dir(3), pow2, unitQuat, (d, s, q) => {
         const m = mat4.fromQuat(mat4.create(), q);
         const v = new Vec3(...d.map((c) => c * s)).transformDirection(m);
@@ -516,7 +517,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Vec3.angle')('Vec3.angle of 2^e1·a and 2^e2·b is the angle of a and b', () => {
-    fc.assert(
+    property(
       fc.property(dir(3), dir(3), pow2, pow2, (a, b, s1, s2) => {
         const c = vec3.cross(vec3.create(), a, b);
         const want = Math.atan2(hyp(Array.from(c)), vec3.dot(a, b));
@@ -536,7 +537,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   prop('Quat.normalize')(
     'Quat.normalize of 2^e·d is the unit quaternion of d; zero gives the identity',
     () => {
-      fc.assert(
+      property(
         fc.property(dir(4), pow2, (d, s) => {
           const q = new Quat(...d.map((c) => c * s)).normalize();
           expect(maxAbsDiff(q, unit(d))).toBeLessThanOrEqual(1e-15);
@@ -551,7 +552,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   );
 
   prop('Quat.inverse')('Quat.inverse of 2^e·d: q·q⁻¹ = 1', () => {
-    fc.assert(
+    property(
       fc.property(dir(4), fc.integer({ min: -1000, max: 1000 }), (d, e) => {
         const q = new Quat(...d.map((c) => c * 2 ** e));
         const inv = new Quat().inverse(q);
@@ -578,7 +579,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Quat.fromAxisAngle')('Quat.fromAxisAngle with an axis of any size, subnormal included', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.oneof(
           dir(3).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
@@ -608,7 +609,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Quat.toAxisAngle')('Quat.toAxisAngle of any finite quaternion: unit axis, angle in [0, π]', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.oneof(
           dir(4).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
@@ -649,7 +650,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   });
 
   prop('Mat4.rotate')('Mat4.rotate: any axis size, angles to 1e6 rad, equals Rodrigues', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.oneof(
           dir(3).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
@@ -710,7 +711,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   prop('Mat4.getRotation, decompose')(
     'getRotation and decompose of R·S with scales ±2^-1000 … ±2^1000, mirrors included',
     () => {
-      fc.assert(
+      property(
         fc.property(unitQuat, fc.array(signedPow2, { minLength: 3, maxLength: 3 }), (q, s) => {
           const M = new Mat4().fromArray(rotScale(q, s, [1e300, -5, MIN]));
           const r = new Quat();
@@ -737,7 +738,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   prop('Mat4.getRotation, decompose')(
     'getRotation of a matrix with a subnormal column is a unit quaternion',
     () => {
-      fc.assert(
+      property(
         fc.property(unitQuat, fc.integer({ min: 1, max: 2 ** 30 }), (q, k) => {
           const r = new Quat();
           new Mat4().fromArray(rotScale(q, [k * MIN, 1, 1])).getRotation(r);
@@ -750,7 +751,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   );
 
   it('getRotation of a sheared or arbitrary finite matrix is a finite unit quaternion', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(anyFinite, { minLength: 16, maxLength: 16 }), (a) => {
         // Columns scaled into a moderate range first, so that this property is about shape, not size.
         const m = a.map((x, i) => (i % 4 === 3 || i >= 12 ? x : x / 1e300));
@@ -772,7 +773,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   prop('Mat4.getMaxScaleOnAxis')(
     'getScaling and getMaxScaleOnAxis are the column lengths, for any scale',
     () => {
-      fc.assert(
+      property(
         fc.property(unitQuat, fc.array(signedPow2, { minLength: 3, maxLength: 3 }), (q, s) => {
           const M = new Mat4().fromArray(rotScale(q, s));
           const sc = [0, 0, 0];
@@ -797,7 +798,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
 
   prop('Mat4.lookAt')('lookAt: orthonormal for far-apart eye/target and an up of any size', () => {
     const far = fc.array(fc.double({ min: -1e300, max: 1e300, noNaN: true }), { minLength: 3, maxLength: 3 });
-    fc.assert(
+    property(
       fc.property(
         far,
         far,
@@ -900,14 +901,14 @@ describe('inverses are finite, and right when the determinant is representable',
     };
 
   it('scales 2^-330 … 2^330 (normal determinant): the closed-form inverse', () => {
-    fc.assert(fc.property(affine(-330, 330), check4(1e-9)), RUNS);
+    property(fc.property(affine(-330, 330), check4(1e-9)), RUNS);
   });
 
   prop('Mat3/Mat4.inverse, getNormalMatrix')(
     'scales near 2^-345 (subnormal determinant): still the inverse',
     () => {
       // det = 2^-1026 … 2^-1056 keeps 18 to 48 bits: relative accuracy 1e-5 at worst.
-      fc.assert(fc.property(affine(-352, -342), check4(1e-5)), QUICK);
+      property(fc.property(affine(-352, -342), check4(1e-5)), QUICK);
     },
   );
 
@@ -927,7 +928,7 @@ describe('inverses are finite, and right when the determinant is representable',
   prop('Mat3/Mat4.inverse, getNormalMatrix')(
     'arbitrary 4x4 and 3x3 matrices with entries ≤ 1e75 never invert to NaN',
     () => {
-      fc.assert(
+      property(
         fc.property(fc.array(moderate, { minLength: 16, maxLength: 16 }), (a) => {
           const inv = new Mat4().inverse(a);
           expect(inv.some(Number.isNaN)).toBe(false);
@@ -953,7 +954,7 @@ describe('inverses are finite, and right when the determinant is representable',
 
 describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   it('quatFromEuler and mat4FromEuler equal the product of elementary rotations (24 sequences)', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(angle, { minLength: 3, maxLength: 3 }), seq, (a, s) => {
         const want = eulerMatrix(a, s);
         const m = mat4FromEuler(new Array(16), a, s);
@@ -969,7 +970,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('angles up to 1e300 rad still give a rotation', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(hugeAngle, { minLength: 3, maxLength: 3 }), seq, (a, s) => {
         const m = mat4FromEuler(new Array(16), a, s);
         expect(allFinite(m)).toBe(true);
@@ -984,7 +985,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('eulerFromQuat of 2^e·q and of subnormal quaternions: canonical angles of the same rotation', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.oneof(
           unitQuat.chain((q) => pow2.map((s) => [q, q.map((c) => c * s)])),
@@ -1003,7 +1004,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('eulerFromMat4 of R·S with scales ±2^-1000 … 2^1000 (positive determinant): the angles of R', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat, fc.array(pow2, { minLength: 3, maxLength: 3 }), seq, (q, s, sq) => {
         const R = rotOfQuat(q);
         const M = [
@@ -1037,7 +1038,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
     () => {
       // k·MIN·Rz(45°) with the 45° entries written as k·MIN each: the columns (k, k, 0)·MIN have
       // an exact direction, but their length k·√2·MIN is not on the subnormal grid.
-      fc.assert(
+      property(
         fc.property(fc.integer({ min: 1, max: 2 ** 20 }), seq, (k, sq) => {
           const c = k * MIN;
           const M = [c, c, 0, 0, -c, c, 0, 0, 0, 0, c, 0, 0, 0, 0, 1];
@@ -1051,7 +1052,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   );
 
   it('eulerFromMat4 of arbitrary finite matrices (shear, mirror, extremes): finite canonical angles', () => {
-    fc.assert(
+    property(
       fc.property(fc.array(anyFinite, { minLength: 16, maxLength: 16 }), seq, (m, sq) => {
         const cols = [0, 4, 8].map((c) => [m[c], m[c + 1], m[c + 2]]);
         if (cols.some((col) => col.every((x) => x === 0))) {
@@ -1067,7 +1068,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('eulerFromMat4 of a sheared rotation: finite, canonical, and exact for zero shear', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat, fc.double({ min: -1e6, max: 1e6, noNaN: true }), seq, (q, k, sq) => {
         const R = rotOfQuat(q);
         // R·H with H the shear x += k·y: column 1 becomes R·(k, 1, 0).
@@ -1083,7 +1084,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('isGimbalLocked at the singular value plus 2πk for angles near 1e6 rad', () => {
-    fc.assert(
+    property(
       fc.property(
         seq,
         fc.integer({ min: -159000, max: 159000 }),
@@ -1100,7 +1101,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('Euler: reorder, fromQuaternion, fromRotationMatrix keep the rotation for any finite input', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.array(angle, { minLength: 3, maxLength: 3 }),
         order,
@@ -1169,7 +1170,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('Quat.fromEuler, rotateX/Y/Z and Mat3.rotate with angles to 1e6 rad (and 1e300) stay rotations', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.array(angle, { minLength: 3, maxLength: 3 }),
         order,
@@ -1217,7 +1218,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
       unitQuat.map((q) => [q, q.map((x) => -x)]),
       unitQuat.map((q) => [q, unit(q.map((x, i) => x + (i === 0 ? 1e-9 : 0)))]),
     );
-    fc.assert(
+    property(
       fc.property(pair, fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean(), ([a, b], t, shortest) => {
         const s = new Quat(...a).slerp(b, t, shortest);
         const n = new Quat(...a).nlerp(b, t, shortest);
@@ -1239,7 +1240,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   prop('Quat.slerp')('Quat.slerp(a, b, 1, false) is b for nearly opposite a and b', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat, dir(4), fc.double({ min: 1e-7, max: 1e-3, noNaN: true }), (a, d, eps) => {
         const b = unit(a.map((x, i) => -x + eps * d[i]));
         const s1 = new Quat(...a).slerp(b, 1, false);
@@ -1250,7 +1251,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
   });
 
   it('Quat.fromMatrix3, Mat4.fromQuaternion, compose, Mat3.fromQuaternion of rotations', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat, fc.array(signedPow2, { minLength: 3, maxLength: 3 }), (q, s) => {
         const R = rotOfQuat(q);
         const back = new Quat().fromMatrix3(R);
@@ -1275,7 +1276,7 @@ describe('projections', () => {
   prop('Mat4.fromPerspective')(
     'fromPerspective for 0 < near < far ≤ 1e300 is finite and maps near to -1, far to +1',
     () => {
-      fc.assert(
+      property(
         fc.property(
           fc.double({ min: 1e-6, max: Math.PI - 1e-6, noNaN: true }),
           fc.double({ min: 1e-6, max: 1e6, noNaN: true }),
@@ -1298,7 +1299,7 @@ describe('projections', () => {
   );
 
   it('fromPerspective with far = Infinity and fromOrthogonal within ±1e300 are finite', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.double({ min: 1e-300, max: 1e300, noNaN: true }),
         fc.array(fc.double({ min: -1e300, max: 1e300, noNaN: true }), { minLength: 6, maxLength: 6 }),
@@ -1338,7 +1339,7 @@ describe('the documented errors for non-finite input', () => {
       });
 
   it('quatFromEuler, mat4FromEuler, isGimbalLocked: RangeError naming angles[i]; out untouched', () => {
-    fc.assert(
+    property(
       fc.property(withBad(3), seq, ({ a, i }, s) => {
         const out = [9, 9, 9, 9];
         expect(() => quatFromEuler(out, a, s)).toThrow(new RegExp(`^quatFromEuler: angles\\[${i}\\] is`));
@@ -1356,7 +1357,7 @@ describe('the documented errors for non-finite input', () => {
   });
 
   it('eulerFromQuat and eulerFromMat4: RangeError naming q[i] / m[k]; translation is not read', () => {
-    fc.assert(
+    property(
       fc.property(withBad(4), withBad(16), seq, (q, m, s) => {
         const out = [7, 7, 7];
         expect(() => eulerFromQuat(out, q.a, s)).toThrow(new RegExp(`^eulerFromQuat: q\\[${q.i}\\] is`));
@@ -1381,7 +1382,7 @@ describe('the documented errors for non-finite input', () => {
   });
 
   it('Quat conversions: fromEuler, fromAxisAngle, fromMatrix3, toAxisAngle throw RangeError and notify nothing', () => {
-    fc.assert(
+    property(
       fc.property(withBad(3), withBad(9), withBad(4), order, (e, m, q, o) => {
         const r = new Quat(1, 2, 3, 4);
         let notified = 0;
@@ -1405,7 +1406,7 @@ describe('the documented errors for non-finite input', () => {
   });
 
   it('Euler: reorder, fromRotationMatrix, fromQuaternion throw RangeError naming the index', () => {
-    fc.assert(
+    property(
       fc.property(withBad(3), withBad(16), withBad(4), (e, m, q) => {
         expect(() => new Euler(e.a[0], e.a[1], e.a[2], 'YXZ').reorder('XYZ')).toThrow(
           new RegExp(`^Euler\\.reorder: this\\[${e.i}\\]`),

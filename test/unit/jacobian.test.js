@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { rotationAxes, singularValues3, degreesOfFreedom, LOCK_SIGMA } from '../../examples/gimbal-lock/jacobian.js';
 
 // Oracles written here: elementary rotations of LESSON.md §2 (row-major 3x3) and their products.
@@ -37,7 +38,7 @@ const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
 
 describe('rotationAxes', () => {
   it('equals the angular velocities of the Euler map (finite differences), all 24 sequences', () => {
-    fc.assert(
+    property(
       fc.property(fc.constantFrom(...ALL), angle, angle, angle, (seq, a, b, c) => {
         const out = rotationAxes(new Array(9), seq, [a, b, c]);
         for (let i = 0; i < 3; i++) {
@@ -69,7 +70,7 @@ describe('rotationAxes', () => {
 
 describe('singularValues3', () => {
   it('recovers |d| of U·diag(d)·V for rotations U, V (built here)', () => {
-    fc.assert(
+    property(
       fc.property(
         angle,
         angle,
@@ -104,7 +105,7 @@ describe('singularValues3', () => {
 
 describe('degreesOfFreedom', () => {
   it('Tait-Bryan: the smallest singular value is sqrt(1 - |sin θ1|) (closed form)', () => {
-    fc.assert(
+    property(
       fc.property(fc.constantFrom(...TAIT_BRYAN), angle, angle, angle, (seq, a, b, c) => {
         const { sigma } = degreesOfFreedom(seq, [a, b, c]);
         expect(Math.abs(sigma[2] - Math.sqrt(1 - Math.abs(Math.sin(b))))).toBeLessThan(1e-7);

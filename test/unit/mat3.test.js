@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, mat3 as glm3, mat4 as glm4 } from 'gl-matrix';
 import * as OGL from 'ogl';
 import { Mat3 } from '../../src/math/Mat3.js';
@@ -42,7 +43,7 @@ describe('Mat3', () => {
   });
 
   it('multiply / premultiply for every aliasing (gl-matrix)', () => {
-    fc.assert(
+    property(
       fc.property(arbMat3(), arbMat3(), num(), (a, b, s) => {
         const want = glm3.multiply([], a, b);
         const A = new Mat3(...a);
@@ -68,7 +69,7 @@ describe('Mat3', () => {
   });
 
   it('inverse / invert / transpose / determinant, aliased and not (gl-matrix)', () => {
-    fc.assert(
+    property(
       fc.property(well, (a) => {
         const A = new Mat3(...a);
         expect(closeTo(new Mat3().inverse(A), glm3.invert([], a), 1e-10)).toBe(true);
@@ -98,7 +99,7 @@ describe('Mat3', () => {
   });
 
   it('2D translate / rotate / scale with m = this and a separate m (gl-matrix)', () => {
-    fc.assert(
+    property(
       fc.property(arbMat3(), vec2(), angle(), vec2(), (a, t, r, s) => {
         const A = new Mat3(...a);
         expect(closeTo(new Mat3().translate(t, A), glm3.translate([], a, t))).toBe(true);
@@ -114,7 +115,7 @@ describe('Mat3', () => {
   });
 
   it('fromQuaternion is LESSON.md §6; fromMatrix4; getNormalMatrix = gl-matrix normalFromMat4', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), vec3(), fc.tuple(posScale(), posScale(), posScale()), (q, p, s) => {
         const m = new Mat3().fromQuaternion(q);
         expect(closeTo(rowsOf(m, 3).flat(), lessonQuatMatrix(q).flat())).toBe(true);
@@ -128,7 +129,7 @@ describe('Mat3', () => {
   });
 
   it("OGL's Mat3 methods give OGL's numbers", () => {
-    fc.assert(
+    property(
       fc.property(well, vec2(), angle(), unitQuat(), (a, t, r, q) => {
         const m4 = glm4.fromRotationTranslationScale([], q, [1, 2, 3], [2, 3, 4]);
         const run = (M) => [

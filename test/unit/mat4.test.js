@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, mat4 as glm } from 'gl-matrix';
 import * as THREE from 'three';
 import * as OGL from 'ogl';
@@ -70,7 +71,7 @@ describe('Mat4 layout', () => {
 
 describe('Mat4 products (gl-matrix oracle)', () => {
   it('multiply(a, b) for every aliasing, returns this, inputs untouched', () => {
-    fc.assert(
+    property(
       fc.property(arbMat4(), arbMat4(), (a, b) => {
         const want = glm.multiply([], a, b);
         const out = new Mat4();
@@ -98,7 +99,7 @@ describe('Mat4 products (gl-matrix oracle)', () => {
   });
 
   it('multiply(number) scales all elements; add / sub', () => {
-    fc.assert(
+    property(
       fc.property(arbMat4(), arbMat4(), num(), (a, b, s) => {
         expect(closeTo(new Mat4().copy(a).multiply(s), glm.multiplyScalar([], a, s))).toBe(true);
         expect(closeTo(new Mat4().copy(a).add(b), glm.add([], a, b))).toBe(true);
@@ -111,7 +112,7 @@ describe('Mat4 products (gl-matrix oracle)', () => {
   });
 
   it('inverse / invert, aliased and not, match gl-matrix and give m·m⁻¹ = I', () => {
-    fc.assert(
+    property(
       fc.property(well, (a) => {
         const want = glm.invert([], a);
         const A = new Mat4().copy(a);
@@ -145,7 +146,7 @@ describe('Mat4 products (gl-matrix oracle)', () => {
   });
 
   it('determinant and transpose (aliased and not)', () => {
-    fc.assert(
+    property(
       fc.property(arbMat4(), (a) => {
         const A = new Mat4().copy(a);
         expect(Math.abs(A.determinant() - glm.determinant(a))).toBeLessThan(
@@ -162,7 +163,7 @@ describe('Mat4 products (gl-matrix oracle)', () => {
 
 describe('Mat4 transforms (gl-matrix oracle)', () => {
   it('translate / rotate / scale with m = this and with a separate m', () => {
-    fc.assert(
+    property(
       fc.property(arbMat4(), vec3(), nonZeroVec3(), angle(), vec3(), (a, t, axis, rad, s) => {
         const A = new Mat4().copy(a);
         expect(closeTo(new Mat4().translate(t, A), glm.translate([], a, t))).toBe(true);
@@ -187,7 +188,7 @@ describe('Mat4 transforms (gl-matrix oracle)', () => {
 
 describe('Mat4 ↔ quaternion, compose / decompose', () => {
   it('fromQuaternion is LESSON.md §6 R(q) and matches gl-matrix fromQuat', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), (q) => {
         const m = new Mat4().fill(5).fromQuaternion(q);
         expect(closeTo(rowsOf(m).flat(), lessonQuatMatrix(q).flat())).toBe(true);
@@ -199,7 +200,7 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
   });
 
   it('compose = T·R·S (three.js compose, gl-matrix fromRotationTranslationScale)', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), vec3(), vec3(5), (q, p, s) => {
         const m = new Mat4().compose(q, p, s);
         const three = new THREE.Matrix4().compose(
@@ -235,7 +236,7 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
   });
 
   it('getRotation / getScaling / getTranslation / decompose recover compose inputs (three.js decompose oracle)', () => {
-    fc.assert(
+    property(
       fc.property(
         unitQuat(),
         vec3(),
@@ -297,7 +298,7 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
 
 describe('Mat4 projections and lookAt', () => {
   it('fromPerspective (fov in radians) matches gl-matrix and OGL; far = Infinity', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.double({ min: 0.1, max: 3, noNaN: true }),
         fc.double({ min: 0.2, max: 5, noNaN: true }),
@@ -316,7 +317,7 @@ describe('Mat4 projections and lookAt', () => {
   });
 
   it('fromOrthogonal matches gl-matrix ortho', () => {
-    fc.assert(
+    property(
       fc.property(num(), num(), num(), fc.double({ min: 0.1, max: 5, noNaN: true }), (l, b, n, size) => {
         const o = { left: l, right: l + size, bottom: b, top: b + 2 * size, near: n, far: n + 3 * size };
         const want = glm.ortho([], o.left, o.right, o.bottom, o.top, o.near, o.far);
@@ -327,7 +328,7 @@ describe('Mat4 projections and lookAt', () => {
   });
 
   it('lookAt is gl-matrix targetTo (and OGL lookAt); degenerate cases stay orthonormal', () => {
-    fc.assert(
+    property(
       fc.property(vec3(), nonZeroVec3(), nonZeroVec3(), (eye, d, up) => {
         const target = [eye[0] + d[0], eye[1] + d[1], eye[2] + d[2]];
         const c = Math.hypot(
@@ -369,7 +370,7 @@ describe('Mat4 projections and lookAt', () => {
 
 describe('Mat4 runs OGL code unchanged', () => {
   it('the same chain of calls on OGL and gyrogl gives the same numbers', () => {
-    fc.assert(
+    property(
       fc.property(
         unitQuat(),
         vec3(),
@@ -396,7 +397,7 @@ describe('Mat4 runs OGL code unchanged', () => {
   });
 
   it('gl-matrix getRotation agrees with ours when there is no scale', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), vec3(), (q, p) => {
         const m = new Mat4().compose(q, p, [1, 1, 1]);
         const ours = [0, 0, 0, 0];

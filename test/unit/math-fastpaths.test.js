@@ -4,6 +4,7 @@
 // place of atan2. Oracles: gl-matrix (float64), three.js, products written in the test.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, mat4 as glm } from 'gl-matrix';
 import * as THREE from 'three';
 import { Mat4 } from '../../src/math/Mat4.js';
@@ -29,7 +30,7 @@ const nearAffine = fc
 
 describe('Mat4.multiply of affine matrices', () => {
   it('equals the general product (gl-matrix), for every aliasing; last row exactly 0 0 0 1', () => {
-    fc.assert(
+    property(
       fc.property(affine, affine, (a, b) => {
         const want = glm.multiply([], a, b);
         const out = new Mat4();
@@ -49,7 +50,7 @@ describe('Mat4.multiply of affine matrices', () => {
   });
 
   it('a last row off 0 0 0 1 (by as little as 2^-52) takes the general product', () => {
-    fc.assert(
+    property(
       fc.property(affine, nearAffine, (a, n) => {
         expect(
           closeTo(new Mat4().multiply(new Mat4(...a), new Mat4(...n)), glm.multiply([], a, n), 1e-14),
@@ -72,7 +73,7 @@ describe('Mat4.multiply of affine matrices', () => {
 
 describe('Mat4.inverse of affine matrices', () => {
   it('matches gl-matrix invert and gives m·m⁻¹ = I, aliased and not', () => {
-    fc.assert(
+    property(
       fc.property(affine, (a) => {
         const want = glm.invert([], a);
         const out = new Mat4().fill(7);
@@ -88,7 +89,7 @@ describe('Mat4.inverse of affine matrices', () => {
   });
 
   it('near-affine matrices take the general path and still match gl-matrix', () => {
-    fc.assert(
+    property(
       fc.property(nearAffine, (n) => {
         const want = glm.invert([], n);
         expect(closeTo(new Mat4().inverse(n), want, 1e-9)).toBe(true);
@@ -138,7 +139,7 @@ describe('Mat4.decompose fast path and its boundary', () => {
   );
 
   it('recovers q, p and s on both sides of the fast range (three.js decompose agrees)', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), fc.tuple(scales, scales, scales), fc.boolean(), vec3(), (q, s, mirror, p) => {
         const ss = [mirror ? -s[0] : s[0], s[1], s[2]];
         const m = new Mat4(...rotScale(q, ss, p));
@@ -238,7 +239,7 @@ describe('Euler.fromRotationMatrix fast path', () => {
   });
 
   it('scaled columns at the edges of the fast range give the same angles as unit columns', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.constantFrom(...ORDERS),
         num(3),
@@ -301,7 +302,7 @@ describe('Quat.fromEuler from quarter-angle tangents', () => {
   );
 
   it('equals the product of the three elementary quaternions in the order, to ~1e-15, and is unit', () => {
-    fc.assert(
+    property(
       fc.property(fc.constantFrom(...ORDERS), anyAngle, anyAngle, anyAngle, (order, x, y, z) => {
         const angles = [x, y, z];
         const axes = [...order].map((c) => c.charCodeAt(0) - 88);

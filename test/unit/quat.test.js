@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, quat as glq, mat3 as glm3 } from 'gl-matrix';
 import * as THREE from 'three';
 import * as OGL from 'ogl';
@@ -44,7 +45,7 @@ describe('Quat storage', () => {
   });
 
   it('a quaternion that was set reads back bit-for-bit (set, copy, fromArray, setters, constructor)', () => {
-    fc.assert(
+    property(
       fc.property(anyDouble, anyDouble, anyDouble, anyDouble, (x, y, z, w) => {
         const same = (q) =>
           Object.is(q[0], x) && Object.is(q[1], y) && Object.is(q[2], z) && Object.is(q[3], w);
@@ -123,7 +124,7 @@ describe('Quat change notification', () => {
 
 describe('Quat algebra (gl-matrix oracle)', () => {
   it('multiply / premultiply for every aliasing; one argument means this = this · a', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), unitQuat(), (a, b) => {
         const want = glq.multiply([], a, b);
         expect(closeTo(want, hamilton(a, b))).toBe(true);
@@ -148,7 +149,7 @@ describe('Quat algebra (gl-matrix oracle)', () => {
   });
 
   it('rotateX/Y/Z = this · axis-angle quaternion (gl-matrix rotateX/Y/Z)', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), angle(), (a, t) => {
         expect(closeTo(new Quat(...a).rotateX(t), glq.rotateX([], a, t))).toBe(true);
         expect(closeTo(new Quat(...a).rotateY(t), glq.rotateY([], a, t))).toBe(true);
@@ -160,7 +161,7 @@ describe('Quat algebra (gl-matrix oracle)', () => {
   });
 
   it('inverse / invert / conjugate / normalize / dot / len, with and without an argument', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.tuple(num(), num(), num(), num()).filter((q) => Math.hypot(...q) > 1e-3),
         (a) => {
@@ -202,7 +203,7 @@ describe('Quat conversions', () => {
           t,
         );
       });
-    fc.assert(
+    property(
       fc.property(fc.oneof(unitQuat(), near180), (q) => {
         const R = lessonQuatMatrix(q);
         const m3 = [R[0][0], R[1][0], R[2][0], R[0][1], R[1][1], R[2][1], R[0][2], R[1][2], R[2][2]];
@@ -218,7 +219,7 @@ describe('Quat conversions', () => {
 
   it('fromEuler matches three.js and OGL for all six orders, and the product of elementary quaternions', () => {
     const axes = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
-    fc.assert(
+    property(
       fc.property(angle(), angle(), angle(), fc.constantFrom(...ORDERS), (x, y, z, order) => {
         const q = new Quat().fromEuler(new Euler(x, y, z, order));
         const t = new THREE.Quaternion().setFromEuler(new THREE.Euler(x, y, z, order));
@@ -250,7 +251,7 @@ describe('Quat conversions', () => {
   });
 
   it('fromAxisAngle is LESSON.md §7 with the axis normalised here (three.js with a unit axis)', () => {
-    fc.assert(
+    property(
       fc.property(nonZeroVec3(100), angle(), (axis, t) => {
         const l = Math.hypot(...axis);
         const u = axis.map((v) => v / l);
@@ -275,7 +276,7 @@ describe('Quat conversions', () => {
   });
 
   it('toAxisAngle returns angle in [0, π] and an axis that rebuild the rotation (gl-matrix getAxisAngle)', () => {
-    fc.assert(
+    property(
       fc.property(
         nonZeroVec3(),
         fc.double({ min: -4 * Math.PI, max: 4 * Math.PI, noNaN: true }),
@@ -323,7 +324,7 @@ describe('Quat conversions', () => {
 
 describe('Quat interpolation', () => {
   it('slerp matches gl-matrix (shortest path), is unit, endpoints exact, constant angular speed', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), unitQuat(), fc.double({ min: 0, max: 1, noNaN: true }), (a, b, t) => {
         const s = new Quat(...a).slerp(b, t);
         expect(closeTo(s, glq.normalize([], glq.slerp([], a, b, t)), 1e-9)).toBe(true);
@@ -356,7 +357,7 @@ describe('Quat interpolation', () => {
   });
 
   it('slerp of nearly parallel quaternions stays finite and unit', () => {
-    fc.assert(
+    property(
       fc.property(
         unitQuat(),
         fc.double({ min: 1e-12, max: 1e-6, noNaN: true }),
@@ -374,7 +375,7 @@ describe('Quat interpolation', () => {
   });
 
   it('nlerp lies on the slerp arc, is unit, and has exact endpoints', () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), unitQuat(), fc.double({ min: 0, max: 1, noNaN: true }), (a, b, t) => {
         fc.pre(quatAngle(a, b) > 1e-3);
         const n = new Quat(...a).nlerp(b, t);
@@ -391,7 +392,7 @@ describe('Quat interpolation', () => {
 
 describe('Quat runs OGL code unchanged', () => {
   it("a chain of OGL calls gives OGL's numbers", () => {
-    fc.assert(
+    property(
       fc.property(unitQuat(), unitQuat(), angle(), nonZeroVec3(), (a, b, t, axis) => {
         const l = Math.hypot(...axis);
         const u = axis.map((v) => v / l); // OGL expects a unit axis

@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import {
   symbolicEulerMatrix,
   polyToText,
@@ -51,7 +52,7 @@ describe('symbolic Euler matrices', () => {
     const M = symbolicEulerMatrix(seq);
     const axes = [...seq.toLowerCase()];
     const intrinsic = seq === seq.toUpperCase();
-    fc.assert(
+    property(
       fc.property(fc.tuple(fc.double({ min: -4, max: 4, noNaN: true }), fc.double({ min: -4, max: 4, noNaN: true }), fc.double({ min: -4, max: 4, noNaN: true })), (angles) => {
         const [m1, m2, m3] = axes.map((a, i) => R[a](angles[i]));
         const expected = intrinsic ? mul(mul(m1, m2), m3) : mul(mul(m3, m2), m1);

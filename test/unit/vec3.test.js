@@ -1,6 +1,7 @@
 // Vec3 (and the smaller Vec2 / Vec4) against gl-matrix, three.js, OGL and LESSON.md §6.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import { glMatrix, vec3 as glv, vec2 as glv2, vec4 as glv4 } from 'gl-matrix';
 import * as THREE from 'three';
 import * as OGL from 'ogl';
@@ -39,6 +40,9 @@ const dirLen2 = (m, v) =>
   (m[1] * v[0] + m[5] * v[1] + m[9] * v[2]) ** 2 +
   (m[2] * v[0] + m[6] * v[1] + m[10] * v[2]) ** 2;
 
+/** sin of the angle between a and b, |a × b| / (|a| |b|) (a, b of moderate size). */
+const sinAngle = (a, b) => Math.hypot(...glv.cross([], a, b)) / (Math.hypot(...a) * Math.hypot(...b));
+
 const RUNS = { numRuns: 2000 };
 
 describe('Vec3 storage', () => {
@@ -64,7 +68,7 @@ describe('Vec3 storage', () => {
 
 describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
   it('add / sub (two-argument forms with this as either input) / multiply / divide / scale', () => {
-    fc.assert(
+    property(
       fc.property(vec3(), vec3(), num(), (a, b, s) => {
         for (const [name, gl] of [
           ['add', glv.add],
@@ -89,7 +93,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
       }),
       { numRuns: 1000 },
     );
-    fc.assert(
+    property(
       fc.property(vec3(), nzVec3(), nz(), (a, b, s) => {
         expect(closeTo(new Vec3(...a).divide(b), glv.divide([], a, b))).toBe(true);
         expect(closeTo(new Vec3(...a).divide(s), glv.scale([], a, 1 / s))).toBe(true);
@@ -99,7 +103,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
   });
 
   it('cross (all aliasings) / dot / len / distance / negate / inverse / normalize / lerp', () => {
-    fc.assert(
+    property(
       fc.property(vec3(), vec3(), fc.double({ min: -1, max: 2, noNaN: true }), (a, b, t) => {
         const want = glv.cross([], a, b);
         expect(closeTo(new Vec3().cross(a, b), want)).toBe(true);
@@ -132,7 +136,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
   });
 
   it('angle is accurate for nearly parallel vectors and matches gl-matrix elsewhere', () => {
-    fc.assert(
+    property(
       fc.property(nonZeroVec3(), nonZeroVec3(), (a, b) => {
         const r = new Vec3(...a).angle(b);
         expect(r).toBeGreaterThanOrEqual(0);
@@ -149,7 +153,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
 
 describe('Vec3 transforms', () => {
   it('applyQuaternion = R(q)·v (LESSON.md §6), gl-matrix transformQuat, three.js applyQuaternion', () => {
-    fc.assert(
+    property(
       fc.property(vec3(), unitQuat(), (v, q) => {
         const R = lessonQuatMatrix(q);
         const want = R.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2]);
@@ -164,7 +168,7 @@ describe('Vec3 transforms', () => {
   });
 
   it('applyMatrix4 / applyMatrix3 / transformDirection / scaleRotateMatrix4', () => {
-    fc.assert(
+    property(
       fc.property(vec3(), arbMat4(), arbMat3(), (v, m, m3) => {
         const w = m[3] * v[0] + m[7] * v[1] + m[11] * v[2] + m[15];
         fc.pre(Math.abs(w) > 1e-3);
@@ -186,9 +190,10 @@ describe('Vec3 transforms', () => {
 
 describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
   it("every OGL Vec3 method gives OGL's numbers", () => {
-    fc.assert(
+    property(
       fc.property(nzVec3(), nzVec3(), arbMat4(1), unitQuat(), num(1), (a, b, m, q, t) => {
-        // OGL squares the components: below |m·a|² = 2^-1000 its transformDirection is not unit.
+        // OGL squares the components: below |m·a|² = 2^-1000 its transformDirection is not unit
+        // (dirLen2 is the very sum OGL forms, so this is exact; the boundary has its own test).
         fc.pre(dirLen2(m, a) >= 2 ** -1000);
         const run = (V) => {
           const out = [];
@@ -211,17 +216,45 @@ describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
           );
           out.push(...v().applyMatrix4(m), ...v().scaleRotateMatrix4(m), ...v().applyQuaternion(q));
           out.push(...v().lerp(b, t), ...v().smoothLerp(b, 5, 0.016), ...v().transformDirection(m));
-          out.push(v().angle(b), Number(v().equals(a)), ...v().clone(), ...v().toArray());
+          out.push(Number(v().equals(a)), ...v().clone(), ...v().toArray());
           return out;
         };
         expect(closeTo(run(Vec3), run(OGL.Vec3), 1e-9)).toBe(true);
+        // OGL's angle is acos(â·b̂): an error of k·ε in the cosine moves it by k·ε / sin θ, and
+        // by √(2kε) ≈ 1.5e-8 at θ = 0. Compare where sin θ >= 1e-6 keeps that below 1e-9.
+        if (sinAngle(a, b) >= 1e-6) expect(new Vec3(...a).angle(b)).toBeCloseTo(new OGL.Vec3(...a).angle(b), 9);
       }),
       { numRuns: 500 },
     );
   });
 
+  it("angle of (nearly) parallel vectors is exact where OGL's acos is off by 2^-26", () => {
+    // The cases the property above leaves out: OGL rounds the cosine of equal directions to
+    // 1 - 2^-53 and returns acos of it, 2^-26; the atan2 form returns the true angle.
+    expect(new Vec3(0.001, 0.001, 0.001).angle([0.001, 0.001, 0.001])).toBe(0);
+    expect(new Vec3(0.001, 0.001, 0.001).angle([2, 2, 2])).toBe(0);
+    const a = [0.0010000000000000009, 0.001, 0.001];
+    const b = [0.001000000000000001, 0.0010000000000000018, 0.001];
+    expect(new OGL.Vec3(...a).angle(b)).toBe(2 ** -26);
+    expect(new Vec3(...a).angle(b)).toBeCloseTo(sinAngle(a, b), 30); // θ = sin θ here
+    expect(new Vec3(1, 0, 0).angle([-1, 1e-12, 0])).toBeCloseTo(Math.PI - 1e-12, 15);
+  });
+
+  it("transformDirection at the 2^-1000 boundary of OGL's squared length stays unit", () => {
+    // |m·a|² just below 2^-1000: OGL's 1/√(x²+y²+z²) still works here, but below ~2^-1074 the
+    // squares underflow to 0 and OGL returns the unnormalised vector; the rescaled form does not.
+    for (const s of [2 ** -500, 2 ** -501, 2 ** -537, 2 ** -560, 2 ** -1074]) {
+      const m = [s, 0, 0, 0, 0, s, 0, 0, 0, 0, s, 0, 0, 0, 0, 1];
+      const got = new Vec3(3, 4, 0).transformDirection(m);
+      expect(closeTo(got, [0.6, 0.8, 0], 1e-15)).toBe(true);
+    }
+    const m = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3.0549363634996047e-148, 0, 0, 0, 0, 0];
+    expect([...new Vec3(0.001, 0.001, 0.001).transformDirection(m)]).toEqual([0, 0, 1]);
+    expect([...new OGL.Vec3(0.001, 0.001, 0.001).transformDirection(m)]).toEqual([0, 0, 1]);
+  });
+
   it("every OGL Vec2 method gives OGL's numbers, and matches gl-matrix", () => {
-    fc.assert(
+    property(
       fc.property(fc.tuple(nz(), nz()), fc.tuple(nz(), nz()), num(1), arbMat4(1), (a, b, t, m) => {
         const m3 = [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
         const run = (V) => {
@@ -269,7 +302,7 @@ describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
   });
 
   it("Vec4: OGL's methods plus add / lerp / applyMatrix4 (gl-matrix)", () => {
-    fc.assert(
+    property(
       fc.property(
         fc.tuple(num(), num(), num(), num()),
         fc.tuple(num(), num(), num(), num()),
