@@ -20,3 +20,38 @@ export function saveLang(lang) {
     /* storage may be disabled; the toggle still works for this page */
   }
 }
+
+/** @typedef {{ en: string, zh: string }} Text */
+
+/**
+ * The page's texts in the current language: every node bound here is rewritten when the
+ * language changes. A text is a string (the same in both languages), a { en, zh } pair, or a
+ * function returning one (read again on every refresh, e.g. a label that names the state).
+ * @param {'en' | 'zh'} initial
+ */
+export function createTexts(initial) {
+  /** @type {Array<[Node, any]>} */
+  const bound = [];
+  const texts = {
+    lang: initial,
+    /** @param {string | Text} text */
+    t: (text) => (typeof text === 'string' ? text : text[texts.lang] ?? text.en),
+    /** Binds `node`'s text to `text` and writes it now; returns the binding for unbind(). */
+    bind(node, text) {
+      const entry = /** @type {[Node, any]} */ ([node, text]);
+      bound.push(entry);
+      node.textContent = texts.resolve(text);
+      return entry;
+    },
+    unbind(entry) {
+      const i = bound.indexOf(entry);
+      if (i >= 0) bound.splice(i, 1);
+    },
+    resolve: (text) => texts.t(typeof text === 'function' ? text() : text),
+    /** Rewrites every bound node; `onlyComputed` limits it to the function texts. */
+    refresh(onlyComputed = false) {
+      for (const [node, text] of bound) if (!onlyComputed || typeof text === 'function') node.textContent = texts.resolve(text);
+    },
+  };
+  return texts;
+}

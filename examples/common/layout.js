@@ -1,0 +1,65 @@
+// The demo frame's page skeleton, built with nodes (never innerHTML): a header (back link,
+// title, language button), the stage (canvas, messages, notices, hint) on the left and the
+// panel (lead, controls, actions, readouts, formula, explanation) on the right. Styles are
+// in demo.css; texts are bound through the page's texts (see lang.js).
+import { el } from './dom.js';
+
+/**
+ * @param {any} def the page's definition (see demo.js)
+ * @param {ReturnType<typeof import('./lang.js').createTexts>} texts
+ */
+export function buildLayout(def, texts) {
+  const app = document.getElementById('app') || document.body.appendChild(el('div', { id: 'app' }));
+  app.classList.add('demo');
+  const header = buildHeader(app, def, texts);
+  const main = app.appendChild(el('main', { className: 'demo-main' }));
+  return { app, ...header, ...buildStage(main, texts), ...buildPanel(main, def, texts) };
+}
+
+function buildHeader(app, def, texts) {
+  const header = app.appendChild(el('header', { className: 'demo-header' }));
+  texts.bind(header.appendChild(el('a', { href: '../index.html', className: 'back' })), { en: '← all demos', zh: '← 全部演示' });
+  texts.bind(header.appendChild(el('h1')), { en: def.text.en.title, zh: def.text.zh.title });
+  const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
+  return { header, langButton };
+}
+
+function buildStage(main, texts) {
+  const stage = main.appendChild(el('div', { className: 'stage' }));
+  const canvas = stage.appendChild(el('canvas', { className: 'view' }));
+  canvas.setAttribute('role', 'img');
+  const message = stage.appendChild(el('div', { className: 'message', hidden: true }));
+  message.setAttribute('role', 'alert');
+  // Non-blocking notes (a fallback was used, ...): a strip along the top of the picture.
+  const notices = stage.appendChild(el('div', { className: 'notices' }));
+  notices.setAttribute('role', 'status');
+  notices.setAttribute('aria-live', 'polite');
+  texts.bind(stage.appendChild(el('p', { className: 'stage-hint' })), { en: 'Drag to orbit · wheel or pinch to zoom', zh: '拖动旋转视角 · 滚轮或双指缩放' });
+  // The pose in words, for screen readers (visually hidden; see pose.js).
+  const pose = stage.appendChild(el('p', { className: 'pose-text visually-hidden' }));
+  pose.setAttribute('aria-live', 'polite');
+  pose.dataset.pose = '';
+  return { stage, canvas, message, notices, pose };
+}
+
+function buildPanel(main, def, texts) {
+  const panel = main.appendChild(el('aside', { className: 'panel' }));
+  texts.bind(panel.appendChild(el('p', { className: 'lead' })), { en: def.text.en.lead, zh: def.text.zh.lead });
+  const guiBox = panel.appendChild(el('section', { className: 'controls' }));
+  guiBox.setAttribute('aria-label', 'controls');
+  const actionsBox = panel.appendChild(el('div', { className: 'actions' }));
+  const readoutBox = panel.appendChild(el('section', { className: 'readouts' }));
+  readoutBox.setAttribute('aria-live', 'polite');
+  const formulaBox = panel.appendChild(el('section', { className: 'formula' }));
+  const explain = panel.appendChild(el('section', { className: 'explain' }));
+  explainList(explain, texts, { en: 'Try this', zh: '试一试' }, def.text.en.try, def.text.zh.try);
+  if (def.text.en.see) explainList(explain, texts, { en: 'What you see', zh: '你会看到' }, def.text.en.see, def.text.zh.see);
+  return { panel, guiBox, actionsBox, readoutBox, formulaBox };
+}
+
+/** A heading and a bulleted list, line i in English next to line i in Chinese. */
+function explainList(parent, texts, title, en, zh) {
+  texts.bind(parent.appendChild(el('h2')), title);
+  const ul = parent.appendChild(el('ul'));
+  en.forEach((line, i) => texts.bind(ul.appendChild(el('li')), { en: line, zh: zh[i] ?? line }));
+}

@@ -1,0 +1,36 @@
+// prefers-reduced-motion: a reader who asks the system for less motion gets a page on which
+// nothing moves by itself. Parameters marked `motion: true` in the schema (a boolean such
+// as `playing`) start false, even when a shared link says true, and stay "held" until the
+// reader turns one on; a play button can then say why it is paused.
+
+const QUERY = '(prefers-reduced-motion: reduce)';
+
+/** The reason shown on a play button while the motion is held. */
+export const HELD_REASON = { en: 'paused: your system asks for reduced motion', zh: '已暂停：系统要求减少动态效果' };
+
+/**
+ * Turns off the motion parameters of `state` (mutated) when the reader prefers reduced motion.
+ * @param {Record<string, any>} schema
+ * @param {Record<string, any>} state
+ * @returns {{ reduced: boolean, held: boolean, saw: (partial: Record<string, any>) => void }}
+ *   `held` is true while the motion was stopped for the reader and not started again;
+ *   `saw(partial)` lets the frame report every change (one that starts motion ends the hold)
+ */
+export function holdMotion(schema, state) {
+  const keys = Object.keys(schema).filter((k) => schema[k].motion);
+  const reduced = typeof matchMedia === 'function' && matchMedia(QUERY).matches;
+  const motion = {
+    reduced,
+    held: false,
+    saw(partial) {
+      if (motion.held && keys.some((k) => partial[k] === true)) motion.held = false;
+    },
+  };
+  if (reduced) {
+    for (const k of keys) {
+      if (state[k] === true) state[k] = false;
+    }
+    motion.held = keys.length > 0;
+  }
+  return motion;
+}
