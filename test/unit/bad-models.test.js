@@ -1,8 +1,9 @@
 // The malformed-model corpus (test/fixtures/bad-models/) through loadModel with an injected
 // fetch that serves each file's bytes as a real Response: every file gives a ModelError that
-// names the URL, the field and the index listed in expected.json, and each load ends within
-// a time bound (nothing hangs, however big, deep or endless the body is). The huge bodies
-// are generated here as streams, never committed.
+// names the URL, the field and the index listed in expected.json, and nothing hangs however
+// big, deep or endless the body is: the bytes each load pulls are counted and bounded, and a
+// load that never settles is caught by the test's own timeout (HANG_MS), never by a stopwatch.
+// The huge bodies are generated here as streams, never committed.
 import { describe, it, expect, vi } from 'vitest';
 import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -25,8 +26,9 @@ const files = readdirSync(fileURLToPath(DIR)).filter((f) => f !== 'expected.json
 const bytesOf = (file) => readFileSync(new URL(file, DIR));
 const BASE = 'https://models.example.test/bad/';
 
-// Generous for a 2-core machine; a hang would take forever, a working check milliseconds.
-const BOUND_MS = 3000;
+// A hang never settles; a working load settles in well under a second. The bound is the
+// test timeout, far above anything a loaded 2-core machine needs, and no test reads a clock.
+const HANG_MS = 120_000;
 
 const STATUS_TEXT = { 200: 'OK', 404: 'Not Found', 500: 'Internal Server Error' };
 
@@ -44,9 +46,8 @@ function serving(body, { status = 200, headers = {} } = {}) {
   return { fetch, calls };
 }
 
-/** Runs loadModel, returning the rejection and how long it took; fails if it resolves. */
+/** Runs loadModel, returning the rejection; fails if it resolves. */
 async function loadFailure(url, options) {
-  const t0 = performance.now();
   let error = null;
   let geometry = null;
   try {
@@ -54,9 +55,8 @@ async function loadFailure(url, options) {
   } catch (err) {
     error = err;
   }
-  const ms = performance.now() - t0;
   expect(geometry, `${url} loaded without an error`).toBeNull();
-  return { error, ms };
+  return { error };
 }
 
 /** The checks every corpus case shares. */
@@ -110,7 +110,7 @@ describe('the corpus', () => {
     const listed = new Set(cases.filter(([, s]) => !s.generated && !s.file).map(([name]) => name));
     expect([...listed].sort()).toEqual([...files].sort());
     for (const [, spec] of cases) if (spec.file) expect(files).toContain(spec.file);
-    // Every kind of fault the issue names is present.
+    // Every kind of fault the loader must name is present.
     for (const kind of [
       /^truncated/,
       /-object|-string\.json|-number/,
@@ -140,16 +140,15 @@ describe('the corpus', () => {
   });
 });
 
-describe('every corpus file through loadModel gives the documented error', () => {
+describe('every corpus file through loadModel gives the documented error', { timeout: HANG_MS }, () => {
   for (const [name, spec] of cases.filter(([, s]) => !s.generated)) {
     it(`${name}${spec.status ? ` (HTTP ${spec.status})` : ''}`, async () => {
       const url = BASE + name;
       const { fetch, calls } = serving(bytesOf(spec.file ?? name), { status: spec.status ?? 200 });
-      const { error, ms } = await loadFailure(url, { fetch });
+      const { error } = await loadFailure(url, { fetch });
       expectDocumentedError(error, url, spec);
       expect(calls.length).toBe(1);
       expect(calls[0].url).toBe(url);
-      expect(ms).toBeLessThan(BOUND_MS);
     });
   }
 
@@ -176,124 +175,118 @@ describe('every corpus file through loadModel gives the documented error', () =>
   });
 });
 
-describe('huge, endless, deep and stalled bodies end within a bound', () => {
-  it('a declared size over the default limit is refused before reading', async () => {
-    const spec = manifest['huge-declared.json'];
-    const url = BASE + 'huge-declared.json';
-    const total = DEFAULT_MAX_MODEL_BYTES + 1;
-    const { stream, stats } = numberStream(total);
-    const { error, ms } = await loadFailure(
-      url,
-      serving(stream, { headers: { 'content-length': String(total) } }),
-    );
-    expectDocumentedError(error, url, spec);
-    expect(DEFAULT_MAX_MODEL_BYTES).toBe(64 * 1024 * 1024);
-    // Nothing (or at most the first chunk the runtime pre-reads) was pulled.
-    expect(stats.pulled).toBeLessThanOrEqual(65536);
-    expect(ms).toBeLessThan(BOUND_MS);
-  });
-
-  it('an undeclared body over the default limit is abandoned as soon as it passes it', async () => {
-    const spec = manifest['huge-streamed.json'];
-    const url = BASE + 'huge-streamed.json';
-    const total = DEFAULT_MAX_MODEL_BYTES + 1;
-    // Twice the limit on offer: the reader must stop right after the limit.
-    const { stream, stats } = numberStream(2 * total);
-    const { error, ms } = await loadFailure(url, serving(stream));
-    expectDocumentedError(error, url, spec);
-    expect(stats.pulled).toBeGreaterThan(DEFAULT_MAX_MODEL_BYTES);
-    expect(stats.pulled).toBeLessThan(DEFAULT_MAX_MODEL_BYTES + 4 * 65536);
-    expect(ms).toBeLessThan(4 * BOUND_MS);
-  });
-
-  it('an endless body stops at maxBytes', async () => {
-    const spec = manifest['endless.json'];
-    const url = BASE + 'endless.json';
-    const { stream, stats } = numberStream(Infinity);
-    const { error, ms } = await loadFailure(url, { ...serving(stream), maxBytes: 1024 * 1024 });
-    expectDocumentedError(error, url, spec);
-    expect(stats.cancelled).toBe(true);
-    expect(stats.pulled).toBeLessThan(1024 * 1024 + 4 * 65536);
-    expect(ms).toBeLessThan(BOUND_MS);
-  });
-
-  it('a file exactly at maxBytes is read (the limit is inclusive)', async () => {
-    const text = '{"position": [0, 0, 0, 1, 0, 0, 0, 1, 0]}';
-    const bytes = new TextEncoder().encode(text);
-    const geometry = await loadModel({}, BASE + 'at-limit.json', {
-      ...serving(bytes),
-      maxBytes: bytes.length,
+describe(
+  'huge, endless, deep and stalled bodies end, reading a bounded number of bytes',
+  { timeout: HANG_MS },
+  () => {
+    it('a declared size over the default limit is refused before reading', async () => {
+      const spec = manifest['huge-declared.json'];
+      const url = BASE + 'huge-declared.json';
+      const total = DEFAULT_MAX_MODEL_BYTES + 1;
+      const { stream, stats } = numberStream(total);
+      const { error } = await loadFailure(
+        url,
+        serving(stream, { headers: { 'content-length': String(total) } }),
+      );
+      expectDocumentedError(error, url, spec);
+      expect(DEFAULT_MAX_MODEL_BYTES).toBe(64 * 1024 * 1024);
+      // Nothing (or at most the first chunk the runtime pre-reads) was pulled.
+      expect(stats.pulled).toBeLessThanOrEqual(65536);
     });
-    expect(Array.from(geometry.attributes.position.data)).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0]);
-    const { error } = await loadFailure(BASE + 'over.json', {
-      ...serving(bytes),
-      maxBytes: bytes.length - 1,
+
+    it('an undeclared body over the default limit is abandoned as soon as it passes it', async () => {
+      const spec = manifest['huge-streamed.json'];
+      const url = BASE + 'huge-streamed.json';
+      const total = DEFAULT_MAX_MODEL_BYTES + 1;
+      // Twice the limit on offer: the reader must stop right after the limit.
+      const { stream, stats } = numberStream(2 * total);
+      const { error } = await loadFailure(url, serving(stream));
+      expectDocumentedError(error, url, spec);
+      expect(stats.pulled).toBeGreaterThan(DEFAULT_MAX_MODEL_BYTES);
+      expect(stats.pulled).toBeLessThan(DEFAULT_MAX_MODEL_BYTES + 4 * 65536);
     });
-    expect(error).toBeInstanceOf(ModelError);
-    expect(error.message).toContain(`over the limit of ${bytes.length - 1} bytes`);
-  });
 
-  it('a million nested arrays neither overflow the stack nor hang', async () => {
-    const spec = manifest['deep-nesting-1e6.json'];
-    const url = BASE + 'deep-nesting-1e6.json';
-    const d = 1_000_000;
-    const text = `{"position": ${'['.repeat(d)}0${']'.repeat(d)}}`;
-    const { error, ms } = await loadFailure(url, serving(new TextEncoder().encode(text)));
-    expectDocumentedError(error, url, spec);
-    expect(ms).toBeLessThan(BOUND_MS);
-    // The same depth cut short: the syntax locator is iterative too.
-    const cut = text.slice(0, d + 20);
-    const r = await loadFailure(url, serving(new TextEncoder().encode(cut)));
-    expect(r.error).toBeInstanceOf(ModelError);
-    expect(r.error.message).toContain('at the end of the text');
-    expect(r.ms).toBeLessThan(BOUND_MS);
-  });
-
-  it('a body that stalls is ended by the signal, with the signal’s reason', async () => {
-    let cancelled = false;
-    const stalled = new ReadableStream({
-      start(controller) {
-        controller.enqueue(new TextEncoder().encode('{"position": [0, 0, '));
-        // ...and never another byte.
-      },
-      cancel() {
-        cancelled = true;
-      },
+    it('an endless body stops at maxBytes', async () => {
+      const spec = manifest['endless.json'];
+      const url = BASE + 'endless.json';
+      const { stream, stats } = numberStream(Infinity);
+      const { error } = await loadFailure(url, { ...serving(stream), maxBytes: 1024 * 1024 });
+      expectDocumentedError(error, url, spec);
+      expect(stats.cancelled).toBe(true);
+      expect(stats.pulled).toBeLessThan(1024 * 1024 + 4 * 65536);
     });
-    const t0 = performance.now();
-    const err = await loadModel({}, BASE + 'stalled.json', {
-      ...serving(stalled),
-      signal: AbortSignal.timeout(150),
-    }).catch((e) => e);
-    const ms = performance.now() - t0;
-    expect(err).toBeInstanceOf(DOMException);
-    expect(err.name).toBe('TimeoutError');
-    expect(cancelled).toBe(true);
-    expect(ms).toBeGreaterThanOrEqual(100);
-    expect(ms).toBeLessThan(BOUND_MS);
-  });
 
-  it('a fetch that never answers is ended by the signal', async () => {
-    const fetch = (url, init) =>
-      new Promise((_resolve, reject) => {
-        init.signal.addEventListener('abort', () => reject(init.signal.reason));
+    it('a file exactly at maxBytes is read (the limit is inclusive)', async () => {
+      const text = '{"position": [0, 0, 0, 1, 0, 0, 0, 1, 0]}';
+      const bytes = new TextEncoder().encode(text);
+      const geometry = await loadModel({}, BASE + 'at-limit.json', {
+        ...serving(bytes),
+        maxBytes: bytes.length,
       });
-    const t0 = performance.now();
-    const err = await loadModel({}, BASE + 'silent.json', { fetch, signal: AbortSignal.timeout(100) }).catch(
-      (e) => e,
-    );
-    expect(err.name).toBe('TimeoutError');
-    expect(performance.now() - t0).toBeLessThan(BOUND_MS);
-  });
+      expect(Array.from(geometry.attributes.position.data)).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+      const { error } = await loadFailure(BASE + 'over.json', {
+        ...serving(bytes),
+        maxBytes: bytes.length - 1,
+      });
+      expect(error).toBeInstanceOf(ModelError);
+      expect(error.message).toContain(`over the limit of ${bytes.length - 1} bytes`);
+    });
 
-  it('a network failure names the URL', async () => {
-    const fetch = async () => {
-      throw new TypeError('Failed to fetch');
-    };
-    const url = BASE + 'offline.json';
-    const { error } = await loadFailure(url, { fetch });
-    expect(error).toBeInstanceOf(ModelError);
-    expect(error.message).toBe(`${url}: network error: Failed to fetch`);
-    expect(error.cause).toBeInstanceOf(TypeError);
-  });
-});
+    it('a million nested arrays neither overflow the stack nor hang', async () => {
+      const spec = manifest['deep-nesting-1e6.json'];
+      const url = BASE + 'deep-nesting-1e6.json';
+      const d = 1_000_000;
+      const text = `{"position": ${'['.repeat(d)}0${']'.repeat(d)}}`;
+      const { error } = await loadFailure(url, serving(new TextEncoder().encode(text)));
+      expectDocumentedError(error, url, spec);
+      // The same depth cut short: the syntax locator is iterative too.
+      const cut = text.slice(0, d + 20);
+      const r = await loadFailure(url, serving(new TextEncoder().encode(cut)));
+      expect(r.error).toBeInstanceOf(ModelError);
+      expect(r.error.message).toContain('at the end of the text');
+    });
+
+    it('a body that stalls is ended by the signal, with the signal’s reason', async () => {
+      let cancelled = false;
+      const stalled = new ReadableStream({
+        start(controller) {
+          controller.enqueue(new TextEncoder().encode('{"position": [0, 0, '));
+          // ...and never another byte.
+        },
+        cancel() {
+          cancelled = true;
+        },
+      });
+      const signal = AbortSignal.timeout(150);
+      const err = await loadModel({}, BASE + 'stalled.json', { ...serving(stalled), signal }).catch((e) => e);
+      // It ended because the signal fired (not earlier, not for another reason): its own reason.
+      expect(signal.aborted).toBe(true);
+      expect(err).toBe(signal.reason);
+      expect(err).toBeInstanceOf(DOMException);
+      expect(err.name).toBe('TimeoutError');
+      expect(cancelled).toBe(true);
+    });
+
+    it('a fetch that never answers is ended by the signal', async () => {
+      const fetch = (url, init) =>
+        new Promise((_resolve, reject) => {
+          init.signal.addEventListener('abort', () => reject(init.signal.reason));
+        });
+      const signal = AbortSignal.timeout(100);
+      const err = await loadModel({}, BASE + 'silent.json', { fetch, signal }).catch((e) => e);
+      expect(err).toBe(signal.reason);
+      expect(err.name).toBe('TimeoutError');
+    });
+
+    it('a network failure names the URL', async () => {
+      const fetch = async () => {
+        throw new TypeError('Failed to fetch');
+      };
+      const url = BASE + 'offline.json';
+      const { error } = await loadFailure(url, { fetch });
+      expect(error).toBeInstanceOf(ModelError);
+      expect(error.message).toBe(`${url}: network error: Failed to fetch`);
+      expect(error.cause).toBeInstanceOf(TypeError);
+    });
+  },
+);

@@ -1,7 +1,7 @@
 // The interpolation page's math (examples/interpolation/interpolate.js) against closed forms
 // derived here: the lesson's Euler matrix, the relative-rotation angle of two quaternions,
 // and the angle and speed of nlerp worked out in the plane of q1 and q2.
-import { describe, it, expect } from 'vitest';
+import { describe, it, expect, beforeEach } from 'vitest';
 import * as THREE from 'three';
 import {
   METHODS,
@@ -51,7 +51,11 @@ function relAngle(a, b) {
 }
 const dot4 = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
 
+// Every test starts from the same seed, so its numbers do not depend on which tests ran first.
 let seed = 12345;
+beforeEach(() => {
+  seed = 12345;
+});
 const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
 const randomKey = () => [rnd() * 360 - 180, rnd() * 180 - 90, rnd() * 360 - 180];
 

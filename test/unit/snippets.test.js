@@ -2,7 +2,7 @@
 // snippets.js), run against the real three.js, gl-matrix and gyrogl, and the model that keeps
 // the four representations consistent (examples/conversions/convert.js), checked against
 // products of elementary rotations written here, Rodrigues' formula and three.js.
-import { describe, it, expect } from 'vitest';
+import { describe, it, expect, beforeEach } from 'vitest';
 import * as THREE from 'three';
 import * as glMatrix from 'gl-matrix';
 import * as gyrogl from '../../src/index.js';
@@ -68,7 +68,11 @@ function expectSameRotation(q, p, tol, msg = '') {
   for (let i = 0; i < 4; i++) expect(Math.abs(q[i] - (s * p[i]) / n), `${msg} [${i}]`).toBeLessThan(Math.sqrt(tol) * 10);
 }
 
+// Every test starts from the same seed, so its numbers do not depend on which tests ran first.
 let seed = 2024;
+beforeEach(() => {
+  seed = 2024;
+});
 const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
 const randomAngles = () => [rnd() * 360 - 180, rnd() * 360 - 180, rnd() * 360 - 180];
 
