@@ -2,12 +2,12 @@ import { quatFromEuler, eulerFromQuat, eulerFromMat4 } from './conventions.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
-// Squared column lengths in this range are safe to use directly in fromRotationMatrix: their
-// products of two stay normal numbers. Outside it the general path (conventions.js) runs.
+// Column lengths in this range are safe to square and divide by in fromRotationMatrix.
+// Outside it the general path (conventions.js) runs.
 const LEN_MIN = 2 ** -300;
 const LEN_MAX = 2 ** 300;
-// cos² β / sin² β at |sin β| = 0.99999, the limit of fromRotationMatrix's closed form.
-const LOCK = 1 / 0.99999 ** 2 - 1;
+// The largest |sin β| (middle angle β) that fromRotationMatrix reads from the entries.
+const LOCK = 0.99999;
 
 /** Scratch (never escapes this module): angles in sequence order, and a quaternion. */
 const tmpAngles = [0, 0, 0];
@@ -213,44 +213,53 @@ export class Euler extends Array {
   fromRotationMatrix(m, order = this.#order) {
     // The current order was checked when it was set.
     const next = order === this.#order ? this.#order : checkOrder(order, 'Euler.fromRotationMatrix');
-    // Axes of the sequence R = Ri(α)·Rj(β)·Rk(γ); e = +1 when (i, j, k) is cyclic (xyz, yzx,
-    // zxy). Expanding the product (LESSON.md §3) with Rrc = row r, column c of the rotation:
-    // Rik = e·sin β, Rii = cos β cos γ, Rij = -e·cos β sin γ, Rjk = -e·cos β sin α,
-    // Rkk = cos β cos α. Column c of m is Rc times its length; atan2 does not care about a
-    // common positive factor of its two arguments.
-    const i = next.charCodeAt(0) - 88;
-    const j = next.charCodeAt(1) - 88;
-    const k = next.charCodeAt(2) - 88;
-    const e = j - i === 1 || j - i === -2 ? 1 : -1;
-    const mii = m[5 * i];
-    const mij = m[4 * j + i];
-    const mik = m[4 * k + i];
-    const mjk = m[4 * k + j];
-    const mkk = m[5 * k];
-    const li = m[4 * i] * m[4 * i] + m[4 * i + 1] * m[4 * i + 1] + m[4 * i + 2] * m[4 * i + 2];
-    const lj = m[4 * j] * m[4 * j] + m[4 * j + 1] * m[4 * j + 1] + m[4 * j + 2] * m[4 * j + 2];
-    const cos2 = mjk * mjk + mkk * mkk; // |column k|² cos² β
-    // The closed form below needs li, lj and cos2 in [2^-300, 2^300] (so li·lj and mij·li
-    // stay normal numbers; this also rules out non-finite entries: their comparisons are
-    // false) and a matrix away from the lock: |sin β| < 0.99999, i.e. mik² < 0.99999²·(mik² +
-    // cos2). There atan2 of the entries loses at most ~1e-13 rad (rounding of the entries over
-    // cos β ≥ 0.0045); nearer, the quaternion path of eulerFromMat4 stays exact up to the lock
-    // and sets the third angle to 0 there.
-    // γ from row i of columns i and j, each divided by its length: multiplied by
-    // |column i|·|column j| / |column i|, that is the angle of (gx, gy) below; g2 = 0 only
-    // for a matrix that is not a rotation (then the general path decides).
-    const gx = mii * Math.sqrt(li * lj);
-    const gy = -e * mij * li;
-    const g2 = gx * gx + gy * gy;
-    const safe = li >= LEN_MIN && li <= LEN_MAX && lj >= LEN_MIN && lj <= LEN_MAX && g2 > 0;
-    if (safe && cos2 >= LEN_MIN && cos2 <= LEN_MAX && cos2 > LOCK * mik * mik) {
-      this[i] = angle(-e * mjk, mkk, Math.sqrt(cos2));
-      this[j] = Math.asin((e * mik) / Math.sqrt(mik * mik + cos2)) + 0;
-      this[k] = angle(gy, gx, Math.sqrt(g2));
-      this.#order = next;
-      this.onChange();
-      return this;
+    // Column c of m is column c of the rotation R times its length: Rrc = m[4c + r] / lc.
+    const l0 = columnLength(m, 0);
+    const l1 = columnLength(m, 1);
+    const l2 = columnLength(m, 2);
+    if (isSafeLength(l0) && isSafeLength(l1) && isSafeLength(l2)) {
+      const k0 = 1 / l0;
+      const k1 = 1 / l1;
+      const k2 = 1 / l2;
+      const r00 = m[0] * k0, r01 = m[4] * k1, r02 = m[8] * k2; // prettier-ignore
+      const r10 = m[1] * k0, r11 = m[5] * k1, r12 = m[9] * k2; // prettier-ignore
+      const r20 = m[2] * k0, r21 = m[6] * k1, r22 = m[10] * k2; // prettier-ignore
+      // Each order's product of elementary rotations, multiplied out: the middle angle's
+      // sine is one entry, the outer angles are atan2 of two entries each. For the lesson's
+      // 'YXZ', R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix): R12 = -sin x,
+      // R02 = sin y cos x, R22 = cos y cos x, R10 = cos x sin z, R11 = cos x cos z.
+      // Away from the gimbal lock (|sin| < 0.99999, cos ≥ 0.0045) atan2 of the entries
+      // loses at most ~1e-13 rad to their rounding.
+      switch (next) {
+        case 'YXZ':
+          if (!isNearLock(r12))
+            return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
+          break;
+        case 'XYZ':
+          if (!isNearLock(r02))
+            return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
+          break;
+        case 'XZY':
+          if (!isNearLock(r01))
+            return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
+          break;
+        case 'YZX':
+          if (!isNearLock(r10))
+            return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
+          break;
+        case 'ZXY':
+          if (!isNearLock(r21))
+            return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
+          break;
+        default: // 'ZYX'
+          if (!isNearLock(r20))
+            return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
+      }
     }
+    // Near the gimbal lock (docs/lesson.md#gimbal-lock), the first and third angles turn
+    // about nearly the same axis and the entries above lose their digits; the quaternion
+    // path of eulerFromMat4 stays exact up to the lock and sets the third angle to 0 there.
+    // It also takes columns too long or too short to square, and reports non-finite entries.
     badMatrix(m);
     eulerFromMat4(tmpAngles, m, next);
     this._fromSequence(tmpAngles, next);
@@ -320,6 +329,24 @@ export class Euler extends Array {
   }
 
   /**
+   * Store angles x, y, z (-0 becomes 0), take `order`, notify.
+   * @private
+   * @param {number} x
+   * @param {number} y
+   * @param {number} z
+   * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} order
+   * @returns {this}
+   */
+  _setPlain(x, y, z, order) {
+    this[0] = x + 0;
+    this[1] = y + 0;
+    this[2] = z + 0;
+    this.#order = order;
+    this.onChange();
+    return this;
+  }
+
+  /**
    * Write this Euler's angles in the letter order of its sequence into `out`.
    * @private
    * @param {number[]} out
@@ -347,18 +374,32 @@ export class Euler extends Array {
 }
 
 /**
- * atan2(y, x) with -0 turned into 0, given r = |(x, y)| > 0: 2·atan of the tangent of the
- * half angle, y / (r + x) for x ≥ 0 and (r - x) / y otherwise (neither form cancels, and
- * y = ±0 with x < 0 gives ±π as atan2 does). One call of Math.atan, which costs about 60% of
- * Math.atan2 in V8 (measured), and no quadrant branches (they mispredict on input of random
- * sign).
- * @param {number} y
- * @param {number} x
- * @param {number} r √(x² + y²), not 0
- * @returns {number} radians in [-π, π]
+ * @param {number} sine the middle angle's sine, an entry of a rotation matrix
+ * @returns {boolean} whether |sine| ≥ 0.99999, too close to the gimbal lock for
+ *   {@link Euler#fromRotationMatrix} to read the angles from the entries
  */
-function angle(y, x, r) {
-  return 2 * Math.atan(x >= 0 ? y / (r + x) : (r - x) / y) + 0;
+function isNearLock(sine) {
+  return !(Math.abs(sine) < LOCK);
+}
+
+/**
+ * @param {ArrayLike<number>} m a column-major 4x4 matrix
+ * @param {number} c 0, 1 or 2
+ * @returns {number} the length of column c of the upper 3x3
+ */
+function columnLength(m, c) {
+  const x = m[4 * c];
+  const y = m[4 * c + 1];
+  const z = m[4 * c + 2];
+  return Math.sqrt(x * x + y * y + z * z);
+}
+
+/**
+ * @param {number} l
+ * @returns {boolean} whether l is in [LEN_MIN, LEN_MAX] (false for NaN and ±Infinity)
+ */
+function isSafeLength(l) {
+  return l >= LEN_MIN && l <= LEN_MAX;
 }
 
 /**

@@ -840,8 +840,8 @@ function invAffine(out, m) {
   const c20 = b10 * b21 - b11 * b20;
   const det = b00 * c00 + b01 * c10 + b02 * c20;
   const ad = Math.abs(det);
-  // t - t is NaN for a non-finite t.
-  if (!(ad >= SQ_MIN && ad <= SQ_MAX) || t0 - t0 + (t1 - t1) + (t2 - t2) !== 0) return false;
+  if (!(ad >= SQ_MIN && ad <= SQ_MAX)) return false;
+  if (!Number.isFinite(t0) || !Number.isFinite(t1) || !Number.isFinite(t2)) return false;
   const k = 1 / det;
   const i00 = c00 * k;
   const i01 = (b02 * b21 - b01 * b22) * k;
@@ -1025,7 +1025,7 @@ function unitColumns(m) {
     const z = m[4 * c + 2];
     const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
     if (!(big < Infinity)) {
-      const i = 4 * c + (x - x === 0 ? (y - y === 0 ? 2 : 1) : 0);
+      const i = 4 * c + (!Number.isFinite(x) ? 0 : !Number.isFinite(y) ? 1 : 2);
       throw new RangeError(`Mat4.decompose: m[${i}] is ${m[i]}; expected a finite number`);
     }
     let l = 0;

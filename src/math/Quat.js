@@ -367,6 +367,7 @@ export class Quat extends Array {
    * @throws {RangeError} if an element is not a finite number
    */
   fromMatrix3(m) {
+    checkMatrix3(m);
     // mRC = row R, column C = m[3C + R]
     const m00 = m[0];
     const m10 = m[1];
@@ -377,9 +378,6 @@ export class Quat extends Array {
     const m02 = m[6];
     const m12 = m[7];
     const m22 = m[8];
-    // v - v is 0 for a finite v and NaN for ±Infinity or NaN, so one sum tests all nine.
-    const f = m00 - m00 + (m10 - m10) + (m20 - m20) + (m01 - m01) + (m11 - m11);
-    if (f + (m21 - m21) + (m02 - m02) + (m12 - m12) + (m22 - m22) !== 0) badMatrix3(m);
     quatFromScaledRotation(this, m00, m10, m20, m01, m11, m21, m02, m12, m22, 1);
     this.onChange();
     return this;
@@ -401,84 +399,59 @@ export class Quat extends Array {
     const ex = euler[0];
     const ey = euler[1];
     const ez = euler[2];
-    // One test for all three: the sum of finite numbers is finite or ±Infinity, never NaN
-    // from finite terms, and ex - ex is NaN for ±Infinity and NaN alike.
-    if (ex - ex + (ey - ey) + (ez - ez) !== 0) badEulerAngle(euler);
-    // Half-angle cosines and sines, then the products that every order shares: the Hamilton
-    // product of three elementary quaternions (cos(a/2), sin(a/2)·axis), LESSON.md §6, gives
-    // x = sx·cy·cz ± cx·sy·sz, y = cx·sy·cz ± sx·cy·sz, z = cx·cy·sz ± sx·sy·cz,
-    // w = cx·cy·cz ± sx·sy·sz. A sign is + where the two axes of the cross term come in
-    // cyclic order in the product, and w's sign is the product of the other three.
-    // Each pair comes from one tangent of the quarter angle, t = tan(a/4):
-    // sin(a/2) = 2t / (1 + t²), cos(a/2) = (1 - t)(1 + t) / (1 + t²) — three calls of
-    // Math.tan instead of six of Math.sin and Math.cos (the whole conversion measured ~20%
-    // faster in V8). Any finite a gives a finite t (tan never reaches a pole at a double);
-    // the pair is within a few ulps of Math.sin / Math.cos (absolute, next to a zero of the
-    // cosine).
-    const tx = Math.tan(ex / 4);
-    const ty = Math.tan(ey / 4);
-    const tz = Math.tan(ez / 4);
-    const rx = 1 / (1 + tx * tx);
-    const ry = 1 / (1 + ty * ty);
-    const rz = 1 / (1 + tz * tz);
-    const cx = (1 - tx) * (1 + tx) * rx;
-    const sx = 2 * tx * rx;
-    const cy = (1 - ty) * (1 + ty) * ry;
-    const sy = 2 * ty * ry;
-    const cz = (1 - tz) * (1 + tz) * rz;
-    const sz = 2 * tz * rz;
-    const ax = sx * cy * cz;
-    const bx = cx * sy * sz;
-    const ay = cx * sy * cz;
-    const by = sx * cy * sz;
-    const az = cx * cy * sz;
-    const bz = sx * sy * cz;
-    const aw = cx * cy * cz;
-    const bw = sx * sy * sz;
-    let px; // signs of the cross terms of x, y, z
-    let py;
-    let pz;
+    if (!Number.isFinite(ex) || !Number.isFinite(ey) || !Number.isFinite(ez)) badEulerAngle(euler);
+    // The product of the three elementary quaternions (sin(a/2)·axis, cos(a/2))
+    // (docs/lesson.md#conversions) in the order's sequence, multiplied out. Every order has
+    // the same eight products; a cross term's sign is + where its two axes come in cyclic
+    // order in the product (e_i × e_j = +e_k for cyclic i, j, k).
+    const sx = Math.sin(ex / 2);
+    const cx = Math.cos(ex / 2);
+    const sy = Math.sin(ey / 2);
+    const cy = Math.cos(ey / 2);
+    const sz = Math.sin(ez / 2);
+    const cz = Math.cos(ez / 2);
     switch (order) {
-      case 'YXZ':
-        px = 1;
-        py = -1;
-        pz = -1;
+      case 'YXZ': // qy·qx·qz
+        this[0] = sx * cy * cz + cx * sy * sz;
+        this[1] = cx * sy * cz - sx * cy * sz;
+        this[2] = cx * cy * sz - sx * sy * cz;
+        this[3] = cx * cy * cz + sx * sy * sz;
         break;
-      case 'XYZ':
-        px = 1;
-        py = -1;
-        pz = 1;
+      case 'XYZ': // qx·qy·qz
+        this[0] = sx * cy * cz + cx * sy * sz;
+        this[1] = cx * sy * cz - sx * cy * sz;
+        this[2] = cx * cy * sz + sx * sy * cz;
+        this[3] = cx * cy * cz - sx * sy * sz;
         break;
-      case 'XZY':
-        px = -1;
-        py = -1;
-        pz = 1;
+      case 'XZY': // qx·qz·qy
+        this[0] = sx * cy * cz - cx * sy * sz;
+        this[1] = cx * sy * cz - sx * cy * sz;
+        this[2] = cx * cy * sz + sx * sy * cz;
+        this[3] = cx * cy * cz + sx * sy * sz;
         break;
-      case 'YZX':
-        px = 1;
-        py = 1;
-        pz = -1;
+      case 'YZX': // qy·qz·qx
+        this[0] = sx * cy * cz + cx * sy * sz;
+        this[1] = cx * sy * cz + sx * cy * sz;
+        this[2] = cx * cy * sz - sx * sy * cz;
+        this[3] = cx * cy * cz - sx * sy * sz;
         break;
-      case 'ZXY':
-        px = -1;
-        py = 1;
-        pz = 1;
+      case 'ZXY': // qz·qx·qy
+        this[0] = sx * cy * cz - cx * sy * sz;
+        this[1] = cx * sy * cz + sx * cy * sz;
+        this[2] = cx * cy * sz + sx * sy * cz;
+        this[3] = cx * cy * cz - sx * sy * sz;
         break;
-      case 'ZYX':
-        px = -1;
-        py = 1;
-        pz = -1;
+      case 'ZYX': // qz·qy·qx
+        this[0] = sx * cy * cz - cx * sy * sz;
+        this[1] = cx * sy * cz + sx * cy * sz;
+        this[2] = cx * cy * sz - sx * sy * cz;
+        this[3] = cx * cy * cz + sx * sy * sz;
         break;
       default:
         throw new RangeError(
           `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
         );
     }
-    // A product with ±1 is exact: the same bits as writing each sign out.
-    this[0] = ax + px * bx;
-    this[1] = ay + py * by;
-    this[2] = az + pz * bz;
-    this[3] = aw + px * py * pz * bw;
     if (!isInternal) this.onChange();
     return this;
   }
@@ -852,8 +825,7 @@ function slerpOpposite(out, b, t) {
 }
 
 /**
- * Throws the error for the first non-finite angle of {@link Quat#fromEuler} (out of line, so
- * that the message code stays off the fast path).
+ * Throws the error for the first non-finite angle of {@link Quat#fromEuler}.
  * @param {ArrayLike<number>} euler
  */
 function badEulerAngle(euler) {
@@ -867,10 +839,10 @@ function badEulerAngle(euler) {
 }
 
 /**
- * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}.
+ * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}, if any.
  * @param {ArrayLike<number>} m
  */
-function badMatrix3(m) {
+function checkMatrix3(m) {
   for (let i = 0; i < 9; i++) {
     if (!Number.isFinite(m[i])) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
