@@ -3,6 +3,7 @@
 // selected order and writes the product into mesh.matrix (matrixAutoUpdate off), so the
 // student sees that the order of the factors matters. A faint ghost shows T·R·S.
 import { startDemo } from '../common/demo.js';
+import './affine.css';
 import { loadAirplane } from '../common/airplane.js';
 import { Mat4, Mesh, Program, AxesHelper, GridHelper, quatFromEuler } from '../../src/index.js';
 import { ORDERS, ORDER_TEXT, blockLatex, productLatex, columnsOrthogonal } from './orders.js';

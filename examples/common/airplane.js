@@ -1,41 +1,13 @@
 // The lesson's textured airplane, shared by the demos: model and texture from assets/,
-// drawn with a texture × simple directional light shader. If the texture cannot be loaded
+// drawn with the texture × directional light shader of shaders.js. If the texture cannot be loaded
 // (HTTP error, not an image, too large for the GPU), a checker pattern stands in for it and
 // the page says why in a non-blocking note; a model that cannot be loaded is an error.
 import { Mesh, Program, Texture, loadModel, loadTexture, TextureError } from '../../src/index.js';
 import { showNotice } from './demo.js';
+import { LIT_TEXTURED_VERTEX, LIT_TEXTURED_FRAGMENT } from './shaders.js';
 
 const MODEL_URL = new URL('../../assets/airplane.json', import.meta.url).href;
 const TEXTURE_URL = new URL('../../assets/airplane.png', import.meta.url).href;
-
-export const LIT_TEXTURED_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-attribute vec2 uv;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec2 vUv;
-varying vec3 vNormal;
-void main() {
-  vUv = uv;
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
-
-export const LIT_TEXTURED_FRAGMENT = /* glsl */ `
-precision highp float;
-uniform sampler2D tMap;
-varying vec2 vUv;
-varying vec3 vNormal;
-void main() {
-  vec3 light = normalize(vec3(0.4, 0.8, 0.6));
-  float shade = 0.55 + 0.45 * max(dot(normalize(vNormal), light), 0.0);
-  vec4 tex = texture2D(tMap, vUv);
-  gl_FragColor = vec4(tex.rgb * shade, 1.0);
-}
-`;
 
 /**
  * The two colours of the fallback checker (RGBA bytes): magenta and white, the usual sign of

@@ -35,6 +35,8 @@ import { holdMotion } from './motion.js';
  * @property {(partial: any, state: any) => void} [beforeSet]  adjust a partial before it is applied
  * @property {(dt: number, state: any, ctx: any) => boolean} [tick]  per frame; true = state changed
  * @property {(w: number, h: number, ctx: any) => void} [resize]  after the stage changed size (CSS px)
+ * @property {(state: any, ctx: any) => Text} [poseText]  the pose in words for screen readers
+ *   (default: the mesh's nose and wings, pose.js)
  */
 
 const AXES_PARAM = { type: 'boolean', default: true, label: { en: 'axes helper', zh: '坐标轴' } };
@@ -67,7 +69,8 @@ export function startDemo(def) {
   buildActions(dom.actionsBox, def.actions ?? [], { state, ctx, texts });
   const updatePanel = createPanel(dom, t);
   const hash = syncHash(schema, state, (values) => commit(values, 'hash'));
-  const pose = createPoseAnnouncer(dom.pose, () => (demo.mesh ? t(describePose(worldMatrixOf(demo.mesh))) : ''));
+  const pose = createPoseAnnouncer(dom.pose, () => t(poseText()));
+  const poseText = () => def.poseText?.(state, ctx) ?? (demo.mesh ? describePose(worldMatrixOf(demo.mesh)) : '');
   dom.langButton.addEventListener('click', () => setLang(texts.lang === 'en' ? 'zh' : 'en'));
   setLang(texts.lang);
 

@@ -34,3 +34,16 @@ export function holdMotion(schema, state) {
   }
   return motion;
 }
+
+/**
+ * The text of a play/pause button: "❚❚ pause" while playing, "▶ play" when paused, and the
+ * reason while the motion is held for the reader.
+ * @param {boolean} playing
+ * @param {boolean} held see holdMotion
+ * @returns {{ en: string, zh: string }}
+ */
+export function playLabel(playing, held) {
+  if (playing) return { en: '❚❚ pause', zh: '❚❚ 暂停' };
+  if (held) return { en: `▶ play (${HELD_REASON.en})`, zh: `▶ 播放（${HELD_REASON.zh}）` };
+  return { en: '▶ play', zh: '▶ 播放' };
+}

@@ -68,9 +68,11 @@ export function createViewport(canvas, view = {}) {
      * @param {(dt: number) => void} step
      */
     loop(step) {
-      let lastTime = performance.now();
+      let lastTime = NaN;
       const frame = (now) => {
-        const dt = Math.min(0.1, (now - lastTime) / 1000);
+        // A frame's timestamp may precede the call that asked for it: the first frame, and any
+        // out-of-order stamp, advances nothing.
+        const dt = Number.isFinite(lastTime) ? Math.max(0, Math.min(0.1, (now - lastTime) / 1000)) : 0;
         lastTime = now;
         step(dt);
         orbit.update();

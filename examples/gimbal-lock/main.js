@@ -1,14 +1,15 @@
-// Gimbal lock (LESSON.md §5): the airplane inside three nested rings, one per Euler angle.
-// The rings are a scene graph — outer ring → middle ring → inner ring → airplane — so the
-// airplane's world rotation is the Euler product built physically. At β = ±90° the inner
-// ring's axis lines up with the outer ring's: α and γ then turn the airplane about the same
-// axis, and the Jacobian of (α, β, γ) → R has rank 2. A quaternion (slerp) path still
-// reaches any orientation smoothly.
+// Gimbal lock (docs/lesson.md#gimbal-lock): the airplane inside three nested rings, one per
+// Euler angle. The rings are a scene graph — outer ring → middle ring → inner ring →
+// airplane — so the airplane's world rotation is the Euler product built physically. At
+// β = ±90° the inner ring's axis lines up with the outer ring's: α and γ then turn the
+// airplane about the same axis, and the Jacobian of (α, β, γ) → R has rank 2. A quaternion
+// (slerp) path still reaches any orientation smoothly.
 import { startDemo } from '../common/demo.js';
-import { loadAirplane, LIT_TEXTURED_VERTEX } from '../common/airplane.js';
+import { loadAirplane } from '../common/airplane.js';
+import { LIT_TEXTURED_VERTEX } from '../common/shaders.js';
 import { symbolicEulerMatrix } from '../common/symbolic.js';
 import { upper3x3 } from '../common/format.js';
-import { Mesh, Program, Polyline, Quat, quatFromEuler, eulerFromQuat } from '../../src/index.js';
+import { Mesh, Program, Polyline, Quat, Vec3, Color, quatFromEuler, eulerFromQuat } from '../../src/index.js';
 import { createGimbal } from './rings.js';
 import { degreesOfFreedom, rotationAxes, LOCK_SIGMA } from './jacobian.js';
 import './gimbal.css';
@@ -23,11 +24,16 @@ const RADII = [3, 2.55, 2.1];
 const SHOW_SWEEP_DEG = 60; // show-me swings α, then γ, by ± this much
 const PATH_POINTS = 97;
 // Directions in the airplane model (scripts/make-airplane.js: nose +z, up +y, wings along x).
-const NOSE_LOCAL = [0, 0, 1];
-const WING_LOCAL = [1, 0, 0];
+const NOSE_LOCAL = new Vec3(0, 0, 1);
+const WING_LOCAL = new Vec3(1, 0, 0);
 // Paths are drawn where a ray from the centre along the nose (or wing) meets this sphere,
 // just outside the stand, so the rings do not hide them.
 const PATH_RADIUS = 3.9;
+// The drawings' colours (the Euler path and its ray, the slerp path and the ghost's ray, the
+// shared axis at the lock); the legend in the page's texts names them.
+const EULER_HEX = '#e8590c';
+const SLERP_HEX = '#7048e8';
+const SHARED_AXIS_HEX = '#f59f00';
 
 /** True when β is within 1° of ±90° (the indicator); degrees, so slider values are exact. */
 const isLocked = (beta) => Math.abs(Math.abs(beta) - 90) <= LOCK_BAND_DEG + 1e-9;
@@ -70,12 +76,15 @@ function atLock(p) {
 
 const same = (a, b) => a.size === b.size && [...a].every(([k, v]) => b.get(k) === v);
 
+/** A monomial key such as 'c1s3' as LaTeX ('c_{1}s_{3}'); the empty monomial is 1. */
+const monomialLatex = (key) => (key === '' ? '1' : key.replace(/([cs])(\d)/g, '$1_{$2}'));
+
 /** A polynomial in c1, s1, c3, s3 as LaTeX, using cos(α ± γ) and sin(α ± γ) where it can. */
 function lockEntryLatex(p) {
   if (p.size === 0) return '0';
   if (p.size === 1) {
     const [[key, coef]] = [...p];
-    return (coef < 0 ? '-' : '') + (key === '' ? '1' : key.replace(/([cs])(\d)/g, '$1_{$2}'));
+    return (coef < 0 ? '-' : '') + monomialLatex(key);
   }
   for (const sign of [1, -1]) {
     for (const s of [1, -1]) {
@@ -88,7 +97,7 @@ function lockEntryLatex(p) {
       if (same(p, sin)) return `${pre}\\sin(${arg})`;
     }
   }
-  return [...p].map(([k, c]) => `${c < 0 ? '-' : '+'}${k.replace(/([cs])(\d)/g, '$1_{$2}')}`).join('');
+  return [...p].map(([k, c]) => `${c < 0 ? '-' : '+'}${monomialLatex(k)}`).join('');
 }
 
 const lockLatexCache = new Map();
@@ -100,30 +109,11 @@ function lockMatrixLatex(seq) {
   return lockLatexCache.get(seq);
 }
 
-// ---- small vector helpers (plain arrays) ----
-const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const normalize = (a) => {
-  const l = Math.hypot(a[0], a[1], a[2]);
-  return [a[0] / l, a[1] / l, a[2] / l];
-};
-/** Rotates v by unit quaternion q = [x, y, z, w]: v + 2w(u × v) + 2u × (u × v). */
-function rotate(q, v) {
-  const u = [q[0], q[1], q[2]];
-  const t = cross(u, v).map((c) => 2 * c);
-  const ut = cross(u, t);
-  return [v[0] + q[3] * t[0] + ut[0], v[1] + q[3] * t[1] + ut[1], v[2] + q[3] * t[2] + ut[2]];
-}
 const wrap180 = (d) => d - 360 * Math.round(d / 360);
 const smooth = (t) => t * t * (3 - 2 * t);
-
-function hexRgb(h) {
-  return [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16) / 255);
-}
+const round2 = (v) => Math.round(v * 100) / 100;
 
 // The ghost shares the airplane's vertex shader; only its colour differs.
-const GHOST_VERTEX = LIT_TEXTURED_VERTEX;
-
 const GHOST_FRAGMENT = /* glsl */ `
 precision highp float;
 uniform sampler2D tMap;
@@ -137,29 +127,35 @@ void main() {
 }
 `;
 
-// ---- page state that is not a parameter ----
-let gimbal = null;
-let airplane = null;
-let ghost = null;
-let planeScale = 1;
-let pathEuler = null;
-let pathQuat = null;
-let sharedAxis = null;
-let ray = null;
-let ghostRay = null;
-/** The model direction the ray follows while an action's drawing is shown, or null. */
-let pointerDir = null;
-let lines = [];
+/**
+ * The page's own state, beside the parameters: the scene's parts (set by init), the drawings
+ * of the actions, and the running animation.
+ */
+const page = {
+  gimbal: null,
+  airplane: null,
+  /** The slerp-driven, see-through copy of the airplane shown by "quaternion path". */
+  ghost: null,
+  planeScale: 1,
+  /** Polylines: euler and quaternion nose paths, sharedAxis (at the lock), ray and ghostRay. */
+  paths: null,
+  /** Every Polyline (they need resize()). */
+  lines: [],
+  /** The lock lamp over the picture. */
+  lamp: null,
+  /** The order the rings are currently built for. */
+  configured: '',
+  /** The model direction the ray follows while an action's drawing is shown, or null. */
+  pointerDir: null,
+  /** The running animation, or null: { kind: 'show' | 'path', t, last, status, ... }. */
+  anim: null,
+  /** True while the page itself changes the state (so beforeSet does not cancel the animation). */
+  internal: false,
+};
+
 const qTmp = new Quat();
 const qA = new Quat();
 const qB = new Quat();
-/** The running animation, or null: { kind: 'show' | 'path', t, ... } */
-let anim = null;
-/** True while the page itself changes the state (so beforeSet does not cancel the animation). */
-let internal = false;
-let lamp = null;
-/** The order the rings are currently built for. */
-let configured = '';
 
 function anglesRad(state) {
   return [state.alpha * DEG, state.beta * DEG, state.gamma * DEG];
@@ -170,9 +166,9 @@ function pointAtEuler(anglesDeg, seq, dir) {
   quatFromEuler(qTmp, anglesDeg.map((a) => a * DEG), seq);
   return pointAtQuat(qTmp, dir);
 }
-/** The same for an orientation given as a quaternion. */
+/** The same for an orientation given as a quaternion (a new Vec3). */
 function pointAtQuat(q, dir) {
-  return rotate(q, dir).map((c) => c * PATH_RADIUS);
+  return new Vec3().copy(dir).applyQuaternion(q).scale(PATH_RADIUS);
 }
 
 /** Shows a 2-point line from the centre to `tip`. */
@@ -196,14 +192,15 @@ function setPath(line, pts) {
 }
 
 function clearExtras() {
-  anim = null;
-  pointerDir = null;
-  for (const l of [pathEuler, pathQuat, ray, ghostRay]) if (l) l.mesh.visible = false;
-  if (ghost) ghost.visible = false;
+  page.anim = null;
+  page.pointerDir = null;
+  const p = page.paths;
+  if (p) for (const l of [p.euler, p.quaternion, p.ray, p.ghostRay]) l.mesh.visible = false;
+  if (page.ghost) page.ghost.visible = false;
 }
 
 function status(text) {
-  if (anim) anim.status = text;
+  if (page.anim) page.anim.status = text;
 }
 
 // ---- the actions ----
@@ -221,9 +218,9 @@ function startShowMe(ctx) {
     const d = -SHOW_SWEEP_DEG + (2 * SHOW_SWEEP_DEG * i) / (PATH_POINTS - 1);
     pts.push(pointAtEuler([a0 + d, 90, g0], s.order, WING_LOCAL));
   }
-  setPath(pathEuler, pts);
-  pointerDir = WING_LOCAL;
-  anim = { kind: 'show', t: 0, last: performance.now(), a0, g0, b0, phase: 'beta', status: null };
+  setPath(page.paths.euler, pts);
+  page.pointerDir = WING_LOCAL;
+  page.anim = { kind: 'show', t: 0, last: performance.now(), a0, g0, b0, phase: 'beta', status: null };
 }
 
 function startPath(ctx) {
@@ -234,7 +231,7 @@ function startPath(ctx) {
   // Target: 90° about the direction the gimbal serves worst, n = ω0 × ω1 (at the lock this is
   // exactly the lost direction; the rings cannot turn the airplane about it directly).
   const w = rotationAxes(new Array(9), s.order, e0.map((a) => a * DEG));
-  const n = normalize(cross(w.slice(0, 3), w.slice(3, 6)));
+  const n = new Vec3().cross(new Vec3().fromArray(w, 0), new Vec3().fromArray(w, 3)).normalize();
   qTmp.fromAxisAngle(n, 90 * DEG);
   qB.multiply(qTmp, qA);
   const e1rad = eulerFromQuat([0, 0, 0], qB, s.order);
@@ -249,26 +246,72 @@ function startPath(ctx) {
     ep.push(pointAtEuler(eulerAt(t), s.order, NOSE_LOCAL));
     qp.push(pointAtQuat(quatAt(t), NOSE_LOCAL));
   }
-  setPath(pathEuler, ep);
-  setPath(pathQuat, qp);
-  ghost.quaternion.copy(qA);
-  ghost.visible = true;
-  setRay(ghostRay, pointAtQuat(qA, NOSE_LOCAL));
-  pointerDir = NOSE_LOCAL;
-  anim = { kind: 'path', t: 0, last: performance.now(), eulerAt, q0: new Quat().copy(qA), q1: new Quat().copy(qB), e1, status: null };
+  setPath(page.paths.euler, ep);
+  setPath(page.paths.quaternion, qp);
+  page.ghost.quaternion.copy(qA);
+  page.ghost.visible = true;
+  setRay(page.paths.ghostRay, pointAtQuat(qA, NOSE_LOCAL));
+  page.pointerDir = NOSE_LOCAL;
+  page.anim = { kind: 'path', t: 0, last: performance.now(), eulerAt, q0: new Quat().copy(qA), q1: new Quat().copy(qB), e1, status: null };
 }
 
 /** Applies a state change made by the page itself (keeps the animation running). */
 function internalSet(ctx, partial) {
-  internal = true;
+  page.internal = true;
   try {
     ctx.set(partial);
   } finally {
-    internal = false;
+    page.internal = false;
   }
 }
 
-const round2 = (v) => Math.round(v * 100) / 100;
+// ---- the scene ----
+
+/** The airplane's radius in model units, so that it fits inside the inner ring. */
+function modelRadius(mesh) {
+  const pos = mesh.geometry.attributes.position.data;
+  let r = 0;
+  for (let i = 0; i < pos.length; i += 3) r = Math.max(r, Math.hypot(pos[i], pos[i + 1], pos[i + 2]));
+  return r || 1;
+}
+
+/** The ghost: the same model, tinted and see-through, driven by slerp. */
+function makeGhost(gl, airplane) {
+  const ghost = new Mesh(gl, {
+    geometry: airplane.geometry,
+    program: new Program(gl, {
+      vertex: LIT_TEXTURED_VERTEX,
+      fragment: GHOST_FRAGMENT,
+      uniforms: { tMap: airplane.program.uniforms.tMap },
+      transparent: true,
+      depthWrite: false,
+    }),
+    renderOrder: 10,
+  });
+  ghost.visible = false;
+  return ghost;
+}
+
+/** A hidden Polyline of `points` in the scene, listed in page.lines. */
+function makeLine(gl, scene, points, hex, thickness) {
+  const l = new Polyline(gl, { points, uniforms: { uColor: { value: new Color(hex) }, uThickness: { value: thickness } } });
+  l.mesh.visible = false;
+  l.mesh.setParent(scene);
+  page.lines.push(l);
+  return l;
+}
+
+function makePaths(gl, scene) {
+  const path = (hex) => makeLine(gl, scene, Array.from({ length: PATH_POINTS }, (_, i) => [i, 0, 0]), hex, 4);
+  const ray = (hex) => makeLine(gl, scene, [[0, 0, 0], [0, 0, 1]], hex, 2);
+  return {
+    euler: path(EULER_HEX),
+    quaternion: path(SLERP_HEX),
+    ray: ray(EULER_HEX),
+    ghostRay: ray(SLERP_HEX),
+    sharedAxis: makeLine(gl, scene, [[0, -4.2, 0], [0, 4.2, 0]], SHARED_AXIS_HEX, 5),
+  };
+}
 
 startDemo({
   name: 'gimbal-lock',
@@ -317,165 +360,68 @@ startDemo({
     order: { type: 'select', options: ORDERS, default: 'YXZ', label: { en: 'order (intrinsic)', zh: '顺规（内旋）' } },
     dof: { type: 'number', readonly: true, default: 3, min: 1, max: 3, step: 1, label: { en: 'degrees of freedom (read-only)', zh: '自由度（只读）' } },
   },
-  view: { position: [11, 6, 5.2], fov: 35, axesSize: 3.6 },
 
   async init(ctx) {
     const { gl, scene } = ctx;
-    gimbal = createGimbal(gl, { radii: RADII });
+    const gimbal = createGimbal(gl, { radii: RADII });
     gimbal.root.setParent(scene);
-    airplane = await loadAirplane(gl);
+    const airplane = await loadAirplane(gl);
     // Fit the airplane inside the inner ring (whatever units the model uses).
-    const pos = airplane.geometry.attributes.position.data;
-    let r = 0;
-    for (let i = 0; i < pos.length; i += 3) r = Math.max(r, Math.hypot(pos[i], pos[i + 1], pos[i + 2]));
-    planeScale = (RADII[2] - 0.25) / (r || 1);
+    const planeScale = (RADII[2] - 0.25) / modelRadius(airplane);
     airplane.scale.set(planeScale, planeScale, planeScale);
     airplane.setParent(gimbal.mount);
-
-    // The ghost: the same model, tinted and see-through, driven by slerp.
-    ghost = new Mesh(gl, {
-      geometry: airplane.geometry,
-      program: new Program(gl, {
-        vertex: GHOST_VERTEX,
-        fragment: GHOST_FRAGMENT,
-        uniforms: { tMap: airplane.program.uniforms.tMap },
-        transparent: true,
-        depthWrite: false,
-      }),
-      renderOrder: 10,
-    });
+    const ghost = makeGhost(gl, airplane);
     ghost.scale.set(planeScale, planeScale, planeScale);
-    ghost.visible = false;
     ghost.setParent(gimbal.root);
+    const paths = makePaths(gl, scene);
 
-    const line = (hex, thickness) => {
-      const pts = Array.from({ length: PATH_POINTS }, (_, i) => [i, 0, 0]);
-      const l = new Polyline(gl, { points: pts, uniforms: { uColor: { value: hexRgb(hex) }, uThickness: { value: thickness } } });
-      l.mesh.visible = false;
-      l.mesh.setParent(scene);
-      lines.push(l);
-      return l;
-    };
-    pathEuler = line('#e8590c', 4);
-    pathQuat = line('#7048e8', 4);
-    const rayLine = (hex) => {
-      const l = new Polyline(gl, { points: [[0, 0, 0], [0, 0, 1]], uniforms: { uColor: { value: hexRgb(hex) }, uThickness: { value: 2 } } });
-      l.mesh.visible = false;
-      l.mesh.setParent(scene);
-      lines.push(l);
-      return l;
-    };
-    ray = rayLine('#e8590c');
-    ghostRay = rayLine('#7048e8');
-    sharedAxis = new Polyline(gl, {
-      points: [
-        [0, -4.2, 0],
-        [0, 4.2, 0],
-      ],
-      uniforms: { uColor: { value: hexRgb('#f59f00') }, uThickness: { value: 5 } },
-    });
-    sharedAxis.mesh.visible = false;
-    sharedAxis.mesh.setParent(scene);
-    lines.push(sharedAxis);
-
-    lamp = document.createElement('div');
+    const lamp = document.createElement('div');
     lamp.className = 'lock-lamp';
     lamp.setAttribute('role', 'status');
     ctx.canvas.parentElement.appendChild(lamp);
+    Object.assign(page, { gimbal, airplane, ghost, planeScale, paths, lamp });
 
-    ctx.demo.gimbal = gimbal;
-    ctx.demo.airplane = airplane;
-    ctx.demo.ghost = ghost;
-    ctx.demo.paths = { euler: pathEuler, quaternion: pathQuat, sharedAxis, ray, ghostRay };
-    ctx.demo.animation = () => (anim ? { kind: anim.kind, phase: anim.phase ?? null, t: anim.t } : null);
-    ctx.demo.noseLocal = NOSE_LOCAL.slice();
+    Object.assign(ctx.demo, { gimbal, airplane, ghost, paths, noseLocal: Array.from(NOSE_LOCAL) });
+    ctx.demo.animation = () => (page.anim ? { kind: page.anim.kind, phase: page.anim.phase ?? null, t: page.anim.t } : null);
     return { mesh: airplane };
   },
 
   resize() {
-    for (const l of lines) l.resize();
+    for (const l of page.lines) l.resize();
   },
 
   beforeSet(partial) {
     // Anything the student does stops an animation and clears its drawings.
-    if (!internal && Object.keys(partial).length) clearExtras();
+    if (!page.internal && Object.keys(partial).length) clearExtras();
   },
 
   apply(state) {
-    if (configured !== state.order) gimbal.configure((configured = state.order));
+    const { gimbal, paths } = page;
+    if (page.configured !== state.order) gimbal.configure((page.configured = state.order));
     gimbal.setAngles(anglesRad(state));
-    const { dof } = degreesOfFreedom(state.order, anglesRad(state));
-    state.dof = dof;
+    state.dof = degreesOfFreedom(state.order, anglesRad(state)).dof;
     // At the lock, draw the shared axis of the outer and inner rings.
     const locked = isLocked(state.beta);
-    sharedAxis.mesh.visible = locked;
+    paths.sharedAxis.mesh.visible = locked;
     if (locked) {
       const w = gimbal.worldAxes()[0];
-      sharedAxis.points[0] = w.map((c) => -4.2 * c);
-      sharedAxis.points[1] = w.map((c) => 4.2 * c);
-      sharedAxis.updateGeometry();
+      paths.sharedAxis.points[0] = w.map((c) => -4.2 * c);
+      paths.sharedAxis.points[1] = w.map((c) => 4.2 * c);
+      paths.sharedAxis.updateGeometry();
     }
     // During (and after) an action, a ray shows where the nose (or wing) points now.
-    if (pointerDir) setRay(ray, pointAtEuler([state.alpha, state.beta, state.gamma], state.order, pointerDir));
+    if (page.pointerDir) setRay(paths.ray, pointAtEuler([state.alpha, state.beta, state.gamma], state.order, page.pointerDir));
   },
 
   tick(_dt, state, ctx) {
+    const anim = page.anim;
     if (!anim) return false;
     // Wall-clock time, not the frame's clamped dt: the sweep takes its ~2 s even when frames
     // are slow (software rendering), at the price of bigger steps.
     const now = performance.now();
     anim.t += (now - anim.last) / 1000;
     anim.last = now;
-    if (anim.kind === 'show') {
-      const T = 2;
-      if (anim.phase === 'beta') {
-        const T0 = Math.abs(90 - anim.b0) < 1e-9 ? 0 : 1;
-        const u = T0 ? Math.min(1, anim.t / T0) : 1;
-        state.beta = anim.b0 + (90 - anim.b0) * smooth(u);
-        status({ en: 'β → 90°: the inner ring’s axis swings onto the outer ring’s', zh: 'β → 90°：内环的轴转到与外环的轴重合' });
-        if (u >= 1) (anim.phase = 'alpha'), (anim.t = 0);
-      } else if (anim.phase === 'alpha' || anim.phase === 'gamma') {
-        const u = Math.min(1, anim.t / T);
-        const d = SHOW_SWEEP_DEG * Math.sin(2 * Math.PI * u);
-        if (anim.phase === 'alpha') {
-          state.alpha = wrap180(anim.a0 + d);
-          status({ en: 'now α swings (outer ring): the wing sweeps the orange arc…', zh: '现在摆动 α（外环）：机翼扫过橙色圆弧……' });
-        } else {
-          state.gamma = wrap180(anim.g0 + d);
-          status({ en: '…and γ swings (inner ring): the same arc, about the same axis!', zh: '……再摆动 γ（内环）：同一段圆弧，绕同一根轴！' });
-        }
-        if (u >= 1) {
-          if (anim.phase === 'alpha') (state.alpha = anim.a0), (anim.phase = 'gamma'), (anim.t = 0);
-          else {
-            state.gamma = anim.g0;
-            const { a0, g0 } = anim;
-            anim = null;
-            internalSet(ctx, { alpha: a0, beta: 90, gamma: g0 });
-            return false;
-          }
-        }
-      }
-      return true;
-    }
-    // quaternion path vs Euler path
-    const T = 3;
-    const u = Math.min(1, anim.t / T);
-    const t = smooth(u);
-    const e = anim.eulerAt(t);
-    state.alpha = wrap180(e[0]);
-    state.beta = e[1];
-    state.gamma = wrap180(e[2]);
-    ghost.quaternion.copy(anim.q0).slerp(anim.q1, t);
-    setRay(ghostRay, pointAtQuat(ghost.quaternion, NOSE_LOCAL));
-    status({ en: 'airplane in the rings: Euler angles interpolated (orange); ghost: slerp (purple)', zh: '万向节中的飞机：欧拉角插值（橙色）；半透明飞机：slerp（紫色）' });
-    if (u >= 1) {
-      const e1 = anim.e1;
-      anim = null;
-      ghost.visible = false;
-      internalSet(ctx, { alpha: round2(e1[0]), beta: round2(e1[1]), gamma: round2(e1[2]) });
-      return false;
-    }
-    return true;
+    return anim.kind === 'show' ? tickShowMe(anim, state, ctx) : tickPath(anim, state, ctx);
   },
 
   actions: [
@@ -485,17 +431,14 @@ startDemo({
 
   readouts(state, ctx) {
     const locked = isLocked(state.beta);
+    updateLamp(ctx, state, locked);
     const { sigma } = degreesOfFreedom(state.order, anglesRad(state));
-    const worldAxes = gimbal.worldAxes();
-    const m = upper3x3(airplane.worldMatrix).map((v) => v / planeScale);
+    const worldAxes = page.gimbal.worldAxes();
+    const m = upper3x3(page.airplane.worldMatrix).map((v) => v / page.planeScale);
     const q = quatFromEuler([0, 0, 0, 1], anglesRad(state), state.order);
-    const cos02 = dot(worldAxes[0], worldAxes[2]);
+    const cos02 = new Vec3().fromArray(worldAxes[0]).dot(new Vec3().fromArray(worldAxes[2]));
     const between = Math.acos(Math.min(1, Math.abs(cos02))) / DEG;
     const ax = axesOf(state.order);
-    if (lamp) {
-      lamp.textContent = ctx.t(locked ? { en: 'GIMBAL LOCK · dof 2', zh: '万向节死锁 · 自由度 2' } : { en: `free · dof ${state.dof}`, zh: `未锁定 · 自由度 ${state.dof}` });
-      lamp.classList.toggle('locked', locked);
-    }
     const out = [
       {
         id: 'lock',
@@ -541,7 +484,7 @@ startDemo({
       label: { en: 'angle between ω₁ and ω₃ (outer and inner axes)', zh: 'ω₁ 与 ω₃（外环轴与内环轴）的夹角' },
       value: { en: `${between.toFixed(2)}°${between < 1e-6 ? ' — the same line' : ''}`, zh: `${between.toFixed(2)}°${between < 1e-6 ? '——同一条直线' : ''}` },
     });
-    if (anim && anim.status) out.unshift({ id: 'status', kind: 'text', className: 'value', label: { en: 'animation', zh: '动画' }, value: anim.status });
+    if (page.anim && page.anim.status) out.unshift({ id: 'status', kind: 'text', className: 'value', label: { en: 'animation', zh: '动画' }, value: page.anim.status });
     return out;
   },
 
@@ -555,9 +498,67 @@ startDemo({
       `R(\\alpha+\\delta,\\,90^\\circ,\\,\\gamma${pm}\\delta) = R(\\alpha,\\,90^\\circ,\\,\\gamma)`,
       `R(\\alpha+\\delta,\\,-90^\\circ,\\,\\gamma${mp}\\delta) = R(\\alpha,\\,-90^\\circ,\\,\\gamma)`,
       `R(\\alpha,\\,90^\\circ,\\,\\gamma) = ${lockMatrixLatex(state.order)}`,
-      `J = \\begin{bmatrix}\\omega_1 & \\omega_2 & \\omega_3\\end{bmatrix},\\quad \\sigma_{\\min}(J) = \\sqrt{1-|\\sin\\beta|}`,
+      `J = \\begin{bmatrix}\\omega_1 & \\omega_2 & \\omega_3\\end{bmatrix},\\quad \\sigma_{\\mathrm{min}}(J) = \\sqrt{1-|\\sin\\beta|}`,
       `\\mathrm{dof} = \\operatorname{rank} J = \\#\\{\\,i : \\sigma_i > \\sqrt{1-\\cos 1^\\circ} \\approx ${LOCK_SIGMA.toFixed(4)}\\,\\}`,
       `${GREEK[0]} = ${state.alpha.toFixed(1)}^\\circ,\\; ${GREEK[1]} = ${state.beta.toFixed(1)}^\\circ,\\; ${GREEK[2]} = ${state.gamma.toFixed(1)}^\\circ`,
     ];
   },
 });
+
+/** The lamp over the picture: lit at the lock, with the words (not only the colour). */
+function updateLamp(ctx, state, locked) {
+  if (!page.lamp) return;
+  page.lamp.textContent = ctx.t(locked ? { en: '⚠ GIMBAL LOCK · dof 2', zh: '⚠ 万向节死锁 · 自由度 2' } : { en: `free · dof ${state.dof}`, zh: `未锁定 · 自由度 ${state.dof}` });
+  page.lamp.classList.toggle('locked', locked);
+}
+
+/** "show me": β swings to 90°, then α swings, then γ; the state is back where it started. */
+function tickShowMe(anim, state, ctx) {
+  const T = 2;
+  if (anim.phase === 'beta') {
+    const T0 = Math.abs(90 - anim.b0) < 1e-9 ? 0 : 1;
+    const u = T0 ? Math.min(1, anim.t / T0) : 1;
+    state.beta = anim.b0 + (90 - anim.b0) * smooth(u);
+    status({ en: 'β → 90°: the inner ring’s axis swings onto the outer ring’s', zh: 'β → 90°：内环的轴转到与外环的轴重合' });
+    if (u >= 1) (anim.phase = 'alpha'), (anim.t = 0);
+    return true;
+  }
+  const u = Math.min(1, anim.t / T);
+  const d = SHOW_SWEEP_DEG * Math.sin(2 * Math.PI * u);
+  if (anim.phase === 'alpha') {
+    state.alpha = wrap180(anim.a0 + d);
+    status({ en: 'now α swings (outer ring): the wing sweeps the orange arc…', zh: '现在摆动 α（外环）：机翼扫过橙色圆弧……' });
+  } else {
+    state.gamma = wrap180(anim.g0 + d);
+    status({ en: '…and γ swings (inner ring): the same arc, about the same axis!', zh: '……再摆动 γ（内环）：同一段圆弧，绕同一根轴！' });
+  }
+  if (u < 1) return true;
+  if (anim.phase === 'alpha') {
+    state.alpha = anim.a0;
+    anim.phase = 'gamma';
+    anim.t = 0;
+    return true;
+  }
+  state.gamma = anim.g0;
+  page.anim = null;
+  internalSet(ctx, { alpha: anim.a0, beta: 90, gamma: anim.g0 });
+  return false;
+}
+
+/** "quaternion path": the airplane follows interpolated Euler angles, the ghost slerp. */
+function tickPath(anim, state, ctx) {
+  const u = Math.min(1, anim.t / 3);
+  const t = smooth(u);
+  const e = anim.eulerAt(t);
+  state.alpha = wrap180(e[0]);
+  state.beta = e[1];
+  state.gamma = wrap180(e[2]);
+  page.ghost.quaternion.copy(anim.q0).slerp(anim.q1, t);
+  setRay(page.paths.ghostRay, pointAtQuat(page.ghost.quaternion, NOSE_LOCAL));
+  status({ en: 'airplane in the rings: Euler angles interpolated (orange); ghost: slerp (purple)', zh: '万向节中的飞机：欧拉角插值（橙色）；半透明飞机：slerp（紫色）' });
+  if (u < 1) return true;
+  page.anim = null;
+  page.ghost.visible = false;
+  internalSet(ctx, { alpha: round2(anim.e1[0]), beta: round2(anim.e1[1]), gamma: round2(anim.e1[2]) });
+  return false;
+}

@@ -8,12 +8,14 @@
  * @param {Record<string, ArrayLike<number>>} o.curves  per method, samples on t = 0 … 1 (evenly spaced)
  * @param {number} o.t  current t, drawn as a vertical line
  * @param {Record<string, string>} o.colors  CSS colour per method
+ * @param {Record<string, number[]>} [o.dashes]  line dash per method (canvas setLineDash), so
+ *   that the curves differ by more than their colour
  * @param {ReadonlyArray<string>} o.methods  drawing order (the last one on top)
  * @param {number} o.constant  slerp's constant speed, marked on the y axis
  * @param {string} o.xLabel
  * @param {string} o.yLabel
  */
-export function drawSpeedChart(canvas, { curves, t, colors, methods, constant, xLabel, yLabel }) {
+export function drawSpeedChart(canvas, { curves, t, colors, dashes = {}, methods, constant, xLabel, yLabel }) {
   const dpr = Math.min(window.devicePixelRatio || 1, 2);
   const cssW = Math.max(1, canvas.clientWidth);
   const cssH = Math.max(1, canvas.clientHeight);
@@ -71,6 +73,7 @@ export function drawSpeedChart(canvas, { curves, t, colors, methods, constant, x
     const c = curves[m];
     const n = c.length - 1;
     g.strokeStyle = colors[m];
+    g.setLineDash(dashes[m] ?? []);
     g.beginPath();
     for (let i = 0; i <= n; i++) {
       const x = X(i / n);
@@ -80,6 +83,7 @@ export function drawSpeedChart(canvas, { curves, t, colors, methods, constant, x
     }
     g.stroke();
   }
+  g.setLineDash([]);
 
   // Cursor at t.
   g.strokeStyle = '#1d2330';

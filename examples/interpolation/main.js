@@ -9,6 +9,8 @@ import { Mesh, Program, Transform, Polyline, Sphere, Color, Quat, Vec3 } from '.
 import { METHODS, makeKeys, orientationAt, turnedAngle, fillNosePath, nosePoint, speedCurves } from './interpolate.js';
 import { drawSpeedChart } from './chart.js';
 import { NORMAL_VERTEX } from '../common/shaders.js';
+import './interpolation.css';
+import { playLabel } from '../common/motion.js';
 
 const DEG = Math.PI / 180;
 const SPACING = 3.9; // x distance between the three airplanes
@@ -20,6 +22,11 @@ const SWEEP_SECONDS = 4; // t from 0 to 1 while playing
 
 /** Legend colours, shared by the 3D paths, the labels and the chart. */
 export const COLORS = { euler: '#e07b00', nlerp: '#8e44ad', slerp: '#00897b' };
+/**
+ * Line styles, so that the curves of the chart differ by more than their colour; the legend
+ * (interpolation.css, .swatch) draws the same: euler solid, nlerp dashed, slerp dotted.
+ */
+const DASHES = { euler: [], nlerp: [7, 4], slerp: [2, 3] };
 const NAMES = {
   euler: { en: 'Euler-angle lerp', zh: '欧拉角线性插值' },
   nlerp: { en: 'quaternion nlerp', zh: '四元数 nlerp' },
@@ -145,7 +152,8 @@ startDemo({
     b2: angleParam(2, 'b', 50),
     g2: angleParam(2, 'g', 90),
     t: { type: 'number', min: 0, max: 1, step: 0.01, default: 0.5, label: { en: 't (0 = key 1, 1 = key 2)', zh: 't（0 = 关键帧 1，1 = 关键帧 2）' } },
-    playing: { type: 'boolean', default: false, label: { en: 'playing', zh: '播放中' } },
+    // motion: a shared link that plays starts paused when the reader asks for reduced motion.
+    playing: { type: 'boolean', default: false, motion: true, label: { en: 'playing', zh: '播放中' } },
     shortest: { type: 'boolean', default: true, label: { en: 'shortest path (q₂ or −q₂)', zh: '最短路径（q₂ 或 −q₂）' } },
   },
   view: { position: [0, 4, 16.5], target: [0, -0.3, 0], fov: 35, axesSize: 2.2 },
@@ -182,7 +190,6 @@ startDemo({
       for (const d of [start, end, marker]) d.setParent(group);
       parts[m] = { group, airplane, path, points, start, end, marker };
       const label = stage.appendChild(el('div', { className: 'interp-label' }));
-      label.style.color = COLORS[m];
       label.dataset.method = m;
       labels[m] = label;
     });
@@ -194,8 +201,7 @@ startDemo({
     const legend = section.appendChild(el('ul', { className: 'interp-legend' }));
     for (const m of METHODS) {
       const li = legend.appendChild(el('li'));
-      const swatch = li.appendChild(el('span', { className: 'swatch' }));
-      swatch.style.background = COLORS[m];
+      li.appendChild(el('span', { className: 'swatch' })).dataset.method = m;
       li.appendChild(el('span', { className: 'legend-name' })).dataset.method = m;
     }
     const caption = section.appendChild(el('div', { className: 'readout-label chart-caption' }));
@@ -203,7 +209,6 @@ startDemo({
     chartCanvas.setAttribute('role', 'img');
     ctx.chartCaption = caption;
     ctx.legend = legend;
-    injectStyle();
 
     ctx.demo.meshes = Object.fromEntries(METHODS.map((m) => [m, parts[m].airplane]));
     ctx.demo.paths = Object.fromEntries(METHODS.map((m) => [m, parts[m].points]));
@@ -236,6 +241,7 @@ startDemo({
       curves,
       t: state.t,
       colors: COLORS,
+      dashes: DASHES,
       methods: METHODS,
       constant: (k.travel / DEG),
       xLabel: 't',
@@ -264,7 +270,7 @@ startDemo({
   actions: [
     {
       id: 'play',
-      label: (state) => (state.playing ? { en: '❚❚ pause', zh: '❚❚ 暂停' } : { en: '▶ play', zh: '▶ 播放' }),
+      label: (state, ctx) => playLabel(state.playing, ctx.motion.held),
       run(ctx) {
         const playing = !ctx.state.playing;
         if (playing && ctx.state.t >= 1) direction = -1;
@@ -364,20 +370,4 @@ function placeLabels(ctx) {
     const text = ctx.t(NAMES[m]);
     if (label.textContent !== text) label.textContent = text;
   }
-}
-
-let styled = false;
-function injectStyle() {
-  if (styled) return;
-  styled = true;
-  const style = document.head.appendChild(el('style'));
-  style.textContent = `
-.interp-label { position: absolute; left: 0; top: 0; font-weight: 700; font-size: 14px; white-space: nowrap;
-  pointer-events: none; background: rgba(255,255,255,0.8); padding: 1px 6px; border-radius: 4px; }
-.interp-chart { margin: 8px 0; }
-.interp-legend { list-style: none; padding: 0; margin: 0 0 6px; display: flex; flex-wrap: wrap; gap: 4px 14px; }
-.interp-legend li { display: flex; align-items: center; gap: 6px; margin: 0; }
-.interp-legend .swatch { width: 18px; height: 4px; border-radius: 2px; display: inline-block; }
-.speed-chart { width: 100%; height: 160px; display: block; border: 1px solid var(--line); border-radius: 6px; background: #fff; }
-`;
 }

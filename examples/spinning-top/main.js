@@ -3,7 +3,9 @@
 // φ = ωp·t, pivot at the tip (the origin of the top's model space). The pose is a pure
 // function of the simulated time t, so it is the same at any frame rate.
 import { startDemo } from '../common/demo.js';
+import './spinning-top.css';
 import { Mat4, Transform, Mesh, Program, Cone, Cylinder, Plane, Polyline, GridHelper, Color, quatFromEuler } from '../../src/index.js';
+import { playLabel, HELD_REASON } from '../common/motion.js';
 import { TOP_VERTEX, TOP_FRAGMENT, GROUND_VERTEX, GROUND_FRAGMENT, FAINT_LINE_FRAGMENT } from './shaders.js';
 
 const DEG = Math.PI / 180;
@@ -133,7 +135,8 @@ startDemo({
     spin: { type: 'number', min: -1440, max: 1440, step: 10, default: 720, label: label('spin ωs (°/s)', '自转速度 ωs（°/秒）') },
     precession: { type: 'number', min: -360, max: 360, step: 5, default: 60, label: label('precession ωp (°/s)', '进动速度 ωp（°/秒）') },
     tilt: { type: 'number', min: 0, max: 60, step: 1, default: 20, label: label('tilt θ (°)', '倾角 θ（°）') },
-    playing: { type: 'boolean', default: true, label: label('playing', '播放中') },
+    // motion: the frame starts it paused when the reader asks for reduced motion (motion.js).
+    playing: { type: 'boolean', default: true, motion: true, label: label('playing', '播放中') },
     time: { type: 'number', min: 0, max: 86400, slider: false, step: 0.01, decimals: 3, default: 0, label: label('time t (s)', '时间 t（秒）') },
   },
   view: { position: [4.5, 3.6, 6.5], target: [0, 1, 0], fov: 40, axesSize: 2.5 },
@@ -243,10 +246,21 @@ startDemo({
 
   tick,
 
+  // The pose in words: a top has an axis, not a nose and wings.
+  poseText(state) {
+    const tilt = Math.round(state.tilt);
+    const phi = Math.round(wrap(precessionAngle(state)));
+    const psi = Math.round(wrap(spinAngle(state)));
+    return {
+      en: `the top's axis leans ${tilt}° from the vertical; precession angle ${phi}°, spin angle ${psi}°`,
+      zh: `陀螺的轴偏离竖直方向 ${tilt}°；进动角 ${phi}°，自转角 ${psi}°`,
+    };
+  },
+
   actions: [
     {
       id: 'play',
-      label: (state) => (state.playing ? label('❚❚ pause', '❚❚ 暂停') : label('▶ play', '▶ 播放')),
+      label: (state, ctx) => playLabel(state.playing, ctx.motion.held),
       run: (ctx) => ctx.set({ playing: !ctx.state.playing }),
     },
     { id: 'step', label: label('step +1/30 s', '单步 +1/30 秒'), run: (ctx) => ctx.set({ time: ctx.state.time + STEP }) },
@@ -266,7 +280,7 @@ startDemo({
         kind: 'text',
         className: state.playing ? 'value ok' : 'value',
         label: label('motion', '运动'),
-        value: state.playing ? label('playing', '播放中') : label('paused', '已暂停'),
+        value: state.playing ? label('playing', '播放中') : ctx.motion.held ? HELD_REASON : label('paused', '已暂停'),
       },
       {
         id: 'spin-angle',

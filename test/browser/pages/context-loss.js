@@ -16,26 +16,13 @@ import { Box } from '/src/extras/Box.js';
 import { loadModel, loadTexture } from '/src/extras/loaders.js';
 import { Vec3 } from '/src/math/Vec3.js';
 import { Color } from '/src/math/Color.js';
+import { LIT_TEXTURED_VERTEX as LIT_VERTEX } from '/examples/common/shaders.js';
 
 installCounter();
 
 const SIZE = 256;
 const CLEAR = [0.2, 0.3, 0.4, 1];
 
-const LIT_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-attribute vec2 uv;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec2 vUv;
-varying vec3 vNormal;
-void main() {
-  vUv = uv;
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}`;
 const LIT_FRAGMENT = /* glsl */ `
 precision highp float;
 uniform sampler2D tMap;

@@ -11,6 +11,7 @@ import { Mesh } from '/src/core/Mesh.js';
 import { Texture } from '/src/core/Texture.js';
 import { Quat } from '/src/math/Quat.js';
 import { Euler } from '/src/math/Euler.js';
+import { LIT_TEXTURED_VERTEX as TEX_VERTEX } from '/examples/common/shaders.js';
 
 const libs = {
   gyrogl: { Renderer, Camera, Transform, Geometry, Program, Mesh, Texture, Quat, Euler },
@@ -43,22 +44,6 @@ export function paintTexture(w = 64, h = 64) {
   return c;
 }
 
-const TEX_VERTEX = /* glsl */ `
-  precision highp float;
-  attribute vec3 position;
-  attribute vec2 uv;
-  attribute vec3 normal;
-  uniform mat4 modelViewMatrix;
-  uniform mat4 projectionMatrix;
-  uniform mat3 normalMatrix;
-  varying vec2 vUv;
-  varying vec3 vNormal;
-  void main() {
-    vUv = uv;
-    vNormal = normalize(normalMatrix * normal);
-    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-  }
-`;
 const TEX_FRAGMENT = /* glsl */ `
   precision highp float;
   uniform sampler2D tMap;
