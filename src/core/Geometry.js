@@ -77,7 +77,7 @@ export class Geometry {
     this.isInstanced = false;
     /** Set by computeBoundingBox / computeBoundingSphere. @type {Bounds | undefined} */
     this.bounds = undefined;
-    /** The renderer's state cache. @type {import('./Renderer.js').RenderState} */
+    /** The renderer's state cache. @type {import('./GLState.js').RenderState} */
     this.glState = gl.renderer.state;
 
     // New element buffers must not end up in whichever vertex array object is bound.

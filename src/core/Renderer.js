@@ -1,46 +1,21 @@
-// The WebGL context, one explicit cache of the GL state, the draw loop (update matrices, cull,
-// sort, draw), and the registry of live GL resources that rebuilds them after a context loss.
+// The renderer: creates the context with its state cache (GLState.js), keeps the registry of
+// live GL resources that are rebuilt after a context loss (ResourceRegistry.js), and draws a
+// scene: update matrices, collect, cull and sort the meshes (RenderList.js), draw them.
 // OGL 1.0.11-compatible API.
+import { GLState } from './GLState.js';
+import { ResourceRegistry } from './ResourceRegistry.js';
+import { RenderList } from './RenderList.js';
 
 /**
  * The WebGL context as gyrogl uses it: a WebGL 2 or WebGL 1 context with a back-reference
- * to its {@link Renderer} (the only property gyrogl adds to the context, as OGL does).
+ * to its {@link Renderer} (as OGL has). Besides `renderer`, gyrogl wraps the few methods of
+ * this context object that are listed in DIRECT_SETTERS (GLState.js), to set them again after a
+ * context loss.
  * @typedef {(WebGL2RenderingContext | WebGLRenderingContext) & {renderer: Renderer, canvas: HTMLCanvasElement}} GLContext
  */
 
-/**
- * The cached GL state. Every field mirrors what was last sent to the context, so a setter
- * can skip a call that would not change anything. Initial values are the WebGL defaults of a
- * fresh context (not guesses), so the first call that changes a value is never skipped.
- * @typedef {object} RenderState
- * @property {{src: number, dst: number, srcAlpha?: number, dstAlpha?: number}} blendFunc
- * @property {{modeRGB: number, modeAlpha?: number}} blendEquation
- * @property {number} cullFace gl.BACK, gl.FRONT or gl.FRONT_AND_BACK
- * @property {number} frontFace gl.CCW or gl.CW
- * @property {boolean} depthMask
- * @property {number} depthFunc
- * @property {number} stencilMask
- * @property {number} stencilFunc
- * @property {number} stencilRef
- * @property {number} stencilFuncMask
- * @property {number} stencilFail
- * @property {number} stencilDepthFail
- * @property {number} stencilDepthPass
- * @property {boolean} premultiplyAlpha UNPACK_PREMULTIPLY_ALPHA_WEBGL
- * @property {boolean} flipY UNPACK_FLIP_Y_WEBGL
- * @property {number} unpackAlignment UNPACK_ALIGNMENT
- * @property {WebGLFramebuffer | null} framebuffer
- * @property {{x: number, y: number, width: number | null, height: number | null}} viewport
- * @property {{x: number, y: number, width: number | null, height: number | null}} scissor
- * @property {number[]} textureUnits texture id bound to each unit
- * @property {number} activeTextureUnit unit index (0-based, not gl.TEXTURE0 + i)
- * @property {WebGLBuffer | null} boundBuffer the ARRAY_BUFFER binding
- * @property {string | null} currentGeometry key of the bound vertex array object
- * @property {number | null} currentProgram id of the program in use
- * @property {Map<WebGLUniformLocation, any>} uniformLocations unused by gyrogl (uniform values are cached per Program); kept for OGL compatibility
- * @property {Record<number, boolean>} capabilities enabled/disabled capabilities, by GL enum (a
- *   copy for reading: {@link Renderer#enable} and {@link Renderer#disable} keep their own cache)
- */
+/** @typedef {import('./GLState.js').RenderState} RenderState */
+/** @typedef {import('./ResourceRegistry.js').Restorable} Restorable */
 
 /**
  * Options of {@link Renderer}. The context attributes are passed to `getContext`.
@@ -60,14 +35,6 @@
  * @property {1 | 2} [webgl=2] 2 tries WebGL 2 first and falls back to WebGL 1; 1 uses WebGL 1 only
  */
 
-/**
- * An object that owns GL objects and can make them again from CPU copies: {@link Geometry},
- * {@link Program}, {@link Texture}, {@link RenderTarget}. They add themselves to their
- * renderer's registry when created and leave it in `remove()`.
- * @typedef {object} Restorable
- * @property {() => void} restore re-creates the GL objects (after a context restore)
- */
-
 let ID = 1;
 // render() binds the canvas with these.
 const CANVAS = { buffer: null };
@@ -77,6 +44,9 @@ const CANVAS = { buffer: null };
  *
  * Keeps one explicit state cache, {@link Renderer#state}; {@link Program} and {@link Texture}
  * change GL state only through the methods here, which skip calls that change nothing.
+ * After a context loss it rebuilds every buffer, texture, program and render target, and sets
+ * again what the program set on the context directly (gl.clearColor and the others of
+ * DIRECT_SETTERS (GLState.js)), so a program needs no handler of its own.
  * @example
  * const renderer = new Renderer({ canvas, width: 600, height: 400 });
  * const gl = renderer.gl;
@@ -103,16 +73,6 @@ export class Renderer {
     autoClear = true,
     webgl = 2,
   } = {}) {
-    /** @type {WebGLContextAttributes} */
-    const attributes = {
-      alpha,
-      depth,
-      stencil,
-      antialias,
-      premultipliedAlpha,
-      preserveDrawingBuffer,
-      powerPreference,
-    };
     /** Device pixel ratio. */
     this.dpr = dpr;
     /** Whether the context has an alpha channel. */
@@ -130,36 +90,26 @@ export class Renderer {
     /** Unique id. */
     this.id = ID++;
 
-    const tried = [];
-    let context = null;
-    if (webgl === 2) {
-      tried.push('webgl2');
-      context = canvas.getContext('webgl2', attributes);
-    }
+    /** The context and its state cache; the setters below forward to it. */
+    this.glState = new GLState(
+      canvas,
+      { alpha, depth, stencil, antialias, premultipliedAlpha, preserveDrawingBuffer, powerPreference },
+      webgl,
+    );
     /** True when the context is WebGL 2. */
-    this.isWebgl2 = !!context;
-    if (!context) {
-      tried.push('webgl');
-      context = canvas.getContext('webgl', attributes);
-    }
-    if (!context) {
-      throw new Error(`gyrogl Renderer: WebGL is not available in this browser (tried ${tried.join(', ')})`);
-    }
-
+    this.isWebgl2 = this.glState.isWebgl2;
     /**
      * The WebGL context, with `gl.renderer` pointing back here.
      * @type {GLContext}
      */
-    this.gl = /** @type {GLContext} */ (context);
+    this.gl = this.glState.gl;
     this.gl.renderer = this;
-
-    /** Requested extensions by name (null when unsupported). @type {Record<string, any>} */
-    this.extensions = {};
-
-    /** @type {RenderState} */
-    this.state = null;
-    this.resetState();
-    this.initExtensions();
+    /**
+     * The state cache (the same object for the renderer's whole life).
+     * @type {RenderState}
+     */
+    this.state = this.glState.state;
+    this.#adoptExtensions();
 
     const aniso = this.getExtension('EXT_texture_filter_anisotropic');
     /** Device limits. */
@@ -185,9 +135,10 @@ export class Renderer {
      */
     this.onContextLost = null;
     /**
-     * Called on 'webglcontextrestored', after every registered resource was re-created. GL state
-     * set on the context directly (gl.clearColor, gl.colorMask, gl.lineWidth...) is not in the
-     * state cache and is back at its defaults: set it again here. @type {(() => void) | null}
+     * Called on 'webglcontextrestored', after every registered resource was re-created and the
+     * direct settings (DIRECT_SETTERS (GLState.js)) were set again. GL state set on the context in
+     * other ways (gl.enable called directly, say) is back at its defaults: set it again here.
+     * @type {(() => void) | null}
      */
     this.onContextRestored = null;
     if (typeof canvas.addEventListener === 'function') {
@@ -196,20 +147,11 @@ export class Renderer {
     }
   }
 
-  // The enable/disable cache. GL enums are sparse integer keys, which put a plain object into
-  // V8's dictionary mode (about 17 ns a lookup, and every draw makes four); a Map takes ~2 ns.
-  /** @type {Map<number, boolean>} */
-  #capabilities = new Map();
-
-  // Live resources. Weak references, so that an object dropped without remove() can still be
-  // garbage-collected (with its GL objects), as it could without the registry.
-  /** @type {Set<WeakRef<Restorable>>} */
-  #resources = new Set();
-  /** @type {WeakMap<Restorable, WeakRef<Restorable>>} */
-  #refs = new WeakMap();
-  #finalizer = new FinalizationRegistry((/** @type {WeakRef<Restorable>} */ ref) =>
-    this.#resources.delete(ref),
-  );
+  #resources = new ResourceRegistry();
+  #renderList = new RenderList(this);
+  // True while render() draws: a render started from inside a draw (into a RenderTarget
+  // from onBeforeRender, say) collects into a list of its own.
+  #rendering = false;
 
   /** @param {Event} event */
   #onLost = (event) => {
@@ -225,76 +167,26 @@ export class Renderer {
     if (this.onContextRestored) this.onContextRestored();
   };
 
-  /** @private */
-  initExtensions() {
-    // The same extensions OGL enables up front, so that float and compressed formats work alike.
-    if (this.isWebgl2) {
-      this.getExtension('EXT_color_buffer_float');
-      this.getExtension('OES_texture_float_linear');
-    } else {
-      for (const name of [
-        'OES_texture_float',
-        'OES_texture_float_linear',
-        'OES_texture_half_float',
-        'OES_texture_half_float_linear',
-        'OES_element_index_uint',
-        'OES_standard_derivatives',
-        'EXT_sRGB',
-        'WEBGL_depth_texture',
-        'WEBGL_draw_buffers',
-      ]) {
-        this.getExtension(name);
-      }
-    }
-    for (const name of [
-      'WEBGL_compressed_texture_astc',
-      'EXT_texture_compression_bptc',
-      'WEBGL_compressed_texture_s3tc',
-      'WEBGL_compressed_texture_etc1',
-      'WEBGL_compressed_texture_pvrtc',
-      'WEBKIT_WEBGL_compressed_texture_pvrtc',
-    ]) {
-      this.getExtension(name);
-    }
-
+  // The extension objects and functions GLState fetched, as plain properties (OGL's, which
+  // programs may read or replace); fetched again after a restore.
+  #adoptExtensions() {
+    const g = this.glState;
+    /** Requested extensions by name (null when unsupported). @type {Record<string, any>} */
+    this.extensions = g.extensions;
     /** Native (WebGL 2) or ANGLE_instanced_arrays version, or null. @type {Function | null} */
-    this.vertexAttribDivisor = this.getExtension(
-      'ANGLE_instanced_arrays',
-      'vertexAttribDivisor',
-      'vertexAttribDivisorANGLE',
-    );
+    this.vertexAttribDivisor = g.vertexAttribDivisor;
     /** @type {Function | null} */
-    this.drawArraysInstanced = this.getExtension(
-      'ANGLE_instanced_arrays',
-      'drawArraysInstanced',
-      'drawArraysInstancedANGLE',
-    );
+    this.drawArraysInstanced = g.drawArraysInstanced;
     /** @type {Function | null} */
-    this.drawElementsInstanced = this.getExtension(
-      'ANGLE_instanced_arrays',
-      'drawElementsInstanced',
-      'drawElementsInstancedANGLE',
-    );
+    this.drawElementsInstanced = g.drawElementsInstanced;
     /** Native (WebGL 2) or OES_vertex_array_object version, or null (then attributes are bound on every draw). @type {Function | null} */
-    this.createVertexArray = this.getExtension(
-      'OES_vertex_array_object',
-      'createVertexArray',
-      'createVertexArrayOES',
-    );
+    this.createVertexArray = g.createVertexArray;
     /** @type {Function | null} */
-    this.bindVertexArray = this.getExtension(
-      'OES_vertex_array_object',
-      'bindVertexArray',
-      'bindVertexArrayOES',
-    );
+    this.bindVertexArray = g.bindVertexArray;
     /** @type {Function | null} */
-    this.deleteVertexArray = this.getExtension(
-      'OES_vertex_array_object',
-      'deleteVertexArray',
-      'deleteVertexArrayOES',
-    );
+    this.deleteVertexArray = g.deleteVertexArray;
     /** @type {Function | null} */
-    this.drawBuffers = this.getExtension('WEBGL_draw_buffers', 'drawBuffers', 'drawBuffersWEBGL');
+    this.drawBuffers = g.drawBuffers;
   }
 
   /**
@@ -303,11 +195,7 @@ export class Renderer {
    * @param {Restorable} resource
    */
   addResource(resource) {
-    if (this.#refs.has(resource)) return;
-    const ref = new WeakRef(resource);
-    this.#refs.set(resource, ref);
-    this.#resources.add(ref);
-    this.#finalizer.register(resource, ref, ref);
+    this.#resources.add(resource);
   }
 
   /**
@@ -315,11 +203,7 @@ export class Renderer {
    * @param {Restorable} resource
    */
   removeResource(resource) {
-    const ref = this.#refs.get(resource);
-    if (!ref) return;
-    this.#refs.delete(resource);
-    this.#resources.delete(ref);
-    this.#finalizer.unregister(ref);
+    this.#resources.remove(resource);
   }
 
   /**
@@ -335,17 +219,13 @@ export class Renderer {
    * @returns {Restorable[]}
    */
   getResources() {
-    const list = [];
-    for (const ref of this.#resources) {
-      const resource = ref.deref();
-      if (resource) list.push(resource);
-    }
-    return list;
+    return this.#resources.list();
   }
 
   /**
    * Rebuilds everything after the context was restored: resets the state cache, enables the
-   * extensions again and calls `restore()` on every registered resource, so that buffers,
+   * extensions again, sets the direct settings again (DIRECT_SETTERS (GLState.js): gl.clearColor
+   * and the like) and calls `restore()` on every registered resource, so that buffers,
    * textures, programs and framebuffers are made again from their CPU copies. Runs by itself on
    * 'webglcontextrestored'; call it only if you handle that event yourself. Contents that exist
    * only on the GPU (what was drawn into a RenderTarget) are not kept: draw them again.
@@ -357,19 +237,9 @@ export class Renderer {
     if (this.gl.isContextLost()) return;
     this.contextGeneration++;
     this.isContextLost = false;
-    this.resetState();
-    const requested = Object.keys(this.extensions);
-    this.extensions = {};
-    this.initExtensions();
-    // Extensions the program asked for later (anisotropic filtering...) must be enabled again too.
-    for (const name of requested) this.getExtension(name);
-    for (const resource of this.getResources()) {
-      try {
-        resource.restore();
-      } catch (err) {
-        console.error('gyrogl Renderer: a resource could not be restored after the context loss:', err);
-      }
-    }
+    this.glState.restoreContext();
+    this.#adoptExtensions();
+    this.#resources.restoreAll();
   }
 
   /**
@@ -379,40 +249,7 @@ export class Renderer {
    * @returns {this}
    */
   resetState() {
-    const gl = this.gl;
-    // Geometry and Texture hold on to the state object: refill it rather than replace it.
-    const fresh = {
-      blendFunc: { src: gl.ONE, dst: gl.ZERO, srcAlpha: undefined, dstAlpha: undefined },
-      blendEquation: { modeRGB: gl.FUNC_ADD, modeAlpha: undefined },
-      cullFace: gl.BACK,
-      frontFace: gl.CCW,
-      depthMask: true,
-      depthFunc: gl.LESS,
-      stencilMask: 0xffffffff,
-      stencilFunc: gl.ALWAYS,
-      stencilRef: 0,
-      stencilFuncMask: 0xffffffff,
-      stencilFail: gl.KEEP,
-      stencilDepthFail: gl.KEEP,
-      stencilDepthPass: gl.KEEP,
-      premultiplyAlpha: false,
-      flipY: false,
-      unpackAlignment: 4,
-      framebuffer: null,
-      viewport: { x: 0, y: 0, width: null, height: null },
-      scissor: { x: 0, y: 0, width: null, height: null },
-      textureUnits: [],
-      activeTextureUnit: 0,
-      boundBuffer: null,
-      currentGeometry: null,
-      currentProgram: null,
-      uniformLocations: new Map(),
-      // DITHER is the only capability a fresh context has enabled.
-      capabilities: { [gl.DITHER]: true },
-    };
-    this.state = Object.assign(this.state || /** @type {RenderState} */ ({}), fresh);
-    this.#capabilities.clear();
-    this.#capabilities.set(gl.DITHER, true);
+    this.glState.resetState();
     return this;
   }
 
@@ -441,14 +278,8 @@ export class Renderer {
    * @param {number} [x=0]
    * @param {number} [y=0]
    */
-  setViewport(width, height, x = 0, y = 0) {
-    const v = this.state.viewport;
-    if (v.width === width && v.height === height && v.x === x && v.y === y) return;
-    v.width = width;
-    v.height = height;
-    v.x = x;
-    v.y = y;
-    this.gl.viewport(x, y, width, height);
+  setViewport(width, height, x, y) {
+    this.glState.setViewport(width, height, x, y);
   }
 
   /**
@@ -458,14 +289,8 @@ export class Renderer {
    * @param {number} [x=0]
    * @param {number} [y=0]
    */
-  setScissor(width, height, x = 0, y = 0) {
-    const s = this.state.scissor;
-    if (s.width === width && s.height === height && s.x === x && s.y === y) return;
-    s.width = width;
-    s.height = height;
-    s.x = x;
-    s.y = y;
-    this.gl.scissor(x, y, width, height);
+  setScissor(width, height, x, y) {
+    this.glState.setScissor(width, height, x, y);
   }
 
   /**
@@ -473,10 +298,7 @@ export class Renderer {
    * @param {number} id a capability such as gl.DEPTH_TEST
    */
   enable(id) {
-    if (this.#capabilities.get(id) === true) return;
-    this.gl.enable(id);
-    this.#capabilities.set(id, true);
-    this.state.capabilities[id] = true;
+    this.glState.enable(id);
   }
 
   /**
@@ -484,10 +306,7 @@ export class Renderer {
    * @param {number} id a capability such as gl.BLEND
    */
   disable(id) {
-    if (this.#capabilities.get(id) === false) return;
-    this.gl.disable(id);
-    this.#capabilities.set(id, false);
-    this.state.capabilities[id] = false;
+    this.glState.disable(id);
   }
 
   /**
@@ -498,14 +317,7 @@ export class Renderer {
    * @param {number} [dstAlpha]
    */
   setBlendFunc(src, dst, srcAlpha, dstAlpha) {
-    const b = this.state.blendFunc;
-    if (b.src === src && b.dst === dst && b.srcAlpha === srcAlpha && b.dstAlpha === dstAlpha) return;
-    b.src = src;
-    b.dst = dst;
-    b.srcAlpha = srcAlpha;
-    b.dstAlpha = dstAlpha;
-    if (srcAlpha !== undefined) this.gl.blendFuncSeparate(src, dst, srcAlpha, dstAlpha);
-    else this.gl.blendFunc(src, dst);
+    this.glState.setBlendFunc(src, dst, srcAlpha, dstAlpha);
   }
 
   /**
@@ -514,13 +326,7 @@ export class Renderer {
    * @param {number} [modeAlpha]
    */
   setBlendEquation(modeRGB, modeAlpha) {
-    modeRGB = modeRGB || this.gl.FUNC_ADD;
-    const e = this.state.blendEquation;
-    if (e.modeRGB === modeRGB && e.modeAlpha === modeAlpha) return;
-    e.modeRGB = modeRGB;
-    e.modeAlpha = modeAlpha;
-    if (modeAlpha !== undefined) this.gl.blendEquationSeparate(modeRGB, modeAlpha);
-    else this.gl.blendEquation(modeRGB);
+    this.glState.setBlendEquation(modeRGB, modeAlpha);
   }
 
   /**
@@ -528,9 +334,7 @@ export class Renderer {
    * @param {number} value gl.BACK, gl.FRONT or gl.FRONT_AND_BACK
    */
   setCullFace(value) {
-    if (this.state.cullFace === value) return;
-    this.state.cullFace = value;
-    this.gl.cullFace(value);
+    this.glState.setCullFace(value);
   }
 
   /**
@@ -538,9 +342,7 @@ export class Renderer {
    * @param {number} value gl.CCW or gl.CW
    */
   setFrontFace(value) {
-    if (this.state.frontFace === value) return;
-    this.state.frontFace = value;
-    this.gl.frontFace(value);
+    this.glState.setFrontFace(value);
   }
 
   /**
@@ -548,9 +350,7 @@ export class Renderer {
    * @param {boolean} value
    */
   setDepthMask(value) {
-    if (this.state.depthMask === value) return;
-    this.state.depthMask = value;
-    this.gl.depthMask(value);
+    this.glState.setDepthMask(value);
   }
 
   /**
@@ -558,9 +358,7 @@ export class Renderer {
    * @param {number} value such as gl.LEQUAL
    */
   setDepthFunc(value) {
-    if (this.state.depthFunc === value) return;
-    this.state.depthFunc = value;
-    this.gl.depthFunc(value);
+    this.glState.setDepthFunc(value);
   }
 
   /**
@@ -568,9 +366,7 @@ export class Renderer {
    * @param {number} value
    */
   setStencilMask(value) {
-    if (this.state.stencilMask === value) return;
-    this.state.stencilMask = value;
-    this.gl.stencilMask(value);
+    this.glState.setStencilMask(value);
   }
 
   /**
@@ -580,15 +376,7 @@ export class Renderer {
    * @param {number} [mask=0xffffffff]
    */
   setStencilFunc(func, ref, mask) {
-    func = func || this.gl.ALWAYS;
-    ref = ref || 0;
-    mask = mask === undefined ? 0xffffffff : mask;
-    const s = this.state;
-    if (s.stencilFunc === func && s.stencilRef === ref && s.stencilFuncMask === mask) return;
-    s.stencilFunc = func;
-    s.stencilRef = ref;
-    s.stencilFuncMask = mask;
-    this.gl.stencilFunc(func, ref, mask);
+    this.glState.setStencilFunc(func, ref, mask);
   }
 
   /**
@@ -598,17 +386,7 @@ export class Renderer {
    * @param {number} [depthPass=gl.KEEP]
    */
   setStencilOp(stencilFail, depthFail, depthPass) {
-    const gl = this.gl;
-    stencilFail = stencilFail || gl.KEEP;
-    depthFail = depthFail || gl.KEEP;
-    depthPass = depthPass || gl.KEEP;
-    const s = this.state;
-    if (s.stencilFail === stencilFail && s.stencilDepthFail === depthFail && s.stencilDepthPass === depthPass)
-      return;
-    s.stencilFail = stencilFail;
-    s.stencilDepthFail = depthFail;
-    s.stencilDepthPass = depthPass;
-    gl.stencilOp(stencilFail, depthFail, depthPass);
+    this.glState.setStencilOp(stencilFail, depthFail, depthPass);
   }
 
   /**
@@ -616,9 +394,7 @@ export class Renderer {
    * @param {number} value texture unit index, 0-based
    */
   activeTexture(value) {
-    if (this.state.activeTextureUnit === value) return;
-    this.state.activeTextureUnit = value;
-    this.gl.activeTexture(this.gl.TEXTURE0 + value);
+    this.glState.activeTexture(value);
   }
 
   /**
@@ -626,10 +402,8 @@ export class Renderer {
    * `target` and `buffer`), or nothing to bind the canvas.
    * @param {{target?: number, buffer?: WebGLFramebuffer | null}} [options]
    */
-  bindFramebuffer({ target = this.gl.FRAMEBUFFER, buffer = null } = {}) {
-    if (this.state.framebuffer === buffer) return;
-    this.state.framebuffer = buffer;
-    this.gl.bindFramebuffer(target, buffer);
+  bindFramebuffer(options) {
+    this.glState.bindFramebuffer(options);
   }
 
   /**
@@ -642,13 +416,7 @@ export class Renderer {
    * @returns {any} the extension object, a bound function, or null when unsupported
    */
   getExtension(extension, webgl2Func, extFunc) {
-    const gl = /** @type {any} */ (this.gl);
-    if (webgl2Func && typeof gl[webgl2Func] === 'function') return gl[webgl2Func].bind(gl);
-    if (!(extension in this.extensions)) this.extensions[extension] = gl.getExtension(extension);
-    const ext = this.extensions[extension];
-    if (!webgl2Func) return ext;
-    if (!ext) return null;
-    return ext[extFunc].bind(ext);
+    return this.glState.getExtension(extension, webgl2Func, extFunc);
   }
 
   /**
@@ -695,64 +463,7 @@ export class Renderer {
    * @returns {any[]} the meshes, in a new array
    */
   getRenderList({ scene, camera, frustumCull, sort }) {
-    return this.#collect(scene, camera, frustumCull, sort, false);
-  }
-
-  // The list render() fills, reused so that a frame makes no array (a render started from
-  // inside a draw, e.g. into a RenderTarget from onBeforeRender, makes its own).
-  /** @type {any[]} */
-  #list = [];
-  #rendering = false;
-
-  // Opaque, then transparent, then UI meshes, each group in the order of its sort method.
-  /** @type {(a: any, b: any) => number} */
-  #compare = (a, b) => {
-    const group = renderGroup(a);
-    const other = renderGroup(b);
-    if (group !== other) return group - other;
-    if (group === 0) return this.sortOpaque(a, b);
-    return group === 1 ? this.sortTransparent(a, b) : this.sortUI(a, b);
-  };
-
-  /**
-   * getRenderList into the reused list, or a new one.
-   * @param {import('./Transform.js').Transform} scene
-   * @param {import('./Camera.js').Camera | undefined} camera
-   * @param {boolean} frustumCull
-   * @param {boolean} sort
-   * @param {boolean} reuse
-   * @returns {any[]}
-   */
-  #collect(scene, camera, frustumCull, sort, reuse) {
-    const cull = !!(camera && frustumCull);
-    if (cull) camera.updateFrustum();
-    const list = reuse ? this.#list : [];
-    const count = collectVisible(scene, cull ? camera : null, list, 0);
-    // Shorter only: setting the length of an array V8 then trims its storage.
-    if (list.length !== count) list.length = count;
-    if (!sort) return list;
-    const pv = camera ? camera.projectionViewMatrix : null;
-    for (let i = 0; i < count; i++) {
-      const node = list[i];
-      node.zDepth = 0;
-      // Depth only matters when nothing else decides the order.
-      if (node.renderOrder !== 0 || !node.program.depthTest || !pv) continue;
-      // Clip-space z / w of the world-space origin of the mesh.
-      const m = node.worldMatrix;
-      const x = m[12];
-      const y = m[13];
-      const z = m[14];
-      const w = pv[3] * x + pv[7] * y + pv[11] * z + pv[15] || 1;
-      node.zDepth = (pv[2] * x + pv[6] * y + pv[10] * z + pv[14]) / w;
-    }
-    // A frame's order is mostly the last frame's, and Array#sort copies the array even then.
-    for (let i = 1; i < count; i++) {
-      if (this.#compare(list[i - 1], list[i]) > 0) {
-        list.sort(this.#compare);
-        break;
-      }
-    }
-    return list;
+    return this.#renderList.collect(scene, camera, frustumCull, sort, false);
   }
 
   /**
@@ -798,7 +509,7 @@ export class Renderer {
     if (camera) camera.updateMatrixWorld();
 
     const reuse = !this.#rendering;
-    const list = this.#collect(scene, camera, frustumCull, sort, reuse);
+    const list = this.#renderList.collect(scene, camera, frustumCull, sort, reuse);
     // One options object per frame, not per mesh.
     const options = { camera };
     this.#rendering = true;
@@ -807,41 +518,8 @@ export class Renderer {
     } finally {
       if (reuse) {
         this.#rendering = false;
-        // The reused list must not keep removed meshes alive until the next render.
-        list.fill(null);
+        this.#renderList.release();
       }
     }
   }
-}
-
-/**
- * Appends the drawable, visible, not culled meshes of a subtree to `list` from index `count`.
- * @param {any} node
- * @param {import('./Camera.js').Camera | null} camera frustum-culls when given
- * @param {any[]} list
- * @param {number} count
- * @returns {number} the new count
- */
-function collectVisible(node, camera, list, count) {
-  if (!node.visible) return count;
-  if (
-    typeof node.draw === 'function' &&
-    !(camera && node.frustumCulled && !camera.frustumIntersectsMesh(node))
-  ) {
-    list[count++] = node;
-  }
-  const children = node.children;
-  for (let i = 0; i < children.length; i++) count = collectVisible(children[i], camera, list, count);
-  return count;
-}
-
-/**
- * 0 for opaque meshes, 1 for transparent depth-tested ones, 2 for transparent ones without
- * depth test ("UI").
- * @param {any} node
- * @returns {number}
- */
-function renderGroup(node) {
-  const program = node.program;
-  return !program.transparent ? 0 : program.depthTest ? 1 : 2;
 }

@@ -143,14 +143,17 @@ describe('core: shader errors', () => {
 });
 
 describe('core: Renderer', () => {
-  it('dpr scales the drawing buffer, setSize resizes, the viewport follows; only gl.renderer is added', async () => {
+  it('dpr scales the drawing buffer, setSize resizes, the viewport follows; only gl.renderer and the replayed setters are added', async () => {
     const r = await call('sizes');
     expect(r.first).toEqual([60, 40, '30px', '20px']);
     expect(r.resized).toEqual([80, 20, '40px', '10px', 40, 10]);
     expect(r.viewport).toEqual([0, 0, 80, 20]);
     expect(r.corner).toEqual([255, 255, 0, 255]);
     expect(r.backReference).toBe(true);
-    expect(r.ownKeys).toEqual(['renderer']);
+    // OGL's back-reference, and the wrapped setters the renderer replays after a context loss.
+    expect([...r.ownKeys].sort()).toEqual(
+      ['renderer', 'clearColor', 'clearDepth', 'clearStencil', 'colorMask', 'depthMask', 'blendColor', 'lineWidth'].sort(),
+    );
     expect(r.errors).toEqual([]);
   });
 
