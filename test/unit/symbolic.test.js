@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../property.js';
 import {
   symbolicEulerMatrix,
   polyToText,
@@ -8,14 +9,14 @@ import {
   matrixToLatex,
 } from '../../examples/common/symbolic.js';
 
-// LESSON.md §3, typed in as the lesson prints it.
+// docs/lesson.md#yxz-matrix, typed in as the lesson prints it.
 const LESSON_YXZ = [
   ['c1c3 + s1s2s3', 'c3s1s2 - c1s3', 'c2s1'],
   ['c2s3', 'c2c3', '-s2'],
   ['c1s2s3 - s1c3', 's1s3 + c1c3s2', 'c1c2'],
 ];
 
-// Numeric elementary rotations written here (LESSON.md §2), row-major 3x3.
+// Numeric elementary rotations written here (docs/lesson.md#elementary-rotations), row-major 3x3.
 const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
 const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
 const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
@@ -51,7 +52,7 @@ describe('symbolic Euler matrices', () => {
     const M = symbolicEulerMatrix(seq);
     const axes = [...seq.toLowerCase()];
     const intrinsic = seq === seq.toUpperCase();
-    fc.assert(
+    property(
       fc.property(fc.tuple(fc.double({ min: -4, max: 4, noNaN: true }), fc.double({ min: -4, max: 4, noNaN: true }), fc.double({ min: -4, max: 4, noNaN: true })), (angles) => {
         const [m1, m2, m3] = axes.map((a, i) => R[a](angles[i]));
         const expected = intrinsic ? mul(mul(m1, m2), m3) : mul(mul(m3, m2), m1);
