@@ -1,4 +1,6 @@
 import { quatFromScaledRotation } from './shepperd.js';
+import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
+import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
 
@@ -8,6 +10,14 @@ const AXIS_NAMES = 'xyz';
 // non-finite components) a slow branch divides by the largest |component| first.
 const SQ_MIN = 2 ** -1000;
 const SQ_MAX = 2 ** 1000;
+
+// Scratch for the rotation toolkit's methods (no allocation per call).
+const UA = /* @__PURE__ */ new Float64Array(3);
+const UB = /* @__PURE__ */ new Float64Array(3);
+const LOG = /* @__PURE__ */ new Float64Array(3);
+const STEP = /* @__PURE__ */ new Float64Array(4);
+const UP = Object.freeze([0, 1, 0]);
+const PLUS_Z = Object.freeze([0, 0, 1]);
 
 /** The default `onChange`: does nothing. */
 function noop() {}
@@ -367,6 +377,7 @@ export class Quat extends Array {
    * @throws {RangeError} if an element is not a finite number
    */
   fromMatrix3(m) {
+    checkMatrix3(m);
     // mRC = row R, column C = m[3C + R]
     const m00 = m[0];
     const m10 = m[1];
@@ -377,9 +388,6 @@ export class Quat extends Array {
     const m02 = m[6];
     const m12 = m[7];
     const m22 = m[8];
-    // v - v is 0 for a finite v and NaN for ±Infinity or NaN, so one sum tests all nine.
-    const f = m00 - m00 + (m10 - m10) + (m20 - m20) + (m01 - m01) + (m11 - m11);
-    if (f + (m21 - m21) + (m02 - m02) + (m12 - m12) + (m22 - m22) !== 0) badMatrix3(m);
     quatFromScaledRotation(this, m00, m10, m20, m01, m11, m21, m02, m12, m22, 1);
     this.onChange();
     return this;
@@ -401,84 +409,59 @@ export class Quat extends Array {
     const ex = euler[0];
     const ey = euler[1];
     const ez = euler[2];
-    // One test for all three: the sum of finite numbers is finite or ±Infinity, never NaN
-    // from finite terms, and ex - ex is NaN for ±Infinity and NaN alike.
-    if (ex - ex + (ey - ey) + (ez - ez) !== 0) badEulerAngle(euler);
-    // Half-angle cosines and sines, then the products that every order shares: the Hamilton
-    // product of three elementary quaternions (cos(a/2), sin(a/2)·axis), docs/lesson.md#conversions, gives
-    // x = sx·cy·cz ± cx·sy·sz, y = cx·sy·cz ± sx·cy·sz, z = cx·cy·sz ± sx·sy·cz,
-    // w = cx·cy·cz ± sx·sy·sz. A sign is + where the two axes of the cross term come in
-    // cyclic order in the product, and w's sign is the product of the other three.
-    // Each pair comes from one tangent of the quarter angle, t = tan(a/4):
-    // sin(a/2) = 2t / (1 + t²), cos(a/2) = (1 - t)(1 + t) / (1 + t²) — three calls of
-    // Math.tan instead of six of Math.sin and Math.cos (the whole conversion measured ~20%
-    // faster in V8). Any finite a gives a finite t (tan never reaches a pole at a double);
-    // the pair is within a few ulps of Math.sin / Math.cos (absolute, next to a zero of the
-    // cosine).
-    const tx = Math.tan(ex / 4);
-    const ty = Math.tan(ey / 4);
-    const tz = Math.tan(ez / 4);
-    const rx = 1 / (1 + tx * tx);
-    const ry = 1 / (1 + ty * ty);
-    const rz = 1 / (1 + tz * tz);
-    const cx = (1 - tx) * (1 + tx) * rx;
-    const sx = 2 * tx * rx;
-    const cy = (1 - ty) * (1 + ty) * ry;
-    const sy = 2 * ty * ry;
-    const cz = (1 - tz) * (1 + tz) * rz;
-    const sz = 2 * tz * rz;
-    const ax = sx * cy * cz;
-    const bx = cx * sy * sz;
-    const ay = cx * sy * cz;
-    const by = sx * cy * sz;
-    const az = cx * cy * sz;
-    const bz = sx * sy * cz;
-    const aw = cx * cy * cz;
-    const bw = sx * sy * sz;
-    let px; // signs of the cross terms of x, y, z
-    let py;
-    let pz;
+    if (!Number.isFinite(ex) || !Number.isFinite(ey) || !Number.isFinite(ez)) badEulerAngle(euler);
+    // The product of the three elementary quaternions (sin(a/2)·axis, cos(a/2))
+    // (docs/lesson.md#conversions) in the order's sequence, multiplied out. Every order has
+    // the same eight products; a cross term's sign is + where its two axes come in cyclic
+    // order in the product (e_i × e_j = +e_k for cyclic i, j, k).
+    const sx = Math.sin(ex / 2);
+    const cx = Math.cos(ex / 2);
+    const sy = Math.sin(ey / 2);
+    const cy = Math.cos(ey / 2);
+    const sz = Math.sin(ez / 2);
+    const cz = Math.cos(ez / 2);
     switch (order) {
-      case 'YXZ':
-        px = 1;
-        py = -1;
-        pz = -1;
+      case 'YXZ': // qy·qx·qz
+        this[0] = sx * cy * cz + cx * sy * sz;
+        this[1] = cx * sy * cz - sx * cy * sz;
+        this[2] = cx * cy * sz - sx * sy * cz;
+        this[3] = cx * cy * cz + sx * sy * sz;
         break;
-      case 'XYZ':
-        px = 1;
-        py = -1;
-        pz = 1;
+      case 'XYZ': // qx·qy·qz
+        this[0] = sx * cy * cz + cx * sy * sz;
+        this[1] = cx * sy * cz - sx * cy * sz;
+        this[2] = cx * cy * sz + sx * sy * cz;
+        this[3] = cx * cy * cz - sx * sy * sz;
         break;
-      case 'XZY':
-        px = -1;
-        py = -1;
-        pz = 1;
+      case 'XZY': // qx·qz·qy
+        this[0] = sx * cy * cz - cx * sy * sz;
+        this[1] = cx * sy * cz - sx * cy * sz;
+        this[2] = cx * cy * sz + sx * sy * cz;
+        this[3] = cx * cy * cz + sx * sy * sz;
         break;
-      case 'YZX':
-        px = 1;
-        py = 1;
-        pz = -1;
+      case 'YZX': // qy·qz·qx
+        this[0] = sx * cy * cz + cx * sy * sz;
+        this[1] = cx * sy * cz + sx * cy * sz;
+        this[2] = cx * cy * sz - sx * sy * cz;
+        this[3] = cx * cy * cz - sx * sy * sz;
         break;
-      case 'ZXY':
-        px = -1;
-        py = 1;
-        pz = 1;
+      case 'ZXY': // qz·qx·qy
+        this[0] = sx * cy * cz - cx * sy * sz;
+        this[1] = cx * sy * cz + sx * cy * sz;
+        this[2] = cx * cy * sz + sx * sy * cz;
+        this[3] = cx * cy * cz - sx * sy * sz;
         break;
-      case 'ZYX':
-        px = -1;
-        py = 1;
-        pz = -1;
+      case 'ZYX': // qz·qy·qx
+        this[0] = sx * cy * cz - cx * sy * sz;
+        this[1] = cx * sy * cz + sx * cy * sz;
+        this[2] = cx * cy * sz - sx * sy * cz;
+        this[3] = cx * cy * cz + sx * sy * sz;
         break;
       default:
         throw new RangeError(
           `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
         );
     }
-    // A product with ±1 is exact: the same bits as writing each sign out.
-    this[0] = ax + px * bx;
-    this[1] = ay + py * by;
-    this[2] = az + pz * bz;
-    this[3] = aw + px * py * pz * bw;
     if (!isInternal) this.onChange();
     return this;
   }
@@ -677,6 +660,256 @@ export class Quat extends Array {
   clone() {
     return new Quat(this[0], this[1], this[2], this[3]);
   }
+
+  // ---- The rotation toolkit (docs/rotations.md) ----
+
+  /**
+   * The shortest-arc rotation that turns the direction of `from` onto the direction of `to`
+   * (docs/rotations.md#shortest-arc). Both are normalised first (any non-zero finite length).
+   * With â, b̂ the unit vectors and h = â + b̂ (twice the half-way vector), q is
+   * (â × h, 1 + cos θ) normalised, the product ĥ·â* of the two pure quaternions. The sum h
+   * is exact where â and b̂ nearly cancel, and 1 + cos θ is taken as |h|²/2 up to 90° and as
+   * |â × h|²/(1 − cos θ) beyond, so nearly opposite directions keep full accuracy (the
+   * textbook (â × b̂, 1 + â · b̂) loses it).
+   * - Parallel (b̂ = â after normalisation): the identity, exactly.
+   * - Opposite (b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the
+   *   coordinate axis along which â has its smallest |component| (x first on ties): from +z
+   *   that is a half turn about +y, from +x one about +z.
+   * Notifies.
+   * @param {ArrayLike<number>} from any non-zero finite length
+   * @param {ArrayLike<number>} to any non-zero finite length
+   * @returns {this}
+   * @throws {RangeError} if either vector is zero or has a non-finite component
+   */
+  fromUnitVectors(from, to) {
+    unitInto(UA, from, 'Quat.fromUnitVectors', 'from');
+    unitInto(UB, to, 'Quat.fromUnitVectors', 'to');
+    const ax = UA[0];
+    const ay = UA[1];
+    const az = UA[2];
+    const hx = ax + UB[0];
+    const hy = ay + UB[1];
+    const hz = az + UB[2];
+    const x = ay * hz - az * hy;
+    const y = az * hx - ax * hz;
+    const z = ax * hy - ay * hx;
+    const vv = x * x + y * y + z * z;
+    const hh = hx * hx + hy * hy + hz * hz;
+    const c = ax * UB[0] + ay * UB[1] + az * UB[2];
+    // w = 1 + cos θ in whichever exact form has no cancellation: |h|²/2 up to 90°, and
+    // |â × h|² / (1 − cos θ) beyond, where h is small and 1 + â · b̂ would cancel.
+    let w;
+    if (c >= 0) {
+      w = hh / 2;
+    } else if (vv > 1e-30 * hh) {
+      w = vv / (1 - c);
+    } else {
+      // â × h is rounding noise (or 0): opposite directions, to within |h| < 1e-15
+      oppositeArc(this, ax, ay, az);
+      this.onChange();
+      return this;
+    }
+    const k = 1 / Math.sqrt(vv + w * w);
+    this[0] = x * k;
+    this[1] = y * k;
+    this[2] = z * k;
+    this[3] = w * k;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The angle in radians, in [0, π], of the rotation that takes `q` to this one
+   * (docs/rotations.md#angle-between): with r = q⁻¹·this, 2·atan2(|vec r|, |w r|). Accurate
+   * for tiny angles, where 2·acos(|dot|) loses half the digits, and never NaN from finite
+   * input. q and −q give the same angle; lengths are ignored. Does not modify this.
+   * Inner-loop operation: no validation.
+   * @param {ArrayLike<number>} q
+   * @returns {number}
+   */
+  angleTo(q) {
+    const px = this[0];
+    const py = this[1];
+    const pz = this[2];
+    const pw = this[3];
+    const qx = q[0];
+    const qy = q[1];
+    const qz = q[2];
+    const qw = q[3];
+    // conj(q)·p = (qw pv − pw qv − qv × pv, qw pw + qv · pv)
+    const x = qw * px - pw * qx - (qy * pz - qz * py);
+    const y = qw * py - pw * qy - (qz * px - qx * pz);
+    const z = qw * pz - pw * qz - (qx * py - qy * px);
+    const w = qw * pw + qx * px + qy * py + qz * pz;
+    const s2 = x * x + y * y + z * z;
+    // Below 2^-1000 the squares lose digits (angles under ~1e-150 rad): rescale first.
+    const s = s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z);
+    return 2 * Math.atan2(s, Math.abs(w));
+  }
+
+  /**
+   * Turn this rotation towards `q` by at most `maxStep` radians, along the shortest arc
+   * (docs/rotations.md#rotate-towards); once within `maxStep` it becomes a copy of `q`
+   * (and stays there). The step is the slerp from this to ±q (the nearer sign) by the
+   * half-angle φ = maxStep/2: (sin(Ω − φ)·p ± sin(φ)·q) / sin Ω, Ω half the angle between
+   * them, then normalised. Notifies. Inputs are assumed unit (not validated).
+   * @param {ArrayLike<number>} q target rotation
+   * @param {number} maxStep radians, >= 0 (Infinity: jump to q)
+   * @returns {this}
+   * @throws {RangeError} if maxStep is negative or NaN
+   */
+  rotateTowards(q, maxStep) {
+    if (!(maxStep >= 0)) {
+      throw new RangeError(
+        `Quat.rotateTowards: maxStep is ${show(maxStep)}; expected a number of radians >= 0`,
+      );
+    }
+    const px = this[0];
+    const py = this[1];
+    const pz = this[2];
+    const pw = this[3];
+    const qx = q[0];
+    const qy = q[1];
+    const qz = q[2];
+    const qw = q[3];
+    const x = qw * px - pw * qx - (qy * pz - qz * py);
+    const y = qw * py - pw * qy - (qz * px - qx * pz);
+    const z = qw * pz - pw * qz - (qx * py - qy * px);
+    const c = qw * pw + qx * px + qy * py + qz * pz;
+    const s2 = x * x + y * y + z * z;
+    const half = Math.atan2(s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z), Math.abs(c)); // Ω in [0, π/2]
+    if (2 * half <= maxStep) return this.copy(q);
+    const phi = maxStep / 2;
+    const sin = Math.sin(half);
+    const s0 = Math.sin(half - phi) / sin;
+    const s1 = (c < 0 ? -Math.sin(phi) : Math.sin(phi)) / sin;
+    const rx = s0 * px + s1 * qx;
+    const ry = s0 * py + s1 * qy;
+    const rz = s0 * pz + s1 * qz;
+    const rw = s0 * pw + s1 * qw;
+    const k = 1 / Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
+    this[0] = rx * k;
+    this[1] = ry * k;
+    this[2] = rz * k;
+    this[3] = rw * k;
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The exponential map (docs/rotations.md#rotation-vectors): the rotation by θ = |v| radians
+   * about v / |v|, q = (v · sin(θ/2)/θ, cos(θ/2)), with the Taylor series of sin(θ/2)/θ below
+   * θ = 1e-3 (so v = 0 gives the identity, without dividing by 0). Notifies.
+   * @param {ArrayLike<number>} v rotation vector, radians
+   * @returns {this}
+   * @throws {RangeError} if a component is not finite
+   */
+  fromRotationVector(v) {
+    expInto(this, v[0], v[1], v[2], 'Quat.fromRotationVector', 'v');
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The logarithm map (docs/rotations.md#rotation-vectors): writes into `out` the rotation
+   * vector θ·u of this rotation, the angle θ = 2·atan2(|v|, |w|) in [0, π] (q and −q give the
+   * same vector; at exactly π the sign of v is kept), with a series for tiny angles. The
+   * length of this quaternion is ignored. Does not modify this.
+   * @template {{ [index: number]: number }} T
+   * @param {T} out receives (x, y, z); may be any 3-array
+   * @returns {T} out
+   * @throws {RangeError} if a component is not finite, or this is the zero quaternion
+   */
+  toRotationVector(out) {
+    logInto(out, this[0], this[1], this[2], this[3], 'Quat.toRotationVector', 'this');
+    return out;
+  }
+
+  /**
+   * `this = exp(t · log this)` (docs/rotations.md#pow): the rotation by t·θ about the same
+   * axis, θ in [0, π] the angle of this rotation (so q and −q give the same result, and
+   * t = 0.5 is the half-way rotation of the shorter arc). The length of this is ignored; the
+   * result is unit. Notifies.
+   * @param {number} t any finite exponent
+   * @returns {this}
+   * @throws {RangeError} if t is not finite, or this is zero or not finite
+   */
+  pow(t) {
+    checkNumber('Quat.pow', 't', t);
+    logInto(LOG, this[0], this[1], this[2], this[3], 'Quat.pow', 'this');
+    expInto(this, LOG[0] * t, LOG[1] * t, LOG[2] * t, 'Quat.pow', 't · log(this)');
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * One exact step of the rotation's motion under the constant angular velocity `omega`
+   * (rad/s) for `dt` seconds (docs/rotations.md#integrate): Δq = exp(omega·dt), then
+   * `this = Δq · this` for an `omega` in world axes, or `this = this · Δq` in body (local)
+   * axes. Exact for a constant omega, so one step of dt and n steps of dt/n agree (to
+   * rounding). The product is renormalised, so that rounding does not drift off unit length
+   * over a long run. Notifies.
+   * @param {ArrayLike<number>} omega angular velocity, rad/s
+   * @param {number} dt seconds (negative steps back)
+   * @param {'world' | 'body'} [frame='world'] the axes omega is given in
+   * @returns {this}
+   * @throws {RangeError} if omega or dt is not finite, or frame is not 'world' or 'body'
+   */
+  integrate(omega, dt, frame = 'world') {
+    if (frame !== 'world' && frame !== 'body') {
+      throw new RangeError(`Quat.integrate: frame is ${show(frame)}; expected 'world' or 'body'`);
+    }
+    checkNumber('Quat.integrate', 'dt', dt);
+    const ox = omega[0];
+    const oy = omega[1];
+    const oz = omega[2];
+    if (ox - ox + (oy - oy) + (oz - oz) !== 0) checkFinite3('Quat.integrate', 'omega', omega);
+    expInto(STEP, ox * dt, oy * dt, oz * dt, 'Quat.integrate', 'omega · dt');
+    if (frame === 'world') productNormalized(this, STEP, this);
+    else productNormalized(this, this, STEP);
+    this.onChange();
+    return this;
+  }
+
+  /**
+   * The rotation whose +z axis points along `forward` and whose +y axis leans towards `up`
+   * (docs/rotations.md#look-rotation), as Unity's LookRotation: z = forward/|forward|,
+   * x = (up × z)/|up × z|, y = z × x, and this is the rotation with columns (x, y, z). (A
+   * camera looks along its −z: OGL's and three.js's lookAt matrices differ from this by a
+   * half turn about y.)
+   * When up is parallel to forward (|û × ẑ| < 1e-12: no direction left for x) the result is
+   * the shortest arc from +z to forward, `fromUnitVectors([0, 0, 1], forward)`. Notifies.
+   * @param {ArrayLike<number>} forward any non-zero finite length
+   * @param {ArrayLike<number>} [up=[0, 1, 0]] any non-zero finite length
+   * @returns {this}
+   * @throws {RangeError} if forward or up is zero or not finite
+   */
+  lookRotation(forward, up = UP) {
+    unitInto(UA, forward, 'Quat.lookRotation', 'forward');
+    unitInto(UB, up, 'Quat.lookRotation', 'up');
+    const zx = UA[0];
+    const zy = UA[1];
+    const zz = UA[2];
+    const ux = UB[0];
+    const uy = UB[1];
+    const uz = UB[2];
+    let xx = uy * zz - uz * zy;
+    let xy = uz * zx - ux * zz;
+    let xz = ux * zy - uy * zx;
+    const xl2 = xx * xx + xy * xy + xz * xz;
+    if (!(xl2 >= 1e-24)) return this.fromUnitVectors(PLUS_Z, forward);
+    const k = 1 / Math.sqrt(xl2);
+    xx *= k;
+    xy *= k;
+    xz *= k;
+    // y = z × x, unit since z ⟂ x
+    const yx = zy * xz - zz * xy;
+    const yy = zz * xx - zx * xz;
+    const yz = zx * xy - zy * xx;
+    quatFromScaledRotation(this, xx, xy, xz, yx, yy, yz, zx, zy, zz, 1);
+    this.onChange();
+    return this;
+  }
 }
 
 /**
@@ -852,8 +1085,7 @@ function slerpOpposite(out, b, t) {
 }
 
 /**
- * Throws the error for the first non-finite angle of {@link Quat#fromEuler} (out of line, so
- * that the message code stays off the fast path).
+ * Throws the error for the first non-finite angle of {@link Quat#fromEuler}.
  * @param {ArrayLike<number>} euler
  */
 function badEulerAngle(euler) {
@@ -867,13 +1099,96 @@ function badEulerAngle(euler) {
 }
 
 /**
- * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}.
+ * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}, if any.
  * @param {ArrayLike<number>} m
  */
-function badMatrix3(m) {
+function checkMatrix3(m) {
   for (let i = 0; i < 9; i++) {
     if (!Number.isFinite(m[i])) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
     }
   }
+}
+
+/**
+ * The opposite branch of {@link Quat#fromUnitVectors} (â × (â + b̂) is rounding noise, so
+ * b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the coordinate axis of
+ * â's smallest |component| (x first on ties). Does not notify.
+ * @param {Quat} out
+ * @param {number} ax unit from
+ * @param {number} ay
+ * @param {number} az
+ */
+function oppositeArc(out, ax, ay, az) {
+  const bx = Math.abs(ax);
+  const by = Math.abs(ay);
+  const bz = Math.abs(az);
+  let x;
+  let y;
+  let z;
+  if (bx <= by && bx <= bz) {
+    // â × (1, 0, 0)
+    x = 0;
+    y = az;
+    z = -ay;
+  } else if (by <= bz) {
+    // â × (0, 1, 0)
+    x = -az;
+    y = 0;
+    z = ax;
+  } else {
+    // â × (0, 0, 1)
+    x = ay;
+    y = -ax;
+    z = 0;
+  }
+  const k = 1 / Math.sqrt(x * x + y * y + z * z);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = 0;
+}
+
+/**
+ * out = normalize(a · b) (Hamilton product), read before written so that out may be a or b.
+ * Does not notify.
+ * @param {{ [index: number]: number }} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ */
+function productNormalized(out, a, b) {
+  const ax = a[0];
+  const ay = a[1];
+  const az = a[2];
+  const aw = a[3];
+  const bx = b[0];
+  const by = b[1];
+  const bz = b[2];
+  const bw = b[3];
+  const x = aw * bx + ax * bw + ay * bz - az * by;
+  const y = aw * by + ay * bw + az * bx - ax * bz;
+  const z = aw * bz + az * bw + ax * by - ay * bx;
+  const w = aw * bw - ax * bx - ay * by - az * bz;
+  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
+}
+
+/**
+ * |(x, y, z)| without underflow or overflow: the largest |component| times the length of
+ * the vector divided by it.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {number}
+ */
+function norm3Scaled(x, y, z) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0 || !(m < Infinity)) return m;
+  const a = x / m;
+  const b = y / m;
+  const c = z / m;
+  return m * Math.sqrt(a * a + b * b + c * c);
 }
