@@ -1,6 +1,8 @@
 // A linked vertex + fragment shader pair, its uniforms and its render state (depth, culling,
 // blending). OGL 1.0.11-compatible API; compile and link failures throw instead of logging.
 
+import { describe } from '../math/describe.js';
+
 let ID = 1;
 
 // The uniform*v method that uploads each uniform type, by GL enum (WebGL 1 and 2 share the
@@ -666,14 +668,4 @@ function flatten(active, value) {
  */
 function typedArray(kind, n) {
   return kind === 'f' ? new Float32Array(n) : kind === 'u' ? new Uint32Array(n) : new Int32Array(n);
-}
-
-/**
- * @param {any} v
- * @returns {string}
- */
-function describe(v) {
-  if (v === undefined) return 'undefined';
-  if (typeof v === 'string') return v === '' ? 'an empty string' : 'a blank string';
-  return typeof v;
 }

@@ -5,6 +5,7 @@ import { Vec3 } from '../math/Vec3.js';
 import { Quat } from '../math/Quat.js';
 import { Mat4 } from '../math/Mat4.js';
 import { Euler } from '../math/Euler.js';
+import { describe } from '../math/describe.js';
 
 const NOOP = () => {};
 
@@ -210,14 +211,4 @@ function isIdentity(m) {
     m[8] === 0 && m[9] === 0 && m[10] === 1 && m[11] === 0 &&
     m[12] === 0 && m[13] === 0 && m[14] === 0 && m[15] === 1
   ); // prettier-ignore
-}
-
-/**
- * @param {any} v
- * @returns {string}
- */
-function describe(v) {
-  if (v === null) return 'null';
-  if (Array.isArray(v)) return `an array of length ${v.length}`;
-  return typeof v;
 }

@@ -1,6 +1,16 @@
 import { Geometry } from '../core/Geometry.js';
-import { checkFinite, checkSegments } from './options.js';
+import { checkFinite, checkSegments, withVertexData } from './options.js';
 import { Plane } from './Plane.js';
+
+/**
+ * @typedef {object} BoxOptions the options of a Box (all optional)
+ * @property {number} [width=1] size along x
+ * @property {number} [height=1] size along y
+ * @property {number} [depth=1] size along z
+ * @property {number} [widthSegments=1] integer ≥ 1
+ * @property {number} [heightSegments=1] integer ≥ 1
+ * @property {number} [depthSegments=1] integer ≥ 1
+ */
 
 /**
  * An axis-aligned box centred on the origin (OGL 1.0.11's Box): six separate faces, each
@@ -17,47 +27,17 @@ import { Plane } from './Plane.js';
 export class Box extends Geometry {
   /**
    * @param {Geometry['gl']} gl the renderer's context (`renderer.gl`)
-   * @param {object} [options]
-   * @param {number} [options.width=1] size along x
-   * @param {number} [options.height=1] size along y
-   * @param {number} [options.depth=1] size along z
-   * @param {number} [options.widthSegments=1] integer ≥ 1
-   * @param {number} [options.heightSegments=1] integer ≥ 1
-   * @param {number} [options.depthSegments=1] integer ≥ 1
-   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @param {BoxOptions & { attributes?: Record<string, object> }} [options] the box's
+   *   options, and `attributes`: extra attributes, to which position, normal, uv and index are added
    * @throws {Error} for a non-finite size or a segment count that is not a positive integer
    */
-  constructor(
-    gl,
-    {
-      width = 1,
-      height = 1,
-      depth = 1,
-      widthSegments = 1,
-      heightSegments = 1,
-      depthSegments = 1,
-      attributes = {},
-    } = {},
-  ) {
-    const data = Box.build({ width, height, depth, widthSegments, heightSegments, depthSegments });
-    Object.assign(attributes, {
-      position: { size: 3, data: data.position },
-      normal: { size: 3, data: data.normal },
-      uv: { size: 2, data: data.uv },
-      index: { data: data.index },
-    });
-    super(gl, attributes);
+  constructor(gl, { attributes = {}, ...options } = {}) {
+    super(gl, withVertexData(attributes, Box.build(options)));
   }
 
   /**
    * The box's vertex data, without WebGL.
-   * @param {object} [options] as the constructor's (without `attributes`)
-   * @param {number} [options.width=1]
-   * @param {number} [options.height=1]
-   * @param {number} [options.depth=1]
-   * @param {number} [options.widthSegments=1]
-   * @param {number} [options.heightSegments=1]
-   * @param {number} [options.depthSegments=1]
+   * @param {BoxOptions} [options]
    * @returns {import('./Plane.js').PrimitiveData} new arrays
    * @throws {Error} for invalid options
    */

@@ -1,10 +1,17 @@
 import { Cylinder } from './Cylinder.js';
+import { checkFinite } from './options.js';
 
-function checkRadius(radius) {
-  if (typeof radius !== 'number' || !Number.isFinite(radius)) {
-    throw new Error(`Cone: option "radius" must be a finite number, got ${String(radius)}`);
-  }
-}
+/**
+ * @typedef {object} ConeOptions the options of a Cone (all optional); the others are
+ *   Cylinder's, with the same defaults
+ * @property {number} [radius=0.5] radius of the base
+ * @property {number} [height=1] from the base to the apex
+ * @property {number} [radialSegments=8] segments around y (integer ≥ 1)
+ * @property {number} [heightSegments=1] rings of quads from apex to base (integer ≥ 1)
+ * @property {boolean} [openEnded=false] true: no base cap
+ * @property {number} [thetaStart=0] radians, 0 at +z
+ * @property {number} [thetaLength] radians (default 2π)
+ */
 
 /**
  * A cone around the y axis, centred on the origin: apex at y = +height/2, base of the given
@@ -18,80 +25,24 @@ function checkRadius(radius) {
 export class Cone extends Cylinder {
   /**
    * @param {import('../core/Geometry.js').Geometry['gl']} gl the renderer's context (`renderer.gl`)
-   * @param {object} [options]
-   * @param {number} [options.radius=0.5] radius of the base
-   * @param {number} [options.height=1] from the base to the apex
-   * @param {number} [options.radialSegments=8] segments around y (integer ≥ 1)
-   * @param {number} [options.heightSegments=1] rings of quads from apex to base (integer ≥ 1)
-   * @param {boolean} [options.openEnded=false] true: no base cap
-   * @param {number} [options.thetaStart=0] radians, 0 at +z
-   * @param {number} [options.thetaLength] radians (default 2π)
-   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @param {ConeOptions & { attributes?: Record<string, object> }} [options] the cone's options,
+   *   and `attributes`: extra attributes, to which position, normal, uv and index are added
    * @throws {Error} for a non-finite number or a segment count that is not a positive integer
    */
-  constructor(
-    gl,
-    {
-      radius = 0.5,
-      height = 1,
-      radialSegments = 8,
-      heightSegments = 1,
-      openEnded = false,
-      thetaStart = 0,
-      thetaLength = Math.PI * 2,
-      attributes = {},
-    } = {},
-  ) {
+  constructor(gl, { radius = 0.5, ...options } = {}) {
     // Checked here so that the message names the Cone's own option, not radiusBottom.
-    checkRadius(radius);
-    super(gl, {
-      radiusTop: 0,
-      radiusBottom: radius,
-      height,
-      radialSegments,
-      heightSegments,
-      openEnded,
-      thetaStart,
-      thetaLength,
-      attributes,
-    });
+    checkFinite('Cone', 'radius', radius);
+    super(gl, { ...options, radiusTop: 0, radiusBottom: radius });
   }
 
   /**
    * The cone's vertex data, without WebGL.
-   * @param {object} [options] as the constructor's (without `attributes`)
-   * @param {number} [options.radius=0.5]
-   * @param {number} [options.height=1]
-   * @param {number} [options.radialSegments=8]
-   * @param {number} [options.heightSegments=1]
-   * @param {boolean} [options.openEnded=false]
-   * @param {number} [options.thetaStart=0]
-   * @param {number} [options.thetaLength] (default 2π)
+   * @param {ConeOptions} [options]
    * @returns {import('./Plane.js').PrimitiveData} new arrays
    * @throws {Error} for invalid options
    */
-  static build({
-    radius = 0.5,
-    height = 1,
-    radialSegments = 8,
-    heightSegments = 1,
-    openEnded = false,
-    thetaStart = 0,
-    thetaLength = Math.PI * 2,
-  } = {}) {
-    checkRadius(radius);
-    return Cylinder.build(
-      {
-        radiusTop: 0,
-        radiusBottom: radius,
-        height,
-        radialSegments,
-        heightSegments,
-        openEnded,
-        thetaStart,
-        thetaLength,
-      },
-      'Cone',
-    );
+  static build({ radius = 0.5, ...options } = {}) {
+    checkFinite('Cone', 'radius', radius);
+    return Cylinder.build({ ...options, radiusTop: 0, radiusBottom: radius }, 'Cone');
   }
 }

@@ -1,5 +1,17 @@
 import { Geometry } from '../core/Geometry.js';
-import { checkFinite, checkSegments } from './options.js';
+import { checkFinite, checkSegments, withVertexData } from './options.js';
+
+/**
+ * @typedef {object} CylinderOptions the options of a Cylinder (all optional)
+ * @property {number} [radiusTop=0.5] radius at y = +height/2
+ * @property {number} [radiusBottom=0.5] radius at y = -height/2
+ * @property {number} [height=1]
+ * @property {number} [radialSegments=8] segments around y (integer ≥ 1)
+ * @property {number} [heightSegments=1] rings of quads from top to bottom (integer ≥ 1)
+ * @property {boolean} [openEnded=false] true: no caps
+ * @property {number} [thetaStart=0] radians, 0 at +z
+ * @property {number} [thetaLength] radians (default 2π)
+ */
 
 /**
  * A cylinder or truncated cone around the y axis, centred on the origin (OGL 1.0.11's
@@ -17,57 +29,18 @@ import { checkFinite, checkSegments } from './options.js';
 export class Cylinder extends Geometry {
   /**
    * @param {Geometry['gl']} gl the renderer's context (`renderer.gl`)
-   * @param {object} [options]
-   * @param {number} [options.radiusTop=0.5] radius at y = +height/2
-   * @param {number} [options.radiusBottom=0.5] radius at y = -height/2
-   * @param {number} [options.height=1]
-   * @param {number} [options.radialSegments=8] segments around y (integer ≥ 1)
-   * @param {number} [options.heightSegments=1] rings of quads from top to bottom (integer ≥ 1)
-   * @param {boolean} [options.openEnded=false] true: no caps
-   * @param {number} [options.thetaStart=0] radians, 0 at +z
-   * @param {number} [options.thetaLength] radians (default 2π)
-   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @param {CylinderOptions & { attributes?: Record<string, object> }} [options] the cylinder's
+   *   options, and `attributes`: extra attributes, to which position, normal, uv and index are added
    * @throws {Error} for a non-finite number or a segment count that is not a positive integer
    */
-  constructor(
-    gl,
-    {
-      radiusTop = 0.5,
-      radiusBottom = 0.5,
-      height = 1,
-      radialSegments = 8,
-      heightSegments = 1,
-      openEnded = false,
-      thetaStart = 0,
-      thetaLength = Math.PI * 2,
-      attributes = {},
-    } = {},
-  ) {
+  constructor(gl, { attributes = {}, ...options } = {}) {
     // Errors name the subclass (Cone) when there is one.
-    const data = Cylinder.build(
-      { radiusTop, radiusBottom, height, radialSegments, heightSegments, openEnded, thetaStart, thetaLength },
-      new.target.name,
-    );
-    Object.assign(attributes, {
-      position: { size: 3, data: data.position },
-      normal: { size: 3, data: data.normal },
-      uv: { size: 2, data: data.uv },
-      index: { data: data.index },
-    });
-    super(gl, attributes);
+    super(gl, withVertexData(attributes, Cylinder.build(options, new.target.name)));
   }
 
   /**
    * The cylinder's vertex data, without WebGL.
-   * @param {object} [options] as the constructor's (without `attributes`)
-   * @param {number} [options.radiusTop=0.5]
-   * @param {number} [options.radiusBottom=0.5]
-   * @param {number} [options.height=1]
-   * @param {number} [options.radialSegments=8]
-   * @param {number} [options.heightSegments=1]
-   * @param {boolean} [options.openEnded=false]
-   * @param {number} [options.thetaStart=0]
-   * @param {number} [options.thetaLength] (default 2π)
+   * @param {CylinderOptions} [options]
    * @param {string} [owner='Cylinder'] class name used in error messages
    * @returns {import('./Plane.js').PrimitiveData} new arrays
    * @throws {Error} for invalid options

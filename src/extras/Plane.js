@@ -1,5 +1,5 @@
 import { Geometry } from '../core/Geometry.js';
-import { checkFinite, checkSegments } from './options.js';
+import { checkFinite, checkSegments, withVertexData } from './options.js';
 
 /**
  * @typedef {object} PrimitiveData
@@ -9,6 +9,14 @@ import { checkFinite, checkSegments } from './options.js';
  * @property {Float32Array} uv 2 floats per vertex, in [0, 1].
  * @property {Uint16Array|Uint32Array} index 3 vertex indices per triangle, counter-clockwise
  *   seen from the side the normals point to; Uint32Array only when there are more than 65536 vertices.
+ */
+
+/**
+ * @typedef {object} PlaneOptions the options of a Plane (all optional)
+ * @property {number} [width=1] size along x
+ * @property {number} [height=1] size along y
+ * @property {number} [widthSegments=1] columns of quads (integer ≥ 1)
+ * @property {number} [heightSegments=1] rows of quads (integer ≥ 1)
  */
 
 /**
@@ -23,32 +31,17 @@ import { checkFinite, checkSegments } from './options.js';
 export class Plane extends Geometry {
   /**
    * @param {Geometry['gl']} gl the renderer's context (`renderer.gl`)
-   * @param {object} [options]
-   * @param {number} [options.width=1] size along x
-   * @param {number} [options.height=1] size along y
-   * @param {number} [options.widthSegments=1] columns of quads (integer ≥ 1)
-   * @param {number} [options.heightSegments=1] rows of quads (integer ≥ 1)
-   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @param {PlaneOptions & { attributes?: Record<string, object> }} [options] the plane's
+   *   options, and `attributes`: extra attributes, to which position, normal, uv and index are added
    * @throws {Error} for a non-finite size or a segment count that is not a positive integer
    */
-  constructor(gl, { width = 1, height = 1, widthSegments = 1, heightSegments = 1, attributes = {} } = {}) {
-    const data = Plane.build({ width, height, widthSegments, heightSegments });
-    Object.assign(attributes, {
-      position: { size: 3, data: data.position },
-      normal: { size: 3, data: data.normal },
-      uv: { size: 2, data: data.uv },
-      index: { data: data.index },
-    });
-    super(gl, attributes);
+  constructor(gl, { attributes = {}, ...options } = {}) {
+    super(gl, withVertexData(attributes, Plane.build(options)));
   }
 
   /**
    * The plane's vertex data, without WebGL.
-   * @param {object} [options] as the constructor's (without `attributes`)
-   * @param {number} [options.width=1]
-   * @param {number} [options.height=1]
-   * @param {number} [options.widthSegments=1]
-   * @param {number} [options.heightSegments=1]
+   * @param {PlaneOptions} [options]
    * @returns {PrimitiveData} new arrays
    * @throws {Error} for invalid options
    */

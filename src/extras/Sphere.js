@@ -1,5 +1,16 @@
 import { Geometry } from '../core/Geometry.js';
-import { checkFinite, checkSegments } from './options.js';
+import { checkFinite, checkSegments, withVertexData } from './options.js';
+
+/**
+ * @typedef {object} SphereOptions the options of a Sphere (all optional)
+ * @property {number} [radius=0.5]
+ * @property {number} [widthSegments=16] segments around y (integer ≥ 1)
+ * @property {number} [heightSegments] (default ceil(widthSegments / 2)) segments from top to bottom (integer ≥ 1)
+ * @property {number} [phiStart=0] radians
+ * @property {number} [phiLength] radians (default 2π)
+ * @property {number} [thetaStart=0] radians, from +y
+ * @property {number} [thetaLength] radians (default π)
+ */
 
 /**
  * A UV sphere centred on the origin (OGL 1.0.11's Sphere), or a part of one.
@@ -19,58 +30,17 @@ import { checkFinite, checkSegments } from './options.js';
 export class Sphere extends Geometry {
   /**
    * @param {Geometry['gl']} gl the renderer's context (`renderer.gl`)
-   * @param {object} [options]
-   * @param {number} [options.radius=0.5]
-   * @param {number} [options.widthSegments=16] segments around y (integer ≥ 1)
-   * @param {number} [options.heightSegments] (default ceil(widthSegments / 2)) segments from top to bottom (integer ≥ 1)
-   * @param {number} [options.phiStart=0] radians
-   * @param {number} [options.phiLength] radians (default 2π)
-   * @param {number} [options.thetaStart=0] radians, from +y
-   * @param {number} [options.thetaLength] radians (default π)
-   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @param {SphereOptions & { attributes?: Record<string, object> }} [options] the sphere's
+   *   options, and `attributes`: extra attributes, to which position, normal, uv and index are added
    * @throws {Error} for a non-finite number or a segment count that is not a positive integer
    */
-  constructor(
-    gl,
-    {
-      radius = 0.5,
-      widthSegments = 16,
-      heightSegments = Math.ceil(widthSegments * 0.5),
-      phiStart = 0,
-      phiLength = Math.PI * 2,
-      thetaStart = 0,
-      thetaLength = Math.PI,
-      attributes = {},
-    } = {},
-  ) {
-    const data = Sphere.build({
-      radius,
-      widthSegments,
-      heightSegments,
-      phiStart,
-      phiLength,
-      thetaStart,
-      thetaLength,
-    });
-    Object.assign(attributes, {
-      position: { size: 3, data: data.position },
-      normal: { size: 3, data: data.normal },
-      uv: { size: 2, data: data.uv },
-      index: { data: data.index },
-    });
-    super(gl, attributes);
+  constructor(gl, { attributes = {}, ...options } = {}) {
+    super(gl, withVertexData(attributes, Sphere.build(options)));
   }
 
   /**
    * The sphere's vertex data, without WebGL.
-   * @param {object} [options] as the constructor's (without `attributes`)
-   * @param {number} [options.radius=0.5]
-   * @param {number} [options.widthSegments=16]
-   * @param {number} [options.heightSegments]
-   * @param {number} [options.phiStart=0]
-   * @param {number} [options.phiLength] (default 2π)
-   * @param {number} [options.thetaStart=0]
-   * @param {number} [options.thetaLength] (default π)
+   * @param {SphereOptions} [options]
    * @returns {import('./Plane.js').PrimitiveData} new arrays
    * @throws {Error} for invalid options
    */

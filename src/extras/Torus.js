@@ -1,5 +1,14 @@
 import { Geometry } from '../core/Geometry.js';
-import { checkFinite, checkSegments } from './options.js';
+import { checkFinite, checkSegments, withVertexData } from './options.js';
+
+/**
+ * @typedef {object} TorusOptions the options of a Torus (all optional)
+ * @property {number} [radius=0.5] of the centre line
+ * @property {number} [tube=0.2] radius of the tube
+ * @property {number} [radialSegments=8] segments around the tube (integer ≥ 1)
+ * @property {number} [tubularSegments=6] segments along the centre line (integer ≥ 1)
+ * @property {number} [arc] radians (default 2π) of the centre line that are built
+ */
 
 /**
  * A torus around the z axis, centred on the origin (OGL 1.0.11's Torus): a tube of radius
@@ -16,44 +25,17 @@ import { checkFinite, checkSegments } from './options.js';
 export class Torus extends Geometry {
   /**
    * @param {Geometry['gl']} gl the renderer's context (`renderer.gl`)
-   * @param {object} [options]
-   * @param {number} [options.radius=0.5] of the centre line
-   * @param {number} [options.tube=0.2] radius of the tube
-   * @param {number} [options.radialSegments=8] segments around the tube (integer ≥ 1)
-   * @param {number} [options.tubularSegments=6] segments along the centre line (integer ≥ 1)
-   * @param {number} [options.arc] radians (default 2π) of the centre line that are built
-   * @param {object} [options.attributes={}] extra attributes; position, normal, uv and index are added to it
+   * @param {TorusOptions & { attributes?: Record<string, object> }} [options] the torus's
+   *   options, and `attributes`: extra attributes, to which position, normal, uv and index are added
    * @throws {Error} for a non-finite number or a segment count that is not a positive integer
    */
-  constructor(
-    gl,
-    {
-      radius = 0.5,
-      tube = 0.2,
-      radialSegments = 8,
-      tubularSegments = 6,
-      arc = Math.PI * 2,
-      attributes = {},
-    } = {},
-  ) {
-    const data = Torus.build({ radius, tube, radialSegments, tubularSegments, arc });
-    Object.assign(attributes, {
-      position: { size: 3, data: data.position },
-      normal: { size: 3, data: data.normal },
-      uv: { size: 2, data: data.uv },
-      index: { data: data.index },
-    });
-    super(gl, attributes);
+  constructor(gl, { attributes = {}, ...options } = {}) {
+    super(gl, withVertexData(attributes, Torus.build(options)));
   }
 
   /**
    * The torus's vertex data, without WebGL.
-   * @param {object} [options] as the constructor's (without `attributes`)
-   * @param {number} [options.radius=0.5]
-   * @param {number} [options.tube=0.2]
-   * @param {number} [options.radialSegments=8]
-   * @param {number} [options.tubularSegments=6]
-   * @param {number} [options.arc] (default 2π)
+   * @param {TorusOptions} [options]
    * @returns {import('./Plane.js').PrimitiveData} new arrays
    * @throws {Error} for invalid options
    */

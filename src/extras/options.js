@@ -1,4 +1,6 @@
-// Option checks shared by the primitives (internal: not exported from the package).
+// Option checks and the attribute wrapper shared by the primitives (internal: not exported
+// from the package).
+import { describe } from '../math/describe.js';
 
 /**
  * @param {string} owner class name for the message, e.g. 'Box'
@@ -8,7 +10,7 @@
  */
 export function checkFinite(owner, name, value) {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`${owner}: option "${name}" must be a finite number, got ${String(value)}`);
+    throw new Error(`${owner}: option "${name}" must be a finite number, got ${describe(value)}`);
   }
 }
 
@@ -20,6 +22,22 @@ export function checkFinite(owner, name, value) {
  */
 export function checkSegments(owner, name, value) {
   if (!Number.isInteger(value) || /** @type {number} */ (value) < 1) {
-    throw new Error(`${owner}: option "${name}" must be an integer >= 1, got ${String(value)}`);
+    throw new Error(`${owner}: option "${name}" must be an integer >= 1, got ${describe(value)}`);
   }
+}
+
+/**
+ * Adds a primitive's vertex data to the user's extra attributes, in the shape
+ * `new Geometry(gl, attributes)` takes.
+ * @param {Record<string, object>} attributes the user's extra attributes; modified and returned
+ * @param {import('./Plane.js').PrimitiveData} data
+ * @returns {Record<string, any>} `attributes`, with position, normal, uv and index set
+ */
+export function withVertexData(attributes, data) {
+  return Object.assign(attributes, {
+    position: { size: 3, data: data.position },
+    normal: { size: 3, data: data.normal },
+    uv: { size: 2, data: data.uv },
+    index: { data: data.index },
+  });
 }

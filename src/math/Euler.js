@@ -1,4 +1,5 @@
 import { quatFromEuler, eulerFromQuat, eulerFromMat4 } from './conventions.js';
+import { describe } from './describe.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
@@ -17,14 +18,6 @@ const tmpQuat = [0, 0, 0, 1];
 function noop() {}
 
 /**
- * @param {unknown} v
- * @returns {string}
- */
-function show(v) {
-  return typeof v === 'string' ? `'${v}'` : String(v);
-}
-
-/**
  * @param {unknown} order
  * @param {string} where the method, for the message
  * @returns {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'}
@@ -32,7 +25,7 @@ function show(v) {
 function checkOrder(order, where) {
   if (typeof order === 'string' && ORDERS.includes(order)) return /** @type {any} */ (order);
   throw new Error(
-    `${where}: unknown Euler order ${show(order)}; expected one of ${ORDERS.map((o) => `'${o}'`).join(', ')} ` +
+    `${where}: unknown Euler order ${describe(order)}; expected one of ${ORDERS.map((o) => `'${o}'`).join(', ')} ` +
       "(intrinsic Tait-Bryan orders as in OGL and three.js; 'YXZ' means R = Ry·Rx·Rz). " +
       'For other conventions use quatFromEuler/eulerFromQuat from gyrogl/math.',
   );
@@ -47,7 +40,7 @@ function checkOrder(order, where) {
 function checkFinite(a, n, where, name) {
   for (let i = 0; i < n; i++) {
     if (!Number.isFinite(a[i])) {
-      throw new RangeError(`${where}: ${name}[${i}] is ${show(a[i])}; expected a finite number`);
+      throw new RangeError(`${where}: ${name}[${i}] is ${describe(a[i])}; expected a finite number`);
     }
   }
 }
@@ -232,28 +225,23 @@ export class Euler extends Array {
       // loses at most ~1e-13 rad to their rounding.
       switch (next) {
         case 'YXZ':
-          if (!isNearLock(r12))
-            return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
-          break;
+          if (isNearLock(r12)) break;
+          return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
         case 'XYZ':
-          if (!isNearLock(r02))
-            return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
-          break;
+          if (isNearLock(r02)) break;
+          return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
         case 'XZY':
-          if (!isNearLock(r01))
-            return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
-          break;
+          if (isNearLock(r01)) break;
+          return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
         case 'YZX':
-          if (!isNearLock(r10))
-            return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
-          break;
+          if (isNearLock(r10)) break;
+          return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
         case 'ZXY':
-          if (!isNearLock(r21))
-            return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
-          break;
+          if (isNearLock(r21)) break;
+          return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
         default: // 'ZYX'
-          if (!isNearLock(r20))
-            return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
+          if (isNearLock(r20)) break;
+          return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
       }
     }
     // Near the gimbal lock (docs/lesson.md#gimbal-lock), the first and third angles turn
@@ -410,7 +398,9 @@ function isSafeLength(l) {
 function badMatrix(m) {
   for (let i = 0; i < 11; i++) {
     if ((i & 3) !== 3 && !Number.isFinite(m[i])) {
-      throw new RangeError(`Euler.fromRotationMatrix: m[${i}] is ${show(m[i])}; expected a finite number`);
+      throw new RangeError(
+        `Euler.fromRotationMatrix: m[${i}] is ${describe(m[i])}; expected a finite number`,
+      );
     }
   }
 }

@@ -398,7 +398,7 @@ function invert3(out, m, transposed) {
   // divide them by det at the end.
   const rare = !(ad >= DET_MIN && ad <= DET_MAX);
   if (rare) {
-    if (ad === 0 || !(ad < Infinity)) {
+    if (ad === 0 || !Number.isFinite(ad)) {
       for (let i = 0; i < 9; i++) o[i] = 0;
       return out;
     }

@@ -1,16 +1,13 @@
 import { quatFromScaledRotation } from './shepperd.js';
+import { SQ_MIN, SQ_MAX, normalizeInto } from './unitVector.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
 const tmpScale = /* @__PURE__ */ new Float64Array(3);
 const tmpVec = [0, 0, 0];
 
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
-// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
-// 2^-75 relative. The common path tests this range only; outside it a slow branch divides
-// by the largest |component| first. The same bounds serve for |det| in `inverse`.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are exact enough to use directly; the
+// same bounds serve for |det| in `inverse`.
 // Narrower bounds for the squared column lengths on decompose's fast path, where products
 // of three lengths must stay normal numbers.
 const LEN_MIN = 2 ** -300;
@@ -261,7 +258,7 @@ export class Mat4 extends Array {
       // Zero, not finite, or of a size whose squares over- or underflow: check, then divide
       // by the largest |component| so that l2 is in [1, 3].
       const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (!(big > 0 && big < Infinity)) {
+      if (!(big > 0 && Number.isFinite(big))) {
         throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${x}, ${y}, ${z})`);
       }
       x /= big;
@@ -388,7 +385,7 @@ export class Mat4 extends Array {
     let k = 1 / det;
     const rare = !(ad >= SQ_MIN && ad <= SQ_MAX);
     if (rare) {
-      if (ad === 0 || !(ad < Infinity)) {
+      if (ad === 0 || !Number.isFinite(ad)) {
         for (let i = 0; i < 16; i++) this[i] = 0;
         return this;
       }
@@ -716,7 +713,7 @@ export class Mat4 extends Array {
     let zx = 0;
     let zy = 0;
     let zz = 1;
-    if (unit3(ex - target[0], ey - target[1], ez - target[2])) {
+    if (normalizeInto(tmpVec, 0, ex - target[0], ey - target[1], ez - target[2])) {
       zx = tmpVec[0];
       zy = tmpVec[1];
       zz = tmpVec[2];
@@ -736,7 +733,7 @@ export class Mat4 extends Array {
       }
     }
     // x = up × z
-    if (!unit3(uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx)) {
+    if (!normalizeInto(tmpVec, 0, uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx)) {
       // up is parallel to z (or zero): take the world axis least aligned with z as up instead.
       const ax = Math.abs(zx);
       const ay = Math.abs(zy);
@@ -744,7 +741,7 @@ export class Mat4 extends Array {
       ux = ax <= ay && ax <= az ? 1 : 0;
       uy = ux === 0 && ay <= az ? 1 : 0;
       uz = ux === 0 && uy === 0 ? 1 : 0;
-      unit3(uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx);
+      normalizeInto(tmpVec, 0, uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx);
     }
     const xx = tmpVec[0];
     const xy = tmpVec[1];
@@ -966,7 +963,7 @@ function len3(x, y, z) {
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0) return 0;
-  if (!(m < Infinity)) return Math.hypot(x, y, z); // Infinity wins over NaN
+  if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN
   x /= m;
   y /= m;
   z /= m;
@@ -984,33 +981,6 @@ function maxColumnLength(m) {
 }
 
 /**
- * Write the unit vector of (x, y, z) into tmpVec and return true, or return false (tmpVec
- * untouched) for a zero vector. Any finite size: outside the safe range the components are
- * divided by the largest |component| before the length is taken, so that a subnormal vector
- * keeps its direction (its length rounded to the subnormal grid would not).
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @returns {boolean}
- */
-function unit3(x, y, z) {
-  let l2 = x * x + y * y + z * z;
-  if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (m === 0) return false;
-    x /= m;
-    y /= m;
-    z /= m;
-    l2 = x * x + y * y + z * z;
-  }
-  const l = Math.sqrt(l2);
-  tmpVec[0] = x / l;
-  tmpVec[1] = y / l;
-  tmpVec[2] = z / l;
-  return true;
-}
-
-/**
  * The slow branch of {@link Mat4#decompose}: unit columns of the upper 3x3 of m into tmpRot
  * (column-major 3x3) and the column lengths into tmpScale, for columns of any finite size
  * (each is divided by its largest |component| first: 1/length itself overflows for a
@@ -1024,7 +994,7 @@ function unitColumns(m) {
     const y = m[4 * c + 1];
     const z = m[4 * c + 2];
     const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (!(big < Infinity)) {
+    if (!Number.isFinite(big)) {
       const i = 4 * c + (!Number.isFinite(x) ? 0 : !Number.isFinite(y) ? 1 : 2);
       throw new RangeError(`Mat4.decompose: m[${i}] is ${m[i]}; expected a finite number`);
     }

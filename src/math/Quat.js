@@ -1,3 +1,4 @@
+import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
 
 const AXIS_NAMES = 'xyz';
@@ -11,14 +12,6 @@ const SQ_MAX = 2 ** 1000;
 
 /** The default `onChange`: does nothing. */
 function noop() {}
-
-/**
- * @param {unknown} v
- * @returns {string}
- */
-function show(v) {
-  return typeof v === 'string' ? `'${v}'` : String(v);
-}
 
 /**
  * A quaternion [x, y, z, w] = w + xi + yj + zk (LESSON.md §6), stored as four float64
@@ -345,7 +338,7 @@ export class Quat extends Array {
     if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
     const m = maxAbs4(x, y, z, w);
     if (m === 0) return 0;
-    if (!(m < Infinity)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
+    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
     return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
   }
 
@@ -449,7 +442,7 @@ export class Quat extends Array {
         break;
       default:
         throw new RangeError(
-          `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
+          `Quat.fromEuler: euler.order ${describe(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
         );
     }
     if (!isInternal) this.onChange();
@@ -474,9 +467,9 @@ export class Quat extends Array {
       // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
       // by the largest |component| so that l2 is in [1, 3].
       const m = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-      if (!(m < Infinity)) {
+      if (!Number.isFinite(m)) {
         throw new RangeError(
-          `Quat.fromAxisAngle: axis (${show(ax)}, ${show(ay)}, ${show(az)}) is not finite; expected three finite numbers`,
+          `Quat.fromAxisAngle: axis (${describe(ax)}, ${describe(ay)}, ${describe(az)}) is not finite; expected three finite numbers`,
         );
       }
       if (m === 0) {
@@ -491,7 +484,7 @@ export class Quat extends Array {
     }
     if (!Number.isFinite(angle)) {
       throw new RangeError(
-        `Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`,
+        `Quat.fromAxisAngle: angle is ${describe(angle)}; expected a finite number of radians`,
       );
     }
     const s = Math.sin(angle / 2) / Math.sqrt(l2);
@@ -832,7 +825,7 @@ function badEulerAngle(euler) {
   for (let i = 0; i < 3; i++) {
     if (!Number.isFinite(euler[i])) {
       throw new RangeError(
-        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${show(euler[i])}; expected a finite number of radians`,
+        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
       );
     }
   }
@@ -845,7 +838,7 @@ function badEulerAngle(euler) {
 function checkMatrix3(m) {
   for (let i = 0; i < 9; i++) {
     if (!Number.isFinite(m[i])) {
-      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
+      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
 }

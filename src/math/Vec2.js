@@ -343,7 +343,7 @@ export class Vec2 extends Array {
 function hypotScaled(x, y) {
   const m = Math.max(Math.abs(x), Math.abs(y));
   if (m === 0) return 0;
-  if (!(m < Infinity)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
+  if (!Number.isFinite(m)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
   x /= m;
   y /= m;
   return m * Math.sqrt(x * x + y * y);

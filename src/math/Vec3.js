@@ -484,7 +484,7 @@ export class Vec3 extends Array {
 function hypotScaled(x, y, z) {
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0) return 0;
-  if (!(m < Infinity)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
+  if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
   x /= m;
   y /= m;
   z /= m;

@@ -137,7 +137,7 @@ export class Vec4 extends Array {
     // Slow branch: m·|v/m| with m the largest |component|.
     const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
     if (m === 0) return 0;
-    if (!(m < Infinity)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
+    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
     return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
   }
 

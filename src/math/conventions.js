@@ -1,5 +1,5 @@
 // Euler-angle conventions: the 24 axis sequences and the conversions between Euler angles,
-// quaternions and rotation matrices. Pure functions, no imports, so this file stands alone.
+// quaternions and rotation matrices. Pure functions; the only import describes bad values.
 //
 // Conventions (the same as scipy's Rotation.from_euler / as_euler):
 // - Angles are radians, given in the order of the sequence letters: angles[0] belongs to
@@ -11,6 +11,9 @@
 //   So extrinsic 'abc' with [p, q, r] is intrinsic 'CBA' with [r, q, p].
 // - Column vectors, right-handed, elementary rotations as in LESSON.md §2; quaternions are
 //   [x, y, z, w] with the matrix of LESSON.md §6; matrices are column-major 4x4.
+
+import { describe } from './describe.js';
+import { normalizeInto } from './unitVector.js';
 
 const HALF_PI = Math.PI / 2;
 const TWO_PI = 2 * Math.PI;
@@ -51,13 +54,6 @@ const VALID_FORMS =
 
 /** @type {Map<string, EulerSequence>} valid sequences only, so at most 24 entries */
 const _cache = new Map();
-
-/** @param {unknown} v */
-function describe(v) {
-  if (typeof v === 'string') return `'${v}'`;
-  if (typeof v === 'number' || v === null || v === undefined) return String(v);
-  return `${String(v)} (${typeof v})`;
-}
 
 /**
  * Parses and caches a sequence; errors name `fn`.
@@ -248,41 +244,6 @@ export function mat4FromEuler(out, angles, seq) {
   return out;
 }
 
-// A sum of squares in [SQ_MIN, SQ_MAX] is exact enough to take the square root of directly
-// (no overflow; subnormal rounding of a smaller square costs under 2^-75 relative).
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
-
-/**
- * Writes column c of the upper 3x3 of the column-major 4x4 m, divided by its length, into
- * _m[3c..3c+2], and returns true; returns false for a zero column. Any finite size: outside
- * the safe range the column is divided by its largest |entry| before its length is taken,
- * so that a subnormal column keeps its direction (its length rounded to the subnormal grid
- * would not).
- * @param {ArrayLike<number>} m
- * @param {number} c
- * @returns {boolean}
- */
-function unitColumn(m, c) {
-  let x = m[4 * c];
-  let y = m[4 * c + 1];
-  let z = m[4 * c + 2];
-  let l2 = x * x + y * y + z * z;
-  if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-    const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (big === 0) return false;
-    x /= big;
-    y /= big;
-    z /= big;
-    l2 = x * x + y * y + z * z;
-  }
-  const l = Math.sqrt(l2);
-  _m[3 * c] = x / l;
-  _m[3 * c + 1] = y / l;
-  _m[3 * c + 2] = z / l;
-  return true;
-}
-
 /** @param {number} a wraps an angle in [-2π, 2π] into [-π, π] */
 function wrap(a) {
   if (a > Math.PI) return a - TWO_PI;
@@ -467,7 +428,8 @@ export function eulerFromMat4(out, m, seq) {
   }
   // normalised columns into _m (column-major 3x3); Rrc = row r, column c
   for (let c = 0; c < 3; c++) {
-    if (!unitColumn(m, c)) {
+    // normalizeInto keeps the direction of a subnormal column too.
+    if (!normalizeInto(_m, 3 * c, m[4 * c], m[4 * c + 1], m[4 * c + 2])) {
       throw new RangeError(
         `eulerFromMat4: column ${c} of m (m[${4 * c}..${4 * c + 2}]) has zero length; expected a rotation`,
       );

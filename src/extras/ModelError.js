@@ -1,0 +1,28 @@
+/**
+ * A model file that could not be loaded or is malformed. The message always starts with
+ * the URL; `field` and `index` say where in the data the problem is (null when it is not
+ * about one field or one element) and `expected` says what was expected there.
+ */
+export class ModelError extends Error {
+  /**
+   * @param {string} message the full message (already names url, field and index)
+   * @param {object} [details]
+   * @param {string} [details.url] the model's URL (or the `url` given to parseModel)
+   * @param {string|null} [details.field] the attribute name ('position', 'normal', 'uv', 'index'), or null
+   * @param {number|null} [details.index] the first bad element's index in that array, or null
+   * @param {string|null} [details.expected] what was expected, in words
+   * @param {unknown} [details.cause] the underlying error (a SyntaxError, a network TypeError ...)
+   */
+  constructor(message, { url = '', field = null, index = null, expected = null, cause = undefined } = {}) {
+    super(message, cause === undefined ? undefined : { cause });
+    this.name = 'ModelError';
+    /** @type {string} */
+    this.url = url;
+    /** @type {string|null} */
+    this.field = field;
+    /** @type {number|null} */
+    this.index = index;
+    /** @type {string|null} */
+    this.expected = expected;
+  }
+}
