@@ -7,6 +7,7 @@
 //   url-state.js  URL hash and demo.set     viewport.js   WebGL, camera, size, frame loop
 //   panel.js      readouts and formulas     notices.js    notes over the picture
 //   pose.js       the pose in words         motion.js     prefers-reduced-motion
+//   axis-labels.js  x, y, z on the axes helper
 import './demo.css';
 import { readLang, saveLang, createTexts } from './lang.js';
 import { buildLayout } from './layout.js';
@@ -17,6 +18,7 @@ import { createViewport, watchSize } from './viewport.js';
 import { createPanel } from './panel.js';
 import { describePose, createPoseAnnouncer } from './pose.js';
 import { holdMotion } from './motion.js';
+import { createAxisLabels } from './axis-labels.js';
 
 /** @typedef {{ en: string, zh: string }} Text */
 
@@ -84,6 +86,8 @@ export function startDemo(def) {
   const { gl, renderer, camera, scene, orbit } = viewport;
   Object.assign(ctx, { gl, renderer, camera, scene, orbit });
   Object.assign(demo, { scene, camera, renderer });
+  const placeAxisLabels = createAxisLabels(dom.stage, def.view?.axesSize ?? 3);
+  viewport.afterRender = () => placeAxisLabels(camera, viewport.axes.visible && viewport.axes.parent != null);
 
   function fail(prefix, err) {
     demo.error = err;

@@ -43,7 +43,10 @@ export function createViewport(canvas, view = {}) {
       renderer.render({ scene, camera });
       lastView.set(camera.worldMatrix);
       dirty = false;
+      viewport.afterRender?.();
     },
+    /** @type {(() => void) | null} called after every draw (e.g. to place labels on the picture) */
+    afterRender: null,
     /** The picture is out of date: the next frame draws it. */
     invalidate() {
       dirty = true;
