@@ -2,23 +2,12 @@
 // instanceQuaternion; each frame every quaternion is recomputed from Euler angles.
 import { Renderer, Camera, Transform, Geometry, Program, Texture, Quat, Euler } from '/src/index.js';
 import { InstancedMesh } from '/src/extras/InstancedMesh.js';
-import { DECLARATIONS, VERTEX_INSTANCED_QUAT_BODY, FRAGMENT, TILT, FOV, rate, layout } from './common.js';
+import { DECLARATIONS, VERTEX_INSTANCED_QUAT_BODY, FRAGMENT, TILT, rate } from './common.js';
+import { oglStage } from './stage.js';
 
-export function setup({ canvas, width, height, n, model, image, range }) {
-  const renderer = new Renderer({ canvas, width, height, dpr: 1 });
-  const gl = renderer.gl;
-  gl.clearColor(0, 0, 0, 1);
-  const { positions, distance, far } = layout(n);
-  const camera = new Camera(gl, { fov: FOV, aspect: width / height, near: 0.5, far });
-  camera.position.set(0, 0, distance);
-  const scene = new Transform();
-  const geometry = new Geometry(gl, {
-    position: { size: 3, data: new Float32Array(model.position) },
-    normal: { size: 3, data: new Float32Array(model.normal) },
-    uv: { size: 2, data: new Float32Array(model.uv) },
-  });
-  if (range) geometry.setDrawRange(0, range);
-  const texture = new Texture(gl, { image });
+export function setup(options) {
+  const { n } = options;
+  const { renderer, gl, camera, scene, geometry, texture, positions } = oglStage({ Renderer, Camera, Transform, Geometry, Texture }, options);
   const program = new Program(gl, {
     vertex: DECLARATIONS + InstancedMesh.ROTATE_GLSL + VERTEX_INSTANCED_QUAT_BODY,
     fragment: FRAGMENT,

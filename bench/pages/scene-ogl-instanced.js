@@ -1,25 +1,15 @@
 // OGL 1.0.11: its InstancedMesh with an instanceMatrix (mat4) attribute, OGL's own way;
 // each frame every matrix is recomputed (Euler → quaternion → compose) and uploaded.
 import { Renderer, Camera, Transform, Geometry, Program, Texture, Quat, Euler, Mat4, Vec3, InstancedMesh } from '/node_modules/ogl/src/index.js';
-import { DECLARATIONS, VERTEX_INSTANCED_MATRIX_BODY, FRAGMENT, TILT, FOV, rate, layout } from './common.js';
+import { DECLARATIONS, VERTEX_INSTANCED_MATRIX_BODY, FRAGMENT, TILT, rate } from './common.js';
+import { oglStage } from './stage.js';
 
-export function setup({ canvas, width, height, n, model, image, range }) {
-  const renderer = new Renderer({ canvas, width, height, dpr: 1 });
-  const gl = renderer.gl;
-  gl.clearColor(0, 0, 0, 1);
-  const { positions, distance, far } = layout(n);
-  const camera = new Camera(gl, { fov: FOV, aspect: width / height, near: 0.5, far });
-  camera.position.set(0, 0, distance);
-  const scene = new Transform();
+export function setup(options) {
+  const { n } = options;
   const matrices = new Float32Array(n * 16);
-  const geometry = new Geometry(gl, {
-    position: { size: 3, data: new Float32Array(model.position) },
-    normal: { size: 3, data: new Float32Array(model.normal) },
-    uv: { size: 2, data: new Float32Array(model.uv) },
-    instanceMatrix: { instanced: 1, size: 16, data: matrices, usage: gl.DYNAMIC_DRAW },
-  });
-  if (range) geometry.setDrawRange(0, range);
-  const texture = new Texture(gl, { image });
+  // The matrices change every frame (the constant is the same on every context).
+  const instanceMatrix = { instanced: 1, size: 16, data: matrices, usage: WebGLRenderingContext.DYNAMIC_DRAW };
+  const { renderer, gl, camera, scene, geometry, texture, positions } = oglStage({ Renderer, Camera, Transform, Geometry, Texture }, options, { instanceMatrix });
   const program = new Program(gl, {
     vertex: DECLARATIONS + 'attribute mat4 instanceMatrix;\n' + VERTEX_INSTANCED_MATRIX_BODY,
     fragment: FRAGMENT,
