@@ -20,6 +20,7 @@ function buildHeader(app, def, texts) {
   const header = app.appendChild(el('header', { className: 'demo-header' }));
   texts.bind(header.appendChild(el('a', { href: '../index.html', className: 'back' })), { en: '← all demos', zh: '← 全部演示' });
   texts.bind(header.appendChild(el('h1')), { en: def.text.en.title, zh: def.text.zh.title });
+  texts.bind(header.appendChild(el('a', { href: '../notes/index.html', className: 'notes' })), { en: 'Notes', zh: '讲义' });
   const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
   return { header, langButton };
 }

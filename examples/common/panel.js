@@ -38,7 +38,9 @@ function renderReadout(r, t) {
   const box = el('div', { className: `readout readout-${r.kind ?? 'text'}` });
   if (r.id) box.dataset.readout = r.id;
   if (r.wide) box.classList.add('readout-wide'); // spans both columns of the readout grid
-  box.appendChild(el('div', { className: 'readout-label', textContent: t(r.label) }));
+  const label = box.appendChild(el('div', { className: 'readout-label', textContent: t(r.label) }));
+  // A readout may cite its formula: a link to that section of the Notes page.
+  if (r.notes) label.appendChild(el('a', { href: `../notes/#${r.notes.anchor}`, className: 'notes-link', textContent: t(r.notes.text) }));
   if (r.kind === 'matrix') box.appendChild(matrixTable(r.value, r.size ?? 4, r.digits ?? 3));
   else if (r.kind === 'vector') box.appendChild(el('div', { className: 'vector', textContent: vectorText(r) }));
   else {
