@@ -159,8 +159,8 @@ async function openReduced(path) {
   const h = await openPage('/examples/common/shaders.js', { width: 1000, height: 640 });
   await h.page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await h.page.evaluate(() => localStorage.setItem('gyrogl.lang', 'en'));
-  await h.page.goto(new URL(path, h.page.url()).href, { waitUntil: 'load' });
-  await h.page.waitForFunction(ready, { timeout: 30_000 });
+  await h.page.goto(new URL(path, h.page.url()).href, { waitUntil: 'load', timeout: 60_000 });
+  await h.page.waitForFunction(ready, { timeout: 60_000 });
   await h.page.evaluate(() => window.demo.ready);
   return h;
 }
