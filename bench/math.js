@@ -8,8 +8,16 @@
 //
 // Allocation: after warm-up, gc() and then ALLOC_OPS operations; the growth of the used heap
 // per operation is reported (the child runs with a 64 MB young generation, so no scavenge
-// hides the growth). Run directly with `node --expose-gc bench/math.js [--quick] [--json]`;
-// bench/run.js spawns it with the right flags.
+// hides the growth). Run directly with `node --expose-gc bench/math.js [--quick] [--json]
+// [--mixed]`; bench/run.js spawns it with the right flags, once per mode.
+//
+// Modes. "fresh": each operation is timed in a process where only the operations timed
+// before it have run, each on the inputs it is timed on. "mixed", as in a real program:
+// before anything is timed, every operation of every library runs once (one loop) on its
+// library's objects and once on plain arrays, in a shuffled order, so that the engine's type
+// feedback inside the libraries has seen both kinds of input (and every internal call, such
+// as a fromQuaternion that calls compose). three.js's methods take its own objects only, so
+// it runs on those alone.
 import { fileURLToPath } from 'node:url';
 import v8 from 'node:v8';
 import * as gy from '../src/math/index.js';
@@ -109,6 +117,11 @@ const M = {
     euler: (e) => new THREE.Euler(e[0], e[1], e[2], 'YXZ'),
   },
 };
+
+// Plain arrays in place of each library's objects (the "mixed" mode's second pass).
+const PLAIN = { mat4: (m) => m.slice(), quat: (q) => q.slice(), vec3: (v) => v.slice(), euler: (e) => e.slice() };
+// Libraries whose functions take plain arrays as inputs.
+const TAKES_ARRAYS = ['gyrogl', 'gl-matrix', 'ogl'];
 
 /**
  * The operations. For each library: `setup(data)` returns the loop's context, `body` is the
@@ -368,15 +381,55 @@ function allocationPerOp(run) {
 }
 
 /**
- * Runs the math benchmark.
- * @param {{quick?: boolean, log?: (s: string) => void}} [options]
+ * The "mixed" mode's preparation: every (operation, library) pair runs one loop on the
+ * library's objects and, where the library takes arrays, one on plain arrays, all in a
+ * shuffled (seeded) order. A pair whose body cannot take plain arrays (a method called on an
+ * input, as `A[i].decompose(...)`) throws on them; that pass is skipped and listed.
+ * @param {ReturnType<typeof makeData>} data
+ * @returns {string[]} the skipped plain-array passes, as 'operation/library'
  */
-export function runMath({ quick = false, log = () => {} } = {}) {
+function mix(data) {
+  const tasks = [];
+  for (const op of OPS) {
+    for (const lib of LIBRARIES) {
+      if (!op.libs[lib]) continue;
+      tasks.push({ op, lib, plain: false });
+      if (TAKES_ARRAYS.includes(lib)) tasks.push({ op, lib, plain: true });
+    }
+  }
+  const r = rng(7);
+  for (let i = tasks.length - 1; i > 0; i--) {
+    const j = Math.floor(r() * (i + 1));
+    [tasks[i], tasks[j]] = [tasks[j], tasks[i]];
+  }
+  const skipped = [];
+  for (const { op, lib, plain } of tasks) {
+    const spec = op.libs[lib];
+    const own = M[lib];
+    if (plain) M[lib] = PLAIN;
+    try {
+      compile(spec.setup(data), spec.body)();
+    } catch {
+      skipped.push(`${op.id}/${lib}`);
+    } finally {
+      M[lib] = own;
+    }
+  }
+  return skipped;
+}
+
+/**
+ * Runs the math benchmark.
+ * @param {{quick?: boolean, mixed?: boolean, log?: (s: string) => void}} [options]
+ * @returns {{mode: string, skipped: string[], rows: any[]}}
+ */
+export function runMath({ quick = false, mixed = false, log = () => {} } = {}) {
   const rounds = quick ? 5 : 15;
   const samplesPerRound = quick ? 9 : 41;
   const warmup = quick ? 200 : 500;
   const data = makeData();
   const rows = [];
+  const skipped = mixed ? mix(data) : [];
   // Warm the measurement itself (gc, heap statistics) on an empty loop first.
   allocationPerOp(compile({}, ''));
   for (const op of OPS) {
@@ -426,14 +479,16 @@ export function runMath({ quick = false, log = () => {} } = {}) {
     });
     log(`  ${op.label}: ${libs.map((l) => `${l} ${ns[l].toFixed(1)} ns`).join(', ')}`);
   }
-  return rows;
+  return { mode: mixed ? 'mixed' : 'fresh', skipped, rows };
 }
 
-// Standalone: node --expose-gc --min-semi-space-size=64 --max-semi-space-size=64 bench/math.js [--quick] [--json]
+// Standalone: node --expose-gc --min-semi-space-size=64 --max-semi-space-size=64 bench/math.js [--quick] [--json] [--mixed]
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const quick = process.argv.includes('--quick');
   const json = process.argv.includes('--json');
-  const rows = runMath({ quick, log: json ? () => {} : (s) => console.log(s) });
-  if (json) process.stdout.write(JSON.stringify(rows));
+  const mixed = process.argv.includes('--mixed');
+  const result = runMath({ quick, mixed, log: json ? () => {} : (s) => console.log(s) });
+  const rows = result.rows;
+  if (json) process.stdout.write(JSON.stringify(result));
   else console.table(rows.map((r) => ({ op: r.label, ...r.ns, speedup: r.speedup.toFixed(2), alloc: JSON.stringify(r.alloc) })));
 }

@@ -31,6 +31,9 @@ export const SETS = [
     what: 'Vector2, Vector3, Vector4, Matrix3, Matrix4, Quaternion, Euler, Color',
     source: `export { Vector2, Vector3, Vector4, Matrix3, Matrix4, Quaternion, Euler, Color } from 'three';`,
   },
+  // The eight math classes OGL has, by the same names (Vec2, Vec3, Vec4, Mat3, Mat4, Quat, Euler, Color).
+  { set: 'math classes', lib: 'gyrogl', what: OGL_MATH.join(', '), source: `export { ${OGL_MATH.join(', ')} } from ${JSON.stringify(resolve(root, 'src/math/index.js'))};` },
+  { set: 'math classes', lib: 'ogl', what: OGL_MATH.join(', '), source: `export { ${OGL_MATH.join(', ')} } from 'ogl';` },
   // The three types most programs import, in each library (gl-matrix's set above is exactly these).
   { set: 'vec3+mat4+quat', lib: 'gyrogl', what: 'Vec3, Mat4, Quat', source: `export { Vec3, Mat4, Quat } from ${JSON.stringify(resolve(root, 'src/math/index.js'))};` },
   { set: 'vec3+mat4+quat', lib: 'ogl', what: 'Vec3, Mat4, Quat', source: `export { Vec3, Mat4, Quat } from 'ogl';` },

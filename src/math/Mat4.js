@@ -457,7 +457,11 @@ export class Mat4 extends Array {
    * @returns {this}
    */
   fromQuaternion(q) {
-    return this.compose(q, ZERO3, ONE3);
+    rotationScale(this, q, 1, 1, 1);
+    this[12] = 0;
+    this[13] = 0;
+    this[14] = 0;
+    return this;
   }
 
   /**
@@ -469,42 +473,10 @@ export class Mat4 extends Array {
    * @returns {this}
    */
   compose(q, pos, scale) {
-    const x = q[0];
-    const y = q[1];
-    const z = q[2];
-    const w = q[3];
-    const sx = scale[0];
-    const sy = scale[1];
-    const sz = scale[2];
-    // docs/lesson.md#quaternion-matrix, R(q), columns scaled by (sx, sy, sz); the doubled products once.
-    const x2 = x + x;
-    const y2 = y + y;
-    const z2 = z + z;
-    const xx = x * x2;
-    const xy = x * y2;
-    const xz = x * z2;
-    const yy = y * y2;
-    const yz = y * z2;
-    const zz = z * z2;
-    const wx = w * x2;
-    const wy = w * y2;
-    const wz = w * z2;
-    this[0] = (1 - (yy + zz)) * sx;
-    this[1] = (xy + wz) * sx;
-    this[2] = (xz - wy) * sx;
-    this[3] = 0;
-    this[4] = (xy - wz) * sy;
-    this[5] = (1 - (xx + zz)) * sy;
-    this[6] = (yz + wx) * sy;
-    this[7] = 0;
-    this[8] = (xz + wy) * sz;
-    this[9] = (yz - wx) * sz;
-    this[10] = (1 - (xx + yy)) * sz;
-    this[11] = 0;
+    rotationScale(this, q, scale[0], scale[1], scale[2]);
     this[12] = pos[0];
     this[13] = pos[1];
     this[14] = pos[2];
-    this[15] = 1;
     return this;
   }
 
@@ -808,8 +780,48 @@ export class Mat4 extends Array {
   }
 }
 
-const ZERO3 = /* @__PURE__ */ Object.freeze([0, 0, 0]);
-const ONE3 = /* @__PURE__ */ Object.freeze([1, 1, 1]);
+/**
+ * Writes R(q) · S(sx, sy, sz) into the upper 3x3 of out and 0 0 0 1 into its last row
+ * (docs/lesson.md#quaternion-matrix, the columns scaled; the doubled products once). The
+ * scale comes as numbers, so that fromQuaternion passes no arrays of its own: compose's
+ * loads then see only the caller's kinds of array.
+ * @param {Mat4} out
+ * @param {ArrayLike<number>} q unit quaternion [x, y, z, w]
+ * @param {number} sx
+ * @param {number} sy
+ * @param {number} sz
+ */
+function rotationScale(out, q, sx, sy, sz) {
+  const x = q[0];
+  const y = q[1];
+  const z = q[2];
+  const w = q[3];
+  const x2 = x + x;
+  const y2 = y + y;
+  const z2 = z + z;
+  const xx = x * x2;
+  const xy = x * y2;
+  const xz = x * z2;
+  const yy = y * y2;
+  const yz = y * z2;
+  const zz = z * z2;
+  const wx = w * x2;
+  const wy = w * y2;
+  const wz = w * z2;
+  out[0] = (1 - (yy + zz)) * sx;
+  out[1] = (xy + wz) * sx;
+  out[2] = (xz - wy) * sx;
+  out[3] = 0;
+  out[4] = (xy - wz) * sy;
+  out[5] = (1 - (xx + zz)) * sy;
+  out[6] = (yz + wx) * sy;
+  out[7] = 0;
+  out[8] = (xz + wy) * sz;
+  out[9] = (yz - wx) * sz;
+  out[10] = (1 - (xx + yy)) * sz;
+  out[11] = 0;
+  out[15] = 1;
+}
 
 /**
  * @param {ArrayLike<number>} m column-major 4x4
@@ -901,17 +913,28 @@ function mulFull(out, a, b) {
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
   // Column c of the product is a applied to column c of b; b is read one column at a time,
-  // before that column of out is written, which keeps out === b safe.
-  for (let c = 0; c < 16; c += 4) {
-    const b0 = b[c];
-    const b1 = b[c + 1];
-    const b2 = b[c + 2];
-    const b3 = b[c + 3];
-    o[c] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    o[c + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
-  }
+  // before that column of out is written, which keeps out === b safe. Written out with
+  // constant indices (one bounds check for the lot instead of one per store).
+  let b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3]; // prettier-ignore
+  o[0] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  (b0 = b[4]), (b1 = b[5]), (b2 = b[6]), (b3 = b[7]); // prettier-ignore
+  o[4] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[5] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[6] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[7] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  (b0 = b[8]), (b1 = b[9]), (b2 = b[10]), (b3 = b[11]); // prettier-ignore
+  o[8] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[9] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[10] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[11] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  (b0 = b[12]), (b1 = b[13]), (b2 = b[14]), (b3 = b[15]); // prettier-ignore
+  o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[15] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
   return out;
 }
 

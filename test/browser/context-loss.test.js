@@ -4,8 +4,10 @@
 // objects are counted by the page's own wrappers of the context methods (lifetime-counter.js).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio } from './setup/pixels.js';
+import { PAGES } from '../../examples/common/pages.js';
 
 const CONTEXT_LOST_WEBGL = 0x9242;
 const CLEAR = [51, 77, 102]; // (0.2, 0.3, 0.4) in bytes
@@ -214,6 +216,114 @@ describe('a demo page survives a context loss', () => {
     expect(diffRatio(a1, b1)).toBeLessThanOrEqual(0.001);
     const glErrors = await h.page.evaluate(() => window.demo.renderer.gl.getError());
     expect(glErrors).toBe(0);
+    expect(h.problems).toEqual([]);
+  });
+});
+
+// Loses the page's context and brings it back through WEBGL_lose_context, waiting for both
+// events. `getGL` runs in the page and returns the context.
+async function loseAndRestore(page, getGL) {
+  const handle = await page.evaluateHandle(getGL);
+  return page.evaluate(async (gl) => {
+    const ext = gl.getExtension('WEBGL_lose_context');
+    const lost = new Promise((r) => gl.canvas.addEventListener('webglcontextlost', r, { once: true }));
+    ext.loseContext();
+    await lost;
+    const lostNow = gl.isContextLost();
+    const restored = new Promise((r) => gl.canvas.addEventListener('webglcontextrestored', r, { once: true }));
+    ext.restoreContext();
+    await restored;
+    return { lostNow, lostAfter: gl.isContextLost() };
+  }, handle);
+}
+
+// The lesson's programs set the clear colour once, on the context (gl.clearColor(1, 1, 1, 1)),
+// and have no context-loss handler: the renderer sets it (and the other direct settings)
+// again on restore, so the picture after equals the one before, white background included.
+describe.each(['euler', 'axis'])('the lesson program %s survives a context loss without a handler', (name) => {
+  let h;
+  beforeAll(async () => {
+    h = await openPage(`/test/browser/pages/lesson/index.html?src=${name}-gyrogl`, { width: 512, height: 512 });
+    await h.page.waitForFunction(() => window.lesson, { timeout: 30_000 });
+    await h.page.evaluate(() => window.lesson.then(() => true));
+  });
+  afterAll(() => h?.close());
+
+  // Moves the lesson's sliders (each change renders), then reads the frame in the same task.
+  const poseAndRead = (values) =>
+    h.page
+      .evaluate(async (values) => {
+        const { gui, gl } = await window.lesson;
+        for (const c of gui.controllers) if (c.property in values) c.setValue(values[c.property]);
+        const w = gl.drawingBufferWidth;
+        const hh = gl.drawingBufferHeight;
+        const px = new Uint8Array(w * hh * 4);
+        gl.readPixels(0, 0, w, hh, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        let bin = '';
+        for (let i = 0; i < px.length; i += 0x8000) bin += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
+        return { width: w, height: hh, pixels: btoa(bin), error: gl.getError(), handler: gl.renderer.onContextRestored };
+      }, values)
+      .then((r) => ({ ...decode(r), error: r.error, handler: r.handler }));
+
+  it('draws the same pixels after a loss and restore, on white', async () => {
+    const pose = name === 'euler' ? { alpha: 30, beta: 20, gamma: -40 } : { x: 1, y: 2, z: 0.5, alpha: 60 };
+    const before = await poseAndRead(pose);
+    expect(before.handler).toBe(null);
+    // The corner is the clear colour the program set: white.
+    expect(Array.from(before.data.subarray(0, 4))).toEqual([255, 255, 255, 255]);
+    const r = await loseAndRestore(h.page, () => document.querySelector('canvas').getContext('webgl2'));
+    expect(r).toEqual({ lostNow: true, lostAfter: false });
+    // The same pose again (a slider change is what makes the lesson's program render).
+    const other = name === 'euler' ? { alpha: 0 } : { alpha: 10 };
+    await poseAndRead(other);
+    const after = await poseAndRead(pose);
+    expect(after.error).toBe(0);
+    expect(Array.from(after.data.subarray(0, 4))).toEqual([255, 255, 255, 255]);
+    expect(differing(before, after)).toBe(0);
+    expect(h.problems).toEqual([]);
+  });
+});
+
+// Every demo page: the canvas looks the same after a loss and restore as before (the pose
+// set by URL state; spinning-top paused at a time, so that nothing moves between the shots).
+describe.each(PAGES.map((p) => [p.name, p.thumbState ?? {}]))('demo page %s survives a context loss', (name, state) => {
+  let h;
+  beforeAll(async () => {
+    h = await openPage(`/examples/${name}/index.html`, {
+      width: 1100,
+      height: 700,
+      waitFor: () => window.demo && window.demo.ready,
+    });
+    await h.page.evaluate(() => window.demo.ready);
+  });
+  afterAll(() => h?.close());
+
+  const frames = (n = 3) =>
+    h.page.evaluate(
+      (n) =>
+        new Promise((resolve) => {
+          const step = (k) => (k ? requestAnimationFrame(() => step(k - 1)) : resolve());
+          step(n);
+        }),
+      n,
+    );
+  const canvasShot = async () => {
+    const handle = await h.page.evaluateHandle(() => window.demo.renderer.gl.canvas);
+    const png = PNG.sync.read(Buffer.from(await handle.asElement().screenshot()));
+    await handle.dispose();
+    return png;
+  };
+
+  it('draws the same canvas after a restore as before the loss', async () => {
+    await h.page.evaluate((s) => window.demo.set(s), state);
+    await frames();
+    const before = await canvasShot();
+    const r = await loseAndRestore(h.page, () => window.demo.renderer.gl);
+    expect(r).toEqual({ lostNow: true, lostAfter: false });
+    await frames();
+    const after = await canvasShot();
+    expect(diffRatio(before, after)).toBeLessThanOrEqual(0.001);
+    expect(await h.page.evaluate(() => window.demo.renderer.gl.getError())).toBe(0);
     expect(h.problems).toEqual([]);
   });
 });
