@@ -23,7 +23,8 @@ import { fileURLToPath } from 'node:url';
 import { launchChrome } from '../scripts/chrome.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
-export const RENDER_LIBS = ['gyrogl', 'ogl', 'three', 'raw'];
+// floor: the raw loop plus the per-mesh math of a scene graph (bench/pages/scene-floor.js).
+export const RENDER_LIBS = ['gyrogl', 'ogl', 'three', 'raw', 'floor'];
 export const INSTANCED_LIBS = ['gyrogl', 'ogl', 'three'];
 export const RANGE = 36;
 

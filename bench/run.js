@@ -94,14 +94,14 @@ function mathSection({ fresh, mixed }) {
 
 function renderSection(render) {
   const lines = [
-    `| N | library | JS ms/frame (median) | × OGL | × raw | frame ms (timed, ${render.range}-vertex range) | fps (timed) | fps, full airplane | draw calls | GL error | frames |`,
-    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---:|',
+    `| N | library | JS ms/frame (median) | × OGL | × raw | × floor | frame ms (timed, ${render.range}-vertex range) | fps (timed) | fps, full airplane | draw calls | GL error | frames |`,
+    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|',
   ];
   for (const n of Object.keys(render.meshes)) {
     const m = render.meshes[n];
     for (const lib of RENDER_LIBS) {
       const r = m[lib];
-      lines.push(`| ${n} | ${lib} | ${f(r.jsMs, 3)} | ${f(r.jsMs / m.ogl.jsMs, 2)} | ${f(r.jsMs / m.raw.jsMs, 2)} | ${f(r.frameMs, 2)} | ${f(r.fps)} | ${f(r.fullFps, 2)} | ${r.draws ?? '—'} | ${r.glError === 0 ? 'none' : r.glError} | ${r.frames} |`);
+      lines.push(`| ${n} | ${lib} | ${f(r.jsMs, 3)} | ${f(r.jsMs / m.ogl.jsMs, 2)} | ${f(r.jsMs / m.raw.jsMs, 2)} | ${m.floor ? f(r.jsMs / m.floor.jsMs, 2) : '—'} | ${f(r.frameMs, 2)} | ${f(r.fps)} | ${f(r.fullFps, 2)} | ${r.draws ?? '—'} | ${r.glError === 0 ? 'none' : r.glError} | ${r.frames} |`);
     }
   }
   const inst = render.instanced;
@@ -135,7 +135,7 @@ function goalsSection({ math, render, size }) {
       const vsRaw = m.gyrogl.jsMs / m.raw.jsMs;
       out.push(`- Rendering, N = 1,000, JS time ≤ 0.8× OGL: ${vsOgl.toFixed(2)}× (${f(m.gyrogl.jsMs, 3)} vs ${f(m.ogl.jsMs, 3)} ms) — **${vsOgl <= GOALS.renderVsOgl ? 'met' : 'missed'}**.`);
       if (vsOgl > GOALS.renderVsOgl) out.push(`  - Why: ${DIAGNOSIS.renderVsOgl}`);
-      out.push(`- Rendering, N = 1,000, JS time ≤ 1.25× the raw loop: ${vsRaw.toFixed(2)}× (${f(m.gyrogl.jsMs, 3)} vs ${f(m.raw.jsMs, 3)} ms) — **${vsRaw <= GOALS.renderVsRaw ? 'met' : 'missed'}**.`);
+      out.push(`- Rendering, N = 1,000, JS time ≤ ${GOALS.renderVsRaw.toFixed(1)}× the raw loop: ${vsRaw.toFixed(2)}× (${f(m.gyrogl.jsMs, 3)} vs ${f(m.raw.jsMs, 3)} ms) — **${vsRaw <= GOALS.renderVsRaw ? 'met' : 'missed'}**; three.js ${f(m.three.jsMs / m.raw.jsMs, 2)}×.${m.floor ? ` Against the floor (raw plus the per-mesh math, ${f(m.floor.jsMs, 3)} ms, ${f(m.floor.jsMs / m.raw.jsMs, 2)}× raw): gyrogl ${f(m.gyrogl.jsMs / m.floor.jsMs, 2)}×, three.js ${f(m.three.jsMs / m.floor.jsMs, 2)}×.` : ''}`);
       if (vsRaw > GOALS.renderVsRaw) out.push(`  - Why: ${DIAGNOSIS.renderVsRaw}`);
     }
     const i = render.instanced.libs;
@@ -217,7 +217,7 @@ if (results.render) {
   const s = renderSection(results.render);
   md.push('## 2. Rendering (headless Chrome, SwiftShader)');
   md.push('');
-  md.push(`N textured airplanes (assets/airplane.json, 5,160 vertices, and assets/airplane.png), each turning about y every frame (\`mesh.rotation.y = t · rate\`), one shared geometry, program and texture, the same GLSL for every library; default renderer settings (frustum culling and sorting on). One page per library, the pages alternate in rounds. JS time = update + render of one frame; the frame then waits for the GPU (gl.finish and a 1-pixel readPixels: Chrome's gl.finish alone returns before SwiftShader has drawn). The timed frames draw only the first ${results.render.range} vertices of the airplane (setDrawRange: the same JS and WebGL calls, a 143rd of the vertex work), because SwiftShader needs about 0.7 s of CPU per 1,000 full airplanes on this machine — the same for every library — and 200-frame medians of full frames would take hours; "fps, full airplane" times a few full frames.${results.quick ? ' (--quick: no full-airplane frames.)' : ''} The raw loop is hand-written WebGL 2: state set once, then per airplane its modelView and normal matrices and the draw call.`);
+  md.push(`N textured airplanes (assets/airplane.json, 5,160 vertices, and assets/airplane.png), each turning about y every frame (\`mesh.rotation.y = t · rate\`), one shared geometry, program and texture, the same GLSL for every library; default renderer settings (frustum culling and sorting on). One page per library, the pages alternate in rounds. JS time = update + render of one frame; the frame then waits for the GPU (gl.finish and a 1-pixel readPixels: Chrome's gl.finish alone returns before SwiftShader has drawn). The timed frames draw only the first ${results.render.range} vertices of the airplane (setDrawRange: the same JS and WebGL calls, a 143rd of the vertex work), because SwiftShader needs about 0.7 s of CPU per 1,000 full airplanes on this machine — the same for every library — and 200-frame medians of full frames would take hours; "fps, full airplane" times a few full frames.${results.quick ? ' (--quick: no full-airplane frames.)' : ''} The raw loop is hand-written WebGL 2: state set once, then per airplane its modelView and normal matrices and the draw call. The floor is the raw loop plus, per airplane, the math any scene graph does, written out without a library (bench/pages/scene-floor.js): Euler angles to a quaternion, the TRS matrix, the general modelView product, the normal matrix by cofactors, the bounding-sphere frustum test, the sort depth and the float32 copies.`);
   md.push('');
   md.push(s.table);
   md.push('');
