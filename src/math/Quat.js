@@ -701,11 +701,11 @@ export class Quat extends Array {
     let w;
     if (c >= 0) {
       w = hh / 2;
-    } else if (vv > 1e-30 * hh) {
+    } else if (vv >= SQ_MIN && vv > 1e-30 * hh) {
       w = vv / (1 - c);
     } else {
-      // â × h is rounding noise (or 0): opposite directions, to within |h| < 1e-15
-      oppositeArc(this, ax, ay, az);
+      // â × h is rounding noise, 0, or so small that its square underflows.
+      nearlyOpposite(this, ax, ay, az, x, y, z, hx, hy, hz, c);
       this.onChange();
       return this;
     }
@@ -1108,6 +1108,36 @@ function checkMatrix3(m) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
     }
   }
+}
+
+/**
+ * The nearly-opposite branch of {@link Quat#fromUnitVectors} where |v|² = |â × h|² would
+ * underflow or v is rounding noise (|v| <= 1e-15·|h|): measured with rescaling, a v that is
+ * not noise gives q = (v/|v|, |v|/(1 − cos θ)) (the fast branch's q, whose length is 1 to
+ * rounding here); noise means opposite to within 1e-15, see {@link oppositeArc}.
+ * Does not notify.
+ * @param {Quat} out
+ * @param {number} ax unit from
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} x â × h
+ * @param {number} y
+ * @param {number} z
+ * @param {number} hx h = â + b̂
+ * @param {number} hy
+ * @param {number} hz
+ * @param {number} c cos θ = â · b̂ (< 0)
+ */
+function nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c) {
+  const vn = norm3Scaled(x, y, z);
+  if (!(vn > 1e-15 * norm3Scaled(hx, hy, hz))) {
+    oppositeArc(out, ax, ay, az);
+    return;
+  }
+  out[0] = x / vn;
+  out[1] = y / vn;
+  out[2] = z / vn;
+  out[3] = vn / (1 - c);
 }
 
 /**

@@ -46,11 +46,14 @@ export function swingTwist(q, axis, swingOut, twistOut) {
   let tz = 0;
   let tw = 1;
   if (p !== 0 || w !== 0) {
-    const s = (w < 0 ? -1 : 1) / Math.hypot(p, w);
-    tx = ax * p * s;
-    ty = ay * p * s;
-    tz = az * p * s;
-    tw = w * s;
+    // (p, w)/|(p, w)|, divided rather than multiplied by 1/|(p, w)|, which overflows when
+    // both are subnormal
+    const n = w < 0 ? -Math.hypot(p, w) : Math.hypot(p, w);
+    const c = p / n;
+    tx = ax * c;
+    ty = ay * c;
+    tz = az * c;
+    tw = w / n;
   }
   // swing = q · conj(twist)
   swingOut[0] = -w * tx + x * tw - (y * tz - z * ty);

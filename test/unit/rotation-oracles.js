@@ -6,9 +6,6 @@ import { lessonQuatMatrix, hamilton, axisAngleQuat } from './helpers/matchers.js
 
 export { lessonQuatMatrix, hamilton, axisAngleQuat };
 
-/** Fixed seed for every property of these files; fast-check prints seed and path on failure. */
-export const SEED = 20261217;
-
 /** v / |v| (plain Math.hypot). */
 export const unit = (v) => {
   const l = Math.hypot(...v);

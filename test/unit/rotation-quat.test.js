@@ -6,8 +6,8 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { Quat } from '../../src/math/Quat.js';
+import { property } from '../property.js';
 import {
-  SEED,
   unit,
   dot3,
   cross3,
@@ -27,7 +27,7 @@ import {
   anyFinite,
 } from './rotation-oracles.js';
 
-const RUNS = { numRuns: 1000, seed: SEED };
+const RUNS = { numRuns: 1000 };
 const vecOfLength = (u, l) => u.map((c) => c * l);
 
 /** Calls f(q) and returns the values seen by q.onChange. */
@@ -40,7 +40,7 @@ function notifications(q, f) {
 
 describe('Quat.fromUnitVectors (docs/rotations.md#shortest-arc)', () => {
   it('maps from onto to (matrix oracle), on the shortest arc, for any lengths', () => {
-    fc.assert(
+    property(
       fc.property(vecArb(), vecArb(), (a, b) => {
         const q = new Quat().fromUnitVectors(a, b);
         expect(q.fromUnitVectors(a, b)).toBe(q);
@@ -104,7 +104,7 @@ describe('Quat.fromUnitVectors (docs/rotations.md#shortest-arc)', () => {
   });
 
   it('parallel gives the identity exactly; opposite a documented half turn ⟂ from', () => {
-    fc.assert(
+    property(
       fc.property(
         axisArb().map((v) => v.map((c) => (Math.abs(c) < 1e-300 ? 0 : c))),
         fc.double({ min: 1e-3, max: 1e3, noNaN: true }),
@@ -168,7 +168,7 @@ describe('Quat.fromUnitVectors (docs/rotations.md#shortest-arc)', () => {
 
 describe('Quat.angleTo (docs/rotations.md#angle-between)', () => {
   it('is the angle θ of the rotation between them, in [0, π], sign-blind, accurate near 0', () => {
-    fc.assert(
+    property(
       fc.property(quatArb(), axisArb(), fc.double({ min: 0, max: Math.PI, noNaN: true }), (p, u, theta) => {
         const q = hamilton(p, axisAngleQuat(u, theta));
         const P = new Quat(...p);
@@ -190,7 +190,7 @@ describe('Quat.angleTo (docs/rotations.md#angle-between)', () => {
 
 describe('Quat.rotateTowards (docs/rotations.md#rotate-towards)', () => {
   it('turns by maxStep along the shortest arc, and stops at q', () => {
-    fc.assert(
+    property(
       fc.property(
         quatArb(),
         axisArb(),
@@ -236,7 +236,7 @@ describe('Quat.rotateTowards (docs/rotations.md#rotate-towards)', () => {
 
 describe('Quat.fromRotationVector / toRotationVector (docs/rotations.md#rotation-vectors)', () => {
   it('exp: the matrix is Rodrigues(v/|v|, |v|)', () => {
-    fc.assert(
+    property(
       fc.property(axisArb(), fc.double({ min: -20, max: 20, noNaN: true }), (u, theta) => {
         const q = new Quat().fromRotationVector(vecOfLength(u, theta));
         expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThan(1e-15);
@@ -259,7 +259,7 @@ describe('Quat.fromRotationVector / toRotationVector (docs/rotations.md#rotation
   });
 
   it('log: θ·u with θ in [0, π], the same for q and −q', () => {
-    fc.assert(
+    property(
       fc.property(
         axisArb(),
         fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }),
@@ -286,7 +286,7 @@ describe('Quat.fromRotationVector / toRotationVector (docs/rotations.md#rotation
       const v = new Quat().fromAxisAngle([0, 3, 4], theta).toRotationVector([0, 0, 0]);
       expect(Math.abs(Math.hypot(...v) / theta - 1)).toBeLessThan(1e-15);
     }
-    fc.assert(
+    property(
       fc.property(axisArb(), fc.double({ min: 0, max: 3.14, noNaN: true }), (u, theta) => {
         const v = vecOfLength(u, theta);
         expect(dist3(new Quat().fromRotationVector(v).toRotationVector([0, 0, 0]), v)).toBeLessThan(1e-14);
@@ -323,7 +323,7 @@ describe('Quat.fromRotationVector / toRotationVector (docs/rotations.md#rotation
 
 describe('Quat.pow (docs/rotations.md#pow)', () => {
   it('(u, θ)^t is the rotation by tθ about u, θ in [0, π]; q and −q alike', () => {
-    fc.assert(
+    property(
       fc.property(
         axisArb(),
         fc.double({ min: 0, max: Math.PI, noNaN: true }),
@@ -340,7 +340,7 @@ describe('Quat.pow (docs/rotations.md#pow)', () => {
   });
 
   it('pow(0) = identity, pow(1) = q, pow(2) = q·q, pow(-1) = q⁻¹; alias; notifies once; errors', () => {
-    fc.assert(
+    property(
       fc.property(quatArb(), (q) => {
         expect(rotDist(new Quat(...q).pow(0), [0, 0, 0, 1])).toBe(0);
         expect(rotDist(new Quat(...q).pow(1), q)).toBeLessThan(1e-14);
@@ -357,7 +357,7 @@ describe('Quat.pow (docs/rotations.md#pow)', () => {
 
 describe('Quat.integrate (docs/rotations.md#integrate)', () => {
   it("'world' is exp(ω dt)·q, 'body' is q·exp(ω dt) (axis-angle closed form)", () => {
-    fc.assert(
+    property(
       fc.property(quatArb(), vecArb(), fc.double({ min: -2, max: 2, noNaN: true }), (q, w, dt) => {
         const step = axisAngleQuat(unit(w), Math.hypot(...w) * dt);
         expect(rotDist(new Quat(...q).integrate(w, dt), hamilton(step, q))).toBeLessThan(1e-12);
@@ -399,7 +399,7 @@ describe('Quat.integrate (docs/rotations.md#integrate)', () => {
 
 describe('Quat.lookRotation (docs/rotations.md#look-rotation)', () => {
   it('+z along forward, +y the part of up perpendicular to it (Gram-Schmidt)', () => {
-    fc.assert(
+    property(
       fc.property(vecArb(), vecArb(), (f, up) => {
         const z = unit(f);
         const upPerp = up.map((c, i) => c - dot3(up, z) * z[i]);
@@ -448,7 +448,7 @@ describe('Quat.lookRotation (docs/rotations.md#look-rotation)', () => {
 describe('no NaN from finite input (fuzz, extremes included)', () => {
   const finiteQuat = (q) => q.every(Number.isFinite);
   it('every method, any finite doubles', () => {
-    fc.assert(
+    property(
       fc.property(
         fc.tuple(anyFinite(), anyFinite(), anyFinite()),
         fc.tuple(anyFinite(), anyFinite(), anyFinite()),
@@ -474,7 +474,7 @@ describe('no NaN from finite input (fuzz, extremes included)', () => {
           }
         },
       ),
-      { numRuns: 3000, seed: SEED },
+      { numRuns: 3000 },
     );
   });
 });
