@@ -18,7 +18,9 @@ const fromJson = process.argv.includes('--from-json');
 const only = onlyArg ? onlyArg.slice(7).split(',') : ['math', 'render', 'size'];
 const log = (s) => console.log(s);
 
-// Goals of issue 6.
+// The project's speed and size goals: each math operation at least as fast as the fastest peer;
+// rendering JS time at most 0.8× OGL's and 1.25× a hand-written WebGL loop's; gyrogl/math at
+// most 5 KB and the core set at most 15 KB, min+gzip.
 const GOALS = { mathSpeedup: 1.0, renderVsOgl: 0.8, renderVsRaw: 1.25, mathKB: 5, coreKB: 15 };
 
 // Why the missed goals are missed: found by profiling (node --cpu-prof, Chrome CPU profiles
@@ -29,10 +31,10 @@ const DIAGNOSIS = {
   'mat4.multiply':
     'Both inputs affine (the benchmark\'s compose() matrices): `Mat4.multiply` takes a 36-product path with a constant last row (ef9307b); the work is bound by the 48 loads and stores OGL also makes (a 16-element unrolled copy alone costs ~13 ns), so about 1.0–1.1× is the ceiling, and noise on this loaded machine moves it by ±10%.',
   'mat4.multiplyProjective':
-    'Not in the issue\'s list: added to show what the affine fast path costs when it does not apply (a perspective matrix times a model matrix, the viewProjection product). The general 64-product path plus the failed affine test: 0.78–0.95× OGL in quick runs. In an isolated micro-benchmark (min of 400 alternated loops, OGL and gyrogl on the same inputs) the general path alone, without the affine test, is 0.96–1.01× OGL and 0.90× with it; unrolling the general loop fully gained ~3%, within the noise, and the whole chain (multiply → mul4 → isAffine, mulFull) is inlined (--trace-turbo-inlining), so the ~5% left is in the generated code of the product itself, not located. A third body for any × affine (48 products, the viewProjection case) measured slower still (0.78–0.86× in the same micro-benchmark) and was not kept. Cameras multiply one projective matrix per frame, meshes one affine product each, so the trade is kept.',
+    'Not one of the ten goal operations: added to show what the affine fast path costs when it does not apply (a perspective matrix times a model matrix, the viewProjection product). The general 64-product path plus the failed affine test: 0.78–0.95× OGL in quick runs. In an isolated micro-benchmark (min of 400 alternated loops, OGL and gyrogl on the same inputs) the general path alone, without the affine test, is 0.96–1.01× OGL and 0.90× with it; unrolling the general loop fully gained ~3%, within the noise, and the whole chain (multiply → mul4 → isAffine, mulFull) is inlined (--trace-turbo-inlining), so the ~5% left is in the generated code of the product itself, not located. A third body for any × affine (48 products, the viewProjection case) measured slower still (0.78–0.86× in the same micro-benchmark) and was not kept. Cameras multiply one projective matrix per frame, meshes one affine product each, so the trade is kept.',
   'mat4.invert': 'Affine inputs take the 3×3 adjugate path (about half the products); within the noise of OGL if this row misses.',
   'mat4.invertProjective':
-    'Not in the issue\'s list: the general Laplace-expansion inverse (the same algorithm as OGL) after the failed affine test; 0.89–0.98× OGL in quick runs.',
+    'Not one of the ten goal operations: the general Laplace-expansion inverse (the same algorithm as OGL) after the failed affine test; 0.89–0.98× OGL in quick runs.',
   'mat4.compose':
     'Unchanged since it met the goal (`Mat4.compose` computes the doubled products once, as three.js does); runs spread 0.91–1.21× against three.js with the same code, a tie within the noise.',
   'mat4.decompose':

@@ -1,4 +1,4 @@
-// What every demo page must do (issue 4, "Every page"): load without errors, draw, follow
+// What every demo page must do: load without errors, draw, follow
 // the keyboard, keep its state in the URL, switch language, and say in words when WebGL or
 // an asset is missing.
 import { describe, it, expect } from 'vitest';

@@ -1,4 +1,4 @@
-// The fast paths added for speed (issue #6) and their boundaries: Mat4 multiply and inverse
+// The fast paths added for speed (bench/RESULTS.md) and their boundaries: Mat4 multiply and inverse
 // of affine matrices, the one-function Mat4.decompose (fast range of column lengths, slow
 // branch beyond it), Euler.fromRotationMatrix without the finite pre-test and with atan in
 // place of atan2. Oracles: gl-matrix (float64), three.js, products written in the test.

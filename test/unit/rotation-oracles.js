@@ -29,7 +29,7 @@ export const apply = (M, v) => M.map((r) => r[0] * v[0] + r[1] * v[1] + r[2] * v
 /** The rotation matrix (rows) of any non-zero quaternion, normalised first. */
 export const matrixOf = (q) => lessonQuatMatrix(unit([...q].slice(0, 4)));
 
-/** Rotate v by the quaternion q, through its matrix (LESSON §6 closed form). */
+/** Rotate v by the quaternion q, through its matrix (docs/lesson.md#quaternion-matrix closed form). */
 export const rotate = (q, v) => apply(matrixOf(q), v);
 
 /** Rodrigues: R = I + sin θ K + (1 − cos θ) K², K the cross-product matrix of the unit axis u. */
