@@ -28,8 +28,8 @@ void main() {
 /**
  * A grid of `divisions` × `divisions` squares covering `size` × `size` in the xz plane,
  * centred on the origin, drawn as gl.LINES in one colour (uniform `color`).
- * OGL-compatible (OGL's extras/helpers/GridHelper); unlike OGL 1.0.11, the vertex count
- * follows `divisions` (OGL sizes its buffer from `size`).
+ * OGL-compatible (OGL's extras/helpers/GridHelper); the vertex count follows `divisions`
+ * (docs/differences-from-ogl.md).
  */
 export class GridHelper extends Mesh {
   /**

@@ -9,9 +9,7 @@ import { checkFinite, checkSegments } from './options.js';
  * radius · (-cos phi · sin theta, cos theta, sin phi · sin theta), with
  * uv = (phi fraction, 1 - theta fraction). Rows run from thetaStart downwards.
  *
- * Unlike OGL, which leaves degenerate zero-index triangles at the end of the index array
- * when it skips the pole triangles, the index array here holds only the real triangles
- * (the drawn picture is the same).
+ * The index array holds only the real triangles (docs/differences-from-ogl.md).
  *
  * @example
  * const ball = new Sphere(gl, { radius: 1, widthSegments: 32 });

@@ -119,8 +119,7 @@ function byte(v) {
  *     new Color(0xff0000)         // a 24-bit number
  *     new Color('red')            // a name (OGL's nine plus common CSS names)
  *
- * Unlike OGL, which warns and gives black, an unparseable value throws an Error naming it
- * and listing the accepted forms. `slice` and `map` return plain Arrays.
+ * An unparseable value throws an Error naming it and listing the accepted forms. `slice` and `map` return plain Arrays.
  *
  * @extends {Array<number>}
  */

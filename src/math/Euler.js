@@ -66,7 +66,7 @@ function checkFinite(a, n, where, name) {
  *
  * Change notification: every method that changes the angles or the order, and the setters of
  * `x`, `y`, `z` and `order`, call `this.onChange()` exactly once. Writing an index directly
- * (`e[0] = 1`) does NOT notify (OGL's Proxy did); use `e.x = 1`, or call `e.onChange()`.
+ * (`e[0] = 1`) does NOT notify (docs/differences-from-ogl.md); use `e.x = 1`, or call `e.onChange()`.
  * `fromQuaternion(q, order, true)` skips the notification, for syncing with a quaternion.
  * Setting `e.x` etc. does not validate (it is what sliders drive every frame); conversions
  * throw a RangeError on non-finite input.
@@ -167,7 +167,7 @@ export class Euler extends Array {
 
   /**
    * Copy the three angles of `v`, and its order when it has a valid one (an Euler does; so
-   * the copy is the same orientation — OGL copies only the angles). Notifies once.
+   * the copy is the same orientation). Notifies once.
    * @param {ArrayLike<number> & {order?: string}} v
    * @returns {this}
    */
@@ -183,7 +183,7 @@ export class Euler extends Array {
 
   /**
    * Change the order while keeping the orientation: the angles are recomputed (three.js
-   * semantics; OGL's `reorder` only relabels — assign `order` for that). Notifies once.
+   * semantics; assign `order` to relabel). Notifies once.
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} order
    * @returns {this}
    * @throws {Error} on an unknown order; {RangeError} if an angle is not finite
@@ -204,7 +204,7 @@ export class Euler extends Array {
   /**
    * Set from the rotation in the upper 3x3 of a column-major 4x4 matrix (columns are
    * normalised, so scale is ignored), in `order`, which becomes this Euler's order
-   * (OGL keeps the old label; three.js sets it). Notifies once.
+   * (as three.js). Notifies once.
    * @param {ArrayLike<number>} m 16 numbers, column-major
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} [order=this.order]
    * @returns {this}

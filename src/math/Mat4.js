@@ -249,8 +249,7 @@ export class Mat4 extends Array {
    * @param {ArrayLike<number>} axis any non-zero length
    * @param {ArrayLike<number>} [m=this]
    * @returns {this}
-   * @throws {RangeError} if the axis has zero or non-finite length (OGL returns null and
-   *   leaves the matrix unchanged instead)
+   * @throws {RangeError} if the axis has zero or non-finite length
    */
   rotate(angle, axis, m = this) {
     let x = axis[0];
@@ -355,7 +354,7 @@ export class Mat4 extends Array {
    *
    * A singular matrix (determinant exactly 0) or one whose determinant is not finite (NaN or
    * infinite elements) has no inverse: the result is then the zero matrix (as in three.js),
-   * never the previous contents (OGL keeps the stale matrix). Check `determinant()` first if
+   * never the previous contents. Check `determinant()` first if
    * you need to tell the cases apart. An affine matrix (last row 0 0 0 1) takes a shorter
    * path: the 3x3 inverse and -A⁻¹·t.
    * @param {ArrayLike<number>} [m=this]
@@ -585,8 +584,7 @@ export class Mat4 extends Array {
 
   /**
    * The rotation of this matrix as a unit quaternion, correct under non-uniform scale: each
-   * column is divided by its length first (OGL's version mixes rows and columns and returns a
-   * non-unit quaternion for scale (2, 3, 4)), for column lengths of any finite size. For a
+   * column is divided by its length first, for column lengths of any finite size. For a
    * mirror (negative triple product of the columns) the x column is negated first,
    * consistent with {@link Mat4#decompose}. The result is normalised; a zero column is left
    * zero, which still gives a finite unit quaternion.

@@ -37,7 +37,7 @@ function show(v) {
  *
  * Change notification: every method that changes the quaternion, and the `x`/`y`/`z`/`w`
  * setters, call `this.onChange()` exactly once, after the new value is in place. Writing an
- * index directly (`q[0] = 1`) does NOT notify (OGL's Proxy did); call `q.onChange()` yourself
+ * index directly (`q[0] = 1`) does NOT notify (docs/differences-from-ogl.md); call `q.onChange()` yourself
  * or use the setters. `fromEuler(e, true)` skips the notification, to keep an Euler and a
  * quaternion in sync without loops. Values are stored as given: a quaternion that was set
  * reads back bit-for-bit (no renormalisation on set/copy/fromArray).
@@ -468,8 +468,7 @@ export class Quat extends Array {
 
   /**
    * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle): q = (u sin(t/2), cos(t/2)) with
-   * u = axis / |axis|. The axis is normalised here (OGL and three.js expect a unit axis and
-   * return a non-unit quaternion otherwise). Notifies.
+   * u = axis / |axis|. The axis is normalised here. Notifies.
    * @param {ArrayLike<number>} axis any non-zero finite length
    * @param {number} angle radians, right-handed (counter-clockwise looking against the axis)
    * @returns {this}
