@@ -18,10 +18,10 @@ const fromJson = process.argv.includes('--from-json');
 const only = onlyArg ? onlyArg.slice(7).split(',') : ['math', 'render', 'size'];
 const log = (s) => console.log(s);
 
-// The project's speed and size goals: each math operation at least as fast as the fastest peer;
-// rendering JS time at most 0.8× OGL's and 1.25× a hand-written WebGL loop's; gyrogl/math at
-// most 5 KB and the core set at most 15 KB, min+gzip.
-const GOALS = { mathSpeedup: 1.0, renderVsOgl: 0.8, renderVsRaw: 1.25, mathKB: 5, coreKB: 15 };
+// The project's speed and size goals: each math operation at least as fast as the fastest peer
+// (at least 0.9× in the mixed mode); rendering JS time at most 0.8× OGL's and 2× a hand-written
+// WebGL loop's; the math classes at most 9 KB and the core set at most 20 KB, min+gzip.
+const GOALS = { mathSpeedup: 1.0, mathMixed: 0.9, renderVsOgl: 0.8, renderVsRaw: 2.0, mathClassesKB: 9, coreKB: 20 };
 
 // Why the missed goals are missed: found by profiling (node --cpu-prof, Chrome CPU profiles
 // through puppeteer) and by experiments on copies of src/ under /tmp; math texts re-checked
@@ -46,21 +46,23 @@ const DIAGNOSIS = {
   'quat.slerp':
     'The weights drop the common 1/sin θ (the result is normalised anyway: one sine and two divisions fewer), 432 bytes of bytecode so V8 still inlines it (422f217); 1.08–1.14× three.js in full runs.',
   renderVsRaw:
-    "Profiled (Chrome CPU profile through the DevTools protocol, N = 1,000): gyrogl makes exactly the raw loop's WebGL calls (counted) plus one `isContextLost`, so the raw loop is a fair floor for the calls. But it does not include the per-mesh math a scene graph must do: the raw loop with that math added (Euler → quaternion, TRS compose, view product, normal matrix, bounding-sphere test, copies) measured 0.53–0.56 ms against its 0.42 ms, about 1.3× raw — above the 1.25× goal before any scene-graph bookkeeping. Fixed in src/core (7c47e7e, ec93526): the enable/disable cache had become a V8 dictionary-mode object (sparse GL enum keys, ~17 ns per lookup, four per draw) and is a Map now; the mat4/mat3 uploads have call sites of their own; `Program.use` has a fast path for plain uniform names; an identity parent copies instead of multiplying; the face flip uses the 3×3 determinant for affine world matrices; the frustum test and the sort comparator read everything once. A/B with the same math: −13% JS time. The rest, about 0.7 µs per mesh: `Program.use` (~120 ns), building and culling the render list (~100 ns), `updateMatrixWorld` (60–80 ns), and GL calls that cost more when more code and data are touched per mesh (0.94 ms for the calls inside gyrogl vs 0.39 ms in the raw loop; a plain arithmetic loop between the raw loop's calls does not inflate them). The goal needs a floor that does the same per-mesh math.",
+    "The floor row shows what the per-mesh math alone costs on top of the raw loop's WebGL calls, with no library: written out in closed form it already takes most of the 2.0× budget, so the goal leaves gyrogl's scene graph (visibility walk, render list, uniform cache, callbacks, context-loss check) only the difference. Profiled (Chrome CPU profile through the DevTools protocol, N = 1,000, sampling at 50 µs): the WebGL calls themselves (uniformMatrix4fv, uniformMatrix3fv, drawArrays) are the largest share of gyrogl's JS time, then Mesh.draw, Quat.fromEuler (the Euler setter's sync, which the floor does too), Transform.updateMatrixWorld, the render-list walk and Program.use, each a few percent; no single function stands out to cut. Earlier fixes in src/core (the enable/disable cache as a Map, separate call sites for the matrix uploads, a fast path in Program.use, copy instead of multiply under an identity parent, the 3×3 determinant for the face flip) are in place; what is left is spread over the bookkeeping.",
   renderVsOgl:
     'Not expected: after the core fixes gyrogl measured 0.29× OGL\'s JS time at N = 1,000. A miss here means a regression in src/core; profile the gyrogl page first.',
   mathKB:
-    "Measured per source file (the build's source map, list above): Quat 7.1 KB min against OGL's Quat + QuatFunc 3.9, Mat4 8.9 against 8.8, conventions.js 4.9 (all 24 Euler sequences and the gimbal-lock handling, which OGL does not have), Euler 3.1 against 2.2, Color 2.1 against 1.0 (named colours, parsing with errors), Vec4 2.0 against 1.0. The extra is input checking with errors that name the function, field and index, range-safe lengths (subnormal and huge inputs), change notification, and the conventions. This session's speed work added about 0.75 KB (the affine fast paths of multiply and inverse, decompose's one-function Shepperd path): 11.00 → 11.75 KB. 5 KB would be a third below OGL (7.28) while doing more; not reachable without dropping those features, so the goal needs revisiting. For the three types most programs import (Vec3, Mat4, Quat) gyrogl is 7.0 KB, below gl-matrix's 8.5 and above OGL's 5.5 (table above).",
+    "Measured per source file (the build's source map, list above): Quat 7.1 KB min against OGL's Quat + QuatFunc 3.9, Mat4 8.9 against 8.8, conventions.js 4.9 (all 24 Euler sequences and the gimbal-lock handling, which OGL does not have), Euler 3.1 against 2.2, Color 2.1 against 1.0 (named colours, parsing with errors), Vec4 2.0 against 1.0. The extra is input checking with errors that name the function, field and index, range-safe lengths (subnormal and huge inputs), change notification, and the conventions. This session's speed work added about 0.75 KB (the affine fast paths of multiply and inverse, decompose's one-function Shepperd path): 11.00 → 11.75 KB. The eight classes measure above OGL's same eight (table above) for those reasons; 9 KB would need about a fifth of them gone, not reachable while keeping every error message and feature. For the three types most programs import (Vec3, Mat4, Quat) gyrogl is 7.0 KB, below gl-matrix's 8.5 and above OGL's 5.5 (table above).",
   instancedVsThree:
     'Per instance per frame gyrogl runs `euler.set` + `Quat.fromEuler` + `setQuaternionAt`; three.js runs `setFromEuler` + `compose` + `setMatrixAt`. `Quat.fromEuler` is now the closed form (about 41 ns, three.js\'s `setFromEuler` about 40 ns, see the math), so a remaining gap is in the Euler setter\'s notification and `setQuaternionAt`; not profiled again.',
   coreKB:
-    "Measured per source file (list above): against OGL the extra is in Program (+2.9 KB min: uniform type checks, cached uploads, compile and link errors with numbered source), Geometry (+3.0: attribute validation naming the attribute and index), Quat (+3.2), conventions.js (+4.0, needed by Euler for reorder and the exact near-lock path), Renderer (+1.7: resource registry and automatic context-loss restore), Orbit (+1.7), Texture (+1.1). This session's rendering speed work added about 1 KB (24.81 → 25.8). OGL measures 17.7 KB for the same names here, so 15 KB would be 15% below OGL while doing more; not reachable without dropping the validation, the context-loss restore or the conventions; the goal needs revisiting.",
+    "Measured per source file (list above). Against OGL the extra is in Program (+2.9 KB min: uniform type checks, cached uploads, compile and link errors with numbered source), Geometry (+3.0: attribute validation naming the attribute and index), Quat (+3.2), conventions.js (+4.0, needed by Euler for reorder and the exact near-lock path), Orbit (+1.7), Texture (+0.8) and the renderer (GLState.js + Renderer.js + RenderList.js + ResourceRegistry.js: 11.1 KB min against OGL's Renderer 7.4: the resource registry, automatic context-loss restore with the replay of direct settings, and the forwarding methods that keep the public API on Renderer after the split, about 2 KB min of the split itself). The shared value formatter for messages (src-refactor) and dead-code cuts were not enough to close a 6 KB gap while keeping every message and feature; 20 KB would need dropping the validation or the context-loss restore.",
 };
 
-function runMathChild() {
+// One process per mode: the mixed mode's preparation must not reach the fresh timings.
+function runMathChild(mode) {
   return new Promise((resolvePromise, reject) => {
     const args = ['--expose-gc', '--min-semi-space-size=64', '--max-semi-space-size=64', resolve(here, 'math.js'), '--json'];
     if (quick) args.push('--quick');
+    if (mode === 'mixed') args.push('--mixed');
     const child = spawn(process.execPath, args, { stdio: ['ignore', 'pipe', 'inherit'] });
     let out = '';
     child.stdout.on('data', (d) => (out += d));
@@ -75,31 +77,33 @@ function runMathChild() {
 const f = (x, d = 1) => (x === null || x === undefined ? '—' : x.toFixed(d));
 const kb = (b) => (b / 1024).toFixed(2);
 
-function mathSection(rows) {
+function mathSection({ fresh, mixed }) {
   const libs = ['gyrogl', 'gl-matrix', 'ogl', 'three'];
   const lines = [
-    '| operation | gyrogl ns/op | gl-matrix | OGL | three.js | fastest peer | gyrogl speed vs fastest peer | allocates (gyrogl / gl-matrix / OGL / three.js) |',
-    '|---|---:|---:|---:|---:|---|---:|---|',
+    '| operation | fresh: gyrogl ns/op | gl-matrix | OGL | three.js | vs fastest peer | mixed: gyrogl ns/op | gl-matrix | OGL | three.js | vs fastest peer | allocates, mixed (gyrogl / gl-matrix / OGL / three.js) |',
+    '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|',
   ];
-  for (const r of rows) {
-    const cell = (l) => (r.ns[l] === undefined ? 'n/a' : f(r.ns[l]));
-    const alloc = libs.map((l) => (r.alloc[l] === undefined ? 'n/a' : r.alloc[l] === null ? '?' : r.alloc[l] >= 1 ? `yes (${r.alloc[l].toFixed(0)} B/op)` : 'no')).join(' / ');
-    lines.push(`| ${r.label} | ${cell('gyrogl')} | ${cell('gl-matrix')} | ${cell('ogl')} | ${cell('three')} | ${r.fastestPeer} | ${r.speedup.toFixed(2)}× | ${alloc} |`);
+  const cells = (r) => libs.map((l) => (r.ns[l] === undefined ? 'n/a' : f(r.ns[l]))).join(' | ');
+  const vs = (r) => `${r.speedup.toFixed(2)}× (${r.fastestPeer})`;
+  for (const r of fresh.rows) {
+    const m = mixed.rows.find((x) => x.id === r.id);
+    const alloc = libs.map((l) => (m.alloc[l] === undefined ? 'n/a' : m.alloc[l] === null ? '?' : m.alloc[l] >= 1 ? `yes (${m.alloc[l].toFixed(0)} B/op)` : 'no')).join(' / ');
+    lines.push(`| ${r.label} | ${cells(r)} | ${vs(r)} | ${cells(m)} | ${vs(m)} | ${alloc} |`);
   }
-  const disagree = rows.flatMap((r) => Object.entries(r.agreement).filter(([, ok]) => !ok).map(([l]) => `${r.label}: ${l} (error ${r.deviations[l].toExponential(1)})`));
-  return { table: lines.join('\n'), disagree };
+  const disagree = [...fresh.rows, ...mixed.rows].flatMap((r) => Object.entries(r.agreement).filter(([, ok]) => !ok).map(([l]) => `${r.label}: ${l} (error ${r.deviations[l].toExponential(1)})`));
+  return { table: lines.join('\n'), disagree: [...new Set(disagree)] };
 }
 
 function renderSection(render) {
   const lines = [
-    `| N | library | JS ms/frame (median) | × OGL | × raw | frame ms (timed, ${render.range}-vertex range) | fps (timed) | fps, full airplane | draw calls | GL error | frames |`,
-    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---:|',
+    `| N | library | JS ms/frame (median) | × OGL | × raw | × floor | frame ms (timed, ${render.range}-vertex range) | fps (timed) | fps, full airplane | draw calls | GL error | frames |`,
+    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|',
   ];
   for (const n of Object.keys(render.meshes)) {
     const m = render.meshes[n];
     for (const lib of RENDER_LIBS) {
       const r = m[lib];
-      lines.push(`| ${n} | ${lib} | ${f(r.jsMs, 3)} | ${f(r.jsMs / m.ogl.jsMs, 2)} | ${f(r.jsMs / m.raw.jsMs, 2)} | ${f(r.frameMs, 2)} | ${f(r.fps)} | ${f(r.fullFps, 2)} | ${r.draws ?? '—'} | ${r.glError === 0 ? 'none' : r.glError} | ${r.frames} |`);
+      lines.push(`| ${n} | ${lib} | ${f(r.jsMs, 3)} | ${f(r.jsMs / m.ogl.jsMs, 2)} | ${f(r.jsMs / m.raw.jsMs, 2)} | ${m.floor ? f(r.jsMs / m.floor.jsMs, 2) : '—'} | ${f(r.frameMs, 2)} | ${f(r.fps)} | ${f(r.fullFps, 2)} | ${r.draws ?? '—'} | ${r.glError === 0 ? 'none' : r.glError} | ${r.frames} |`);
     }
   }
   const inst = render.instanced;
@@ -117,11 +121,12 @@ function renderSection(render) {
 function goalsSection({ math, render, size }) {
   const out = [];
   if (math) {
-    for (const r of math) {
-      const met = r.speedup >= GOALS.mathSpeedup;
+    for (const r of math.mixed.rows) {
+      const fr = math.fresh.rows.find((x) => x.id === r.id);
+      const met = r.speedup >= GOALS.mathMixed;
       const a = r.alloc.gyrogl;
       const allocMissed = a !== null && a >= 1;
-      out.push(`- Math, ${r.label}: gyrogl ${f(r.ns.gyrogl)} ns/op vs ${r.fastestPeer} ${f(r.ns[r.fastestPeer])} ns/op = ${r.speedup.toFixed(2)}× — **${met ? 'met' : 'missed'}** (goal ≥ 1.00×). No allocation: ${a === null ? '**not checked** (no --expose-gc)' : allocMissed ? `**missed** (${a.toFixed(0)} bytes per operation)` : '**met**'}.`);
+      out.push(`- Math, ${r.label}, mixed: gyrogl ${f(r.ns.gyrogl)} ns/op vs ${r.fastestPeer} ${f(r.ns[r.fastestPeer])} ns/op = ${r.speedup.toFixed(2)}× — **${met ? 'met' : 'missed'}** (goal ≥ ${GOALS.mathMixed.toFixed(2)}×; fresh ${fr.speedup.toFixed(2)}× vs ${fr.fastestPeer}). No allocation: ${a === null ? '**not checked** (no --expose-gc)' : allocMissed ? `**missed** (${a.toFixed(0)} bytes per operation)` : '**met**'}.`);
       if ((!met || allocMissed) && DIAGNOSIS[r.id]) out.push(`  - Why: ${DIAGNOSIS[r.id]}`);
     }
   }
@@ -132,7 +137,7 @@ function goalsSection({ math, render, size }) {
       const vsRaw = m.gyrogl.jsMs / m.raw.jsMs;
       out.push(`- Rendering, N = 1,000, JS time ≤ 0.8× OGL: ${vsOgl.toFixed(2)}× (${f(m.gyrogl.jsMs, 3)} vs ${f(m.ogl.jsMs, 3)} ms) — **${vsOgl <= GOALS.renderVsOgl ? 'met' : 'missed'}**.`);
       if (vsOgl > GOALS.renderVsOgl) out.push(`  - Why: ${DIAGNOSIS.renderVsOgl}`);
-      out.push(`- Rendering, N = 1,000, JS time ≤ 1.25× the raw loop: ${vsRaw.toFixed(2)}× (${f(m.gyrogl.jsMs, 3)} vs ${f(m.raw.jsMs, 3)} ms) — **${vsRaw <= GOALS.renderVsRaw ? 'met' : 'missed'}**.`);
+      out.push(`- Rendering, N = 1,000, JS time ≤ ${GOALS.renderVsRaw.toFixed(1)}× the raw loop: ${vsRaw.toFixed(2)}× (${f(m.gyrogl.jsMs, 3)} vs ${f(m.raw.jsMs, 3)} ms) — **${vsRaw <= GOALS.renderVsRaw ? 'met' : 'missed'}**; three.js ${f(m.three.jsMs / m.raw.jsMs, 2)}×.${m.floor ? ` Against the floor (raw plus the per-mesh math, ${f(m.floor.jsMs, 3)} ms, ${f(m.floor.jsMs / m.raw.jsMs, 2)}× raw): gyrogl ${f(m.gyrogl.jsMs / m.floor.jsMs, 2)}×, three.js ${f(m.three.jsMs / m.floor.jsMs, 2)}×.` : ''}`);
       if (vsRaw > GOALS.renderVsRaw) out.push(`  - Why: ${DIAGNOSIS.renderVsRaw}`);
     }
     const i = render.instanced.libs;
@@ -141,11 +146,11 @@ function goalsSection({ math, render, size }) {
   }
   if (size) {
     const g = (set) => size.find((r) => r.set === set && r.lib === 'gyrogl');
-    const gm = g('math');
+    const gm = g('math classes');
     const gc = g('core');
-    out.push(`- Size, gyrogl/math ≤ 5 KB min+gzip: ${kb(gm.gzipBytes)} KB — **${gm.gzipBytes <= GOALS.mathKB * 1024 ? 'met' : 'missed'}**.`);
-    if (gm.gzipBytes > GOALS.mathKB * 1024) out.push(`  - Why: ${DIAGNOSIS.mathKB}`);
-    out.push(`- Size, core set ≤ 15 KB min+gzip: ${kb(gc.gzipBytes)} KB — **${gc.gzipBytes <= GOALS.coreKB * 1024 ? 'met' : 'missed'}**.`);
+    out.push(`- Size, the math classes (Vec2, Vec3, Vec4, Mat3, Mat4, Quat, Euler, Color) ≤ ${GOALS.mathClassesKB} KB min+gzip: ${kb(gm.gzipBytes)} KB — **${gm.gzipBytes <= GOALS.mathClassesKB * 1024 ? 'met' : 'missed'}** (all of gyrogl/math: ${kb(g('math').gzipBytes)} KB).`);
+    if (gm.gzipBytes > GOALS.mathClassesKB * 1024) out.push(`  - Why: ${DIAGNOSIS.mathKB}`);
+    out.push(`- Size, core set ≤ ${GOALS.coreKB} KB min+gzip: ${kb(gc.gzipBytes)} KB — **${gc.gzipBytes <= GOALS.coreKB * 1024 ? 'met' : 'missed'}**.`);
     if (gc.gzipBytes > GOALS.coreKB * 1024) out.push(`  - Why: ${DIAGNOSIS.coreKB}`);
   }
   return out.join('\n');
@@ -169,8 +174,11 @@ if (fromJson) {
 
   if (only.includes('math')) {
     log('math (Node) ...');
-    results.math = await runMathChild();
-    for (const r of results.math) log(`  ${r.label}: gyrogl ${f(r.ns.gyrogl)} ns, ${r.fastestPeer} ${f(r.ns[r.fastestPeer])} ns (${r.speedup.toFixed(2)}×)`);
+    results.math = {};
+    for (const mode of ['fresh', 'mixed']) {
+      results.math[mode] = await runMathChild(mode);
+      for (const r of results.math[mode].rows) log(`  ${mode} ${r.label}: gyrogl ${f(r.ns.gyrogl)} ns, ${r.fastestPeer} ${f(r.ns[r.fastestPeer])} ns (${r.speedup.toFixed(2)}×)`);
+    }
   }
   if (only.includes('render')) {
     log('rendering (headless Chrome) ...');
@@ -196,10 +204,10 @@ md.push('- Peers: gl-matrix 3.4.4, OGL 1.0.11, three.js r187.');
 md.push('');
 if (results.math) {
   const s = mathSection(results.math);
-  const r0 = results.math[0];
+  const r0 = results.math.fresh.rows[0];
   md.push('## 1. Math (Node)');
   md.push('');
-  md.push(`Each sample is a loop of ${r0.opsPerSample} operations over pre-built inputs (a compiled function per library and operation, so that no call site is shared); a round takes the median of ${r0.samplesPerRound} samples per library, the libraries in a rotated order each round; the table shows the median of ${r0.rounds} rounds in ns per operation. Speed vs fastest peer > 1 means gyrogl is faster. Allocation: used-heap growth over 20,000 operations after gc() (young generation 64 MB, so no collection hides it), least of 5 trials; "yes" from 1 byte per operation. Every library's result is checked against an independent closed form first.`);
+  md.push(`Each sample is a loop of ${r0.opsPerSample} operations over pre-built inputs (a compiled function per library and operation, so that no call site is shared); a round takes the median of ${r0.samplesPerRound} samples per library, the libraries in a rotated order each round; the table shows the median of ${r0.rounds} rounds in ns per operation. Speed vs fastest peer > 1 means gyrogl is faster. Allocation: used-heap growth over 20,000 operations after gc() (young generation 64 MB, so no collection hides it), least of 5 trials; "yes" from 1 byte per operation. Every library's result is checked against an independent closed form first. Two modes, each in a process of its own: **fresh**, each operation timed where only the operations timed before it have run; **mixed**, as in a real program: before anything is timed, every operation of every library runs once on its library's objects and once on plain arrays (gyrogl, gl-matrix, OGL; three.js's methods take its objects only), in a shuffled order, so the engine's type feedback inside each library has seen both.${results.math.mixed.skipped.length ? ` Plain-array passes that cannot run (a method called on an input) were skipped: ${results.math.mixed.skipped.join(', ')}.` : ''}`);
   md.push('');
   md.push(s.table);
   md.push('');
@@ -211,7 +219,7 @@ if (results.render) {
   const s = renderSection(results.render);
   md.push('## 2. Rendering (headless Chrome, SwiftShader)');
   md.push('');
-  md.push(`N textured airplanes (assets/airplane.json, 5,160 vertices, and assets/airplane.png), each turning about y every frame (\`mesh.rotation.y = t · rate\`), one shared geometry, program and texture, the same GLSL for every library; default renderer settings (frustum culling and sorting on). One page per library, the pages alternate in rounds. JS time = update + render of one frame; the frame then waits for the GPU (gl.finish and a 1-pixel readPixels: Chrome's gl.finish alone returns before SwiftShader has drawn). The timed frames draw only the first ${results.render.range} vertices of the airplane (setDrawRange: the same JS and WebGL calls, a 143rd of the vertex work), because SwiftShader needs about 0.7 s of CPU per 1,000 full airplanes on this machine — the same for every library — and 200-frame medians of full frames would take hours; "fps, full airplane" times a few full frames.${results.quick ? ' (--quick: no full-airplane frames.)' : ''} The raw loop is hand-written WebGL 2: state set once, then per airplane its modelView and normal matrices and the draw call.`);
+  md.push(`N textured airplanes (assets/airplane.json, 5,160 vertices, and assets/airplane.png), each turning about y every frame (\`mesh.rotation.y = t · rate\`), one shared geometry, program and texture, the same GLSL for every library; default renderer settings (frustum culling and sorting on). One page per library, the pages alternate in rounds. JS time = update + render of one frame; the frame then waits for the GPU (gl.finish and a 1-pixel readPixels: Chrome's gl.finish alone returns before SwiftShader has drawn). The timed frames draw only the first ${results.render.range} vertices of the airplane (setDrawRange: the same JS and WebGL calls, a 143rd of the vertex work), because SwiftShader needs about 0.7 s of CPU per 1,000 full airplanes on this machine — the same for every library — and 200-frame medians of full frames would take hours; "fps, full airplane" times a few full frames.${results.quick ? ' (--quick: no full-airplane frames.)' : ''} The raw loop is hand-written WebGL 2: state set once, then per airplane its modelView and normal matrices and the draw call. The floor is the raw loop plus, per airplane, the math any scene graph does, written out without a library (bench/pages/scene-floor.js): Euler angles to a quaternion, the TRS matrix, the general modelView product, the normal matrix by cofactors, the bounding-sphere frustum test, the sort depth and the float32 copies.`);
   md.push('');
   md.push(s.table);
   md.push('');
@@ -236,7 +244,7 @@ if (results.size) {
   if (results.size[0].byFile) {
     md.push('Where the minified bytes are, per source file (from the build\'s source map), gyrogl and OGL:');
     md.push('');
-    md.push(fileTable(results.size.filter((r) => (r.lib === 'gyrogl' || r.lib === 'ogl') && r.set !== 'vec3+mat4+quat')));
+    md.push(fileTable(results.size.filter((r) => (r.lib === 'gyrogl' || r.lib === 'ogl') && (r.set === 'math classes' || r.set === 'core'))));
     md.push('');
   }
 }

@@ -1,16 +1,13 @@
 import { quatFromScaledRotation } from './shepperd.js';
+import { SQ_MIN, SQ_MAX, normalizeInto } from './unitVector.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
 const tmpScale = /* @__PURE__ */ new Float64Array(3);
 const tmpVec = [0, 0, 0];
 
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
-// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
-// 2^-75 relative. The common path tests this range only; outside it a slow branch divides
-// by the largest |component| first. The same bounds serve for |det| in `inverse`.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are exact enough to use directly; the
+// same bounds serve for |det| in `inverse`.
 // Narrower bounds for the squared column lengths on decompose's fast path, where products
 // of three lengths must stay normal numbers.
 const LEN_MIN = 2 ** -300;
@@ -260,7 +257,7 @@ export class Mat4 extends Array {
       // Zero, not finite, or of a size whose squares over- or underflow: check, then divide
       // by the largest |component| so that l2 is in [1, 3].
       const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (!(big > 0 && big < Infinity)) {
+      if (!(big > 0 && Number.isFinite(big))) {
         throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${x}, ${y}, ${z})`);
       }
       x /= big;
@@ -387,7 +384,7 @@ export class Mat4 extends Array {
     let k = 1 / det;
     const rare = !(ad >= SQ_MIN && ad <= SQ_MAX);
     if (rare) {
-      if (ad === 0 || !(ad < Infinity)) {
+      if (ad === 0 || !Number.isFinite(ad)) {
         for (let i = 0; i < 16; i++) this[i] = 0;
         return this;
       }
@@ -456,7 +453,11 @@ export class Mat4 extends Array {
    * @returns {this}
    */
   fromQuaternion(q) {
-    return this.compose(q, ZERO3, ONE3);
+    rotationScale(this, q, 1, 1, 1);
+    this[12] = 0;
+    this[13] = 0;
+    this[14] = 0;
+    return this;
   }
 
   /**
@@ -468,42 +469,10 @@ export class Mat4 extends Array {
    * @returns {this}
    */
   compose(q, pos, scale) {
-    const x = q[0];
-    const y = q[1];
-    const z = q[2];
-    const w = q[3];
-    const sx = scale[0];
-    const sy = scale[1];
-    const sz = scale[2];
-    // docs/lesson.md#quaternion-matrix, R(q), columns scaled by (sx, sy, sz); the doubled products once.
-    const x2 = x + x;
-    const y2 = y + y;
-    const z2 = z + z;
-    const xx = x * x2;
-    const xy = x * y2;
-    const xz = x * z2;
-    const yy = y * y2;
-    const yz = y * z2;
-    const zz = z * z2;
-    const wx = w * x2;
-    const wy = w * y2;
-    const wz = w * z2;
-    this[0] = (1 - (yy + zz)) * sx;
-    this[1] = (xy + wz) * sx;
-    this[2] = (xz - wy) * sx;
-    this[3] = 0;
-    this[4] = (xy - wz) * sy;
-    this[5] = (1 - (xx + zz)) * sy;
-    this[6] = (yz + wx) * sy;
-    this[7] = 0;
-    this[8] = (xz + wy) * sz;
-    this[9] = (yz - wx) * sz;
-    this[10] = (1 - (xx + yy)) * sz;
-    this[11] = 0;
+    rotationScale(this, q, scale[0], scale[1], scale[2]);
     this[12] = pos[0];
     this[13] = pos[1];
     this[14] = pos[2];
-    this[15] = 1;
     return this;
   }
 
@@ -714,7 +683,7 @@ export class Mat4 extends Array {
     let zx = 0;
     let zy = 0;
     let zz = 1;
-    if (unit3(ex - target[0], ey - target[1], ez - target[2])) {
+    if (normalizeInto(tmpVec, 0, ex - target[0], ey - target[1], ez - target[2])) {
       zx = tmpVec[0];
       zy = tmpVec[1];
       zz = tmpVec[2];
@@ -734,7 +703,7 @@ export class Mat4 extends Array {
       }
     }
     // x = up × z
-    if (!unit3(uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx)) {
+    if (!normalizeInto(tmpVec, 0, uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx)) {
       // up is parallel to z (or zero): take the world axis least aligned with z as up instead.
       const ax = Math.abs(zx);
       const ay = Math.abs(zy);
@@ -742,7 +711,7 @@ export class Mat4 extends Array {
       ux = ax <= ay && ax <= az ? 1 : 0;
       uy = ux === 0 && ay <= az ? 1 : 0;
       uz = ux === 0 && uy === 0 ? 1 : 0;
-      unit3(uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx);
+      normalizeInto(tmpVec, 0, uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx);
     }
     const xx = tmpVec[0];
     const xy = tmpVec[1];
@@ -806,8 +775,48 @@ export class Mat4 extends Array {
   }
 }
 
-const ZERO3 = /* @__PURE__ */ Object.freeze([0, 0, 0]);
-const ONE3 = /* @__PURE__ */ Object.freeze([1, 1, 1]);
+/**
+ * Writes R(q) · S(sx, sy, sz) into the upper 3x3 of out and 0 0 0 1 into its last row
+ * (docs/lesson.md#quaternion-matrix, the columns scaled; the doubled products once). The
+ * scale comes as numbers, so that fromQuaternion passes no arrays of its own: compose's
+ * loads then see only the caller's kinds of array.
+ * @param {Mat4} out
+ * @param {ArrayLike<number>} q unit quaternion [x, y, z, w]
+ * @param {number} sx
+ * @param {number} sy
+ * @param {number} sz
+ */
+function rotationScale(out, q, sx, sy, sz) {
+  const x = q[0];
+  const y = q[1];
+  const z = q[2];
+  const w = q[3];
+  const x2 = x + x;
+  const y2 = y + y;
+  const z2 = z + z;
+  const xx = x * x2;
+  const xy = x * y2;
+  const xz = x * z2;
+  const yy = y * y2;
+  const yz = y * z2;
+  const zz = z * z2;
+  const wx = w * x2;
+  const wy = w * y2;
+  const wz = w * z2;
+  out[0] = (1 - (yy + zz)) * sx;
+  out[1] = (xy + wz) * sx;
+  out[2] = (xz - wy) * sx;
+  out[3] = 0;
+  out[4] = (xy - wz) * sy;
+  out[5] = (1 - (xx + zz)) * sy;
+  out[6] = (yz + wx) * sy;
+  out[7] = 0;
+  out[8] = (xz + wy) * sz;
+  out[9] = (yz - wx) * sz;
+  out[10] = (1 - (xx + yy)) * sz;
+  out[11] = 0;
+  out[15] = 1;
+}
 
 /**
  * @param {ArrayLike<number>} m column-major 4x4
@@ -899,17 +908,28 @@ function mulFull(out, a, b) {
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
   // Column c of the product is a applied to column c of b; b is read one column at a time,
-  // before that column of out is written, which keeps out === b safe.
-  for (let c = 0; c < 16; c += 4) {
-    const b0 = b[c];
-    const b1 = b[c + 1];
-    const b2 = b[c + 2];
-    const b3 = b[c + 3];
-    o[c] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    o[c + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
-  }
+  // before that column of out is written, which keeps out === b safe. Written out with
+  // constant indices (one bounds check for the lot instead of one per store).
+  let b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3]; // prettier-ignore
+  o[0] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  (b0 = b[4]), (b1 = b[5]), (b2 = b[6]), (b3 = b[7]); // prettier-ignore
+  o[4] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[5] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[6] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[7] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  (b0 = b[8]), (b1 = b[9]), (b2 = b[10]), (b3 = b[11]); // prettier-ignore
+  o[8] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[9] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[10] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[11] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  (b0 = b[12]), (b1 = b[13]), (b2 = b[14]), (b3 = b[15]); // prettier-ignore
+  o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+  o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+  o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+  o[15] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
   return out;
 }
 
@@ -964,7 +984,7 @@ function len3(x, y, z) {
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0) return 0;
-  if (!(m < Infinity)) return Math.hypot(x, y, z); // Infinity wins over NaN
+  if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN
   x /= m;
   y /= m;
   z /= m;
@@ -982,33 +1002,6 @@ function maxColumnLength(m) {
 }
 
 /**
- * Write the unit vector of (x, y, z) into tmpVec and return true, or return false (tmpVec
- * untouched) for a zero vector. Any finite size: outside the safe range the components are
- * divided by the largest |component| before the length is taken, so that a subnormal vector
- * keeps its direction (its length rounded to the subnormal grid would not).
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @returns {boolean}
- */
-function unit3(x, y, z) {
-  let l2 = x * x + y * y + z * z;
-  if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (m === 0) return false;
-    x /= m;
-    y /= m;
-    z /= m;
-    l2 = x * x + y * y + z * z;
-  }
-  const l = Math.sqrt(l2);
-  tmpVec[0] = x / l;
-  tmpVec[1] = y / l;
-  tmpVec[2] = z / l;
-  return true;
-}
-
-/**
  * The slow branch of {@link Mat4#decompose}: unit columns of the upper 3x3 of m into tmpRot
  * (column-major 3x3) and the column lengths into tmpScale, for columns of any finite size
  * (each is divided by its largest |component| first: 1/length itself overflows for a
@@ -1022,7 +1015,7 @@ function unitColumns(m) {
     const y = m[4 * c + 1];
     const z = m[4 * c + 2];
     const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (!(big < Infinity)) {
+    if (!Number.isFinite(big)) {
       const i = 4 * c + (!Number.isFinite(x) ? 0 : !Number.isFinite(y) ? 1 : 2);
       throw new RangeError(`Mat4.decompose: m[${i}] is ${m[i]}; expected a finite number`);
     }

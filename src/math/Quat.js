@@ -1,3 +1,4 @@
+import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
 import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
@@ -21,14 +22,6 @@ const PLUS_Z = Object.freeze([0, 0, 1]);
 
 /** The default `onChange`: does nothing. */
 function noop() {}
-
-/**
- * @param {unknown} v
- * @returns {string}
- */
-function show(v) {
-  return typeof v === 'string' ? `'${v}'` : String(v);
-}
 
 /**
  * A quaternion [x, y, z, w] = w + xi + yj + zk (docs/lesson.md#quaternions), stored as four float64
@@ -355,7 +348,7 @@ export class Quat extends Array {
     if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
     const m = maxAbs4(x, y, z, w);
     if (m === 0) return 0;
-    if (!(m < Infinity)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
+    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
     return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
   }
 
@@ -459,7 +452,7 @@ export class Quat extends Array {
         break;
       default:
         throw new RangeError(
-          `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
+          `Quat.fromEuler: euler.order ${describe(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
         );
     }
     if (!isInternal) this.onChange();
@@ -483,9 +476,9 @@ export class Quat extends Array {
       // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
       // by the largest |component| so that l2 is in [1, 3].
       const m = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-      if (!(m < Infinity)) {
+      if (!Number.isFinite(m)) {
         throw new RangeError(
-          `Quat.fromAxisAngle: axis (${show(ax)}, ${show(ay)}, ${show(az)}) is not finite; expected three finite numbers`,
+          `Quat.fromAxisAngle: axis (${describe(ax)}, ${describe(ay)}, ${describe(az)}) is not finite; expected three finite numbers`,
         );
       }
       if (m === 0) {
@@ -500,7 +493,7 @@ export class Quat extends Array {
     }
     if (!Number.isFinite(angle)) {
       throw new RangeError(
-        `Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`,
+        `Quat.fromAxisAngle: angle is ${describe(angle)}; expected a finite number of radians`,
       );
     }
     const s = Math.sin(angle / 2) / Math.sqrt(l2);
@@ -760,7 +753,7 @@ export class Quat extends Array {
   rotateTowards(q, maxStep) {
     if (!(maxStep >= 0)) {
       throw new RangeError(
-        `Quat.rotateTowards: maxStep is ${show(maxStep)}; expected a number of radians >= 0`,
+        `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`,
       );
     }
     const px = this[0];
@@ -856,7 +849,7 @@ export class Quat extends Array {
    */
   integrate(omega, dt, frame = 'world') {
     if (frame !== 'world' && frame !== 'body') {
-      throw new RangeError(`Quat.integrate: frame is ${show(frame)}; expected 'world' or 'body'`);
+      throw new RangeError(`Quat.integrate: frame is ${describe(frame)}; expected 'world' or 'body'`);
     }
     checkNumber('Quat.integrate', 'dt', dt);
     const ox = omega[0];
@@ -1091,7 +1084,7 @@ function badEulerAngle(euler) {
   for (let i = 0; i < 3; i++) {
     if (!Number.isFinite(euler[i])) {
       throw new RangeError(
-        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${show(euler[i])}; expected a finite number of radians`,
+        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
       );
     }
   }
@@ -1104,7 +1097,7 @@ function badEulerAngle(euler) {
 function checkMatrix3(m) {
   for (let i = 0; i < 9; i++) {
     if (!Number.isFinite(m[i])) {
-      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
+      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
 }

@@ -1,5 +1,6 @@
 import { Quat } from './Quat.js';
-import { checkFinite3, checkWeights, notify, show } from './rotationInput.js';
+import { checkFinite3, checkWeights, notify } from './rotationInput.js';
+import { describe } from './describe.js';
 import { largestEigenvector4 } from './symmetricEigen4.js';
 import { canonicalSign } from './quatMean.js';
 
@@ -34,10 +35,10 @@ export function alignVectors(out, a, b, weights) {
   const n = a && typeof a.length === 'number' ? a.length : -1;
   const nb = b && typeof b.length === 'number' ? b.length : -1;
   if (n < 1)
-    throw new RangeError(`alignVectors: a is ${show(a)}; expected an array of at least one 3-vector`);
+    throw new RangeError(`alignVectors: a is ${describe(a)}; expected an array of at least one 3-vector`);
   if (nb !== n) {
     throw new RangeError(
-      `alignVectors: b has ${nb < 0 ? show(b) : nb + ' vectors'}; expected ${n}, as many as a`,
+      `alignVectors: b has ${nb < 0 ? describe(b) : nb + ' vectors'}; expected ${n}, as many as a`,
     );
   }
   checkWeights('alignVectors', weights, n);
