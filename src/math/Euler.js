@@ -49,7 +49,7 @@ function checkFinite(a, n, where, name) {
  * Euler angles in radians, stored by axis: `e[0]` = `e.x` (about X), `e[1]` = `e.y`,
  * `e[2]` = `e.z`, plus an `order`, one of the six intrinsic Tait-Bryan sequences exactly as
  * OGL and three.js define them: order 'YXZ' (the default, the lesson's) means
- * R = Ry(y) · Rx(x) · Rz(z) (LESSON.md §3); 'XYZ' means Rx · Ry · Rz, and so on.
+ * R = Ry(y) · Rx(x) · Rz(z) (docs/lesson.md#yxz-matrix); 'XYZ' means Rx · Ry · Rz, and so on.
  * API-compatible with OGL 1.0.11's `Euler`, without its Proxy.
  *
  * Conversions go through conventions.js: the angles, taken in the letter order of `order`,
