@@ -1,16 +1,13 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
 import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
 
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
-// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
-// 2^-75 relative. The common path tests this range only; outside it (huge, tiny, zero or
-// non-finite components) a slow branch divides by the largest |component| first.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside it (huge,
+// tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
 
 // Scratch for the rotation toolkit's methods (no allocation per call).
 const UA = /* @__PURE__ */ new Float64Array(3);

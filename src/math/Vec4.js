@@ -1,8 +1,7 @@
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to take the square root of directly
-// (no overflow; subnormal rounding of a smaller square costs under 2^-75 relative). Outside
-// that range a slow branch divides by the largest |component| first.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
+
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside that range
+// a slow branch divides by the largest |component| first.
 
 /**
  * A 4D vector stored as four float64 numbers, also `.x .y .z .w`. API-compatible with

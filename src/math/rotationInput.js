@@ -3,10 +3,10 @@
 // so that a RangeError says where bad data came in: "Quat.fromUnitVectors: from[1] is NaN".
 
 import { describe } from './describe.js';
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
 
-// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling (as in Quat.js and Vec3.js).
-export const SQ_MIN = 2 ** -1000;
-export const SQ_MAX = 2 ** 1000;
+// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling (unitVector.js).
+export { SQ_MIN, SQ_MAX };
 
 /**
  * Throws unless `v` has three finite components.
