@@ -302,6 +302,7 @@ startDemo({
     order: { type: 'select', options: ORDERS, default: 'YXZ', label: { en: 'order (intrinsic)', zh: '顺规（内旋）' } },
     dof: { type: 'number', readonly: true, default: 3, min: 1, max: 3, step: 1, label: { en: 'degrees of freedom (read-only)', zh: '自由度（只读）' } },
   },
+  view: { position: [11, 6, 5.2], fov: 35, axesSize: 3.6 },
 
   async init(ctx) {
     const { gl, scene } = ctx;

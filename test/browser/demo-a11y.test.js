@@ -156,7 +156,7 @@ describe('colour is never the only signal', () => {
 async function openReduced(path) {
   // A first, light page of the same origin, so that the emulation is in place before the
   // demo's scripts run.
-  const h = await openPage('/examples/common/shaders.js', { width: 1000, height: 640 });
+  const h = await openPage('/examples/index.html', { width: 1000, height: 640 });
   await h.page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
   await h.page.evaluate(() => localStorage.setItem('gyrogl.lang', 'en'));
   await h.page.goto(new URL(path, h.page.url()).href, { waitUntil: 'load', timeout: 60_000 });
