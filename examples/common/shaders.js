@@ -1,13 +1,20 @@
 // GLSL shared by the demos.
 
-/** Vertex shader passing the view-space normal on: for flat-coloured, lit meshes. */
-export const NORMAL_VERTEX = /* glsl */ `
+/**
+ * The inputs of a lit vertex shader: position and normal, OGL's matrix uniforms, and the
+ * view-space normal passed on. A shader adds its own attributes, varyings and main().
+ */
+export const LIT_VERTEX_INPUTS = /* glsl */ `
 attribute vec3 position;
 attribute vec3 normal;
 uniform mat4 modelViewMatrix;
 uniform mat4 projectionMatrix;
 uniform mat3 normalMatrix;
 varying vec3 vNormal;
+`;
+
+/** Vertex shader passing the view-space normal on: for flat-coloured, lit meshes. */
+export const NORMAL_VERTEX = LIT_VERTEX_INPUTS + /* glsl */ `
 void main() {
   vNormal = normalize(normalMatrix * normal);
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
@@ -18,15 +25,9 @@ void main() {
  * The lit, textured airplane (airplane.js), also used by tests and scripts that draw it: the
  * view-space normal and the texture coordinates passed on.
  */
-export const LIT_TEXTURED_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
+export const LIT_TEXTURED_VERTEX = LIT_VERTEX_INPUTS + /* glsl */ `
 attribute vec2 uv;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
 varying vec2 vUv;
-varying vec3 vNormal;
 void main() {
   vUv = uv;
   vNormal = normalize(normalMatrix * normal);
@@ -34,15 +35,23 @@ void main() {
 }
 `;
 
-/** Texture × (ambient 0.55 + diffuse 0.45 from one directional light fixed in view space). */
-export const LIT_TEXTURED_FRAGMENT = /* glsl */ `
+/**
+ * The start of a fragment shader after LIT_TEXTURED_VERTEX: its inputs (the texture, the
+ * texture coordinates, the view-space normal) and the demos' one directional light, fixed in
+ * view space (from the upper right, towards the viewer). A shader adds its main().
+ */
+export const LIT_TEXTURED_INPUTS = /* glsl */ `
 precision highp float;
 uniform sampler2D tMap;
 varying vec2 vUv;
 varying vec3 vNormal;
+const vec3 LIGHT = vec3(0.4, 0.8, 0.6);
+`;
+
+/** Texture × (ambient 0.55 + diffuse 0.45 from the light). */
+export const LIT_TEXTURED_FRAGMENT = LIT_TEXTURED_INPUTS + /* glsl */ `
 void main() {
-  vec3 light = normalize(vec3(0.4, 0.8, 0.6));
-  float shade = 0.55 + 0.45 * max(dot(normalize(vNormal), light), 0.0);
+  float shade = 0.55 + 0.45 * max(dot(normalize(vNormal), normalize(LIGHT)), 0.0);
   vec4 tex = texture2D(tMap, vUv);
   gl_FragColor = vec4(tex.rgb * shade, 1.0);
 }

@@ -6,7 +6,7 @@
 // (slerp) path still reaches any orientation smoothly.
 import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';
-import { LIT_TEXTURED_VERTEX } from '../common/shaders.js';
+import { LIT_TEXTURED_VERTEX, LIT_TEXTURED_INPUTS } from '../common/shaders.js';
 import { upper3x3 } from '../common/format.js';
 import { Mesh, Program, Polyline, Quat, Vec3, Color, quatFromEuler, eulerFromQuat } from '../../src/index.js';
 import { createGimbal } from './rings.js';
@@ -55,15 +55,11 @@ const wrap180 = (d) => d - 360 * Math.round(d / 360);
 const smooth = (t) => t * t * (3 - 2 * t);
 const round2 = (v) => Math.round(v * 100) / 100;
 
-// The ghost shares the airplane's vertex shader; only its colour differs.
-const GHOST_FRAGMENT = /* glsl */ `
-precision highp float;
-uniform sampler2D tMap;
-varying vec2 vUv;
-varying vec3 vNormal;
+// The ghost shares the airplane's shaders' inputs and light; only its colour differs: the
+// texture tinted purple, half see-through.
+const GHOST_FRAGMENT = LIT_TEXTURED_INPUTS + /* glsl */ `
 void main() {
-  vec3 light = normalize(vec3(0.4, 0.8, 0.6));
-  float shade = 0.6 + 0.4 * max(dot(normalize(vNormal), light), 0.0);
+  float shade = 0.6 + 0.4 * max(dot(normalize(vNormal), normalize(LIGHT)), 0.0);
   vec3 tint = mix(texture2D(tMap, vUv).rgb, vec3(0.44, 0.28, 0.91), 0.6);
   gl_FragColor = vec4(tint * shade, 0.5);
 }

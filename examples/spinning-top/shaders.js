@@ -1,14 +1,9 @@
 // Shaders of the spinning-top page: a striped, lit top (stripes by the angle around the
 // top's own axis, in model space, so they turn with the spin) and a plain floor.
+import { LIT_VERTEX_INPUTS } from '../common/shaders.js';
 
-export const TOP_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
+export const TOP_VERTEX = LIT_VERTEX_INPUTS + /* glsl */ `
 varying vec3 vLocal;
-varying vec3 vNormal;
 void main() {
   vLocal = position;
   vNormal = normalize(normalMatrix * normal);
