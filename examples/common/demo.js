@@ -321,7 +321,9 @@ export function startDemo(def) {
     if (r.id) box.dataset.readout = r.id;
     if (r.wide) box.classList.add('readout-wide'); // spans both columns of the readout grid
     const label = box.appendChild(el('div', { className: 'readout-label' }));
-    label.textContent = t(r.label);
+    // notes: an anchor of the Notes page, which the label then links to.
+    const labelText = r.notes ? label.appendChild(el('a', { href: `../notes/#${r.notes}` })) : label;
+    labelText.textContent = t(r.label);
     if (r.kind === 'matrix') {
       const n = r.size ?? 4;
       const table = box.appendChild(el('table', { className: 'matrix' }));

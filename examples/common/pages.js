@@ -62,4 +62,22 @@ export const PAGES = [
       zh: '编辑欧拉角（24 种顺规）、四元数、矩阵或轴角，其余表示随之更新；还可复制为代码。',
     },
   },
+  {
+    name: 'look-at',
+    thumbState: { tx: -4, ty: 3, tz: -2, method: 'fromUnitVectors' },
+    title: { en: 'Pointing the airplane', zh: '让飞机指向目标' },
+    line: {
+      en: 'Turn the nose to a target you drag: the shortest arc banks the wings, lookRotation keeps them level, and straight behind is a flip.',
+      zh: '把机头转向你拖动的目标：最短弧会让机翼倾斜，lookRotation 保持机翼水平，而正后方会出现翻转。',
+    },
+  },
+  {
+    name: 'double-cover',
+    thumbState: { x: 0, y: 0, z: 1, alpha: 300, relaxed: false },
+    title: { en: 'Quaternions turn twice', zh: '四元数要转两圈' },
+    line: {
+      en: 'At 360° the airplane is back but its quaternion is −q; only 720° brings q back. The 3-sphere and the belt trick show why.',
+      zh: '转 360° 时飞机回到原样，四元数却成了 −q；要转 720° 才回到 q。三维球面和皮带戏法说明其中道理。',
+    },
+  },
 ];

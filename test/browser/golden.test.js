@@ -20,6 +20,7 @@ const STATES = {
   'spinning-top': [{ time: 0 }, { time: 0.4 }, { time: 2.5, tilt: 35 }],
   interpolation: [{ t: 0, playing: false }, { t: 0.5, playing: false }],
   conversions: [{}, { alpha: 30, beta: 20, gamma: 10 }],
+  'double-cover': [{ alpha: 300, playing: false }, { x: 0, y: 1, z: 1, alpha: 360, relaxed: true }, { alpha: 720 }],
 };
 
 describe.each(Object.keys(STATES))('golden pictures of %s', (name) => {
