@@ -16,6 +16,7 @@ import { drawInset } from './inset.js';
 import './double-cover.css';
 
 const DEG = Math.PI / 180;
+const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const PLANE_SCALE = 1.2;
 /** Where the belt is tied to the airplane, model coordinates × scale: the tail. */
 const TAIL = [0, 0, -1.15 * PLANE_SCALE];
@@ -302,7 +303,7 @@ startDemo({
         wide: true,
         names: ['x', 'y', 'z', 'w'],
         digits: 4,
-        notes: 'double-cover',
+        notes: { anchor: 'double-cover', text: NOTES_TEXT },
         label: { en: 'q = (u·sin(α/2), cos(α/2)), not sign-normalised', zh: 'q = (u·sin(α/2), cos(α/2))，不做符号归一' },
         value: q,
       },
@@ -320,7 +321,7 @@ startDemo({
         id: 'projection',
         kind: 'text',
         wide: true,
-        notes: 'double-cover',
+        notes: { anchor: 'double-cover', text: NOTES_TEXT },
         label: { en: 'inset: p = (x, y, z) / (1 + w) = u·tan(α/4)', zh: '小图：p = (x, y, z) / (1 + w) = u·tan(α/4)' },
         value: pointText(stereographic(q, [0, 0, 0]), ctx),
       },
@@ -328,7 +329,7 @@ startDemo({
         id: 'belt',
         kind: 'text',
         wide: true,
-        notes: 'demo-double-cover',
+        notes: { anchor: 'demo-double-cover', text: NOTES_TEXT },
         label: state.relaxed ? { en: 'relaxed belt: shortest arc from 1 to q', zh: '放松的皮带：从 1 到 q 的最短弧' } : { en: 'belt as turned: the whole path from 1 to q', zh: '按实际转动的皮带：从 1 到 q 的整条路径' },
         className: turns > 0.5 + 1e-9 ? 'value warn' : 'value',
         value: {

@@ -13,6 +13,7 @@ import { Mesh, Program, Sphere, Polyline, Color, Quat, Vec3 } from '../../src/in
 import { NORMAL_VERTEX } from '../common/shaders.js';
 
 const DEG = Math.PI / 180;
+const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const PLANE_SCALE = 1.5;
 const NOSE = [0, 0, 1];
 const UP = [0, 1, 0];
@@ -222,7 +223,7 @@ startDemo({
         wide: true,
         names: ['x', 'y', 'z', 'w'],
         digits: 4,
-        notes: 'shortest-arc',
+        notes: { anchor: 'shortest-arc', text: NOTES_TEXT },
         label: { en: 'shortest arc q₁ = fromUnitVectors(+z, d)', zh: '最短弧 q₁ = fromUnitVectors(+z, d)' },
         value: shortest,
       },
@@ -232,7 +233,7 @@ startDemo({
         wide: true,
         names: ['x', 'y', 'z', 'w'],
         digits: 4,
-        notes: 'look-rotation',
+        notes: { anchor: 'look-rotation', text: NOTES_TEXT },
         label: { en: 'q₂ = lookRotation(d, up = +y)', zh: 'q₂ = lookRotation(d, up = +y)' },
         value: look,
       },
@@ -240,7 +241,7 @@ startDemo({
       {
         id: 'roll',
         kind: 'text',
-        notes: 'angle-between',
+        notes: { anchor: 'angle-between', text: NOTES_TEXT },
         label: { en: 'roll between them, q₁.angleTo(q₂)', zh: '两者的横滚差 q₁.angleTo(q₂)' },
         value: `${fmt(roll, 2)}°`,
       },
