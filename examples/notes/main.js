@@ -15,6 +15,11 @@ const TEXT = {
   back: { en: '← all demos', zh: '← 全部演示' },
   switch: { en: '中文', zh: 'English' },
   contents: { en: 'Contents', zh: '目录' },
+  // For a document without a '# title' line.
+  untitled: {
+    lesson: { en: 'The lesson', zh: '课程讲义' },
+    rotations: { en: 'The rotation toolkit', zh: '旋转工具箱' },
+  },
   untranslated: {
     en: '',
     zh: '这一部分还没有中文译文，下面是英文原文。',
@@ -52,16 +57,17 @@ function render() {
   const sections = [];
   for (const doc of documents) {
     const notes = doc[lang] ?? doc.en;
+    const title = () => (notes.title ? parse(notes.title) : [document.createTextNode(TEXT.untitled[doc.name]?.[lang] ?? doc.name)]);
     const section = el('section', { id: `notes-${doc.name}`, className: 'notes-document' });
     section.lang = notes === doc.en ? 'en' : 'zh-CN';
-    section.append(...parse(`<h1>${notes.title}</h1>`));
+    section.appendChild(el('h1')).append(...title());
     if (notes !== doc[lang]) section.appendChild(el('p', { className: 'untranslated', textContent: TEXT.untranslated[lang] }));
     section.append(...parse(notes.html));
     typeset(section);
     sections.push(section);
 
     const item = tocList.appendChild(el('li'));
-    item.appendChild(link(`#notes-${doc.name}`, notes.title));
+    item.appendChild(link(`#notes-${doc.name}`, title()));
     // Sections (h2) under the document, subsections (h3) under their section.
     const sectionList = item.appendChild(el('ol'));
     let parent = null;
@@ -69,7 +75,7 @@ function render() {
     for (const heading of notes.toc) {
       const list = heading.level === 3 && parent ? (subList ??= parent.appendChild(el('ol'))) : sectionList;
       const li = list.appendChild(el('li'));
-      li.appendChild(link(`#${heading.id}`, heading.html));
+      li.appendChild(link(`#${heading.id}`, parse(heading.html)));
       if (list === sectionList) [parent, subList] = [li, null];
     }
   }
@@ -77,9 +83,9 @@ function render() {
   article.replaceChildren(...sections);
 }
 
-function link(href, html) {
+function link(href, nodes) {
   const a = el('a', { href });
-  a.append(...parse(html));
+  a.append(...nodes);
   typeset(a);
   return a;
 }

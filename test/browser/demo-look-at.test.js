@@ -8,7 +8,7 @@ import { openPage } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 
 const DEG = Math.PI / 180;
-/** Rows of the rotation matrix of a unit quaternion (the lesson's §6 formula), written here. */
+/** Rows of the rotation matrix of a unit quaternion (docs/lesson.md#quaternion-matrix), written here. */
 function matrix([x, y, z, w]) {
   return [
     [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
