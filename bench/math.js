@@ -256,6 +256,157 @@ export const OPS = [
   },
 ];
 
+// The rotation toolkit (docs/rotations.md) against three.js's Quaternion. Inputs derive from
+// the shared data: unit vectors from vecs/pos, keyframes from the first KEYS quats.
+const KEYS = 32;
+const unit3 = (v) => {
+  const l = Math.hypot(v[0], v[1], v[2]);
+  return [v[0] / l, v[1] / l, v[2] / l];
+};
+const keyTimes = (d) => {
+  const t = [0];
+  for (let k = 1; k < KEYS; k++) t.push(t[k - 1] + 0.25 + d.ts[k]);
+  return t;
+};
+// Evaluation times inside the keys' range, one per loop index.
+const keyQueries = (d) => {
+  const t = keyTimes(d);
+  return d.ts.map((u, i) => t[0] + ((u + i / LOOP) % 1) * (t[KEYS - 1] - t[0]));
+};
+// three.js has no keyframe slerp over quaternions outside its animation system: the same
+// search as gyrogl's, then its slerpQuaternions.
+const KEY_SEARCH =
+  'const t = T[i]; let lo = 0; let hi = n - 1; while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (times[mid] < t) lo = mid; else hi = mid; }';
+export const ROTATION_OPS = [
+  {
+    id: 'quat.fromUnitVectors',
+    label: 'quat from unit vectors (shortest arc)',
+    libs: {
+      gyrogl: {
+        setup: (d) => ({
+          A: d.vecs.map(unit3).map(M.gyrogl.vec3),
+          B: d.pos.map(unit3).map(M.gyrogl.vec3),
+          o: new gy.Quat(),
+        }),
+        body: 'o.fromUnitVectors(A[i], B[i]);',
+      },
+      three: {
+        setup: (d) => ({
+          A: d.vecs.map(unit3).map(M.three.vec3),
+          B: d.pos.map(unit3).map(M.three.vec3),
+          o: new THREE.Quaternion(),
+        }),
+        body: 'o.setFromUnitVectors(A[i], B[i]);',
+        read: (c) => c.o.toArray(),
+      },
+    },
+    check: (d) => shortestArc(unit3(d.vecs[LOOP - 1]), unit3(d.pos[LOOP - 1])),
+    quatSign: true,
+  },
+  {
+    id: 'quat.angleTo',
+    label: 'quat angleTo',
+    libs: {
+      gyrogl: {
+        setup: (d) => ({
+          A: d.quats.map(M.gyrogl.quat),
+          B: d.quats2.map(M.gyrogl.quat),
+          s: new Float64Array(1),
+        }),
+        body: 's[0] = A[i].angleTo(B[i]);',
+        read: (c) => c.s,
+      },
+      three: {
+        setup: (d) => ({
+          A: d.quats.map(M.three.quat),
+          B: d.quats2.map(M.three.quat),
+          s: new Float64Array(1),
+        }),
+        body: 's[0] = A[i].angleTo(B[i]);',
+        read: (c) => c.s,
+      },
+    },
+    check: (d) => [quatAngleBetween(d.quats[LOOP - 1], d.quats2[LOOP - 1])],
+  },
+  {
+    id: 'quat.rotateTowards',
+    label: 'quat rotateTowards (0.3 rad)',
+    libs: {
+      gyrogl: {
+        setup: (d) => ({ A: d.quats.map(M.gyrogl.quat), B: d.quats2.map(M.gyrogl.quat), o: new gy.Quat() }),
+        body: 'o.copy(A[i]).rotateTowards(B[i], 0.3);',
+      },
+      three: {
+        setup: (d) => ({
+          A: d.quats.map(M.three.quat),
+          B: d.quats2.map(M.three.quat),
+          o: new THREE.Quaternion(),
+        }),
+        body: 'o.copy(A[i]).rotateTowards(B[i], 0.3);',
+        read: (c) => c.o.toArray(),
+      },
+    },
+    check: (d) => {
+      const a = d.quats[LOOP - 1];
+      const b = d.quats2[LOOP - 1];
+      return slerp(a, b, Math.min(1, 0.3 / quatAngleBetween(a, b)));
+    },
+    quatSign: true,
+  },
+  {
+    id: 'quat.random',
+    label: 'random rotation (Math.random)',
+    libs: {
+      gyrogl: {
+        setup: () => ({ o: new gy.Quat(), f: gy.randomQuat }),
+        body: 'f(o);',
+        read: (c) => [Math.hypot(...c.o)],
+      },
+      three: {
+        setup: () => ({ o: new THREE.Quaternion() }),
+        body: 'o.random();',
+        read: (c) => [c.o.length()],
+      },
+    },
+    // random: only the length can be checked
+    check: () => [1],
+  },
+  {
+    id: 'slerp.keys',
+    label: `slerp over ${KEYS} keys`,
+    libs: {
+      gyrogl: {
+        setup: (d) => ({
+          S: new gy.Slerp(keyTimes(d), d.quats.slice(0, KEYS)),
+          T: keyQueries(d),
+          o: new gy.Quat(),
+        }),
+        body: 'S.at(T[i], o);',
+      },
+      three: {
+        setup: (d) => ({
+          times: keyTimes(d),
+          K: d.quats.slice(0, KEYS).map(M.three.quat),
+          T: keyQueries(d),
+          n: KEYS,
+          o: new THREE.Quaternion(),
+        }),
+        body: `${KEY_SEARCH} o.slerpQuaternions(K[lo], K[lo + 1], (t - times[lo]) / (times[lo + 1] - times[lo]));`,
+        read: (c) => c.o.toArray(),
+      },
+    },
+    check: (d) => {
+      const times = keyTimes(d);
+      const t = keyQueries(d)[LOOP - 1];
+      let j = 0;
+      while (times[j + 1] < t) j++;
+      return slerp(d.quats[j], d.quats[j + 1], (t - times[j]) / (times[j + 1] - times[j]));
+    },
+    quatSign: true,
+  },
+];
+OPS.push(...ROTATION_OPS);
+
 // Independent closed forms for the agreement check (column-major, as everywhere here).
 function mul(a, b) {
   const o = new Array(16).fill(0);
@@ -307,6 +458,24 @@ function quatToEulerYXZ(q) {
   const m10 = 2 * (x * y + z * w);
   const m11 = 1 - 2 * (x * x + z * z);
   return [Math.asin(Math.max(-1, Math.min(1, -m12))), Math.atan2(m02, m22), Math.atan2(m10, m11)];
+}
+function quatAngleBetween(a, b) {
+  // 2·atan2(|a ∧ b|, |a · b|), the angle of the rotation a⁻¹b
+  const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  let s = 0;
+  for (let i = 0; i < 4; i++) for (let j = i + 1; j < 4; j++) s += (a[i] * b[j] - a[j] * b[i]) ** 2;
+  return 2 * Math.atan2(Math.sqrt(s), d);
+}
+function shortestArc(a, b) {
+  // (a × b, 1 + a · b) normalised: fine away from opposite directions, as in these inputs
+  const c = [
+    a[1] * b[2] - a[2] * b[1],
+    a[2] * b[0] - a[0] * b[2],
+    a[0] * b[1] - a[1] * b[0],
+    1 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
+  ];
+  const l = Math.hypot(...c);
+  return c.map((v) => v / l);
 }
 function slerp(a, b, t) {
   let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];

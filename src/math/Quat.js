@@ -666,11 +666,12 @@ export class Quat extends Array {
   /**
    * The shortest-arc rotation that turns the direction of `from` onto the direction of `to`
    * (docs/rotations.md#shortest-arc). Both are normalised first (any non-zero finite length).
-   * With â, b̂ the unit vectors and h = â + b̂ (twice the half-way vector), q is
-   * (â × h, 1 + cos θ) normalised, the product ĥ·â* of the two pure quaternions. The sum h
-   * is exact where â and b̂ nearly cancel, and 1 + cos θ is taken as |h|²/2 up to 90° and as
-   * |â × h|²/(1 − cos θ) beyond, so nearly opposite directions keep full accuracy (the
-   * textbook (â × b̂, 1 + â · b̂) loses it).
+   * Up to 172° this is the textbook q = (a × b, |a||b| + a · b) normalised. Beyond, where
+   * |a||b| + a · b cancels, it is the half-way form: with â, b̂ the unit vectors and
+   * h = â + b̂ (twice the half-way vector), q is (â × h, 1 + cos θ) normalised, the product
+   * ĥ·â* of the two pure quaternions; the sum h is exact where â and b̂ nearly cancel and
+   * 1 + cos θ is taken as |â × h|²/(1 − cos θ), so nearly opposite directions keep full
+   * accuracy.
    * - Parallel (b̂ = â after normalisation): the identity, exactly.
    * - Opposite (b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the
    *   coordinate axis along which â has its smallest |component| (x first on ties): from +z
@@ -682,48 +683,44 @@ export class Quat extends Array {
    * @throws {RangeError} if either vector is zero or has a non-finite component
    */
   fromUnitVectors(from, to) {
-    unitInto(UA, from, 'Quat.fromUnitVectors', 'from');
-    unitInto(UB, to, 'Quat.fromUnitVectors', 'to');
-    const ax = UA[0];
-    const ay = UA[1];
-    const az = UA[2];
-    const hx = ax + UB[0];
-    const hy = ay + UB[1];
-    const hz = az + UB[2];
-    const x = ay * hz - az * hy;
-    const y = az * hx - ax * hz;
-    const z = ax * hy - ay * hx;
-    const vv = x * x + y * y + z * z;
-    const hh = hx * hx + hy * hy + hz * hz;
-    const c = ax * UB[0] + ay * UB[1] + az * UB[2];
-    // w = 1 + cos θ in whichever exact form has no cancellation: |h|²/2 up to 90°, and
-    // |â × h|² / (1 − cos θ) beyond, where h is small and 1 + â · b̂ would cancel.
-    let w;
-    if (c >= 0) {
-      w = hh / 2;
-    } else if (vv >= SQ_MIN && vv > 1e-30 * hh) {
-      w = vv / (1 - c);
-    } else {
-      // â × h is rounding noise, 0, or so small that its square underflows.
-      nearlyOpposite(this, ax, ay, az, x, y, z, hx, hy, hz, c);
-      this.onChange();
-      return this;
+    const ax = from[0];
+    const ay = from[1];
+    const az = from[2];
+    const bx = to[0];
+    const by = to[1];
+    const bz = to[2];
+    const l2 = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const l = Math.sqrt(l2); // |a||b|
+      const c = ax * bx + ay * by + az * bz;
+      if (c > -0.99 * l) {
+        // Up to 172° (cos θ > −0.99) the textbook form (a × b, |a||b| + a · b) loses at most
+        // a few ulps to cancellation.
+        const x = ay * bz - az * by;
+        const y = az * bx - ax * bz;
+        const z = ax * by - ay * bx;
+        const w = l + c;
+        const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+        this[0] = x * k;
+        this[1] = y * k;
+        this[2] = z * k;
+        this[3] = w * k;
+        this.onChange();
+        return this;
+      }
     }
-    const k = 1 / Math.sqrt(vv + w * w);
-    this[0] = x * k;
-    this[1] = y * k;
-    this[2] = z * k;
-    this[3] = w * k;
+    shortestArcHalfway(this, from, to);
     this.onChange();
     return this;
   }
 
   /**
    * The angle in radians, in [0, π], of the rotation that takes `q` to this one
-   * (docs/rotations.md#angle-between): with r = q⁻¹·this, 2·atan2(|vec r|, |w r|). Accurate
-   * for tiny angles, where 2·acos(|dot|) loses half the digits, and never NaN from finite
-   * input. q and −q give the same angle; lengths are ignored. Does not modify this.
-   * Inner-loop operation: no validation.
+   * (docs/rotations.md#angle-between): with r = q⁻¹·this, 2·atan2(|vec r|, |w r|), evaluated
+   * as 2·asin(|vec r|/|r|) up to 90° and as 2·acos(|w r|) = 2·acos(|q · this|) beyond, each
+   * where it is well conditioned. Accurate for tiny angles, where 2·acos(|dot|) alone loses
+   * half the digits, and never NaN from finite input. q and −q give the same angle. Does not
+   * modify this. Inner-loop operation: unit quaternions assumed, no validation.
    * @param {ArrayLike<number>} q
    * @returns {number}
    */
@@ -736,23 +733,28 @@ export class Quat extends Array {
     const qy = q[1];
     const qz = q[2];
     const qw = q[3];
+    const d = Math.abs(qw * pw + qx * px + qy * py + qz * pz); // |w r| = cos(θ/2)
+    // Beyond 90° (cos(θ/2) < √½) acos is well conditioned: 2·acos(|w r|) is as accurate as
+    // the atan2 form and about three times faster in V8.
+    if (d < Math.SQRT1_2) return 2 * Math.acos(d);
     // conj(q)·p = (qw pv − pw qv − qv × pv, qw pw + qv · pv)
     const x = qw * px - pw * qx - (qy * pz - qz * py);
     const y = qw * py - pw * qy - (qz * px - qx * pz);
     const z = qw * pz - pw * qz - (qx * py - qy * px);
-    const w = qw * pw + qx * px + qy * py + qz * pz;
     const s2 = x * x + y * y + z * z;
     // Below 2^-1000 the squares lose digits (angles under ~1e-150 rad): rescale first.
-    const s = s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z);
-    return 2 * Math.atan2(s, Math.abs(w));
+    if (!(s2 >= SQ_MIN)) return 2 * Math.atan2(norm3Scaled(x, y, z), d);
+    // Up to 90°: 2·atan2(s, |w|) = 2·asin(s/|r|), well conditioned there.
+    return 2 * Math.asin(Math.sqrt(s2 / (s2 + d * d)));
   }
 
   /**
    * Turn this rotation towards `q` by at most `maxStep` radians, along the shortest arc
    * (docs/rotations.md#rotate-towards); once within `maxStep` it becomes a copy of `q`
-   * (and stays there). The step is the slerp from this to ±q (the nearer sign) by the
+   * (and stays there). The step is the slerp from this (p) to ±q (the nearer sign) by the
    * half-angle φ = maxStep/2: (sin(Ω − φ)·p ± sin(φ)·q) / sin Ω, Ω half the angle between
-   * them, then normalised. Notifies. Inputs are assumed unit (not validated).
+   * them (cos Ω = |p · q|, sin Ω = |vec(q⁻¹p)|, so no inverse trigonometry is needed), then
+   * normalised. Notifies. Inputs are assumed unit (not validated).
    * @param {ArrayLike<number>} q target rotation
    * @param {number} maxStep radians, >= 0 (Infinity: jump to q)
    * @returns {this}
@@ -777,12 +779,16 @@ export class Quat extends Array {
     const z = qw * pz - pw * qz - (qx * py - qy * px);
     const c = qw * pw + qx * px + qy * py + qz * pz;
     const s2 = x * x + y * y + z * z;
-    const half = Math.atan2(s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z), Math.abs(c)); // Ω in [0, π/2]
-    if (2 * half <= maxStep) return this.copy(q);
+    const s = s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z); // sin Ω
+    const ac = Math.abs(c); // cos Ω
     const phi = maxStep / 2;
-    const sin = Math.sin(half);
-    const s0 = Math.sin(half - phi) / sin;
-    const s1 = (c < 0 ? -Math.sin(phi) : Math.sin(phi)) / sin;
+    const sinPhi = Math.sin(phi);
+    const cosPhi = Math.cos(phi);
+    // Within reach when Ω <= φ: φ >= π/2, or sin(φ − Ω) = sin φ cos Ω − cos φ sin Ω >= 0.
+    if (phi >= Math.PI / 2 || ac * sinPhi >= s * cosPhi) return this.copy(q);
+    // The slerp weights sin(Ω − φ)/sin Ω = cos φ − (cos Ω/sin Ω)·sin φ and sin φ/sin Ω.
+    const s0 = cosPhi - (ac / s) * sinPhi;
+    const s1 = (c < 0 ? -sinPhi : sinPhi) / s;
     const rx = s0 * px + s1 * qx;
     const ry = s0 * py + s1 * qy;
     const rz = s0 * pz + s1 * qz;
@@ -1108,6 +1114,47 @@ function checkMatrix3(m) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
     }
   }
+}
+
+/**
+ * {@link Quat#fromUnitVectors} beyond 172°, or for lengths whose squares over- or underflow
+ * (and the checks): the half-way form. Does not notify.
+ * @param {Quat} out
+ * @param {ArrayLike<number>} from
+ * @param {ArrayLike<number>} to
+ */
+function shortestArcHalfway(out, from, to) {
+  unitInto(UA, from, 'Quat.fromUnitVectors', 'from');
+  unitInto(UB, to, 'Quat.fromUnitVectors', 'to');
+  const ax = UA[0];
+  const ay = UA[1];
+  const az = UA[2];
+  const hx = ax + UB[0];
+  const hy = ay + UB[1];
+  const hz = az + UB[2];
+  const x = ay * hz - az * hy;
+  const y = az * hx - ax * hz;
+  const z = ax * hy - ay * hx;
+  const vv = x * x + y * y + z * z;
+  const hh = hx * hx + hy * hy + hz * hz;
+  const c = ax * UB[0] + ay * UB[1] + az * UB[2];
+  // w = 1 + cos θ in whichever exact form has no cancellation: |h|²/2 up to 90°, and
+  // |â × h|² / (1 − cos θ) beyond, where h is small and 1 + â · b̂ would cancel.
+  let w;
+  if (c >= 0) {
+    w = hh / 2;
+  } else if (vv >= SQ_MIN && vv > 1e-30 * hh) {
+    w = vv / (1 - c);
+  } else {
+    // â × h is rounding noise, 0, or so small that its square underflows.
+    nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c);
+    return;
+  }
+  const k = 1 / Math.sqrt(vv + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
 }
 
 /**

@@ -1,8 +1,5 @@
-import { readKeyframes, checkTime, keyTimes } from './keyframes.js';
-import { expInto } from './rotationVector.js';
+import { readKeyframes, badTime } from './keyframes.js';
 import { notify } from './rotationInput.js';
-
-const E = /* @__PURE__ */ new Float64Array(4);
 
 /**
  * Piecewise spherical linear interpolation between keyframe rotations
@@ -44,20 +41,43 @@ export class Slerp {
    * @throws {RangeError} if t is outside the key times or not finite
    */
   at(t, out) {
+    // Written out in one function, small enough for V8 to inline into the caller: a call
+    // that is not inlined would box t (and the step's numbers) as heap numbers.
     const times = this.times;
-    checkTime('Slerp.at', t, times);
+    const last = times.length - 1;
+    if (!(t >= times[0] && t <= times[last])) badTime('Slerp.at', t, times);
     // i: the last key before t (the first at t = times[0]), as scipy chooses it
-    let lo = 0;
-    let hi = times.length - 1;
-    while (hi - lo > 1) {
-      const mid = (lo + hi) >> 1;
-      if (times[mid] < t) lo = mid;
+    let i = 0;
+    let hi = last;
+    while (hi - i > 1) {
+      const mid = (i + hi) >> 1;
+      if (times[mid] < t) i = mid;
       else hi = mid;
     }
-    const alpha = (t - times[lo]) / (times[lo + 1] - times[lo]);
-    const s = this._steps;
-    expInto(E, s[3 * lo] * alpha, s[3 * lo + 1] * alpha, s[3 * lo + 2] * alpha, 'Slerp.at', 'step');
-    keyTimes(out, this._keys, 4 * lo, E);
+    const alpha = (t - times[i]) / (times[i + 1] - times[i]);
+    // exp(α rᵢ), as in rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
+    const st = this._steps;
+    const vx = st[3 * i] * alpha;
+    const vy = st[3 * i + 1] * alpha;
+    const vz = st[3 * i + 2] * alpha;
+    const t2 = vx * vx + vy * vy + vz * vz;
+    const theta = Math.sqrt(t2);
+    const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
+    const bx = vx * k;
+    const by = vy * k;
+    const bz = vz * k;
+    const bw = Math.cos(theta / 2);
+    // qᵢ · exp(α rᵢ)
+    const q = this._keys;
+    const o = 4 * i;
+    const ax = q[o];
+    const ay = q[o + 1];
+    const az = q[o + 2];
+    const aw = q[o + 3];
+    out[0] = aw * bx + ax * bw + ay * bz - az * by;
+    out[1] = aw * by + ay * bw + az * bx - ax * bz;
+    out[2] = aw * bz + az * bw + ax * by - ay * bx;
+    out[3] = aw * bw - ax * bx - ay * by - az * bz;
     notify(out);
     return out;
   }

@@ -83,11 +83,19 @@ export function readKeyframes(fn, times, quats) {
  * @throws {RangeError} if t is not finite or outside [times[0], times[n − 1]]
  */
 export function checkTime(fn, t, times) {
-  if (!(t >= times[0] && t <= times[times.length - 1])) {
-    throw new RangeError(
-      `${fn}: t is ${show(t)}; expected a number in [${times[0]}, ${times[times.length - 1]}], the range of the key times`,
-    );
-  }
+  if (!(t >= times[0] && t <= times[times.length - 1])) badTime(fn, t, times);
+}
+
+/**
+ * Throws the error of {@link checkTime} (out of line, off the fast path).
+ * @param {string} fn
+ * @param {number} t
+ * @param {Float64Array} times
+ */
+export function badTime(fn, t, times) {
+  throw new RangeError(
+    `${fn}: t is ${show(t)}; expected a number in [${times[0]}, ${times[times.length - 1]}], the range of the key times`,
+  );
 }
 
 /**
