@@ -1,6 +1,8 @@
 import { readKeyframes, badTime } from './keyframes.js';
 import { notify } from './rotationInput.js';
 
+const ALPHA = /* @__PURE__ */ new Float64Array(1);
+
 /**
  * Piecewise spherical linear interpolation between keyframe rotations
  * (docs/rotations.md#keyframe-slerp), the same as scipy's
@@ -41,8 +43,8 @@ export class Slerp {
    * @throws {RangeError} if t is outside the key times or not finite
    */
   at(t, out) {
-    // Written out in one function, small enough for V8 to inline into the caller: a call
-    // that is not inlined would box t (and the step's numbers) as heap numbers.
+    // Kept small enough for V8 to inline into the caller (a call that is not inlined boxes
+    // t as a heap number); α reaches the rest through a Float64Array for the same reason.
     const times = this.times;
     const last = times.length - 1;
     if (!(t >= times[0] && t <= times[last])) badTime('Slerp.at', t, times);
@@ -54,31 +56,42 @@ export class Slerp {
       if (times[mid] < t) i = mid;
       else hi = mid;
     }
-    const alpha = (t - times[i]) / (times[i + 1] - times[i]);
-    // exp(α rᵢ), as in rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
-    const st = this._steps;
-    const vx = st[3 * i] * alpha;
-    const vy = st[3 * i + 1] * alpha;
-    const vz = st[3 * i + 2] * alpha;
-    const t2 = vx * vx + vy * vy + vz * vz;
-    const theta = Math.sqrt(t2);
-    const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
-    const bx = vx * k;
-    const by = vy * k;
-    const bz = vz * k;
-    const bw = Math.cos(theta / 2);
-    // qᵢ · exp(α rᵢ)
-    const q = this._keys;
-    const o = 4 * i;
-    const ax = q[o];
-    const ay = q[o + 1];
-    const az = q[o + 2];
-    const aw = q[o + 3];
-    out[0] = aw * bx + ax * bw + ay * bz - az * by;
-    out[1] = aw * by + ay * bw + az * bx - ax * bz;
-    out[2] = aw * bz + az * bw + ax * by - ay * bx;
-    out[3] = aw * bw - ax * bx - ay * by - az * bz;
-    notify(out);
-    return out;
+    ALPHA[0] = (t - times[i]) / (times[i + 1] - times[i]);
+    return keyTimesStep(out, this._keys, this._steps, i);
   }
+}
+
+/**
+ * out = qᵢ · exp(α rᵢ), α from ALPHA[0]; notifies if out is a Quat.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out
+ * @param {Float64Array} keys
+ * @param {Float64Array} steps
+ * @param {number} i
+ * @returns {T} out
+ */
+function keyTimesStep(out, keys, steps, i) {
+  const alpha = ALPHA[0];
+  // exp(α rᵢ), as rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
+  const vx = steps[3 * i] * alpha;
+  const vy = steps[3 * i + 1] * alpha;
+  const vz = steps[3 * i + 2] * alpha;
+  const t2 = vx * vx + vy * vy + vz * vz;
+  const theta = Math.sqrt(t2);
+  const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
+  const bx = vx * k;
+  const by = vy * k;
+  const bz = vz * k;
+  const bw = Math.cos(theta / 2);
+  const o = 4 * i;
+  const ax = keys[o];
+  const ay = keys[o + 1];
+  const az = keys[o + 2];
+  const aw = keys[o + 3];
+  out[0] = aw * bx + ax * bw + ay * bz - az * by;
+  out[1] = aw * by + ay * bw + az * bx - ax * bz;
+  out[2] = aw * bz + az * bw + ax * by - ay * bx;
+  out[3] = aw * bw - ax * bx - ay * by - az * bz;
+  notify(out);
+  return out;
 }
