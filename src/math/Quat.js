@@ -1,15 +1,13 @@
+import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
 import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
 
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
-// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
-// 2^-75 relative. The common path tests this range only; outside it (huge, tiny, zero or
-// non-finite components) a slow branch divides by the largest |component| first.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside it (huge,
+// tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
 
 // Scratch for the rotation toolkit's methods (no allocation per call).
 const UA = /* @__PURE__ */ new Float64Array(3);
@@ -23,21 +21,13 @@ const PLUS_Z = Object.freeze([0, 0, 1]);
 function noop() {}
 
 /**
- * @param {unknown} v
- * @returns {string}
- */
-function show(v) {
-  return typeof v === 'string' ? `'${v}'` : String(v);
-}
-
-/**
  * A quaternion [x, y, z, w] = w + xi + yj + zk (docs/lesson.md#quaternions), stored as four float64
  * numbers: `q[0..3]`, also `q.x`, `q.y`, `q.z`, `q.w`. Unit quaternions are rotations.
  * API-compatible with OGL 1.0.11's `Quat`, without its Proxy.
  *
  * Change notification: every method that changes the quaternion, and the `x`/`y`/`z`/`w`
  * setters, call `this.onChange()` exactly once, after the new value is in place. Writing an
- * index directly (`q[0] = 1`) does NOT notify (OGL's Proxy did); call `q.onChange()` yourself
+ * index directly (`q[0] = 1`) does NOT notify (docs/differences-from-ogl.md); call `q.onChange()` yourself
  * or use the setters. `fromEuler(e, true)` skips the notification, to keep an Euler and a
  * quaternion in sync without loops. Values are stored as given: a quaternion that was set
  * reads back bit-for-bit (no renormalisation on set/copy/fromArray).
@@ -355,7 +345,7 @@ export class Quat extends Array {
     if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
     const m = maxAbs4(x, y, z, w);
     if (m === 0) return 0;
-    if (!(m < Infinity)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
+    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
     return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
   }
 
@@ -459,7 +449,7 @@ export class Quat extends Array {
         break;
       default:
         throw new RangeError(
-          `Quat.fromEuler: euler.order ${show(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
+          `Quat.fromEuler: euler.order ${describe(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
         );
     }
     if (!isInternal) this.onChange();
@@ -468,8 +458,7 @@ export class Quat extends Array {
 
   /**
    * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle): q = (u sin(t/2), cos(t/2)) with
-   * u = axis / |axis|. The axis is normalised here (OGL and three.js expect a unit axis and
-   * return a non-unit quaternion otherwise). Notifies.
+   * u = axis / |axis|. The axis is normalised here. Notifies.
    * @param {ArrayLike<number>} axis any non-zero finite length
    * @param {number} angle radians, right-handed (counter-clockwise looking against the axis)
    * @returns {this}
@@ -484,9 +473,9 @@ export class Quat extends Array {
       // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
       // by the largest |component| so that l2 is in [1, 3].
       const m = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-      if (!(m < Infinity)) {
+      if (!Number.isFinite(m)) {
         throw new RangeError(
-          `Quat.fromAxisAngle: axis (${show(ax)}, ${show(ay)}, ${show(az)}) is not finite; expected three finite numbers`,
+          `Quat.fromAxisAngle: axis (${describe(ax)}, ${describe(ay)}, ${describe(az)}) is not finite; expected three finite numbers`,
         );
       }
       if (m === 0) {
@@ -501,7 +490,7 @@ export class Quat extends Array {
     }
     if (!Number.isFinite(angle)) {
       throw new RangeError(
-        `Quat.fromAxisAngle: angle is ${show(angle)}; expected a finite number of radians`,
+        `Quat.fromAxisAngle: angle is ${describe(angle)}; expected a finite number of radians`,
       );
     }
     const s = Math.sin(angle / 2) / Math.sqrt(l2);
@@ -763,7 +752,7 @@ export class Quat extends Array {
   rotateTowards(q, maxStep) {
     if (!(maxStep >= 0)) {
       throw new RangeError(
-        `Quat.rotateTowards: maxStep is ${show(maxStep)}; expected a number of radians >= 0`,
+        `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`,
       );
     }
     const px = this[0];
@@ -863,7 +852,7 @@ export class Quat extends Array {
    */
   integrate(omega, dt, frame = 'world') {
     if (frame !== 'world' && frame !== 'body') {
-      throw new RangeError(`Quat.integrate: frame is ${show(frame)}; expected 'world' or 'body'`);
+      throw new RangeError(`Quat.integrate: frame is ${describe(frame)}; expected 'world' or 'body'`);
     }
     checkNumber('Quat.integrate', 'dt', dt);
     const ox = omega[0];
@@ -1098,7 +1087,7 @@ function badEulerAngle(euler) {
   for (let i = 0; i < 3; i++) {
     if (!Number.isFinite(euler[i])) {
       throw new RangeError(
-        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${show(euler[i])}; expected a finite number of radians`,
+        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
       );
     }
   }
@@ -1111,7 +1100,7 @@ function badEulerAngle(euler) {
 function checkMatrix3(m) {
   for (let i = 0; i < 9; i++) {
     if (!Number.isFinite(m[i])) {
-      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${show(m[i])}; expected a finite number`);
+      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
 }

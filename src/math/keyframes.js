@@ -1,5 +1,6 @@
 // Shared input handling for Slerp and RotationSpline (internal: not exported).
-import { checkQuat, show } from './rotationInput.js';
+import { checkQuat } from './rotationInput.js';
+import { describe } from './describe.js';
 import { logInto } from './rotationVector.js';
 
 /**
@@ -17,20 +18,20 @@ export function readKeyframes(fn, times, quats) {
   const n = times && typeof times.length === 'number' ? times.length : -1;
   if (n < 2) {
     throw new RangeError(
-      `${fn}: times is ${n < 0 ? show(times) : `of length ${n}`}; expected at least two key times`,
+      `${fn}: times is ${n < 0 ? describe(times) : `of length ${n}`}; expected at least two key times`,
     );
   }
   const nq = quats && typeof quats.length === 'number' ? quats.length : -1;
   if (nq !== n) {
     throw new RangeError(
-      `${fn}: quats has ${nq < 0 ? show(quats) : nq + ' entries'}; expected ${n}, one per time`,
+      `${fn}: quats has ${nq < 0 ? describe(quats) : nq + ' entries'}; expected ${n}, one per time`,
     );
   }
   const t = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const ti = times[i];
     if (typeof ti !== 'number' || !Number.isFinite(ti)) {
-      throw new RangeError(`${fn}: times[${i}] is ${show(ti)}; expected a finite number`);
+      throw new RangeError(`${fn}: times[${i}] is ${describe(ti)}; expected a finite number`);
     }
     if (i > 0 && !(ti > t[i - 1])) {
       throw new RangeError(
@@ -94,7 +95,7 @@ export function checkTime(fn, t, times) {
  */
 export function badTime(fn, t, times) {
   throw new RangeError(
-    `${fn}: t is ${show(t)}; expected a number in [${times[0]}, ${times[times.length - 1]}], the range of the key times`,
+    `${fn}: t is ${describe(t)}; expected a number in [${times[0]}, ${times[times.length - 1]}], the range of the key times`,
   );
 }
 

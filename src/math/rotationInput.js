@@ -2,17 +2,11 @@
 // Every function takes the name of the public function (`fn`) and of its argument (`name`),
 // so that a RangeError says where bad data came in: "Quat.fromUnitVectors: from[1] is NaN".
 
-// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling (as in Quat.js and Vec3.js).
-export const SQ_MIN = 2 ** -1000;
-export const SQ_MAX = 2 ** 1000;
+import { describe } from './describe.js';
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
 
-/**
- * @param {unknown} v
- * @returns {string} a value as an error message shows it
- */
-export function show(v) {
-  return typeof v === 'string' ? `'${v}'` : String(v);
-}
+// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling (unitVector.js).
+export { SQ_MIN, SQ_MAX };
 
 /**
  * Throws unless `v` has three finite components.
@@ -22,11 +16,11 @@ export function show(v) {
  */
 export function checkFinite3(fn, name, v) {
   if (!v || typeof v.length !== 'number' || v.length < 3) {
-    throw new RangeError(`${fn}: ${name} is ${show(v)}; expected an array of 3 finite numbers`);
+    throw new RangeError(`${fn}: ${name} is ${describe(v)}; expected an array of 3 finite numbers`);
   }
   for (let i = 0; i < 3; i++) {
     if (!Number.isFinite(v[i])) {
-      throw new RangeError(`${fn}: ${name}[${i}] is ${show(v[i])}; expected a finite number`);
+      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(v[i])}; expected a finite number`);
     }
   }
 }
@@ -39,11 +33,11 @@ export function checkFinite3(fn, name, v) {
  */
 export function checkQuat(fn, name, q) {
   if (!q || typeof q.length !== 'number' || q.length < 4) {
-    throw new RangeError(`${fn}: ${name} is ${show(q)}; expected a quaternion [x, y, z, w]`);
+    throw new RangeError(`${fn}: ${name} is ${describe(q)}; expected a quaternion [x, y, z, w]`);
   }
   for (let i = 0; i < 4; i++) {
     if (!Number.isFinite(q[i])) {
-      throw new RangeError(`${fn}: ${name}[${i}] is ${show(q[i])}; expected a finite number`);
+      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(q[i])}; expected a finite number`);
     }
   }
   if (q[0] === 0 && q[1] === 0 && q[2] === 0 && q[3] === 0) {
@@ -59,7 +53,7 @@ export function checkQuat(fn, name, q) {
  */
 export function checkNumber(fn, name, t) {
   if (typeof t !== 'number' || !Number.isFinite(t)) {
-    throw new RangeError(`${fn}: ${name} is ${show(t)}; expected a finite number`);
+    throw new RangeError(`${fn}: ${name} is ${describe(t)}; expected a finite number`);
   }
 }
 
@@ -106,7 +100,7 @@ export function unitInto(out, v, fn, name) {
 export function checkWeights(fn, weights, n) {
   if (weights === undefined || weights === null) return n;
   if (typeof weights.length !== 'number') {
-    throw new RangeError(`${fn}: weights is ${show(weights)}; expected an array of ${n} numbers`);
+    throw new RangeError(`${fn}: weights is ${describe(weights)}; expected an array of ${n} numbers`);
   }
   if (weights.length !== n) {
     throw new RangeError(`${fn}: weights has ${weights.length} entries; expected ${n}, one per item`);
@@ -115,7 +109,7 @@ export function checkWeights(fn, weights, n) {
   for (let i = 0; i < n; i++) {
     const w = weights[i];
     if (!Number.isFinite(w) || w < 0) {
-      throw new RangeError(`${fn}: weights[${i}] is ${show(w)}; expected a finite number >= 0`);
+      throw new RangeError(`${fn}: weights[${i}] is ${describe(w)}; expected a finite number >= 0`);
     }
     sum += w;
   }
