@@ -5,6 +5,7 @@
 // cross-section follows a quaternion path from 1 to q: one turn leaves it twisted, two can
 // be relaxed to no twist at all.
 import { startDemo } from '../common/demo.js';
+import { playLabel } from '../common/motion.js';
 import { loadAirplane } from '../common/airplane.js';
 import { fmt } from '../common/format.js';
 import { el } from '../common/dom.js';
@@ -195,7 +196,8 @@ startDemo({
     z: AXIS_PARAM('z', 1),
     alpha: { type: 'number', min: 0, max: 720, step: 1, default: 300, label: { en: 'angle α °', zh: '角度 α °' } },
     relaxed: { type: 'boolean', default: false, label: { en: 'relaxed belt (shortest path)', zh: '放松皮带（最短路径）' } },
-    playing: { type: 'boolean', default: false, label: { en: 'playing', zh: '播放中' } },
+    // motion: a shared link that plays starts paused when the reader asks for reduced motion.
+    playing: { type: 'boolean', default: false, motion: true, label: { en: 'playing', zh: '播放中' } },
   },
   view: { position: [14, 8.5, 5], target: [0, 1.2, -3.2], fov: 35, axesSize: 2.2 },
 
@@ -264,7 +266,7 @@ startDemo({
   actions: [
     {
       id: 'play',
-      label: (state) => (state.playing ? { en: '❚❚ pause', zh: '❚❚ 暂停' } : { en: '▶ play', zh: '▶ 播放' }),
+      label: (state, ctx) => playLabel(state.playing, ctx.motion.held),
       run(ctx) {
         const playing = !ctx.state.playing;
         if (playing && ctx.state.alpha >= 720) direction = -1;
