@@ -14,6 +14,8 @@ const UA = /* @__PURE__ */ new Float64Array(3);
 const UB = /* @__PURE__ */ new Float64Array(3);
 const LOG = /* @__PURE__ */ new Float64Array(3);
 const STEP = /* @__PURE__ */ new Float64Array(4);
+// A number argument handed from an inlined method to its body without boxing.
+const ARG = /* @__PURE__ */ new Float64Array(1);
 const UP = Object.freeze([0, 1, 0]);
 const PLUS_Z = Object.freeze([0, 0, 1]);
 
@@ -750,6 +752,19 @@ export class Quat extends Array {
    * @throws {RangeError} if maxStep is negative or NaN
    */
   rotateTowards(q, maxStep) {
+    // Inlinable, so that maxStep is not boxed; the work is in _rotateTowardsArg.
+    ARG[0] = maxStep;
+    return this._rotateTowardsArg(q);
+  }
+
+  /**
+   * {@link Quat#rotateTowards} with maxStep in ARG[0].
+   * @private
+   * @param {ArrayLike<number>} q
+   * @returns {this}
+   */
+  _rotateTowardsArg(q) {
+    const maxStep = ARG[0];
     if (!(maxStep >= 0)) {
       throw new RangeError(
         `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`,
@@ -851,6 +866,20 @@ export class Quat extends Array {
    * @throws {RangeError} if omega or dt is not finite, or frame is not 'world' or 'body'
    */
   integrate(omega, dt, frame = 'world') {
+    // Inlinable, so that dt is not boxed; the work is in _integrateArg.
+    ARG[0] = dt;
+    return this._integrateArg(omega, frame);
+  }
+
+  /**
+   * {@link Quat#integrate} with dt in ARG[0].
+   * @private
+   * @param {ArrayLike<number>} omega
+   * @param {string} frame
+   * @returns {this}
+   */
+  _integrateArg(omega, frame) {
+    const dt = ARG[0];
     if (frame !== 'world' && frame !== 'body') {
       throw new RangeError(`Quat.integrate: frame is ${describe(frame)}; expected 'world' or 'body'`);
     }
