@@ -31,7 +31,8 @@ export function replayParameters() {
   const out = {};
   if (FC_SEED !== undefined && FC_SEED !== '') {
     const seed = Number(FC_SEED);
-    if (!Number.isInteger(seed)) throw new Error(`test/property.js: FC_SEED must be an integer, got '${FC_SEED}'`);
+    if (!Number.isInteger(seed))
+      throw new Error(`test/property.js: FC_SEED must be an integer, got '${FC_SEED}'`);
     out.seed = seed;
   }
   if (FC_PATH !== undefined && FC_PATH !== '') {

@@ -2,6 +2,7 @@
 // (computed here in Node) and against OGL 1.0.11 fed the same inputs.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
+import { affineRows, axisAngleQuat, columnMajor, hamilton, mul4, quatMatrix, yxzMatrix } from '../oracles.js';
 
 let handle;
 const call = (fn, ...args) => handle.page.evaluate((fn, args) => window.core[fn](...args), fn, args);
@@ -15,64 +16,16 @@ afterAll(async () => {
 
 // --- independent oracles (LESSON.md §2, §3, §6), 3x3 as rows -----------------------------
 
-// R = Ry(a) · Rx(b) · Rz(g), written out as in LESSON.md §3.
-function eulerYXZ(a, b, g) {
-  const [c1, s1, c2, s2, c3, s3] = [
-    Math.cos(a),
-    Math.sin(a),
-    Math.cos(b),
-    Math.sin(b),
-    Math.cos(g),
-    Math.sin(g),
-  ];
-  return [
-    [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
-    [c2 * s3, c2 * c3, -s2],
-    [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
-  ];
-}
-// R(q), LESSON.md §6.
-function quatMatrix([x, y, z, w]) {
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
-// Hamilton product, and the quaternion of Ry(a)·Rx(b)·Rz(g) as a product of axis quaternions.
-function qmul([ax, ay, az, aw], [bx, by, bz, bw]) {
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
-}
-const qAxis = (axis, t) => {
-  const q = [0, 0, 0, Math.cos(t / 2)];
-  q[axis] = Math.sin(t / 2);
-  return q;
-};
+// From test/oracles.js: the YXZ matrix written out, the Hamilton product of axis quaternions.
+const eulerYXZ = yxzMatrix;
+const qmul = hamilton;
+const qAxis = axisAngleQuat;
 const quatYXZ = (a, b, g) => qmul(qmul(qAxis(1, a), qAxis(0, b)), qAxis(2, g));
 // Euler angles (x = b, y = a, z = g) read off R = Ry(a)Rx(b)Rz(g): R12 = -sin b, R02/R22 = tan a, R10/R11 = tan g.
 const anglesYXZ = (R) => [Math.asin(-R[1][2]), Math.atan2(R[0][2], R[2][2]), Math.atan2(R[1][0], R[1][1])];
 
-// 4x4 column-major from a 3x3 (rows) and a translation.
-function affine(R, t = [0, 0, 0], s = [1, 1, 1]) {
-  const m = new Array(16).fill(0);
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) m[c * 4 + r] = R[r][c] * s[c];
-  m[12] = t[0];
-  m[13] = t[1];
-  m[14] = t[2];
-  m[15] = 1;
-  return m;
-}
-function mul4(a, b) {
-  const out = new Array(16).fill(0);
-  for (let c = 0; c < 4; c++)
-    for (let r = 0; r < 4; r++) for (let k = 0; k < 4; k++) out[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
-  return out;
-}
+// 4x4 column-major from a 3x3 (rows), a translation and a scale.
+const affine = (R, t, s) => columnMajor(affineRows(R, t, s));
 function expectClose(actual, expected, tol = 1e-12) {
   expect(actual.length).toBe(expected.length);
   const worst = Math.max(...actual.map((v, i) => Math.abs(v - expected[i])));

@@ -5,6 +5,7 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { Rx, Ry, Rz, affineRows, mul, quatMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const URL = '/examples/affine/index.html';
@@ -24,42 +25,12 @@ const scaling = (x, y, z) => [
   [0, 0, z, 0],
   [0, 0, 0, 1],
 ];
-const Ry = (a) => [
-  [Math.cos(a), 0, Math.sin(a), 0],
-  [0, 1, 0, 0],
-  [-Math.sin(a), 0, Math.cos(a), 0],
-  [0, 0, 0, 1],
-];
-const Rx = (b) => [
-  [1, 0, 0, 0],
-  [0, Math.cos(b), -Math.sin(b), 0],
-  [0, Math.sin(b), Math.cos(b), 0],
-  [0, 0, 0, 1],
-];
-const Rz = (g) => [
-  [Math.cos(g), -Math.sin(g), 0, 0],
-  [Math.sin(g), Math.cos(g), 0, 0],
-  [0, 0, 1, 0],
-  [0, 0, 0, 1],
-];
-function mul(a, b) {
-  const out = [];
-  for (let i = 0; i < 4; i++) {
-    out.push([]);
-    for (let j = 0; j < 4; j++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += a[i][k] * b[k][j];
-      out[i].push(s);
-    }
-  }
-  return out;
-}
 /** R = Ry(α)·Rx(β)·Rz(γ) as a row-major 3×3. */
-const rotation = (p) => mul(mul(Ry(p.alpha * DEG), Rx(p.beta * DEG)), Rz(p.gamma * DEG)).slice(0, 3).map((row) => row.slice(0, 3));
+const rotation = (p) => mul(Ry(p.alpha * DEG), Rx(p.beta * DEG), Rz(p.gamma * DEG));
 function expected(p, order) {
   const f = {
     T: translation(p.tx, p.ty, p.tz),
-    R: mul(mul(Ry(p.alpha * DEG), Rx(p.beta * DEG)), Rz(p.gamma * DEG)),
+    R: affineRows(rotation(p)),
     S: scaling(p.sx, p.sy, p.sz),
   };
   return mul(mul(f[order[0]], f[order[1]]), f[order[2]]);
@@ -72,13 +43,6 @@ function maxDiff(rowMajor, colMajor) {
 }
 
 // Deterministic pseudo-random parameters (a test that fails can be re-run as is).
-/** LESSON.md §6: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
-const quatMatrix = ([x, y, z, w]) => [
-  [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-  [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-  [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-];
-
 function rng(seed) {
   let s = seed >>> 0;
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);

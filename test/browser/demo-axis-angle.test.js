@@ -4,28 +4,14 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { axisAngleQuat, mat4Point, normalized, rodrigues } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 
-/** q = (u sin(α/2), cos(α/2)) with u = v / |v| (LESSON.md §7), computed here. */
-function lessonQuat([x, y, z], alphaDeg) {
-  const l = Math.hypot(x, y, z);
-  const s = Math.sin((alphaDeg * DEG) / 2);
-  return [(x / l) * s, (y / l) * s, (z / l) * s, Math.cos((alphaDeg * DEG) / 2)];
-}
-/** Rodrigues' rotation about unit u by t, row-major: an oracle independent of quaternions. */
-function rodrigues([x, y, z], t) {
-  const c = Math.cos(t);
-  const s = Math.sin(t);
-  const C = 1 - c;
-  return [
-    [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
-    [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
-    [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
-  ];
-}
+/** q = (u sin(α/2), cos(α/2)) with u = v / |v| (test/oracles.js), α in degrees. */
+const lessonQuat = (v, alphaDeg) => axisAngleQuat(normalized(v), alphaDeg * DEG);
 /** 4x4 column-major times [x, y, z, 1]. */
-const mul4 = (m, v) => [0, 1, 2, 3].map((r) => m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r]);
+const mul4 = mat4Point;
 const mat4mul = (a, b) => {
   const out = new Array(16);
   for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) out[c * 4 + r] = a[r] * b[c * 4] + a[4 + r] * b[c * 4 + 1] + a[8 + r] * b[c * 4 + 2] + a[12 + r] * b[c * 4 + 3];

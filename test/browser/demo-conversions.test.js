@@ -9,36 +9,17 @@ import * as glMatrix from 'gl-matrix';
 import * as gyrogl from '../../src/index.js';
 import { openPage, baseURL } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
+import { eulerMatrix, quatMatrix, rodrigues, rowsOf } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const URL_PATH = '/examples/conversions/index.html';
 const ready = () => window.demo && window.demo.ready;
 
-const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-const E = { x: Rx, y: Ry, z: Rz };
-const mul = (A, B) => A.map((row) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
-function eulerR(deg, seq) {
-  const R = [...seq.toLowerCase()].map((a, i) => E[a](deg[i] * DEG));
-  return seq === seq.toUpperCase() ? mul(mul(R[0], R[1]), R[2]) : mul(mul(R[2], R[1]), R[0]);
-}
-function quatR([x, y, z, w]) {
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
-function rodrigues(u, deg) {
-  const t = deg * DEG;
-  const l = Math.hypot(...u);
-  const [x, y, z] = u.map((v) => v / l);
-  const K = [[0, -z, y], [z, 0, -x], [-y, x, 0]];
-  const K2 = mul(K, K);
-  return [0, 1, 2].map((r) => [0, 1, 2].map((c) => (r === c ? 1 : 0) + Math.sin(t) * K[r][c] + (1 - Math.cos(t)) * K2[r][c]));
-}
-const worldRows = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c * 4 + r]));
+// The oracles (test/oracles.js), angles in degrees here.
+const eulerR = (deg, seq) => eulerMatrix(deg.map((d) => d * DEG), seq);
+const quatR = quatMatrix;
+const rodriguesDeg = (u, deg) => rodrigues(u, deg * DEG);
+const worldRows = (m) => rowsOf(m);
 function expectRows(A, B, tol, msg = '') {
   for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(Math.abs(A[r][c] - B[r][c]), `${msg} [${r}][${c}]`).toBeLessThan(tol);
 }
@@ -49,7 +30,7 @@ function expectAll(s, world, R, tol = 1e-9, msg = '') {
   expectRows(quatR(q.map((v) => v / n)), R, tol, `${msg} quaternion`);
   expectRows(eulerR([s.alpha, s.beta, s.gamma], s.order), R, tol, `${msg} euler`);
   expectRows([[s.m00, s.m01, s.m02], [s.m10, s.m11, s.m12], [s.m20, s.m21, s.m22]], R, tol, `${msg} matrix`);
-  expectRows(rodrigues([s.ux, s.uy, s.uz], s.angle), R, tol, `${msg} axis-angle`);
+  expectRows(rodriguesDeg([s.ux, s.uy, s.uz], s.angle), R, tol, `${msg} axis-angle`);
   expectRows(worldRows(world), R, 1e-6, `${msg} mesh`);
 }
 
@@ -118,7 +99,7 @@ describe('conversions page', () => {
       const angle = rnd() * 360 - 180;
       const { s, world } = await set({ order: 'zxz', ux: u[0], uy: u[1], uz: u[2], angle });
       expect(s.source).toBe('axis');
-      expectAll(s, world, rodrigues(u, angle), 1e-9, 'axis');
+      expectAll(s, world, rodriguesDeg(u, angle), 1e-9, 'axis');
     }
     const before = await now();
     const { s, note } = await set({ ux: 0, uy: 0, uz: 0 });

@@ -3,24 +3,13 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio } from './setup/pixels.js';
+import { YXZ_TEXT, yxzMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 
-// LESSON.md §3, typed in: R = Ry(a)·Rx(b)·Rz(g), row-major.
-function lessonR(a, b, g) {
-  const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
-  return [
-    [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
-    [c2 * s3, c2 * c3, -s2],
-    [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
-  ];
-}
-
-const LESSON_TEXT = [
-  ['c1c3 + s1s2s3', 'c3s1s2 - c1s3', 'c2s1'],
-  ['c2s3', 'c2c3', '-s2'],
-  ['c1s2s3 - s1c3', 's1s3 + c1c3s2', 'c1c2'],
-];
+// The lesson's R = Ry(a)·Rx(b)·Rz(g) written out, and as printed (test/oracles.js).
+const lessonR = yxzMatrix;
+const LESSON_TEXT = YXZ_TEXT;
 // Canonical form of a sum of signed monomials: factors sorted inside a term, terms sorted.
 const canon = (text) =>
   text

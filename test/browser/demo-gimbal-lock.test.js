@@ -4,29 +4,14 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { AXIS, ELEMENTARY, Rx, Ry, Rz, apply, mul, rodrigues } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 
-// Oracles written here: LESSON.md §2 elementary rotations (row-major) and products.
-const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-const E = { x: Rx, y: Ry, z: Rz };
-const mul = (A, B) => A.map((row) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
-const apply = (A, v) => A.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2]);
-const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
-/** Rotation by angle t about unit axis n (Rodrigues), row-major. */
-function axisAngle(n, t) {
-  const [x, y, z] = n;
-  const c = Math.cos(t);
-  const s = Math.sin(t);
-  const C = 1 - c;
-  return [
-    [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
-    [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
-    [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
-  ];
-}
+// The oracles (test/oracles.js): elementary rotations, products, Rodrigues' rotation about an axis.
+const E = ELEMENTARY;
+const UNIT = AXIS;
+const axisAngle = rodrigues;
 /** The upper 3x3 of a column-major 4x4, row-major, divided by a uniform scale. */
 const rot3 = (m, s = 1) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c * 4 + r] / s));
 const maxDiff = (A, B) => Math.max(...A.flat().map((v, i) => Math.abs(v - B.flat()[i])));

@@ -4,33 +4,15 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { axisAngleQuat, hamilton, yxzMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const URL_PATH = '/examples/interpolation/index.html';
 
-// LESSON.md §3, rows.
-function lessonR(a, b, g) {
-  const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
-  return [
-    [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
-    [c2 * s3, c2 * c3, -s2],
-    [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
-  ];
-}
-// Hamilton product of [x, y, z, w] quaternions.
-function qmul(a, b) {
-  return [
-    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
-  ];
-}
-const axisQ = (axis, t) => {
-  const q = [0, 0, 0, Math.cos(t / 2)];
-  q[axis] = Math.sin(t / 2);
-  return q;
-};
+// The oracles (test/oracles.js): the lesson's YXZ matrix, the Hamilton product, axis quaternions.
+const lessonR = yxzMatrix;
+const qmul = hamilton;
+const axisQ = axisAngleQuat;
 // y-x-z Euler angles (degrees) as the product qy(α)·qx(β)·qz(γ).
 const keyQ = (a, b, g) => qmul(qmul(axisQ(1, a * DEG), axisQ(0, b * DEG)), axisQ(2, g * DEG));
 // Angle turned along the path from a to b: 2·atan2(|v|, w) of conj(a)·b, in [0, 2π].

@@ -4,24 +4,13 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { Rx, Ry, apply, mul, quatMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const PAGE = '/examples/spinning-top/index.html';
 const ready = () => window.demo && window.demo.ready;
 
-// ---- the oracle: row-major 3×3 rotations from LESSON.md §2 ----
-const Ry = (a) => [
-  [Math.cos(a), 0, Math.sin(a)],
-  [0, 1, 0],
-  [-Math.sin(a), 0, Math.cos(a)],
-];
-const Rx = (b) => [
-  [1, 0, 0],
-  [0, Math.cos(b), -Math.sin(b)],
-  [0, Math.sin(b), Math.cos(b)],
-];
-const mul = (a, b) => a.map((row) => [0, 1, 2].map((j) => row[0] * b[0][j] + row[1] * b[1][j] + row[2] * b[2][j]));
-const apply = (m, v) => m.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2]);
+// ---- the oracle: row-major 3×3 rotations and products (test/oracles.js) ----
 const model = ({ spin, precession, tilt, time }) => mul(mul(Ry(precession * time * DEG), Rx(tilt * DEG)), Ry(spin * time * DEG));
 const axisOf = ({ precession, tilt, time }) => apply(mul(Ry(precession * time * DEG), Rx(tilt * DEG)), [0, 1, 0]);
 
@@ -33,13 +22,6 @@ function maxDiff(r, m) {
   for (const k of [3, 7, 11, 12, 13, 14]) d = Math.max(d, Math.abs(m[k]));
   return Math.max(d, Math.abs(m[15] - 1));
 }
-
-/** LESSON.md §6: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
-const quatMatrix = ([x, y, z, w]) => [
-  [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-  [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-  [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-];
 
 function rng(seed) {
   let s = seed >>> 0;

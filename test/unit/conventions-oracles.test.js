@@ -6,6 +6,7 @@ import fc from 'fast-check';
 import { property } from '../property.js';
 import * as THREE from 'three';
 import { quatFromEuler, mat4FromEuler, eulerFromQuat } from '../../src/math/conventions.js';
+import { ELEMENTARY, eulerMatrix, maxDiff, normalized, quatMatrix, rowsOf } from '../oracles.js';
 
 const ALL = [
   'XYZ',
@@ -35,54 +36,11 @@ const ALL = [
 ];
 const TAIT_BRYAN_INTRINSIC = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ'];
 
-// --- the oracle: LESSON.md §2, row-major 3x3 arrays -------------------------------------
-const Rx = (b) => [
-  [1, 0, 0],
-  [0, Math.cos(b), -Math.sin(b)],
-  [0, Math.sin(b), Math.cos(b)],
-];
-const Ry = (a) => [
-  [Math.cos(a), 0, Math.sin(a)],
-  [0, 1, 0],
-  [-Math.sin(a), 0, Math.cos(a)],
-];
-const Rz = (g) => [
-  [Math.cos(g), -Math.sin(g), 0],
-  [Math.sin(g), Math.cos(g), 0],
-  [0, 0, 1],
-];
-const ELEMENTARY = { x: Rx, y: Ry, z: Rz };
-function mul3(A, B) {
-  const C = [
-    [0, 0, 0],
-    [0, 0, 0],
-    [0, 0, 0],
-  ];
-  for (let r = 0; r < 3; r++)
-    for (let c = 0; c < 3; c++) C[r][c] = A[r][0] * B[0][c] + A[r][1] * B[1][c] + A[r][2] * B[2][c];
-  return C;
-}
-/** intrinsic (uppercase) R1·R2·R3, extrinsic (lowercase) R3·R2·R1 */
-function oracleMatrix(angles, seq) {
-  const R = [0, 1, 2].map((n) => ELEMENTARY[seq[n].toLowerCase()](angles[n]));
-  return seq === seq.toUpperCase() ? mul3(mul3(R[0], R[1]), R[2]) : mul3(mul3(R[2], R[1]), R[0]);
-}
-/** LESSON.md §6, after normalising q */
-function quatMatrix(q) {
-  const n = Math.hypot(q[0], q[1], q[2], q[3]);
-  const [x, y, z, w] = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
-const upper3 = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[4 * c + r]));
-function maxDiff(A, B) {
-  let d = 0;
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(A[r][c] - B[r][c]));
-  return d;
-}
+// The oracles (test/oracles.js): products of elementary rotations for every sequence, the
+// quaternion's matrix (of q / |q| here), the upper 3x3 of a column-major Mat4.
+const oracleMatrix = eulerMatrix;
+const quatMatrixOf = (q) => quatMatrix(normalized(q));
+const upper3 = (m) => rowsOf(m);
 /** rotation angle of p⁻¹q in degrees, 2·atan2(|vec|, |w|): stable for tiny angles, sign-free */
 function rotDistDeg(p, q) {
   const w = p[3] * q[3] + p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
@@ -116,7 +74,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
       fc.property(seqArb, angles3, (seq, a) => {
         quatFromEuler(q, a, seq);
         expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThan(1e-15);
-        expect(maxDiff(quatMatrix(q), oracleMatrix(a, seq))).toBeLessThan(1e-14);
+        expect(maxDiff(quatMatrixOf(q), oracleMatrix(a, seq))).toBeLessThan(1e-14);
       }),
       { numRuns: 12000 },
     );
@@ -129,7 +87,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
         const a = [0, 0, 0];
         a[n] = 0.7;
         mat4FromEuler(m, a, seq);
-        expect(maxDiff(upper3(m), ELEMENTARY[seq[n].toLowerCase()](0.7))).toBeLessThan(1e-15);
+        expect(maxDiff(upper3(m), ELEMENTARY[seq[n]](0.7))).toBeLessThan(1e-15);
       }
     }
   });
@@ -160,7 +118,7 @@ describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
       fc.property(angle, angle, angle, (a, b, g) => {
         const R = lessonYXZ(a, b, g);
         expect(maxDiff(upper3(mat4FromEuler(m, [a, b, g], 'YXZ')), R)).toBeLessThan(1e-14);
-        expect(maxDiff(quatMatrix(quatFromEuler(q, [a, b, g], 'YXZ')), R)).toBeLessThan(1e-14);
+        expect(maxDiff(quatMatrixOf(quatFromEuler(q, [a, b, g], 'YXZ')), R)).toBeLessThan(1e-14);
       }),
       { numRuns: 6000 },
     );

@@ -7,6 +7,7 @@ import { describe, it, expect, afterAll } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
 import { quatFromEuler, eulerFromQuat, mat4FromEuler, eulerFromMat4 } from '../../src/math/conventions.js';
+import { affineRows, columnMajor, eulerMatrix, eulerQuat, mul, normalized, quatMatrix } from '../oracles.js';
 
 const ALL = [
   'XYZ',
@@ -40,76 +41,12 @@ const family = (seq) =>
   `${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'} ${isProper(seq) ? 'proper' : 'Tait-Bryan'}`;
 const GOAL_DEG = 1e-6;
 
-// --- oracles -----------------------------------------------------------------------------
-const AXIS = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
-/** Hamilton product a ⊗ b of [x, y, z, w] quaternions */
-function hamilton(a, b) {
-  return [
-    a[3] * b[0] + b[3] * a[0] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] + b[3] * a[1] + a[2] * b[0] - a[0] * b[2],
-    a[3] * b[2] + b[3] * a[2] + a[0] * b[1] - a[1] * b[0],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
-  ];
-}
-/** LESSON.md §7: q = (u sin(t/2), cos(t/2)) */
-function axisAngle(letter, t) {
-  const u = AXIS[letter.toLowerCase()];
-  const s = Math.sin(t / 2);
-  return [u[0] * s, u[1] * s, u[2] * s, Math.cos(t / 2)];
-}
-/** intrinsic q1 ⊗ q2 ⊗ q3, extrinsic q3 ⊗ q2 ⊗ q1 */
-function oracleQuat(angles, seq) {
-  const q = [0, 1, 2].map((n) => axisAngle(seq[n], angles[n]));
-  return isIntrinsic(seq) ? hamilton(hamilton(q[0], q[1]), q[2]) : hamilton(hamilton(q[2], q[1]), q[0]);
-}
-const Rx = (b) => [
-  [1, 0, 0],
-  [0, Math.cos(b), -Math.sin(b)],
-  [0, Math.sin(b), Math.cos(b)],
-];
-const Ry = (a) => [
-  [Math.cos(a), 0, Math.sin(a)],
-  [0, 1, 0],
-  [-Math.sin(a), 0, Math.cos(a)],
-];
-const Rz = (g) => [
-  [Math.cos(g), -Math.sin(g), 0],
-  [Math.sin(g), Math.cos(g), 0],
-  [0, 0, 1],
-];
-const ELEMENTARY = { x: Rx, y: Ry, z: Rz };
-function mul3(A, B) {
-  return [0, 1, 2].map((r) =>
-    [0, 1, 2].map((c) => A[r][0] * B[0][c] + A[r][1] * B[1][c] + A[r][2] * B[2][c]),
-  );
-}
-function oracleMatrix(angles, seq) {
-  const R = [0, 1, 2].map((n) => ELEMENTARY[seq[n].toLowerCase()](angles[n]));
-  return isIntrinsic(seq) ? mul3(mul3(R[0], R[1]), R[2]) : mul3(mul3(R[2], R[1]), R[0]);
-}
-/** LESSON.md §6 as a column-major 4x4 (with junk translation, which must be ignored) */
-function quatToMat4(q) {
-  const n = Math.hypot(...q);
-  const [x, y, z, w] = q.map((v) => v / n);
-  return [
-    1 - 2 * y * y - 2 * z * z,
-    2 * x * y + 2 * z * w,
-    2 * x * z - 2 * y * w,
-    0,
-    2 * x * y - 2 * z * w,
-    1 - 2 * x * x - 2 * z * z,
-    2 * y * z + 2 * x * w,
-    0,
-    2 * x * z + 2 * y * w,
-    2 * y * z - 2 * x * w,
-    1 - 2 * x * x - 2 * y * y,
-    0,
-    5,
-    -7,
-    3,
-    1,
-  ];
-}
+// --- oracles (test/oracles.js): intrinsic q1 ⊗ q2 ⊗ q3, extrinsic q3 ⊗ q2 ⊗ q1 of axis-angle
+// quaternions, and the same products of elementary rotation matrices ---
+const oracleQuat = eulerQuat;
+const oracleMatrix = eulerMatrix;
+/** The quaternion's matrix of q / |q| as a column-major 4x4, with a junk translation that must be ignored. */
+const quatToMat4 = (q) => columnMajor(affineRows(quatMatrix(normalized(q)), [5, -7, 3]));
 /** rotation angle of p⁻¹q in degrees, 2·atan2(|vec|, |w|): stable for tiny angles, scale- and sign-free */
 function rotDistDeg(p, q) {
   const w = p[3] * q[3] + p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
@@ -120,7 +57,7 @@ function rotDistDeg(p, q) {
 }
 /** rotation angle between two 3x3 rotations, degrees: from |R1ᵀR2 - (R1ᵀR2)ᵀ| and the trace */
 function matDistDeg(A, B) {
-  const C = mul3(
+  const C = mul(
     [0, 1, 2].map((r) => [0, 1, 2].map((c) => A[c][r])),
     B,
   );

@@ -6,22 +6,11 @@ import * as OGL from 'ogl';
 import { Euler } from '../../src/math/Euler.js';
 import { Quat } from '../../src/math/Quat.js';
 import { Mat4 } from '../../src/math/Mat4.js';
-import {
-  closeTo,
-  quatEqual,
-  quatAngle,
-  angle,
-  unitQuat,
-  lessonQuatMatrix,
-  Rx,
-  Ry,
-  Rz,
-  mul3rows,
-} from './helpers/matchers.js';
+import { closeTo, quatEqual, quatAngle, angle, unitQuat } from './helpers/matchers.js';
+import { quatMatrix, eulerMatrix, yxzMatrix } from '../oracles.js';
 
 const RUNS = { numRuns: 2000 };
 const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
-const ELEMENTARY = { X: Rx, Y: Ry, Z: Rz };
 const orderArb = fc.constantFrom(...ORDERS);
 // conventions.js promises round trips within 1e-6 degrees (as a rotation angle), also right
 // next to gimbal lock, where it snaps to the locked form.
@@ -42,10 +31,13 @@ function threeQuat(x, y, z, order) {
   return [t.x, t.y, t.z, t.w];
 }
 
-/** The rotation matrix (rows) of Euler(x, y, z, order) as the product of LESSON.md §2 matrices. */
+/**
+ * The rotation matrix (rows) of Euler(x, y, z, order): gyrogl's (and three.js's) Euler is the
+ * intrinsic sequence `order` with each angle stored under its axis.
+ */
 function productMatrix(x, y, z, order) {
   const by = { X: x, Y: y, Z: z };
-  return mul3rows(...[...order].map((a) => ELEMENTARY[a](by[a])));
+  return eulerMatrix([...order].map((a) => by[a]), order);
 }
 
 describe('Euler construction and order', () => {
@@ -100,24 +92,11 @@ describe('Euler construction and order', () => {
 });
 
 describe('Euler → quaternion: the six Tait-Bryan orders', () => {
-  it("'YXZ' is the lesson's matrix R = Ry(a)·Rx(b)·Rz(g) (LESSON.md §3), closed form typed here", () => {
+  it("'YXZ' is the lesson's matrix R = Ry(a)·Rx(b)·Rz(g) written out entry by entry (docs/lesson.md#yxz-matrix)", () => {
     property(
       fc.property(angle(), angle(), angle(), (b, a, g) => {
-        const [c1, s1, c2, s2, c3, s3] = [
-          Math.cos(a),
-          Math.sin(a),
-          Math.cos(b),
-          Math.sin(b),
-          Math.cos(g),
-          Math.sin(g),
-        ];
-        const lesson = [
-          [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
-          [c2 * s3, c2 * c3, -s2],
-          [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
-        ];
         const q = new Quat().fromEuler(new Euler(b, a, g)); // x = beta, y = alpha, z = gamma
-        expect(closeTo(lessonQuatMatrix(q).flat(), lesson.flat(), 1e-14)).toBe(true);
+        expect(closeTo(quatMatrix(q).flat(), yxzMatrix(a, b, g).flat(), 1e-14)).toBe(true);
       }),
       RUNS,
     );
@@ -127,7 +106,7 @@ describe('Euler → quaternion: the six Tait-Bryan orders', () => {
     property(
       fc.property(angle(), angle(), angle(), orderArb, (x, y, z, order) => {
         const q = new Quat().fromEuler(new Euler(x, y, z, order));
-        expect(closeTo(lessonQuatMatrix(q).flat(), productMatrix(x, y, z, order).flat(), 1e-14)).toBe(true);
+        expect(closeTo(quatMatrix(q).flat(), productMatrix(x, y, z, order).flat(), 1e-14)).toBe(true);
         expect(quatEqual(q, threeQuat(x, y, z, order), 1e-14)).toBe(true);
         const o = new OGL.Quat().fromEuler(new OGL.Euler(x, y, z, order));
         expect(quatEqual(q, o.slice(0, 4), 1e-14)).toBe(true);

@@ -36,6 +36,7 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
 import { glMatrix, vec2, vec3, vec4, mat3, mat4, quat } from 'gl-matrix';
+import { ELEMENTARY, columnMajor, eulerMatrix as productOfElementary, mul, quatMatrix } from '../oracles.js';
 import {
   Vec2,
   Vec3,
@@ -143,34 +144,10 @@ const unit = (d) => d.map((x) => x / hyp(d));
 const allFinite = (a) => Array.from(a).every((x) => Number.isFinite(x));
 const maxAbsDiff = (a, b) => Math.max(...Array.from(a, (x, i) => Math.abs(x - b[i])));
 
-/** Column-major 3x3 of a unit quaternion (LESSON.md §6). */
-function rotOfQuat([x, y, z, w]) {
-  return [
-    1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),
-    2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
-    2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y),
-  ]; // prettier-ignore
-}
-/** Elementary rotation about axis k (0 = x) by t, column-major 3x3 (LESSON.md §3). */
-function elementary(k, t) {
-  const c = Math.cos(t);
-  const s = Math.sin(t);
-  if (k === 0) return [1, 0, 0, 0, c, s, 0, -s, c];
-  if (k === 1) return [c, 0, -s, 0, 1, 0, s, 0, c];
-  return [c, s, 0, -s, c, 0, 0, 0, 1];
-}
-function mul3(a, b) {
-  const o = new Array(9).fill(0);
-  for (let c = 0; c < 3; c++)
-    for (let r = 0; r < 3; r++) for (let k = 0; k < 3; k++) o[3 * c + r] += a[3 * k + r] * b[3 * c + k];
-  return o;
-}
-/** R of an Euler sequence: R1·R2·R3 (intrinsic, uppercase) or R3·R2·R1 (extrinsic). */
-function eulerMatrix(angles, s) {
-  const axes = [...s.toUpperCase()].map((ch) => ch.charCodeAt(0) - 88);
-  const R = axes.map((k, i) => elementary(k, angles[i]));
-  return s === s.toUpperCase() ? mul3(mul3(R[0], R[1]), R[2]) : mul3(mul3(R[2], R[1]), R[0]);
-}
+/** Column-major 3x3 of a unit quaternion (docs/lesson.md#quaternion-matrix). */
+const rotOfQuat = (q) => columnMajor(quatMatrix(q));
+/** Column-major 3x3 of an Euler sequence, the product of elementary rotations (test/oracles.js). */
+const eulerMatrix = (angles, s) => columnMajor(productOfElementary(angles, s));
 /** Upper 3x3 of a column-major 4x4. */
 const upper = (m) => [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
 /** max |RᵀR - I| for a column-major 3x3. */
@@ -1194,9 +1171,9 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
             [2, 'rotateZ'],
           ]) {
             const r = new Quat(...q)[name](a[k]);
-            expect(maxAbsDiff(rotOfQuat(r), mul3(rotOfQuat(q), elementary(k, a[k])))).toBeLessThanOrEqual(
-              1e-9,
-            );
+            expect(
+              maxAbsDiff(rotOfQuat(r), columnMajor(mul(quatMatrix(q), ELEMENTARY['xyz'[k]](a[k])))),
+            ).toBeLessThanOrEqual(1e-9);
             const rb = new Quat(...q)[name](big);
             expect(Math.abs(rb.len() - 1)).toBeLessThanOrEqual(1e-14);
           }

@@ -15,28 +15,16 @@ import {
   fillNosePath,
 } from '../../examples/interpolation/interpolate.js';
 import { Quat } from '../../src/index.js';
+import { quatMatrix, yxzMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 
-// LESSON.md §3: R = Ry(a)·Rx(b)·Rz(g), rows.
-function lessonR(a, b, g) {
-  const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
-  return [
-    [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
-    [c2 * s3, c2 * c3, -s2],
-    [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
-  ];
-}
-// LESSON.md §6: the matrix of a unit quaternion, rows.
-function quatR([x, y, z, w]) {
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
+// The oracles (test/oracles.js): the lesson's YXZ matrix written out, the quaternion's matrix.
+const lessonR = yxzMatrix;
+const quatR = quatMatrix;
 function expectMatrixClose(A, B, tol = 1e-12) {
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(Math.abs(A[r][c] - B[r][c])).toBeLessThan(tol);
+  for (let r = 0; r < 3; r++)
+    for (let c = 0; c < 3; c++) expect(Math.abs(A[r][c] - B[r][c])).toBeLessThan(tol);
 }
 // Angle turned along the path from a to b: b = a·r, r = conj(a)·b = (v, w), angle 2·atan2(|v|, w)
 // (in [0, 2π]: it tells q from −q).
@@ -209,7 +197,9 @@ describe('interpolation', () => {
 
   it('rejects an unknown method, naming the file', () => {
     const k = makeKeys([0, 0, 0], [10, 0, 0]);
-    expect(() => orientationAt(new Quat(), /** @type {any} */ ('lerp'), k, 0.5)).toThrow(/interpolate\.js.*lerp/);
+    expect(() => orientationAt(new Quat(), /** @type {any} */ ('lerp'), k, 0.5)).toThrow(
+      /interpolate\.js.*lerp/,
+    );
   });
 });
 
@@ -231,7 +221,9 @@ describe('nose path', () => {
       const u = new THREE.Vector3(...b).sub(new THREE.Vector3(...a));
       const v = new THREE.Vector3(...c).sub(new THREE.Vector3(...a));
       const n = u.cross(v).normalize();
-      return Math.max(...pts.map((p) => Math.abs(new THREE.Vector3(...p).sub(new THREE.Vector3(...a)).dot(n))));
+      return Math.max(
+        ...pts.map((p) => Math.abs(new THREE.Vector3(...p).sub(new THREE.Vector3(...a)).dot(n))),
+      );
     };
     const make = () => Array.from({ length: 41 }, () => [0, 0, 0]);
     expect(planeError(fillNosePath(make(), 'slerp', k, 1.7))).toBeLessThan(1e-12);

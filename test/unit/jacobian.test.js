@@ -1,21 +1,17 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
-import { rotationAxes, singularValues3, degreesOfFreedom, LOCK_SIGMA } from '../../examples/gimbal-lock/jacobian.js';
+import { Rx, Ry, Rz, eulerMatrix, mul, transpose } from '../oracles.js';
+import {
+  rotationAxes,
+  singularValues3,
+  degreesOfFreedom,
+  LOCK_SIGMA,
+} from '../../examples/gimbal-lock/jacobian.js';
 
-// Oracles written here: elementary rotations of LESSON.md §2 (row-major 3x3) and their products.
-const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-const R = { x: Rx, y: Ry, z: Rz };
-const mul = (A, B) => A.map((_, r) => [0, 1, 2].map((c) => A[r][0] * B[0][c] + A[r][1] * B[1][c] + A[r][2] * B[2][c]));
-const transpose = (A) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => A[c][r]));
-
-/** R(angles) for a sequence: intrinsic 'ABC' = R_A R_B R_C; extrinsic 'abc' = R_c R_b R_a. */
-function euler(seq, angles) {
-  const f = [0, 1, 2].map((i) => R[seq[i].toLowerCase()](angles[i]));
-  return seq === seq.toUpperCase() ? mul(mul(f[0], f[1]), f[2]) : mul(mul(f[2], f[1]), f[0]);
-}
+// The oracle (test/oracles.js): R of the sequence as a product of elementary rotations,
+// intrinsic 'ABC' = R_A R_B R_C, extrinsic 'abc' = R_c R_b R_a.
+const euler = (seq, angles) => eulerMatrix(angles, seq);
 
 /** ωi by central finite differences: dR/dθi · Rᵀ = [ωi]×, read off the skew matrix. */
 function omegaFD(seq, angles, i, h = 1e-6) {
@@ -32,7 +28,12 @@ function omegaFD(seq, angles, i, h = 1e-6) {
 
 const TAIT_BRYAN = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ'];
 const PROPER = ['ZXZ', 'XYX', 'YZY', 'ZYZ', 'XZX', 'YXY'];
-const ALL = [...TAIT_BRYAN, ...PROPER, ...TAIT_BRYAN.map((s) => s.toLowerCase()), ...PROPER.map((s) => s.toLowerCase())];
+const ALL = [
+  ...TAIT_BRYAN,
+  ...PROPER,
+  ...TAIT_BRYAN.map((s) => s.toLowerCase()),
+  ...PROPER.map((s) => s.toLowerCase()),
+];
 const DEG = Math.PI / 180;
 const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
 
@@ -80,7 +81,11 @@ describe('singularValues3', () => {
         (a, b, c, e, d) => {
           const U = mul(Rx(a), Ry(b));
           const V = mul(Rz(c), Rx(e));
-          const D = [[d[0], 0, 0], [0, d[1], 0], [0, 0, d[2]]];
+          const D = [
+            [d[0], 0, 0],
+            [0, d[1], 0],
+            [0, 0, d[2]],
+          ];
           const M = mul(mul(U, D), V);
           const colMajor = [0, 1, 2].flatMap((col) => [M[0][col], M[1][col], M[2][col]]);
           const s = singularValues3(colMajor);

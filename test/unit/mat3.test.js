@@ -4,17 +4,8 @@ import { property } from '../property.js';
 import { glMatrix, mat3 as glm3, mat4 as glm4 } from 'gl-matrix';
 import * as OGL from 'ogl';
 import { Mat3 } from '../../src/math/Mat3.js';
-import {
-  closeTo,
-  num,
-  vec3,
-  unitQuat,
-  mat3 as arbMat3,
-  angle,
-  lessonQuatMatrix,
-  rowsOf,
-  posScale,
-} from './helpers/matchers.js';
+import { closeTo, num, vec3, unitQuat, mat3 as arbMat3, angle, posScale } from './helpers/matchers.js';
+import { quatMatrix, rowsOf } from '../oracles.js';
 
 glMatrix.setMatrixArrayType(Array);
 
@@ -118,7 +109,7 @@ describe('Mat3', () => {
     property(
       fc.property(unitQuat(), vec3(), fc.tuple(posScale(), posScale(), posScale()), (q, p, s) => {
         const m = new Mat3().fromQuaternion(q);
-        expect(closeTo(rowsOf(m, 3).flat(), lessonQuatMatrix(q).flat())).toBe(true);
+        expect(closeTo(rowsOf(m, 3).flat(), quatMatrix(q).flat())).toBe(true);
         expect(closeTo(m, glm3.fromQuat([], q))).toBe(true);
         const m4 = glm4.fromRotationTranslationScale([], q, p, s);
         expect([...new Mat3().fromMatrix4(m4)]).toEqual(glm3.fromMat4([], m4));

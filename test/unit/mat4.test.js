@@ -16,10 +16,9 @@ import {
   unitQuat,
   mat4 as arbMat4,
   posScale,
-  lessonQuatMatrix,
-  rowsOf,
   angle,
 } from './helpers/matchers.js';
+import { quatMatrix, rowsOf } from '../oracles.js';
 
 glMatrix.setMatrixArrayType(Array); // float64 oracle
 
@@ -191,7 +190,7 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
     property(
       fc.property(unitQuat(), (q) => {
         const m = new Mat4().fill(5).fromQuaternion(q);
-        expect(closeTo(rowsOf(m).flat(), lessonQuatMatrix(q).flat())).toBe(true);
+        expect(closeTo(rowsOf(m).flat(), quatMatrix(q).flat())).toBe(true);
         expect([m[3], m[7], m[11], m[12], m[13], m[14], m[15]]).toEqual([0, 0, 0, 0, 0, 0, 1]);
         expect(closeTo(m, glm.fromQuat([], q))).toBe(true);
       }),
@@ -220,7 +219,7 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
     const q = [0.1, -0.5, 0.7, 0.3];
     const l = Math.hypot(...q);
     const u = q.map((v) => v / l);
-    const R = lessonQuatMatrix(u);
+    const R = quatMatrix(u);
     const s = [2, 3, 4];
     const m = new Mat4();
     for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) m[c * 4 + r] = R[r][c] * s[c];

@@ -10,7 +10,8 @@ import * as THREE from 'three';
 import { Mat4 } from '../../src/math/Mat4.js';
 import { Quat } from '../../src/math/Quat.js';
 import { Euler } from '../../src/math/Euler.js';
-import { closeTo, quatEqual, num, vec3, unitQuat, posScale, lessonQuatMatrix } from './helpers/matchers.js';
+import { closeTo, quatEqual, num, vec3, unitQuat, posScale } from './helpers/matchers.js';
+import { quatMatrix } from '../oracles.js';
 
 glMatrix.setMatrixArrayType(Array); // float64 oracle
 
@@ -116,7 +117,7 @@ describe('Mat4.inverse of affine matrices', () => {
 describe('Mat4.decompose fast path and its boundary', () => {
   /** R(q)·diag(s) with translation p, as a column-major 4x4, written out from LESSON.md §6. */
   const rotScale = (q, s, p) => {
-    const R = lessonQuatMatrix(q);
+    const R = quatMatrix(q);
     const m = new Array(16).fill(0);
     for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) m[4 * c + r] = R[r][c] * s[c];
     m[12] = p[0];

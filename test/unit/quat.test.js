@@ -6,18 +6,8 @@ import * as THREE from 'three';
 import * as OGL from 'ogl';
 import { Quat } from '../../src/math/Quat.js';
 import { Euler } from '../../src/math/Euler.js';
-import {
-  closeTo,
-  quatEqual,
-  quatAngle,
-  num,
-  angle,
-  nonZeroVec3,
-  unitQuat,
-  hamilton,
-  axisAngleQuat,
-  lessonQuatMatrix,
-} from './helpers/matchers.js';
+import { closeTo, quatEqual, quatAngle, num, angle, nonZeroVec3, unitQuat } from './helpers/matchers.js';
+import { hamilton, axisAngleQuat, quatMatrix } from '../oracles.js';
 
 glMatrix.setMatrixArrayType(Array);
 
@@ -205,7 +195,7 @@ describe('Quat conversions', () => {
       });
     property(
       fc.property(fc.oneof(unitQuat(), near180), (q) => {
-        const R = lessonQuatMatrix(q);
+        const R = quatMatrix(q);
         const m3 = [R[0][0], R[1][0], R[2][0], R[0][1], R[1][1], R[2][1], R[0][2], R[1][2], R[2][2]];
         const got = new Quat().fromMatrix3(m3);
         expect(quatEqual(got, q, 1e-12)).toBe(true);

@@ -20,6 +20,7 @@ import {
   allConventions,
   rotationAngleDeg,
 } from '../../examples/conversions/convert.js';
+import { eulerMatrix, mul, quatMatrix, rodrigues } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const SEQUENCES = [
@@ -27,36 +28,20 @@ const SEQUENCES = [
   ...['xyz', 'yzx', 'zxy', 'xzy', 'zyx', 'yxz', 'zxz', 'xyx', 'yzy', 'zyz', 'xzx', 'yxy'],
 ];
 
-// ---- independent oracles ----
-const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-const E = { x: Rx, y: Ry, z: Rz };
-const mul = (A, B) => A.map((row) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
+// ---- independent oracles (test/oracles.js), angles in degrees here ----
 /** R of Euler angles (degrees) as the product of elementary rotations: intrinsic R1·R2·R3, extrinsic R3·R2·R1. */
-function eulerR(deg, seq) {
-  const axes = [...seq.toLowerCase()];
-  const R = axes.map((a, i) => E[a](deg[i] * DEG));
-  return seq === seq.toUpperCase() ? mul(mul(R[0], R[1]), R[2]) : mul(mul(R[2], R[1]), R[0]);
-}
-/** LESSON.md §6. */
-function quatR([x, y, z, w]) {
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
-/** Rodrigues: R = I + sin θ K + (1 − cos θ) K², K the cross-product matrix of unit u. */
-function rodrigues(u, thetaDeg) {
-  const t = thetaDeg * DEG;
-  const K = [[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]];
-  const K2 = mul(K, K);
-  return [0, 1, 2].map((r) => [0, 1, 2].map((c) => (r === c ? 1 : 0) + Math.sin(t) * K[r][c] + (1 - Math.cos(t)) * K2[r][c]));
-}
+const eulerR = (deg, seq) =>
+  eulerMatrix(
+    deg.map((d) => d * DEG),
+    seq,
+  );
+const quatR = quatMatrix;
+/** Rodrigues' formula about unit u by thetaDeg degrees. */
+const rodriguesDeg = (u, thetaDeg) => rodrigues(u, thetaDeg * DEG);
 const rows9 = (m) => [m.slice(0, 3), m.slice(3, 6), m.slice(6, 9)];
 function expectClose3(A, B, tol = 1e-12, msg = '') {
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(Math.abs(A[r][c] - B[r][c]), `${msg} [${r}][${c}]`).toBeLessThan(tol);
+  for (let r = 0; r < 3; r++)
+    for (let c = 0; c < 3; c++) expect(Math.abs(A[r][c] - B[r][c]), `${msg} [${r}][${c}]`).toBeLessThan(tol);
 }
 /** |q·p| = 1 up to tol: the same rotation whatever the sign. */
 function expectSameRotation(q, p, tol, msg = '') {
@@ -65,7 +50,8 @@ function expectSameRotation(q, p, tol, msg = '') {
   expect(1 - d, msg).toBeLessThan(tol);
   // and component-wise, after fixing the sign
   const s = q[0] * p[0] + q[1] * p[1] + q[2] * p[2] + q[3] * p[3] < 0 ? -1 : 1;
-  for (let i = 0; i < 4; i++) expect(Math.abs(q[i] - (s * p[i]) / n), `${msg} [${i}]`).toBeLessThan(Math.sqrt(tol) * 10);
+  for (let i = 0; i < 4; i++)
+    expect(Math.abs(q[i] - (s * p[i]) / n), `${msg} [${i}]`).toBeLessThan(Math.sqrt(tol) * 10);
 }
 
 // Every test starts from the same seed, so its numbers do not depend on which tests ran first.
@@ -116,8 +102,16 @@ describe('snippets', () => {
   });
 
   it('list the turns in product order (extrinsic reversed)', () => {
-    expect(productOrder([1, 2, 3], 'YXZ')).toEqual([{ axis: 'Y', angle: 1 }, { axis: 'X', angle: 2 }, { axis: 'Z', angle: 3 }]);
-    expect(productOrder([1, 2, 3], 'zxy')).toEqual([{ axis: 'Y', angle: 3 }, { axis: 'X', angle: 2 }, { axis: 'Z', angle: 1 }]);
+    expect(productOrder([1, 2, 3], 'YXZ')).toEqual([
+      { axis: 'Y', angle: 1 },
+      { axis: 'X', angle: 2 },
+      { axis: 'Z', angle: 3 },
+    ]);
+    expect(productOrder([1, 2, 3], 'zxy')).toEqual([
+      { axis: 'Y', angle: 3 },
+      { axis: 'X', angle: 2 },
+      { axis: 'Z', angle: 1 },
+    ]);
   });
 
   it('for every library and all 24 conventions give the rotation of the Euler angles', () => {
@@ -139,10 +133,16 @@ describe('snippets', () => {
   });
 
   it('also hold at gimbal lock', () => {
-    for (const [seq, mid] of [['YXZ', 90], ['xyz', -90], ['ZXZ', 0], ['zyz', 180]]) {
+    for (const [seq, mid] of [
+      ['YXZ', 90],
+      ['xyz', -90],
+      ['ZXZ', 0],
+      ['zyz', 180],
+    ]) {
       const angles = [35, mid, 0];
       const q = quatFromEulerDeg(angles, seq);
-      for (const lib of LIBRARIES) expectSameRotation(runSnippet(snippet(lib, angles, seq)), q, TOL[lib], `${lib} ${seq}`);
+      for (const lib of LIBRARIES)
+        expectSameRotation(runSnippet(snippet(lib, angles, seq)), q, TOL[lib], `${lib} ${seq}`);
     }
   });
 
@@ -167,7 +167,15 @@ describe('convert.js: one orientation, four representations', () => {
     expectClose3(rows9(GROUPS.matrix.map((k) => values[k])), R, tol, 'matrix');
     const u = [values.ux, values.uy, values.uz];
     const l = Math.hypot(...u);
-    expectClose3(rodrigues(u.map((v) => v / l), values.angle), R, tol, 'axis-angle');
+    expectClose3(
+      rodriguesDeg(
+        u.map((v) => v / l),
+        values.angle,
+      ),
+      R,
+      tol,
+      'axis-angle',
+    );
   }
 
   it('editing the Euler angles re-derives the rest, in every convention', () => {
@@ -210,9 +218,19 @@ describe('convert.js: one orientation, four representations', () => {
       const angle = rnd() * 360 - 180;
       const d = derive('axis', { ux: u[0], uy: u[1], uz: u[2], angle }, 'XYZ', start);
       const l = Math.hypot(...u);
-      const t = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(u[0] / l, u[1] / l, u[2] / l), angle * DEG);
+      const t = new THREE.Quaternion().setFromAxisAngle(
+        new THREE.Vector3(u[0] / l, u[1] / l, u[2] / l),
+        angle * DEG,
+      );
       expectSameRotation(d.q, [t.x, t.y, t.z, t.w], 1e-14);
-      expectClose3(quatR(d.q), rodrigues(u.map((v) => v / l), angle), 1e-12);
+      expectClose3(
+        quatR(d.q),
+        rodriguesDeg(
+          u.map((v) => v / l),
+          angle,
+        ),
+        1e-12,
+      );
       expectConsistent(d.values, 'XYZ');
     }
     expect(derive('axis', { ux: 0, uy: 0, uz: 0, angle: 30 }, 'XYZ', start).rejected).toBe(true);
@@ -229,11 +247,21 @@ describe('convert.js: one orientation, four representations', () => {
       expectSameRotation(d.q, [tq.x, tq.y, tq.z, tq.w], 1e-13);
       expectConsistent(d.values, 'yxy');
       // 2·R and R with a small error: the nearest rotation is R.
-      const scaled = derive('matrix', Object.fromEntries(GROUPS.matrix.map((key, i) => [key, 2 * m[i]])), 'yxy', start);
+      const scaled = derive(
+        'matrix',
+        Object.fromEntries(GROUPS.matrix.map((key, i) => [key, 2 * m[i]])),
+        'yxy',
+        start,
+      );
       expect(scaled.note.kind).toBe('fixed');
       expectSameRotation(scaled.q, [tq.x, tq.y, tq.z, tq.w], 1e-13);
       expectConsistent(scaled.values, 'yxy');
-      const mirror = derive('matrix', Object.fromEntries(GROUPS.matrix.map((key, i) => [key, i < 3 ? -m[i] : m[i]])), 'yxy', start);
+      const mirror = derive(
+        'matrix',
+        Object.fromEntries(GROUPS.matrix.map((key, i) => [key, i < 3 ? -m[i] : m[i]])),
+        'yxy',
+        start,
+      );
       expect(mirror.rejected).toBe(true);
       expect(mirror.note.text.en).toMatch(/det = -1\.0000 < 0/);
     }
@@ -241,14 +269,24 @@ describe('convert.js: one orientation, four representations', () => {
     expect(flat.kind).toBe('singular');
     // The nearest rotation of R·S (S symmetric positive) is R: polar decomposition.
     const R = eulerR([20, 30, 40], 'XYZ').flat();
-    const S = [[2, 0.3, 0], [0.3, 1, 0.1], [0, 0.1, 0.5]];
+    const S = [
+      [2, 0.3, 0],
+      [0.3, 1, 0.1],
+      [0, 0.1, 0.5],
+    ];
     const RS = mul(rows9(R), S).flat();
     const near = nearestRotation(RS);
     for (let i = 0; i < 9; i++) expect(Math.abs(near[i] - R[i])).toBeLessThan(1e-12);
   });
 
   it('stays consistent at gimbal lock, where the angles come back different for the same rotation', () => {
-    for (const [seq, mid] of [['YXZ', 90], ['YXZ', -90], ['xzy', 90], ['ZXZ', 0], ['zyz', 180]]) {
+    for (const [seq, mid] of [
+      ['YXZ', 90],
+      ['YXZ', -90],
+      ['xzy', 90],
+      ['ZXZ', 0],
+      ['zyz', 180],
+    ]) {
       const d = derive('euler', { alpha: 50, beta: mid, gamma: 20 }, seq, start);
       expectConsistent(d.values, seq);
       const rt = roundTrip(d.q, [50, mid, 20], seq);
@@ -259,7 +297,12 @@ describe('convert.js: one orientation, four representations', () => {
       const row = allConventions(d.q).find((r) => r.seq === seq);
       expect(row.locked).toBe(true);
       // Re-deriving from the quaternion gives the canonical (third = 0) angles, still consistent.
-      const again = derive('quaternion', { qx: d.values.qx, qy: d.values.qy, qz: d.values.qz, qw: d.values.qw }, seq, d.values);
+      const again = derive(
+        'quaternion',
+        { qx: d.values.qx, qy: d.values.qy, qz: d.values.qz, qw: d.values.qw },
+        seq,
+        d.values,
+      );
       expectConsistent(again.values, seq);
       expect(again.values.gamma).toBeCloseTo(0, 9);
     }
@@ -294,7 +337,12 @@ describe('convert.js: one orientation, four representations', () => {
 
   it('measures rotation angles accurately near zero and treats q and -q alike', () => {
     const q = quatFromEulerDeg([10, 20, 30], 'XYZ');
-    expect(rotationAngleDeg(q, q.map((v) => -v))).toBe(0);
+    expect(
+      rotationAngleDeg(
+        q,
+        q.map((v) => -v),
+      ),
+    ).toBe(0);
     const p = quatFromEulerDeg([10, 20, 30 + 1e-9], 'XYZ');
     expect(Math.abs(rotationAngleDeg(q, p) - 1e-9)).toBeLessThan(1e-14);
     expect(currentQuat({ qx: 0, qy: 0, qz: 0, qw: -2 })).toEqual([0, 0, 0, 1]);

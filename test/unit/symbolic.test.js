@@ -8,20 +8,11 @@ import {
   evalPoly,
   matrixToLatex,
 } from '../../examples/common/symbolic.js';
+import { ELEMENTARY, YXZ_TEXT, mul } from '../oracles.js';
 
-// LESSON.md §3, typed in as the lesson prints it.
-const LESSON_YXZ = [
-  ['c1c3 + s1s2s3', 'c3s1s2 - c1s3', 'c2s1'],
-  ['c2s3', 'c2c3', '-s2'],
-  ['c1s2s3 - s1c3', 's1s3 + c1c3s2', 'c1c2'],
-];
-
-// Numeric elementary rotations written here (LESSON.md §2), row-major 3x3.
-const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-const R = { x: Rx, y: Ry, z: Rz };
-const mul = (A, B) => A.map((row, r) => B[0].map((_, c) => row.reduce((s, _v, k) => s + A[r][k] * B[k][c], 0)));
+// The lesson's YXZ matrix as printed, and the numeric elementary rotations (test/oracles.js).
+const LESSON_YXZ = YXZ_TEXT;
+const R = ELEMENTARY;
 
 const SEQS = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ', 'ZXZ', 'XYX', 'YZY', 'ZYZ', 'XZX', 'YXY'];
 const ALL = [...SEQS, ...SEQS.map((s) => s.toLowerCase())];
@@ -53,13 +44,21 @@ describe('symbolic Euler matrices', () => {
     const axes = [...seq.toLowerCase()];
     const intrinsic = seq === seq.toUpperCase();
     property(
-      fc.property(fc.tuple(fc.double({ min: -4, max: 4, noNaN: true }), fc.double({ min: -4, max: 4, noNaN: true }), fc.double({ min: -4, max: 4, noNaN: true })), (angles) => {
-        const [m1, m2, m3] = axes.map((a, i) => R[a](angles[i]));
-        const expected = intrinsic ? mul(mul(m1, m2), m3) : mul(mul(m3, m2), m1);
-        for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) {
-          expect(Math.abs(evalPoly(M[r][c], angles) - expected[r][c])).toBeLessThan(1e-12);
-        }
-      }),
+      fc.property(
+        fc.tuple(
+          fc.double({ min: -4, max: 4, noNaN: true }),
+          fc.double({ min: -4, max: 4, noNaN: true }),
+          fc.double({ min: -4, max: 4, noNaN: true }),
+        ),
+        (angles) => {
+          const [m1, m2, m3] = axes.map((a, i) => R[a](angles[i]));
+          const expected = intrinsic ? mul(mul(m1, m2), m3) : mul(mul(m3, m2), m1);
+          for (let r = 0; r < 3; r++)
+            for (let c = 0; c < 3; c++) {
+              expect(Math.abs(evalPoly(M[r][c], angles) - expected[r][c])).toBeLessThan(1e-12);
+            }
+        },
+      ),
       { numRuns: 200 },
     );
   });
@@ -72,6 +71,7 @@ describe('symbolic Euler matrices', () => {
   });
 
   it('rejects bad sequences', () => {
-    for (const bad of ['XXY', 'xyZ', 'abc', 'XY', '']) expect(() => symbolicEulerMatrix(bad)).toThrow(/bad sequence/);
+    for (const bad of ['XXY', 'xyZ', 'abc', 'XY', ''])
+      expect(() => symbolicEulerMatrix(bad)).toThrow(/bad sequence/);
   });
 });

@@ -18,8 +18,8 @@ import {
   unitQuat,
   mat4 as arbMat4,
   mat3 as arbMat3,
-  lessonQuatMatrix,
 } from './helpers/matchers.js';
+import { quatMatrix } from '../oracles.js';
 
 glMatrix.setMatrixArrayType(Array);
 
@@ -155,7 +155,7 @@ describe('Vec3 transforms', () => {
   it('applyQuaternion = R(q)·v (LESSON.md §6), gl-matrix transformQuat, three.js applyQuaternion', () => {
     property(
       fc.property(vec3(), unitQuat(), (v, q) => {
-        const R = lessonQuatMatrix(q);
+        const R = quatMatrix(q);
         const want = R.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2]);
         const got = new Vec3(...v).applyQuaternion(q);
         expect(closeTo(got, want, 1e-13)).toBe(true);
@@ -222,7 +222,8 @@ describe('Vec2 / Vec3 / Vec4 run OGL code unchanged', () => {
         expect(closeTo(run(Vec3), run(OGL.Vec3), 1e-9)).toBe(true);
         // OGL's angle is acos(â·b̂): an error of k·ε in the cosine moves it by k·ε / sin θ, and
         // by √(2kε) ≈ 1.5e-8 at θ = 0. Compare where sin θ >= 1e-6 keeps that below 1e-9.
-        if (sinAngle(a, b) >= 1e-6) expect(new Vec3(...a).angle(b)).toBeCloseTo(new OGL.Vec3(...a).angle(b), 9);
+        if (sinAngle(a, b) >= 1e-6)
+          expect(new Vec3(...a).angle(b)).toBeCloseTo(new OGL.Vec3(...a).angle(b), 9);
       }),
       { numRuns: 500 },
     );

@@ -4,7 +4,7 @@
 //   expect(actual).toBeCloseToArray(expected, tol = 1e-12)   element-wise |a - e| <= tol·max(1, |e|)
 //   expect(q).toEqualRotation(r, tol = 1e-12)                quaternions equal up to sign (q ~ -q)
 // and exports the plain functions behind them for use in fast-check properties, plus shared
-// fast-check arbitraries and closed forms from LESSON.md typed out for the tests.
+// fast-check arbitraries. The closed forms the tests compare against are in test/oracles.js.
 import { expect } from 'vitest';
 import fc from 'fast-check';
 
@@ -137,62 +137,6 @@ export const mat4 = (r = 10) => fc.array(num(r), { minLength: 16, maxLength: 16 
 export const mat3 = (r = 10) => fc.array(num(r), { minLength: 9, maxLength: 9 });
 /** A positive scale factor in [lo, hi]. */
 export const posScale = (lo = 0.1, hi = 10) => fc.double({ min: lo, max: hi, noNaN: true });
-
-/** Hamilton product a·b of [x, y, z, w] quaternions, written out for the tests. */
-export function hamilton(a, b) {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + ax * bw + ay * bz - az * by,
-    aw * by - ax * bz + ay * bw + az * bx,
-    aw * bz + ax * by - ay * bx + az * bw,
-    aw * bw - ax * bx - ay * by - az * bz,
-  ];
-}
-
-/** LESSON.md §7: q = (u sin(t/2), cos(t/2)) for a unit axis u. */
-export function axisAngleQuat(u, t) {
-  const s = Math.sin(t / 2);
-  return [u[0] * s, u[1] * s, u[2] * s, Math.cos(t / 2)];
-}
-
-/** LESSON.md §6: the rotation matrix of a unit quaternion, as rows (row-major 3x3 nested). */
-export function lessonQuatMatrix([x, y, z, w]) {
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
-
-/** LESSON.md §2 elementary rotations, as rows. */
-export const Rx = (b) => [
-  [1, 0, 0],
-  [0, Math.cos(b), -Math.sin(b)],
-  [0, Math.sin(b), Math.cos(b)],
-];
-export const Ry = (a) => [
-  [Math.cos(a), 0, Math.sin(a)],
-  [0, 1, 0],
-  [-Math.sin(a), 0, Math.cos(a)],
-];
-export const Rz = (g) => [
-  [Math.cos(g), -Math.sin(g), 0],
-  [Math.sin(g), Math.cos(g), 0],
-  [0, 0, 1],
-];
-
-/** Product of row-major nested 3x3 matrices. */
-export function mul3rows(...ms) {
-  return ms.reduce((A, B) =>
-    A.map((row) => [0, 1, 2].map((j) => row[0] * B[0][j] + row[1] * B[1][j] + row[2] * B[2][j])),
-  );
-}
-
-/** The upper 3x3 of a column-major 4x4 (or a column-major 3x3 when n = 3), as rows. */
-export function rowsOf(m, n = 4) {
-  return [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c * n + r]));
-}
 
 /** A double with magnitude in [1e-3, r] and either sign (safe to divide by). */
 export const nz = (r = 10) =>
