@@ -13,7 +13,12 @@
 // random run. Both apply to every property of the tests selected by -t. FC_RUNS_SCALE=10 runs
 // every property ten times as many cases (a soak test for rare failures).
 import fc from 'fast-check';
-import { expect } from 'vitest';
+import { expect, vi } from 'vitest';
+
+// A property runs 10^2-10^4 cases: seconds here, but a minute or more on a 2-core machine
+// shared with other jobs. A hang is still caught; a slow machine no longer fails a test.
+// This applies to the test file that imports this module.
+vi.setConfig({ testTimeout: 600_000 });
 
 /** @param {string} s */
 const regexEscape = (s) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');

@@ -3,7 +3,7 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio } from './setup/pixels.js';
-import { YXZ_TEXT, yxzMatrix } from '../oracles.js';
+import { YXZ_TEXT, eulerMatrix, yxzMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 
@@ -73,19 +73,12 @@ describe('euler page', () => {
   });
 
   it('turns with any of the 24 conventions as the product of elementary rotations', async () => {
-    const Rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-    const Ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-    const Rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-    const E = { x: Rx, y: Ry, z: Rz };
-    const mul = (A, B) => A.map((row) => [0, 1, 2].map((c) => row[0] * B[0][c] + row[1] * B[1][c] + row[2] * B[2][c]));
     const orders = await h.page.evaluate(() => window.demo.schema.order.options);
     expect(orders.length).toBe(24);
     const [a, b, g] = [35, -50, 120];
     for (const order of orders) {
       const m = await h.page.evaluate((p) => (window.demo.set(p), Array.from(window.demo.mesh.worldMatrix)), { order, alpha: a, beta: b, gamma: g });
-      const axes = [...order.toLowerCase()];
-      const R = [a, b, g].map((v, i) => E[axes[i]](v * DEG));
-      const M = order === order.toUpperCase() ? mul(mul(R[0], R[1]), R[2]) : mul(mul(R[2], R[1]), R[0]);
+      const M = eulerMatrix([a * DEG, b * DEG, g * DEG], order);
       for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(Math.abs(m[c * 4 + r] - M[r][c]), `${order}`).toBeLessThan(1e-12);
     }
     expect(h.problems).toEqual([]);

@@ -15,7 +15,7 @@ beforeAll(() => {
   first = makeAirplane();
   model = JSON.parse(first.json.toString('utf8'));
   atlas = PNG.sync.read(first.png);
-});
+}, 300_000); // builds the whole model and its texture: far from instant on a loaded machine
 
 /** Indices of the vertices of the named parts. */
 function vertices(...names) {

@@ -1,6 +1,6 @@
 // conventions.js against independent oracles: products of the elementary rotation matrices
-// of LESSON.md §2 written here, the lesson's YXZ closed form (§3), the gimbal identities
-// (§5), the quaternion matrix (§6), and three.js for the six intrinsic Tait-Bryan orders.
+// of docs/lesson.md#elementary-rotations written here, the lesson's YXZ closed form (docs/lesson.md#euler-angles), the gimbal identities
+// (docs/lesson.md#gimbal-lock), the quaternion matrix (docs/lesson.md#quaternion-matrix), and three.js for the six intrinsic Tait-Bryan orders.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
@@ -55,7 +55,7 @@ const angle = fc.double({ min: -4 * Math.PI, max: 4 * Math.PI, noNaN: true });
 const angles3 = fc.tuple(angle, angle, angle);
 const seqArb = fc.constantFrom(...ALL);
 
-describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () => {
+describe('elementary-rotation products (docs/lesson.md#elementary-rotations), all 24 sequences', () => {
   it('mat4FromEuler equals R1·R2·R3 (intrinsic) / R3·R2·R1 (extrinsic), column-major, no translation', () => {
     const m = new Array(16);
     property(
@@ -68,7 +68,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
     );
   });
 
-  it('the matrix of quatFromEuler (LESSON.md §6) equals the same product, and q is unit', () => {
+  it('the matrix of quatFromEuler (docs/lesson.md#quaternion-matrix) equals the same product, and q is unit', () => {
     const q = [0, 0, 0, 0];
     property(
       fc.property(seqArb, angles3, (seq, a) => {
@@ -93,7 +93,7 @@ describe('elementary-rotation products (LESSON.md §2), all 24 sequences', () =>
   });
 });
 
-describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
+describe("the lesson's y-x-z sequence (docs/lesson.md#euler-angles)", () => {
   // typed in from the lesson, with c1 = cos a, s1 = sin a, c2 = cos b, ...
   function lessonYXZ(a, b, g) {
     const [c1, s1, c2, s2, c3, s3] = [
@@ -152,7 +152,7 @@ describe("the lesson's y-x-z sequence (LESSON.md §3)", () => {
   });
 });
 
-describe('gimbal lock identities (LESSON.md §5)', () => {
+describe('gimbal lock identities (docs/lesson.md#gimbal-lock)', () => {
   const q1 = [0, 0, 0, 0];
   const q2 = [0, 0, 0, 0];
   const out = [0, 0, 0];

@@ -1,7 +1,7 @@
 // Round trips through conventions.js for all 24 sequences: quaternion → angles → quaternion,
 // angles → quaternion → angles (canonical form), and the matrix paths, over uniform random
 // rotations and at/near the gimbal-lock singularity. Start rotations come from oracles written
-// here (a product of axis-angle quaternions, a product of LESSON.md §2 matrices), so the code
+// here (a product of axis-angle quaternions, a product of docs/lesson.md#elementary-rotations matrices), so the code
 // under test is never its own reference. The worst errors are printed per family.
 import { describe, it, expect, afterAll } from 'vitest';
 import fc from 'fast-check';

@@ -1,4 +1,4 @@
-// The shortcuts taken in the per-frame path of src/core for speed (issue #6), each against an
+// The shortcuts taken in the per-frame path of src/core for speed, each against an
 // independent oracle: a child of an identity parent copies its local matrix (oracle: gl-matrix's
 // product), Mesh decides the face flip from a 3x3 determinant for affine world matrices and
 // from the 4x4 one otherwise (oracle: gl-matrix's determinant), and the renderer's

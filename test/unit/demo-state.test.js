@@ -11,7 +11,7 @@ const schema = {
 };
 
 describe('URL hash state', () => {
-  it('reads the example link of the issue', () => {
+  it('reads a shared pose link, rejecting unknown fields', () => {
     const { values, rejected } = parseHash(schema, '#alpha=30&beta=90&gamma=0');
     expect(values).toEqual({ alpha: 30, beta: 90 });
     expect(rejected).toEqual(['gamma']);

@@ -115,7 +115,7 @@ describe('Euler → quaternion: the six Tait-Bryan orders', () => {
     );
   });
 
-  it('gimbal lock (LESSON.md §5): R(a + d, 90°, g + d) = R(a, 90°, g) and R(a + d, -90°, g - d) = R(a, -90°, g)', () => {
+  it('gimbal lock (docs/lesson.md#gimbal-lock): R(a + d, 90°, g + d) = R(a, 90°, g) and R(a + d, -90°, g - d) = R(a, -90°, g)', () => {
     const h = Math.PI / 2;
     property(
       fc.property(angle(), angle(), angle(), (a, g, d) => {

@@ -105,7 +105,7 @@ describe('Mat3', () => {
     );
   });
 
-  it('fromQuaternion is LESSON.md §6; fromMatrix4; getNormalMatrix = gl-matrix normalFromMat4', () => {
+  it('fromQuaternion is docs/lesson.md#quaternion-matrix; fromMatrix4; getNormalMatrix = gl-matrix normalFromMat4', () => {
     property(
       fc.property(unitQuat(), vec3(), fc.tuple(posScale(), posScale(), posScale()), (q, p, s) => {
         const m = new Mat3().fromQuaternion(q);

@@ -186,7 +186,7 @@ describe('Mat4 transforms (gl-matrix oracle)', () => {
 });
 
 describe('Mat4 ↔ quaternion, compose / decompose', () => {
-  it('fromQuaternion is LESSON.md §6 R(q) and matches gl-matrix fromQuat', () => {
+  it('fromQuaternion is docs/lesson.md#quaternion-matrix R(q) and matches gl-matrix fromQuat', () => {
     property(
       fc.property(unitQuat(), (q) => {
         const m = new Mat4().fill(5).fromQuaternion(q);
@@ -215,7 +215,7 @@ describe('Mat4 ↔ quaternion, compose / decompose', () => {
   });
 
   it('getRotation is correct under non-uniform scale (2, 3, 4): reference built in the test', () => {
-    // Reference: rotation R(q) from LESSON.md §6, columns scaled by 2, 3, 4, translation.
+    // Reference: rotation R(q) from docs/lesson.md#quaternion-matrix, columns scaled by 2, 3, 4, translation.
     const q = [0.1, -0.5, 0.7, 0.3];
     const l = Math.hypot(...q);
     const u = q.map((v) => v / l);

@@ -1,4 +1,4 @@
-// The fast paths added for speed (issue #6) and their boundaries: Mat4 multiply and inverse
+// The fast paths added for speed and their boundaries: Mat4 multiply and inverse
 // of affine matrices, the one-function Mat4.decompose (fast range of column lengths, slow
 // branch beyond it), Euler.fromRotationMatrix without the finite pre-test and with atan in
 // place of atan2. Oracles: gl-matrix (float64), three.js, products written in the test.
@@ -115,7 +115,7 @@ describe('Mat4.inverse of affine matrices', () => {
 });
 
 describe('Mat4.decompose fast path and its boundary', () => {
-  /** R(q)·diag(s) with translation p, as a column-major 4x4, written out from LESSON.md §6. */
+  /** R(q)·diag(s) with translation p, as a column-major 4x4, written out from docs/lesson.md#quaternion-matrix. */
   const rotScale = (q, s, p) => {
     const R = quatMatrix(q);
     const m = new Array(16).fill(0);

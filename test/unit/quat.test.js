@@ -183,7 +183,7 @@ describe('Quat algebra (gl-matrix oracle)', () => {
 });
 
 describe('Quat conversions', () => {
-  it('fromMatrix3 inverts LESSON.md §6 R(q) up to sign, incl. near 180°; matches gl-matrix fromMat3', () => {
+  it('fromMatrix3 inverts docs/lesson.md#quaternion-matrix R(q) up to sign, incl. near 180°; matches gl-matrix fromMat3', () => {
     const near180 = fc
       .tuple(nonZeroVec3(), fc.double({ min: Math.PI - 1e-3, max: Math.PI, noNaN: true }))
       .map(([u, t]) => {
@@ -216,7 +216,7 @@ describe('Quat conversions', () => {
         expect(quatEqual(q, [t.x, t.y, t.z, t.w], 1e-12)).toBe(true);
         const o = new OGL.Quat().fromEuler(new OGL.Euler(x, y, z, order));
         expect(quatEqual(q, [o[0], o[1], o[2], o[3]], 1e-12)).toBe(true);
-        // Intrinsic 'ABC' = q_A(a) · q_B(b) · q_C(c), built in the test (LESSON.md §7 + Hamilton).
+        // Intrinsic 'ABC' = q_A(a) · q_B(b) · q_C(c), built in the test (docs/lesson.md#axis-angle + Hamilton).
         const byAxis = { X: x, Y: y, Z: z };
         const [A, B, C] = order;
         const want = hamilton(
@@ -240,7 +240,7 @@ describe('Quat conversions', () => {
     expect(() => new Quat().fromEuler(bad)).toThrow(/order/);
   });
 
-  it('fromAxisAngle is LESSON.md §7 with the axis normalised here (three.js with a unit axis)', () => {
+  it('fromAxisAngle is docs/lesson.md#axis-angle with the axis normalised here (three.js with a unit axis)', () => {
     property(
       fc.property(nonZeroVec3(100), angle(), (axis, t) => {
         const l = Math.hypot(...axis);

@@ -108,16 +108,21 @@ describe('the lint rule fires on every banned sink', () => {
 });
 
 describe('the code base has none of the sinks', () => {
-  it('linting src/ and examples/ with the project config reports no sink rule', async () => {
-    const results = await eslint.lintFiles(['src', 'examples']);
-    expect(results.length).toBeGreaterThan(20);
-    const hits = results.flatMap((r) =>
-      r.messages
-        .filter((m) => SINK_RULES.has(m.ruleId ?? ''))
-        .map((m) => `${relative(ROOT, r.filePath)}:${m.line}: ${m.ruleId}: ${m.message}`),
-    );
-    expect(hits).toEqual([]);
-  });
+  // Lints the whole code base: a minute or more on a loaded 2-core machine.
+  it(
+    'linting src/ and examples/ with the project config reports no sink rule',
+    { timeout: 300_000 },
+    async () => {
+      const results = await eslint.lintFiles(['src', 'examples']);
+      expect(results.length).toBeGreaterThan(20);
+      const hits = results.flatMap((r) =>
+        r.messages
+          .filter((m) => SINK_RULES.has(m.ruleId ?? ''))
+          .map((m) => `${relative(ROOT, r.filePath)}:${m.line}: ${m.ruleId}: ${m.message}`),
+      );
+      expect(hits).toEqual([]);
+    },
+  );
 
   // Names that turn strings into code or markup. Matched against identifier and string tokens
   // only, so the comments that say "never innerHTML" do not count.

@@ -1,4 +1,4 @@
-// Vec3 (and the smaller Vec2 / Vec4) against gl-matrix, three.js, OGL and LESSON.md §6.
+// Vec3 (and the smaller Vec2 / Vec4) against gl-matrix, three.js, OGL and docs/lesson.md#quaternion-matrix.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
@@ -152,7 +152,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
 });
 
 describe('Vec3 transforms', () => {
-  it('applyQuaternion = R(q)·v (LESSON.md §6), gl-matrix transformQuat, three.js applyQuaternion', () => {
+  it('applyQuaternion = R(q)·v (docs/lesson.md#quaternion-matrix), gl-matrix transformQuat, three.js applyQuaternion', () => {
     property(
       fc.property(vec3(), unitQuat(), (v, q) => {
         const R = quatMatrix(q);
