@@ -206,7 +206,7 @@ export class Mat3 extends Array {
   }
 
   /**
-   * Rotation matrix of a unit quaternion [x, y, z, w] (LESSON.md §6); not normalised here.
+   * Rotation matrix of a unit quaternion [x, y, z, w] (docs/lesson.md#quaternion-matrix); not normalised here.
    * @param {ArrayLike<number>} q
    * @returns {this}
    */
@@ -398,7 +398,7 @@ function invert3(out, m, transposed) {
   // divide them by det at the end.
   const rare = !(ad >= DET_MIN && ad <= DET_MAX);
   if (rare) {
-    if (ad === 0 || !(ad < Infinity)) {
+    if (ad === 0 || !Number.isFinite(ad)) {
       for (let i = 0; i < 9; i++) o[i] = 0;
       return out;
     }

@@ -1,9 +1,7 @@
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to take the square root of directly:
-// no overflow, and subnormal rounding of the smaller squares costs under 2^-75 relative. The
-// common path tests this range and nothing else; outside it (huge, tiny, zero or non-finite
-// components) a slow branch divides by the largest |component| first.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
+
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside that range
+// a slow branch divides by the largest |component| first.
 // The same for the product |a|²·|b|² in Vec3#angle: |a|·|b| in [2^-300, 2^300].
 const SQ2_MIN = 2 ** -600;
 const SQ2_MAX = 2 ** 600;
@@ -484,7 +482,7 @@ export class Vec3 extends Array {
 function hypotScaled(x, y, z) {
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0) return 0;
-  if (!(m < Infinity)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
+  if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
   x /= m;
   y /= m;
   z /= m;
