@@ -2,7 +2,7 @@
 // written out here from the formulas, never calling the code under test. A shared
 // test/oracles.js may absorb these later.
 import fc from 'fast-check';
-import { lessonQuatMatrix, hamilton, axisAngleQuat } from './helpers/matchers.js';
+import { quatMatrix as lessonQuatMatrix, hamilton, axisAngleQuat } from '../oracles.js';
 
 export { lessonQuatMatrix, hamilton, axisAngleQuat };
 
