@@ -3,6 +3,7 @@
 // test/oracles.js may absorb these later.
 import fc from 'fast-check';
 import { quatMatrix as lessonQuatMatrix, hamilton, axisAngleQuat } from '../oracles.js';
+import './helpers/matchers.js'; // registers toEqualRotation and toBeCloseToArray for the rotation tests
 
 export { lessonQuatMatrix, hamilton, axisAngleQuat };
 
