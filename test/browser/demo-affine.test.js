@@ -1,17 +1,18 @@
-// The affine page (docs/lesson.md#affine-transforms, #elementary-rotations): the model matrix is the product of
+// The affine page (issue 4, page 2; LESSON.md §1-§2): the model matrix is the product of
 // T, R = Ry(α)·Rx(β)·Rz(γ) and S in the selected order, and the picture shows that the
 // order matters exactly when the matrices differ. The oracle is written here from the
 // lesson's closed forms, in plain row-major arrays.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { Rx, Ry, Rz, affineRows, mul, quatMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const URL = '/examples/affine/index.html';
 const ready = () => window.demo && window.demo.ready;
 const ORDERS = ['TRS', 'TSR', 'RTS', 'RST', 'STR', 'SRT'];
 
-// ---- the oracle: 4×4 row-major matrices from docs/lesson.md ----
+// ---- the oracle: 4×4 row-major matrices from LESSON.md ----
 const translation = (x, y, z) => [
   [1, 0, 0, x],
   [0, 1, 0, y],
@@ -24,42 +25,12 @@ const scaling = (x, y, z) => [
   [0, 0, z, 0],
   [0, 0, 0, 1],
 ];
-const Ry = (a) => [
-  [Math.cos(a), 0, Math.sin(a), 0],
-  [0, 1, 0, 0],
-  [-Math.sin(a), 0, Math.cos(a), 0],
-  [0, 0, 0, 1],
-];
-const Rx = (b) => [
-  [1, 0, 0, 0],
-  [0, Math.cos(b), -Math.sin(b), 0],
-  [0, Math.sin(b), Math.cos(b), 0],
-  [0, 0, 0, 1],
-];
-const Rz = (g) => [
-  [Math.cos(g), -Math.sin(g), 0, 0],
-  [Math.sin(g), Math.cos(g), 0, 0],
-  [0, 0, 1, 0],
-  [0, 0, 0, 1],
-];
-function mul(a, b) {
-  const out = [];
-  for (let i = 0; i < 4; i++) {
-    out.push([]);
-    for (let j = 0; j < 4; j++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += a[i][k] * b[k][j];
-      out[i].push(s);
-    }
-  }
-  return out;
-}
 /** R = Ry(α)·Rx(β)·Rz(γ) as a row-major 3×3. */
-const rotation = (p) => mul(mul(Ry(p.alpha * DEG), Rx(p.beta * DEG)), Rz(p.gamma * DEG)).slice(0, 3).map((row) => row.slice(0, 3));
+const rotation = (p) => mul(Ry(p.alpha * DEG), Rx(p.beta * DEG), Rz(p.gamma * DEG));
 function expected(p, order) {
   const f = {
     T: translation(p.tx, p.ty, p.tz),
-    R: mul(mul(Ry(p.alpha * DEG), Rx(p.beta * DEG)), Rz(p.gamma * DEG)),
+    R: affineRows(rotation(p)),
     S: scaling(p.sx, p.sy, p.sz),
   };
   return mul(mul(f[order[0]], f[order[1]]), f[order[2]]);
@@ -72,13 +43,6 @@ function maxDiff(rowMajor, colMajor) {
 }
 
 // Deterministic pseudo-random parameters (a test that fails can be re-run as is).
-/** docs/lesson.md#quaternion-matrix: the rotation matrix of a unit quaternion (x, y, z, w), row-major 3×3. */
-const quatMatrix = ([x, y, z, w]) => [
-  [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-  [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-  [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-];
-
 function rng(seed) {
   let s = seed >>> 0;
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
@@ -128,7 +92,7 @@ describe('affine page', () => {
       expect(maxDiff(expected(state, p.composition), m), JSON.stringify(p)).toBeLessThan(1e-12);
       // T·R·S is an order none of the others agrees with here (t, R and S are all generic).
       if (p.composition !== 'TRS') expect(maxDiff(expected(state, 'TRS'), m)).toBeGreaterThan(1e-3);
-      // The quaternion readout (3 decimals) is the same rotation (docs/lesson.md#quaternions).
+      // The quaternion readout (3 decimals) is the same rotation (LESSON.md §6).
       const q = await page.$eval('[data-readout="quaternion"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
       const Rq = quatMatrix(q);
       const Ro = rotation(state);

@@ -1,31 +1,17 @@
-// The axis-angle page (docs/lesson.md#quaternions, #axis-angle): the quaternion assigned to the airplane against
+// The axis-angle page (LESSON.md §6-§7): the quaternion assigned to the airplane against
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { axisAngleQuat, mat4Point, normalized, rodrigues } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 
-/** q = (u sin(α/2), cos(α/2)) with u = v / |v| (docs/lesson.md#axis-angle), computed here. */
-function lessonQuat([x, y, z], alphaDeg) {
-  const l = Math.hypot(x, y, z);
-  const s = Math.sin((alphaDeg * DEG) / 2);
-  return [(x / l) * s, (y / l) * s, (z / l) * s, Math.cos((alphaDeg * DEG) / 2)];
-}
-/** Rodrigues' rotation about unit u by t, row-major: an oracle independent of quaternions. */
-function rodrigues([x, y, z], t) {
-  const c = Math.cos(t);
-  const s = Math.sin(t);
-  const C = 1 - c;
-  return [
-    [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
-    [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
-    [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
-  ];
-}
+/** q = (u sin(α/2), cos(α/2)) with u = v / |v| (test/oracles.js), α in degrees. */
+const lessonQuat = (v, alphaDeg) => axisAngleQuat(normalized(v), alphaDeg * DEG);
 /** 4x4 column-major times [x, y, z, 1]. */
-const mul4 = (m, v) => [0, 1, 2, 3].map((r) => m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r]);
+const mul4 = mat4Point;
 const mat4mul = (a, b) => {
   const out = new Array(16);
   for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) out[c * 4 + r] = a[r] * b[c * 4] + a[4 + r] * b[c * 4 + 1] + a[8 + r] * b[c * 4 + 2] + a[12 + r] * b[c * 4 + 3];
@@ -78,7 +64,7 @@ describe('axis-angle page', () => {
       const l = Math.hypot(...v);
       const R = rodrigues(v.map((c) => c / l), alpha * DEG);
       for (let row = 0; row < 3; row++) for (let col = 0; col < 3; col++) expect(Math.abs(r.world[col * 4 + row] / r.scale - R[row][col])).toBeLessThan(1e-12);
-      // the R(q) matrix shown (#quaternion-matrix) equals the rotation the mesh really has (3 decimals, row by row)
+      // the §6 matrix shown equals the rotation the mesh really has (3 decimals, row by row)
       const shown = r.matrixText.map(Number);
       for (let i = 0; i < 9; i++) expect(Math.abs(shown[i] - R[Math.floor(i / 3)][i % 3])).toBeLessThanOrEqual(0.0005 + 1e-12);
       // and −q is shown as the negation
