@@ -15,6 +15,9 @@ const quick = process.argv.includes('--quick');
 const onlyArg = process.argv.find((a) => a.startsWith('--only='));
 // --from-json: rewrite RESULTS.md from bench/results.json without measuring again.
 const fromJson = process.argv.includes('--from-json');
+// --merge (with --only): measure the subset again, keep the other sections of
+// bench/results.json, and write both files.
+const merge = process.argv.includes('--merge');
 const only = onlyArg ? onlyArg.slice(7).split(',') : ['math', 'render', 'size'];
 const log = (s) => console.log(s);
 
@@ -158,6 +161,7 @@ let results;
 if (fromJson) {
   results = JSON.parse(readFileSync(resolve(here, 'results.json'), 'utf8'));
 } else {
+  const kept = merge ? JSON.parse(readFileSync(resolve(here, 'results.json'), 'utf8')) : null;
   const started = Date.now();
   results = {
     date: new Date().toISOString(),
@@ -189,6 +193,12 @@ if (fromJson) {
   }
   results.machine.loadavgAtEnd = os.loadavg();
   results.seconds = (Date.now() - started) / 1000;
+  if (kept) {
+    // The sections not measured now come from the earlier run; say so in the header.
+    for (const key of ['math', 'render', 'size']) if (!only.includes(key)) results[key] = kept[key];
+    if (!only.includes('render')) results.chrome = kept.chrome;
+    results.merged = { sections: only, earlier: { date: kept.date, seconds: kept.seconds, loadavgAtStart: kept.machine.loadavgAtStart, loadavgAtEnd: kept.machine.loadavgAtEnd } };
+  }
 }
 
 const md = [];
@@ -196,6 +206,11 @@ md.push('# gyrogl benchmarks');
 md.push('');
 md.push(`Written by \`npm run bench${results.quick ? ' -- --quick' : ''}\` on ${results.date}${results.quick ? ' (QUICK run: few samples, numbers are rough)' : ''}, in ${results.seconds.toFixed(0)} s.`);
 md.push('');
+if (results.merged) {
+  const e = results.merged.earlier;
+  md.push(`(Sections ${results.merged.sections.join(', ')} measured again at ${results.date} by \`--only=${results.merged.sections.join(',')} --merge\`, the machine and load figures below are that run's; the other sections are from the run of ${e.date} (${e.seconds.toFixed(0)} s, load ${e.loadavgAtStart.map((x) => x.toFixed(1)).join(' / ')} at the start, ${e.loadavgAtEnd.map((x) => x.toFixed(1)).join(' / ')} at the end).)`);
+  md.push('');
+}
 md.push(`- Machine: ${results.machine.cpu}, ${results.machine.cores} cores, ${results.machine.memoryGB} GB, ${results.machine.platform}; load average ${results.machine.loadavgAtStart.map((x) => x.toFixed(1)).join(' / ')} at the start, ${results.machine.loadavgAtEnd.map((x) => x.toFixed(1)).join(' / ')} at the end (other jobs share the machine: medians and alternation keep the comparison fair, not the absolute numbers steady).`);
 md.push(`- Node ${results.node}; ${results.chrome ?? 'Chrome not run'} (headless, SwiftShader WebGL 2 through ANGLE).`);
 md.push('- Peers: gl-matrix 3.4.4, OGL 1.0.11, three.js r187.');
@@ -251,7 +266,7 @@ md.push('');
 md.push(goalsSection(results));
 md.push('');
 
-if (onlyArg) {
+if (onlyArg && !merge) {
   log(md.join('\n'));
 } else {
   writeFileSync(resolve(here, 'RESULTS.md'), md.join('\n'));

@@ -230,6 +230,9 @@ async function loseAndRestore(page, getGL) {
     ext.loseContext();
     await lost;
     const lostNow = gl.isContextLost();
+    // The browser allows a restore only once the loss event has been dispatched to every
+    // listener (one of which prevents its default): a later task, not this microtask.
+    await new Promise((r) => setTimeout(r, 0));
     const restored = new Promise((r) => gl.canvas.addEventListener('webglcontextrestored', r, { once: true }));
     ext.restoreContext();
     await restored;
