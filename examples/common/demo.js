@@ -7,6 +7,7 @@
 //   url-state.js  URL hash and demo.set     viewport.js   WebGL, camera, size, frame loop
 //   panel.js      readouts and formulas     notices.js    notes over the picture
 //   pose.js       the pose in words         motion.js     prefers-reduced-motion
+//   axis-labels.js  x, y, z on the axes helper
 import './demo.css';
 import { readLang, saveLang, createTexts } from './lang.js';
 import { buildLayout } from './layout.js';
@@ -17,6 +18,7 @@ import { createViewport, watchSize } from './viewport.js';
 import { createPanel } from './panel.js';
 import { describePose, createPoseAnnouncer } from './pose.js';
 import { holdMotion } from './motion.js';
+import { createAxisLabels } from './axis-labels.js';
 
 /** @typedef {{ en: string, zh: string }} Text */
 
@@ -35,6 +37,8 @@ import { holdMotion } from './motion.js';
  * @property {(partial: any, state: any) => void} [beforeSet]  adjust a partial before it is applied
  * @property {(dt: number, state: any, ctx: any) => boolean} [tick]  per frame; true = state changed
  * @property {(w: number, h: number, ctx: any) => void} [resize]  after the stage changed size (CSS px)
+ * @property {(state: any, ctx: any) => Text} [poseText]  the pose in words for screen readers
+ *   (default: the mesh's nose and wings, pose.js)
  */
 
 const AXES_PARAM = { type: 'boolean', default: true, label: { en: 'axes helper', zh: '坐标轴' } };
@@ -67,7 +71,8 @@ export function startDemo(def) {
   buildActions(dom.actionsBox, def.actions ?? [], { state, ctx, texts });
   const updatePanel = createPanel(dom, t);
   const hash = syncHash(schema, state, (values) => commit(values, 'hash'));
-  const pose = createPoseAnnouncer(dom.pose, () => (demo.mesh ? t(describePose(worldMatrixOf(demo.mesh))) : ''));
+  const pose = createPoseAnnouncer(dom.pose, () => t(poseText()));
+  const poseText = () => def.poseText?.(state, ctx) ?? (demo.mesh ? describePose(worldMatrixOf(demo.mesh)) : '');
   dom.langButton.addEventListener('click', () => setLang(texts.lang === 'en' ? 'zh' : 'en'));
   setLang(texts.lang);
 
@@ -81,6 +86,8 @@ export function startDemo(def) {
   const { gl, renderer, camera, scene, orbit } = viewport;
   Object.assign(ctx, { gl, renderer, camera, scene, orbit });
   Object.assign(demo, { scene, camera, renderer });
+  const placeAxisLabels = createAxisLabels(dom.stage, def.view?.axesSize ?? 3);
+  viewport.afterRender = () => placeAxisLabels(camera, viewport.axes.visible && viewport.axes.parent != null);
 
   function fail(prefix, err) {
     demo.error = err;

@@ -43,7 +43,10 @@ export function createViewport(canvas, view = {}) {
       renderer.render({ scene, camera });
       lastView.set(camera.worldMatrix);
       dirty = false;
+      viewport.afterRender?.();
     },
+    /** @type {(() => void) | null} called after every draw (e.g. to place labels on the picture) */
+    afterRender: null,
     /** The picture is out of date: the next frame draws it. */
     invalidate() {
       dirty = true;
@@ -68,9 +71,11 @@ export function createViewport(canvas, view = {}) {
      * @param {(dt: number) => void} step
      */
     loop(step) {
-      let lastTime = performance.now();
+      let lastTime = NaN;
       const frame = (now) => {
-        const dt = Math.min(0.1, (now - lastTime) / 1000);
+        // A frame's timestamp may precede the call that asked for it: the first frame, and any
+        // out-of-order stamp, advances nothing.
+        const dt = Number.isFinite(lastTime) ? Math.max(0, Math.min(0.1, (now - lastTime) / 1000)) : 0;
         lastTime = now;
         step(dt);
         orbit.update();

@@ -1,8 +1,7 @@
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to take the square root of directly
-// (no overflow; subnormal rounding of a smaller square costs under 2^-75 relative). Outside
-// that range a slow branch divides by the largest |component| first.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
+
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside that range
+// a slow branch divides by the largest |component| first.
 
 /**
  * A 2D vector stored as two float64 numbers: `v[0]`, `v[1]`, also `v.x`, `v.y`.
@@ -343,7 +342,7 @@ export class Vec2 extends Array {
 function hypotScaled(x, y) {
   const m = Math.max(Math.abs(x), Math.abs(y));
   if (m === 0) return 0;
-  if (!(m < Infinity)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
+  if (!Number.isFinite(m)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
   x /= m;
   y /= m;
   return m * Math.sqrt(x * x + y * y);

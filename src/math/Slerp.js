@@ -1,0 +1,97 @@
+import { readKeyframes, badTime } from './keyframes.js';
+import { notify } from './rotationInput.js';
+
+const ALPHA = /* @__PURE__ */ new Float64Array(1);
+
+/**
+ * Piecewise spherical linear interpolation between keyframe rotations
+ * (docs/rotations.md#keyframe-slerp), the same as scipy's
+ * `Slerp(times, Rotation.from_quat(quats))`: between keys i and i + 1,
+ * q(t) = qᵢ · exp(α·rᵢ), with α = (t − tᵢ)/(tᵢ₊₁ − tᵢ) and rᵢ = log(qᵢ⁻¹ qᵢ₊₁) the rotation
+ * vector of the step, the shorter way round — constant angular velocity within each interval.
+ * The sign of a key does not matter. Times outside [times[0], times[n − 1]] throw (as in
+ * scipy). The constructor copies and normalises its input (allocates); `at` does not
+ * allocate.
+ *
+ * @example
+ * const path = new Slerp([0, 1, 3], [q0, q1, q2]);
+ * path.at(2, mesh.quaternion); // halfway from q1 to q2
+ */
+export class Slerp {
+  /**
+   * @param {ArrayLike<number>} times key times, strictly increasing, at least two
+   * @param {ArrayLike<ArrayLike<number>>} quats one rotation [x, y, z, w] per time
+   * @throws {RangeError} on fewer than two keys, mismatched lengths, times not strictly
+   *   increasing or not finite, or a zero or non-finite quaternion
+   */
+  constructor(times, quats) {
+    const { times: t, keys, steps } = readKeyframes('Slerp', times, quats);
+    /** @type {Float64Array} the key times (a copy) */
+    this.times = t;
+    /** @private */
+    this._keys = keys;
+    /** @private */
+    this._steps = steps;
+  }
+
+  /**
+   * The interpolated rotation at time t. Notifies if `out` is a Quat.
+   * @template {{ [index: number]: number }} T
+   * @param {number} t in [times[0], times[n − 1]]
+   * @param {T} out receives [x, y, z, w]
+   * @returns {T} out
+   * @throws {RangeError} if t is outside the key times or not finite
+   */
+  at(t, out) {
+    // Kept small enough for V8 to inline into the caller (a call that is not inlined boxes
+    // t as a heap number); α reaches the rest through a Float64Array for the same reason.
+    const times = this.times;
+    const last = times.length - 1;
+    if (!(t >= times[0] && t <= times[last])) badTime('Slerp.at', t, times);
+    // i: the last key before t (the first at t = times[0]), as scipy chooses it
+    let i = 0;
+    let hi = last;
+    while (hi - i > 1) {
+      const mid = (i + hi) >> 1;
+      if (times[mid] < t) i = mid;
+      else hi = mid;
+    }
+    ALPHA[0] = (t - times[i]) / (times[i + 1] - times[i]);
+    return keyTimesStep(out, this._keys, this._steps, i);
+  }
+}
+
+/**
+ * out = qᵢ · exp(α rᵢ), α from ALPHA[0]; notifies if out is a Quat.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out
+ * @param {Float64Array} keys
+ * @param {Float64Array} steps
+ * @param {number} i
+ * @returns {T} out
+ */
+function keyTimesStep(out, keys, steps, i) {
+  const alpha = ALPHA[0];
+  // exp(α rᵢ), as rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
+  const vx = steps[3 * i] * alpha;
+  const vy = steps[3 * i + 1] * alpha;
+  const vz = steps[3 * i + 2] * alpha;
+  const t2 = vx * vx + vy * vy + vz * vz;
+  const theta = Math.sqrt(t2);
+  const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
+  const bx = vx * k;
+  const by = vy * k;
+  const bz = vz * k;
+  const bw = Math.cos(theta / 2);
+  const o = 4 * i;
+  const ax = keys[o];
+  const ay = keys[o + 1];
+  const az = keys[o + 2];
+  const aw = keys[o + 3];
+  out[0] = aw * bx + ax * bw + ay * bz - az * by;
+  out[1] = aw * by + ay * bw + az * bx - ax * bz;
+  out[2] = aw * bz + az * bw + ax * by - ay * bx;
+  out[3] = aw * bw - ax * bx - ay * by - az * bz;
+  notify(out);
+  return out;
+}
