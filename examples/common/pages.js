@@ -80,4 +80,13 @@ export const PAGES = [
       zh: '转 360° 时飞机回到原样，四元数却成了 −q；要转 720° 才回到 q。三维球面和皮带戏法说明其中道理。',
     },
   },
+  {
+    name: 'swing-twist',
+    thumbState: { alpha: 50, beta: 35, gamma: 60, twistAxis: 'z', limit: false },
+    title: { en: 'Swing and twist', zh: '摆动与扭转' },
+    line: {
+      en: 'Split any rotation into a twist about the airplane’s own axis and a swing that tilts it; clamp the twist like a joint.',
+      zh: '把任意旋转拆成绕飞机自身轴的扭转和倾斜该轴的摆动；像关节一样限制扭转。',
+    },
+  },
 ];

@@ -20,7 +20,9 @@ const STATES = {
   'spinning-top': [{ time: 0 }, { time: 0.4 }, { time: 2.5, tilt: 35 }],
   interpolation: [{ t: 0, playing: false }, { t: 0.5, playing: false }],
   conversions: [{}, { alpha: 30, beta: 20, gamma: 10 }],
+  'look-at': [{}, { tx: 0, ty: 0.1, tz: -5 }, { tx: -4, ty: 3, tz: -2, method: 'lookRotation' }],
   'double-cover': [{ alpha: 300, playing: false }, { x: 0, y: 1, z: 1, alpha: 360, relaxed: true }, { alpha: 720 }],
+  'swing-twist': [{}, { alpha: 60, beta: 40, gamma: 0, twistAxis: 'z' }, { alpha: 30, beta: -20, gamma: 120, twistAxis: 'z', limit: true }],
 };
 
 describe.each(Object.keys(STATES))('golden pictures of %s', (name) => {
