@@ -81,6 +81,15 @@ export const PAGES = [
     },
   },
   {
+    name: 'exp-map',
+    thumbState: { vx: 0.8, vy: 0.6, vz: 0, wx: 0, wy: 1, wz: 0.5, time: 4 },
+    title: { en: 'Rotation vectors', zh: '旋转向量' },
+    line: {
+      en: 'Every rotation is a point of the ball of radius π; integrate a constant angular velocity and watch the path jump across its surface.',
+      zh: '每个旋转都是半径为 π 的球中的一个点；对恒定角速度积分，看路径在球面上跳到对面。',
+    },
+  },
+  {
     name: 'swing-twist',
     thumbState: { alpha: 50, beta: 35, gamma: 60, twistAxis: 'z', limit: false },
     title: { en: 'Swing and twist', zh: '摆动与扭转' },

@@ -22,6 +22,7 @@ const STATES = {
   conversions: [{}, { alpha: 30, beta: 20, gamma: 10 }],
   'look-at': [{}, { tx: 0, ty: 0.1, tz: -5 }, { tx: -4, ty: 3, tz: -2, method: 'lookRotation' }],
   'double-cover': [{ alpha: 300, playing: false }, { x: 0, y: 1, z: 1, alpha: 360, relaxed: true }, { alpha: 720 }],
+  'exp-map': [{}, { vx: 0, vy: 0, vz: 0, wx: 0, wy: 1, wz: 0, time: 10 }],
   'swing-twist': [{}, { alpha: 60, beta: 40, gamma: 0, twistAxis: 'z' }, { alpha: 30, beta: -20, gamma: 120, twistAxis: 'z', limit: true }],
 };
 
