@@ -6,12 +6,12 @@
 // (slerp) path still reaches any orientation smoothly.
 import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';
-import { LIT_TEXTURED_VERTEX } from '../common/shaders.js';
-import { symbolicEulerMatrix } from '../common/symbolic.js';
+import { LIT_TEXTURED_VERTEX, LIT_TEXTURED_INPUTS } from '../common/shaders.js';
 import { upper3x3 } from '../common/format.js';
 import { Mesh, Program, Polyline, Quat, Vec3, Color, quatFromEuler, eulerFromQuat } from '../../src/index.js';
 import { createGimbal } from './rings.js';
 import { degreesOfFreedom, rotationAxes, LOCK_SIGMA } from './jacobian.js';
+import { lockSign, lockMatrixLatex } from './lock-matrix.js';
 import './gimbal.css';
 
 const DEG = Math.PI / 180;
@@ -51,77 +51,15 @@ function angleLabel(i) {
   };
 }
 
-/**
- * At β = +90°, R_b(90°) takes the third axis to ±(first axis): −1 for YXZ (so α and γ
- * cancel and (α + δ, γ + δ) is the invisible move), +1 for orders where they add.
- */
-function lockSign(seq) {
-  const w = rotationAxes(new Array(9), seq, [0, 90 * DEG, 0]);
-  return Math.round(w[0] * w[6] + w[1] * w[7] + w[2] * w[8]);
-}
-
-// ---- the matrix at β = 90°, from the symbolic product with c2 = 0, s2 = 1 ----
-
-/** Substitutes c2 = 0, s2 = 1 in a polynomial (Map monomial → coefficient). */
-function atLock(p) {
-  const out = new Map();
-  for (const [key, coef] of p) {
-    if (key.includes('c2')) continue;
-    const k = key.replace('s2', '');
-    out.set(k, (out.get(k) ?? 0) + coef);
-  }
-  for (const [k, v] of out) if (v === 0) out.delete(k);
-  return out;
-}
-
-const same = (a, b) => a.size === b.size && [...a].every(([k, v]) => b.get(k) === v);
-
-/** A monomial key such as 'c1s3' as LaTeX ('c_{1}s_{3}'); the empty monomial is 1. */
-const monomialLatex = (key) => (key === '' ? '1' : key.replace(/([cs])(\d)/g, '$1_{$2}'));
-
-/** A polynomial in c1, s1, c3, s3 as LaTeX, using cos(α ± γ) and sin(α ± γ) where it can. */
-function lockEntryLatex(p) {
-  if (p.size === 0) return '0';
-  if (p.size === 1) {
-    const [[key, coef]] = [...p];
-    return (coef < 0 ? '-' : '') + monomialLatex(key);
-  }
-  for (const sign of [1, -1]) {
-    for (const s of [1, -1]) {
-      const arg = s > 0 ? '\\alpha+\\gamma' : '\\alpha-\\gamma';
-      // cos(α + sγ) = c1c3 − s·s1s3, sin(α + sγ) = s1c3 + s·c1s3 (monomial keys sorted by angle)
-      const cos = new Map([['c1c3', sign], ['s1s3', -s * sign]]);
-      const sin = new Map([['s1c3', sign], ['c1s3', s * sign]]);
-      const pre = sign < 0 ? '-' : '';
-      if (same(p, cos)) return `${pre}\\cos(${arg})`;
-      if (same(p, sin)) return `${pre}\\sin(${arg})`;
-    }
-  }
-  return [...p].map(([k, c]) => `${c < 0 ? '-' : '+'}${monomialLatex(k)}`).join('');
-}
-
-const lockLatexCache = new Map();
-function lockMatrixLatex(seq) {
-  if (!lockLatexCache.has(seq)) {
-    const M = symbolicEulerMatrix(seq).map((row) => row.map(atLock));
-    lockLatexCache.set(seq, '\\begin{bmatrix}' + M.map((row) => row.map(lockEntryLatex).join(' & ')).join(' \\\\ ') + '\\end{bmatrix}');
-  }
-  return lockLatexCache.get(seq);
-}
-
 const wrap180 = (d) => d - 360 * Math.round(d / 360);
 const smooth = (t) => t * t * (3 - 2 * t);
 const round2 = (v) => Math.round(v * 100) / 100;
 
-// The ghost shares the airplane's vertex shader; only its colour differs.
-const GHOST_FRAGMENT = /* glsl */ `
-precision highp float;
-uniform sampler2D tMap;
-varying vec2 vUv;
-varying vec3 vNormal;
+// The ghost shares the airplane's shaders' inputs and light; only its colour differs: the
+// texture tinted purple, half see-through.
+const GHOST_FRAGMENT = LIT_TEXTURED_INPUTS + /* glsl */ `
 void main() {
-  vec3 light = normalize(vec3(0.4, 0.8, 0.6));
-  float shade = 0.6 + 0.4 * max(dot(normalize(vNormal), light), 0.0);
+  float shade = 0.6 + 0.4 * max(dot(normalize(vNormal), normalize(LIGHT)), 0.0);
   vec3 tint = mix(texture2D(tMap, vUv).rgb, vec3(0.44, 0.28, 0.91), 0.6);
   gl_FragColor = vec4(tint * shade, 0.5);
 }
@@ -360,6 +298,7 @@ startDemo({
     order: { type: 'select', options: ORDERS, default: 'YXZ', label: { en: 'order (intrinsic)', zh: '顺规（内旋）' } },
     dof: { type: 'number', readonly: true, default: 3, min: 1, max: 3, step: 1, label: { en: 'degrees of freedom (read-only)', zh: '自由度（只读）' } },
   },
+  view: { position: [11, 6, 5.2], fov: 35, axesSize: 3.6 },
 
   async init(ctx) {
     const { gl, scene } = ctx;

@@ -1,4 +1,5 @@
-import { notify, show } from './rotationInput.js';
+import { notify } from './rotationInput.js';
+import { describe } from './describe.js';
 
 /**
  * A rotation drawn uniformly from SO(3) (docs/rotations.md#random-rotations), by
@@ -41,7 +42,7 @@ function badRandom(u1, u2, u3) {
   for (let i = 0; i < 3; i++) {
     if (!(u[i] >= 0 && u[i] <= 1)) {
       throw new RangeError(
-        `randomQuat: random() returned ${show(u[i])} (call ${i + 1} of 3); expected a number in [0, 1)`,
+        `randomQuat: random() returned ${describe(u[i])} (call ${i + 1} of 3); expected a number in [0, 1)`,
       );
     }
   }
