@@ -13,6 +13,7 @@ import { defaults, coerce, parseHash, formatHash } from './state.js';
 import { matrixRows, fmt } from './format.js';
 import { el } from './dom.js';
 import { readLang, saveLang } from './lang.js';
+import { fontsLoaded } from './fonts.js';
 
 /** @typedef {{ en: string, zh: string }} Text */
 
@@ -396,7 +397,9 @@ export function startDemo(def) {
 
   setLang(lang);
 
-  Promise.resolve()
+  // The site's fonts first: canvas labels drawn in init or apply, and every test that waits
+  // for demo.ready, see the shipped fonts and the layout they give.
+  fontsLoaded()
     .then(() => def.init(ctx))
     .then((result) => {
       demo.mesh = result && result.mesh;

@@ -451,7 +451,7 @@ function injectStyle() {
 .conv-hint { margin: 0 0 6px; font-size: 12px; color: var(--muted); }
 .conv-grid { display: grid; grid-template-columns: repeat(3, 1fr); gap: 4px; max-width: 300px;
   border-left: 2px solid var(--ink); border-right: 2px solid var(--ink); padding: 2px 6px; }
-.conv-cell { font: 13px ui-monospace, 'DejaVu Sans Mono', monospace; text-align: right; width: 100%;
+.conv-cell { font: 13px var(--font-mono); text-align: right; width: 100%;
   padding: 3px 4px; border: 1px solid var(--line); border-radius: 4px; }
 .conv-cell[aria-invalid="true"] { border-color: var(--warn); background: #fff1ea; }
 .conv-apply { margin-top: 6px; }
@@ -459,14 +459,14 @@ function injectStyle() {
 .conv-status:empty { display: none; }
 .conv-buttons { display: flex; flex-wrap: wrap; gap: 6px; }
 .conv-copy[aria-pressed="true"] { border-color: var(--accent); background: #eef3ff; }
-.conv-snippet { font: 12px/1.4 ui-monospace, 'DejaVu Sans Mono', monospace; background: #f6f7f9; border: 1px solid var(--line);
+.conv-snippet { font: 12px/1.4 var(--font-mono); background: #f6f7f9; border: 1px solid var(--line);
   border-radius: 6px; padding: 8px; margin: 6px 0 0; white-space: pre-wrap; word-break: break-word; }
 .conv-table table { border-collapse: collapse; font-size: 12px; width: 100%; }
 .conv-table th { text-align: left; font-weight: 600; color: var(--muted); padding: 2px 4px; }
 .conv-table td { padding: 1px 4px; border-top: 1px solid #eef0f4; }
-.conv-table td.num { text-align: right; font-family: ui-monospace, 'DejaVu Sans Mono', monospace; }
+.conv-table td.num { text-align: right; font-family: var(--font-mono); }
 .conv-table td.conv-lock { color: var(--warn); text-align: center; }
 .conv-table tr.current td { background: #eef3ff; }
-.conv-seq { font: 12px ui-monospace, 'DejaVu Sans Mono', monospace; padding: 1px 6px; }
+.conv-seq { font: 12px var(--font-mono); padding: 1px 6px; }
 `;
 }

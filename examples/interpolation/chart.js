@@ -1,5 +1,6 @@
 // A small line chart drawn with the canvas 2D API: angular speed of each interpolation
 // method against t, with a cursor at the current t. No DOM strings, no library.
+import { SANS } from '../common/fonts.js';
 
 /**
  * Draws the chart into `canvas`, sized to its CSS box times devicePixelRatio.
@@ -42,7 +43,7 @@ export function drawSpeedChart(canvas, { curves, t, colors, methods, constant, x
   const Y = (v) => top + ph - (Math.min(v, yMax) / yMax) * ph;
 
   // Grid and axes.
-  g.font = '11px system-ui, sans-serif';
+  g.font = `11px ${SANS}`;
   g.fillStyle = '#5b6475';
   g.strokeStyle = '#e3e6ec';
   g.lineWidth = 1;

@@ -1,6 +1,11 @@
 // Golden screenshots: each page's picture at a few states, committed under
-// test/browser/golden/ and compared with a tolerance. To re-take them after an intended
-// change of the pictures: UPDATE_GOLDEN=1 npx vitest run --project browser test/browser/golden.test.js
+// test/browser/golden/ and compared with a tolerance. The pages use the site's own fonts
+// (assets/fonts/), so the pictures and the canvas sizes do not depend on the machine's fonts:
+// these pass the same on a machine with only the DejaVu and Liberation fonts as with many.
+// To re-take them after an intended change of the pictures:
+//   UPDATE_GOLDEN=1 npx vitest run --project browser test/browser/golden.test.js
+// Chromium only: Firefox (the `firefox` project) rasterises lines and text differently, so
+// its pictures are checked against the math in the demo-*.test.js files instead.
 import { describe, it, expect } from 'vitest';
 import { existsSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { PNG } from 'pngjs';
@@ -27,9 +32,9 @@ describe.each(Object.keys(STATES))('golden pictures of %s', (name) => {
     const { page, problems, close } = await openPage(`/examples/${name}/index.html`, {
       width: 1100,
       height: 620,
+      lang: 'en',
       waitFor: () => window.demo && window.demo.ready,
     });
-    await page.evaluate(() => localStorage.setItem('gyrogl.lang', 'en'));
     expect(await page.evaluate(() => window.demo.ready)).toEqual({ ok: true });
     await page.mouse.move(1099, 619); // keep the pointer off the canvas
     mkdirSync(dir, { recursive: true });

@@ -1,5 +1,7 @@
-// Helpers for browser tests: connect to the shared Chromium and open a page that records
-// every page error and console error, so a test can assert there were none.
+// Helpers for browser tests: connect to the shared browser (Chromium, or Firefox in the
+// `firefox` project) and open a page that records every page error, console error or
+// warning, failed request and Content-Security-Policy violation, so a test can assert there
+// were none. Tests pass options to openPage instead of collecting these themselves.
 import puppeteer from 'puppeteer';
 import { inject } from 'vitest';
 
@@ -9,40 +11,143 @@ export function baseURL() {
   return inject('baseURL');
 }
 
+/** 'chrome' or 'firefox': the browser the globalSetup of this project started. */
+export function browserName() {
+  return inject('browserName') ?? 'chrome';
+}
+
 export function browser() {
-  browserPromise ??= puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 120_000 });
+  browserPromise ??= (
+    browserName() === 'firefox'
+      ? puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocol: 'webDriverBiDi', protocolTimeout: 120_000 })
+      : puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 120_000 })
+  );
   return browserPromise;
 }
 
-// Chrome's own performance notes about ReadPixels are not errors of ours.
+/** Closes this test file's connection to the shared browser (the browser keeps running). */
+export async function disconnect() {
+  if (!browserPromise) return;
+  const b = await browserPromise;
+  browserPromise = undefined;
+  await b.disconnect();
+}
+
+// The browsers' own performance notes about ReadPixels are not errors of ours.
 const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
 
 /**
- * Opens `path` (relative to the server root) in a new page of the given size.
- * @returns {Promise<{page: import('puppeteer').Page, problems: string[], close: () => Promise<void>}>}
+ * Opens `path` (relative to the server root, or an absolute http URL) in a new page of a
+ * fresh browser context: its own localStorage (the remembered language) and cookies, so no
+ * test depends on what an earlier test left behind.
+ *
+ * Every problem is a line in `problems`: `pageerror: ...`, `console.error: text (at url)`,
+ * `console.warn: ...`, `requestfailed: url reason`, and with `httpErrors` `HTTP 404: url`.
+ * A request answered by `intercept` may fail on purpose: the browser's "Failed to load
+ * resource" line and the failed request for it are not problems.
+ *
+ * @param {string} path
+ * @param {object} [o]
+ * @param {number} [o.width]  viewport, CSS pixels
+ * @param {number} [o.height]
+ * @param {number} [o.deviceScaleFactor]
+ * @param {(() => any) | string | null} [o.waitFor]  a page function to wait for after load
+ * @param {number} [o.waitTimeout]  ms for waitFor
+ * @param {'en' | 'zh' | null} [o.lang]  the remembered language, set before any page script runs
+ * @param {RegExp[]} [o.ignore]  problem lines that are expected by this test (matched against the whole line)
+ * @param {((url: string) => object | 'abort' | null) | null} [o.intercept]  answers a request
+ *   (puppeteer's respond() argument, or 'abort' for a dropped connection) or lets it through (null)
+ * @param {boolean} [o.httpErrors]  also count responses with status >= 400 as problems
+ * @param {boolean} [o.bypassCSP]  ignore the page's Content-Security-Policy (only to inject test tools)
+ * @param {((page: import('puppeteer').Page) => Promise<void>) | null} [o.beforeLoad]  runs before the
+ *   page is loaded (e.g. page.evaluateOnNewDocument to take WebGL away)
+ * @returns {Promise<{page: import('puppeteer').Page, problems: string[], response: import('puppeteer').HTTPResponse | null,
+ *   violations: () => Promise<string[]>, answered: Set<string>, close: () => Promise<void>}>}
  */
-export async function openPage(path, { width = 640, height = 480, waitFor = null, deviceScaleFactor = 1 } = {}) {
+export async function openPage(
+  path,
+  {
+    width = 640,
+    height = 480,
+    deviceScaleFactor = 1,
+    waitFor = null,
+    waitTimeout = 120_000,
+    lang = null,
+    ignore = [],
+    intercept = null,
+    httpErrors = false,
+    bypassCSP = false,
+    beforeLoad = null,
+  } = {},
+) {
   const b = await browser();
-  // A fresh browser context per page: its own localStorage (the remembered language) and
-  // cookies, so no test depends on what an earlier test left behind.
   const context = await b.createBrowserContext();
   const page = await context.newPage();
+  // Puppeteer's 30 s defaults are short for a loaded 2-core machine; vitest's timeout is the bound.
+  page.setDefaultTimeout(120_000);
   await page.setViewport({ width, height, deviceScaleFactor });
+  if (bypassCSP) await page.setBypassCSP(true);
+  await page.evaluateOnNewDocument(
+    (lang) => {
+      window.__csp = [];
+      document.addEventListener('securitypolicyviolation', (e) => {
+        window.__csp.push(`${e.violatedDirective} blocked ${e.blockedURI} (${e.sourceFile}:${e.lineNumber})`);
+      });
+      if (lang) localStorage.setItem('gyrogl.lang', lang);
+    },
+    lang,
+  );
+
   const problems = [];
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
+  // The URLs this page's intercept answered, so a test can tell them from the rest.
+  const answered = new Set();
+  const skip = [...IGNORED, ...ignore];
+  const report = (line) => {
+    if (!skip.some((re) => re.test(line))) problems.push(line);
+  };
+  page.on('pageerror', (err) => report(`pageerror: ${err.message}`));
   page.on('console', (msg) => {
     const type = msg.type();
     if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
-    const text = msg.text();
-    if (IGNORED.some((re) => re.test(text))) return;
-    problems.push(`console.${type}: ${text}`);
+    const at = msg.location()?.url;
+    // The browser's own line about a response this test's intercept made fail on purpose.
+    if (/^Failed to load resource/.test(msg.text()) && answered.has(at ?? '')) return;
+    report(`console.${type}: ${msg.text()}${at ? ` (at ${at})` : ''}`);
   });
   page.on('requestfailed', (req) => {
-    const failure = req.failure();
-    if (failure && failure.errorText === 'net::ERR_ABORTED') return;
-    problems.push(`requestfailed: ${req.url()} ${failure && failure.errorText}`);
+    const reason = req.failure()?.errorText ?? 'unknown';
+    if (answered.has(req.url())) return; // dropped on purpose by intercept
+    // A navigation or an image the page itself cancelled is not a failure.
+    if (reason === 'net::ERR_ABORTED' || reason === 'NS_BINDING_ABORTED') return;
+    report(`requestfailed: ${req.url()} ${reason}`);
   });
-  await page.goto(baseURL() + path, { waitUntil: 'load' });
-  if (waitFor) await page.waitForFunction(waitFor, { timeout: 30_000 });
-  return { page, problems, close: () => context.close() };
+  if (httpErrors) {
+    page.on('response', (res) => {
+      if (res.status() >= 400) report(`HTTP ${res.status()}: ${res.url()}`);
+    });
+  }
+
+  if (intercept) {
+    await page.setRequestInterception(true);
+    page.on('request', (req) => {
+      const answer = intercept(req.url());
+      if (!answer) return void req.continue();
+      answered.add(req.url());
+      if (answer === 'abort') req.abort('connectionreset');
+      else req.respond(answer);
+    });
+  }
+
+  if (beforeLoad) await beforeLoad(page);
+  const url = /^https?:/.test(path) ? path : baseURL() + path;
+  const response = await page.goto(url, { waitUntil: 'load' });
+  if (waitFor) await page.waitForFunction(waitFor, { timeout: waitTimeout });
+  return {
+    page,
+    problems,
+    response,
+    answered,
+    violations: () => page.evaluate(() => window.__csp),
+    close: () => context.close(),
+  };
 }
