@@ -2,8 +2,10 @@
 // frame of each bench page (bench/pages, N = 100 full airplanes) and checks that gyrogl, OGL,
 // three.js, the raw WebGL loop and the three instanced scenes all draw the same picture, with
 // the expected number of draw calls and no GL error. The raw loop is the oracle: its model
-// matrices are written in closed form (LESSON.md §2) in bench/pages/scene-raw.js.
-import { describe, it, expect, afterAll } from 'vitest';
+// matrices are written in closed form (docs/lesson.md#elementary-rotations) in
+// bench/pages/scene-raw.js. The raw picture is drawn once before the tests (beforeAll), so
+// each test stands alone and any one can run by itself (-t).
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { PNG } from 'pngjs';
 import { openPage } from './setup/page.js';
 import { diffRatio, coverage } from './setup/pixels.js';
@@ -20,7 +22,7 @@ async function draw(query) {
   const handle = await openPage(`/bench/pages/render.html?${query}&count=1`, { width: 400, height: 300 });
   open.push(handle);
   const { page, problems } = handle;
-  await page.waitForFunction(() => window.benchReady || window.benchError, { timeout: 60_000 });
+  await page.waitForFunction(() => window.benchReady || window.benchError);
   const failed = await page.evaluate(() => window.benchError || null);
   expect(failed, query).toBe(null);
   const check = await page.evaluate((t) => window.bench.check(t), T);
@@ -33,8 +35,11 @@ async function draw(query) {
 
 describe('bench pages draw the same scene', () => {
   let raw;
-  it('the raw loop draws N airplanes in N draw calls', async () => {
+  beforeAll(async () => {
     raw = await draw(`lib=raw&n=${N}`);
+  });
+
+  it('the raw loop draws N airplanes in N draw calls', () => {
     expect(raw.draws).toBe(N);
     expect(raw.error).toBe(0);
     // airplanes cover a fair share of the picture, and not all of it
@@ -52,7 +57,6 @@ describe('bench pages draw the same scene', () => {
     [`lib=three&n=${N}&mode=instanced`, 1],
   ]) {
     it(`${query}: ${draws} draw call(s), the raw loop's picture`, async () => {
-      expect(raw, 'the raw page must have drawn first').toBeTruthy();
       const r = await draw(query);
       expect(r.draws).toBe(draws);
       expect(r.error).toBe(0);

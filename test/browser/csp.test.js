@@ -15,13 +15,12 @@ import { tmpdir } from 'node:os';
 import { join, resolve, extname, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PAGES } from '../../examples/common/pages.js';
-import { browser } from './setup/page.js';
+import { openPage } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const CSP = "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'";
 const BASE = '/some/base/';
-const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
 
 let outDir;
 let previewServer;
@@ -98,49 +97,23 @@ afterAll(async () => {
   if (outDir) rmSync(outDir, { recursive: true, force: true });
 });
 
-/**
- * Opens `url` recording CSP violations (from the first script on), console errors and
- * warnings, page errors and failed or non-2xx responses.
- */
-async function open(url, { width = 1100, height = 800 } = {}) {
-  const page = await (await browser()).newPage();
-  await page.setViewport({ width, height });
-  await page.evaluateOnNewDocument(() => {
-    window.__csp = [];
-    document.addEventListener('securitypolicyviolation', (e) => {
-      window.__csp.push(`${e.violatedDirective} blocked ${e.blockedURI} (${e.sourceFile}:${e.lineNumber})`);
-    });
-  });
-  const problems = [];
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  page.on('console', (msg) => {
-    const type = msg.type();
-    if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
-    if (IGNORED.some((re) => re.test(msg.text()))) return;
-    problems.push(`console.${type}: ${msg.text()}`);
-  });
-  page.on('requestfailed', (req) => problems.push(`requestfailed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
-  const response = await page.goto(url, { waitUntil: 'load' });
-  return { page, problems, response, close: () => page.close() };
-}
+/** Opens `url` counting failed or non-2xx responses too (openPage records the rest). */
+const open = (url, { width = 1100, height = 800 } = {}) => openPage(url, { width, height, httpErrors: true });
 
 /** Checks a demo page: CSP header, ready ok, drawn, no violations or problems. */
 async function checkDemo(base, name) {
-  const { page, problems, response, close } = await open(`${base}${name}/index.html`);
+  const { page, problems, response, violations, close } = await open(`${base}${name}/index.html`);
   expect(response.status()).toBe(200);
   expect(response.headers()['content-security-policy']).toBe(CSP);
-  await page.waitForFunction(() => window.demo && window.demo.ready, { timeout: 30_000 });
+  await page.waitForFunction(() => window.demo && window.demo.ready);
   expect(await page.evaluate(() => window.demo.ready), name).toEqual({ ok: true });
   // KaTeX (fonts, inline styles) and lil-gui (an injected <style>) have run by now.
   expect(await page.$$('.formula .katex')).not.toHaveLength(0);
   expect(await page.$$('.lil-gui')).not.toHaveLength(0);
   expect(coverage(await shot(page)), name).toBeGreaterThan(0.01);
-  // Let late work (lazy fonts, the first animation frames) happen before counting.
-  await new Promise((r) => setTimeout(r, 300));
-  expect(await page.evaluate(() => window.__csp), name).toEqual([]);
+  // Let late work (the fonts, the first animation frames) happen before counting.
+  await page.evaluate(() => document.fonts.ready.then(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))));
+  expect(await violations(), name).toEqual([]);
   expect(problems, name).toEqual([]);
   const back = await page.$eval('a.back', (a) => a.href);
   await close();
@@ -149,15 +122,13 @@ async function checkDemo(base, name) {
 
 describe('the built site under vite preview with a strict CSP', () => {
   it('the gallery: no violations, every card and thumbnail', async () => {
-    const { page, problems, response, close } = await open(previewURL, { width: 1200, height: 2400 });
+    const { page, problems, response, violations, close } = await open(previewURL, { width: 1200, height: 2400 });
     expect(response.headers()['content-security-policy']).toBe(CSP);
     const cards = await page.$$eval('.card a', (as) => as.map((a) => a.href));
     expect(cards).toEqual(PAGES.map((p) => `${previewURL}${p.name}/index.html`));
     // The thumbnails (lazy images) are loaded from the built assets.
-    await page.waitForFunction(() => [...document.images].every((i) => i.complete && i.naturalWidth > 0), {
-      timeout: 20_000,
-    });
-    expect(await page.evaluate(() => window.__csp)).toEqual([]);
+    await page.waitForFunction(() => [...document.images].every((i) => i.complete && i.naturalWidth > 0));
+    expect(await violations()).toEqual([]);
     expect(problems).toEqual([]);
     await close();
   });
@@ -170,7 +141,7 @@ describe('the built site under vite preview with a strict CSP', () => {
   }
 
   it('the policy is enforced and heard: an inline script and eval are blocked and reported', async () => {
-    const { page, close } = await open(`${previewURL}euler/index.html`);
+    const { page, violations, close } = await open(`${previewURL}euler/index.html`);
     await page.waitForFunction(() => window.demo && window.demo.ready);
     // Strings, so that the test's own code has no eval in it (and no transform touches them).
     const ran = await page.evaluate(
@@ -179,12 +150,13 @@ describe('the built site under vite preview with a strict CSP', () => {
     expect(ran).toBe(false);
     // A string timer is compiled in the page's own realm, where the policy forbids eval.
     await page.evaluate("(() => { window.__timer = false; setTimeout('window.__timer = true', 0); })()");
-    await new Promise((r) => setTimeout(r, 200));
-    expect(await page.evaluate(() => window.__timer)).toBe(false);
     await page.waitForFunction(() => window.__csp.length >= 2);
-    const violations = await page.evaluate(() => window.__csp);
-    expect(violations.some((v) => /^script-src/.test(v) && /inline/.test(v))).toBe(true);
-    expect(violations.some((v) => /^script-src/.test(v) && /eval/.test(v))).toBe(true);
+    // A later timer of the page runs after the string timer would have: no waiting on the clock.
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
+    expect(await page.evaluate(() => window.__timer)).toBe(false);
+    const seen = await violations();
+    expect(seen.some((v) => /^script-src/.test(v) && /inline/.test(v)), seen.join('\n')).toBe(true);
+    expect(seen.some((v) => /^script-src/.test(v) && /eval/.test(v)), seen.join('\n')).toBe(true);
     await close();
   });
 });
@@ -196,15 +168,13 @@ describe(`the built site under a non-root base path (${BASE})`, () => {
   });
 
   it('the gallery links and thumbnails resolve under the base', async () => {
-    const { page, problems, close } = await open(staticURL, { width: 1200, height: 2400 });
+    const { page, problems, violations, close } = await open(staticURL, { width: 1200, height: 2400 });
     const cards = await page.$$eval('.card a', (as) => as.map((a) => a.href));
     expect(cards).toEqual(PAGES.map((p) => `${staticURL}${p.name}/index.html`));
-    await page.waitForFunction(() => [...document.images].every((i) => i.complete && i.naturalWidth > 0), {
-      timeout: 20_000,
-    });
+    await page.waitForFunction(() => [...document.images].every((i) => i.complete && i.naturalWidth > 0));
     const srcs = await page.evaluate(() => [...document.images].map((i) => i.src));
     for (const s of srcs) expect(s.startsWith(staticURL)).toBe(true);
-    expect(await page.evaluate(() => window.__csp)).toEqual([]);
+    expect(await violations()).toEqual([]);
     expect(problems).toEqual([]);
     await close();
   });

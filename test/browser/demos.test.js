@@ -107,26 +107,23 @@ describe.each(PAGES.map((p) => p.name))('demo page %s', (name) => {
   });
 
   it('shows words, not a blank canvas, when WebGL is missing', async () => {
-    const b = await (await import('./setup/page.js')).browser();
-    const page = await b.newPage();
-    const problems = [];
-    page.on('pageerror', (e) => problems.push(e.message));
-    await page.evaluateOnNewDocument(() => {
-      const original = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-        if (/webgl/.test(type)) return null;
-        return original.call(this, type, ...rest);
-      };
+    const { page, problems, close } = await openPage(url(name), {
+      waitFor: ready,
+      beforeLoad: (p) =>
+        p.evaluateOnNewDocument(() => {
+          const original = HTMLCanvasElement.prototype.getContext;
+          HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+            if (/webgl/.test(type)) return null;
+            return original.call(this, type, ...rest);
+          };
+        }),
     });
-    const { baseURL } = await import('./setup/page.js');
-    await page.goto(baseURL() + url(name), { waitUntil: 'load' });
-    await page.waitForFunction(ready);
     const r = await waitReady(page);
     expect(r.ok).toBe(false);
     const text = await page.$eval('.message', (n) => (n.hidden ? '' : n.textContent));
     expect(text).toMatch(/WebGL/);
     expect(problems).toEqual([]);
-    await page.close();
+    await close();
   });
 });
 
@@ -143,7 +140,6 @@ describe('language toggle', () => {
     await page.waitForFunction(ready);
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await page.$eval('.explain', (n) => n.textContent)).toMatch(/[\u4e00-\u9fff]/);
-    await page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
     expect(problems).toEqual([]);
     await close();
   });
@@ -151,25 +147,17 @@ describe('language toggle', () => {
 
 describe('a missing asset', () => {
   it('is said in words on the euler page', async () => {
-    const b = await (await import('./setup/page.js')).browser();
-    const { baseURL } = await import('./setup/page.js');
-    const page = await b.newPage();
-    await page.setRequestInterception(true);
-    page.on('request', (req) => {
-      if (req.url().includes('airplane.json')) req.respond({ status: 404, contentType: 'text/plain', body: 'not here' });
-      else req.continue();
+    const { page, problems, close } = await openPage(url('euler'), {
+      waitFor: ready,
+      intercept: (u) => (u.includes('airplane.json') ? { status: 404, contentType: 'text/plain', body: 'not here' } : null),
     });
-    const errors = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(baseURL() + url('euler'), { waitUntil: 'load' });
-    await page.waitForFunction(ready);
     const r = await waitReady(page);
     expect(r.ok).toBe(false);
     const text = await page.$eval('.message', (n) => n.textContent);
     expect(text).toMatch(/airplane\.json/);
     expect(text).toMatch(/404/);
-    expect(errors).toEqual([]);
-    await page.close();
+    expect(problems).toEqual([]);
+    await close();
   });
 });
 

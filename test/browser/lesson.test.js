@@ -1,16 +1,16 @@
-// The lesson's two OGL programs, pasted with only their import line changed, must run on
-// gyrogl and draw the same picture as on OGL (LESSON.md §4 and §7).
+// The lesson's two OGL programs (docs/lesson.md#euler-demo and #axis-angle), each written
+// once (test/browser/pages/lesson/<program>.js) and given the library where the course has
+// its import line, must run on gyrogl and draw the same picture as on OGL.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { readFileSync } from 'node:fs';
 import pixelmatch from 'pixelmatch';
 import { openPage } from './setup/page.js';
 
-const dir = new URL('./pages/lesson/', import.meta.url);
-const read = (name) => readFileSync(new URL(name, dir), 'utf8').split('\n');
-
-async function open(src) {
-  const handle = await openPage(`/test/browser/pages/lesson/index.html?src=${src}`, { width: 512, height: 512 });
-  await handle.page.waitForFunction(() => window.lesson, { timeout: 30_000 });
+async function open(program, lib) {
+  const handle = await openPage(`/test/browser/pages/lesson/index.html?program=${program}&lib=${lib}`, {
+    width: 512,
+    height: 512,
+    waitFor: () => window.lesson,
+  });
   await handle.page.evaluate(() => window.lesson.then(() => true));
   return handle;
 }
@@ -49,21 +49,22 @@ describe.each([
 ])('lesson program %s', (name, poses) => {
   let ogl, ours;
   beforeAll(async () => {
-    ogl = await open(`${name}-ogl`);
-    ours = await open(`${name}-gyrogl`);
+    ogl = await open(name, 'ogl');
+    ours = await open(name, 'gyrogl');
   });
   afterAll(async () => {
     await ogl?.close();
     await ours?.close();
   });
 
-  it('differs from the OGL program only in its import line', () => {
-    const a = read(`${name}-ogl.js`);
-    const b = read(`${name}-gyrogl.js`);
-    expect(a.length).toBe(b.length);
-    const differing = a.map((line, i) => (line === b[i] ? null : i)).filter((i) => i !== null);
-    expect(differing).toEqual([0]);
-    expect(b[0]).toMatch(/^import \{.*\} from '\/src\/index\.js';$/);
+  it('runs on the library it was given: OGL in one page, gyrogl in the other', async () => {
+    const a = await ogl.page.evaluate(() => window.lessonLibrary);
+    const b = await ours.page.evaluate(() => window.lessonLibrary);
+    expect(a.url).toBe('/node_modules/ogl/src/index.js');
+    expect(b.url).toBe('/src/index.js');
+    // gyrogl's loaders and their errors are its own; OGL has no such export.
+    expect(a.exports).not.toContain('TextureError');
+    expect(b.exports).toContain('TextureError');
   });
 
   it(`draws the same picture as OGL at ${poses.length} poses`, async () => {

@@ -5,12 +5,11 @@
 // language toggle still respond, and nothing is thrown uncaught or logged as an error.
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { browser, baseURL } from './setup/page.js';
+import { openPage } from './setup/page.js';
 
 const DIR = new URL('../fixtures/bad-models/', import.meta.url);
 const manifest = JSON.parse(readFileSync(new URL('expected.json', DIR), 'utf8'));
 const EULER = '/examples/euler/index.html';
-const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
 
 // One of each kind of fault (the unit test runs the whole corpus through loadModel).
 const CASES = [
@@ -30,40 +29,20 @@ const CASES = [
   'html-404.json',
 ];
 
+const MODEL = '/assets/airplane.json';
+
 /** Opens the euler page with the airplane model answered by `answer`; collects problems. */
 async function openWithModel(answer, { width = 1100, height = 700 } = {}) {
-  const page = await (await browser()).newPage();
-  await page.setViewport({ width, height });
-  await page.setRequestInterception(true);
-  let modelURL = '';
-  page.on('request', (req) => {
-    if (req.url().endsWith('/assets/airplane.json')) {
-      modelURL = req.url();
-      if (answer === 'abort') req.abort('connectionreset');
-      else req.respond(answer);
-    } else req.continue();
+  const handle = await openPage(EULER, {
+    width,
+    height,
+    intercept: (url) => (url.endsWith(MODEL) ? answer : null),
+    waitFor: () => window.demo && window.demo.ready,
   });
-  const problems = [];
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  page.on('console', (msg) => {
-    const type = msg.type();
-    if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
-    const text = msg.text();
-    if (IGNORED.some((re) => re.test(text))) return;
-    // The browser's own line for an HTTP error status we served on purpose.
-    if (/^Failed to load resource/.test(text) && msg.location()?.url === modelURL) return;
-    problems.push(`console.${type}: ${text}`);
-  });
-  await page.goto(baseURL() + EULER, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.demo && window.demo.ready, { timeout: 15_000 });
-  // Nothing hangs: ready settles within a bound, whatever the model is.
-  const ready = await Promise.race([
-    page.evaluate(() => window.demo.ready),
-    new Promise((_, reject) =>
-      setTimeout(() => reject(new Error('demo.ready did not settle in 10 s')), 10_000),
-    ),
-  ]);
-  return { page, problems, ready, modelURL: () => modelURL, close: () => page.close() };
+  // Nothing hangs: ready settles, whatever the model is (the test's timeout is the bound).
+  const ready = await handle.page.evaluate(() => window.demo.ready);
+  const modelURL = () => [...handle.answered].find((u) => u.endsWith(MODEL)) ?? '';
+  return { ...handle, ready, modelURL };
 }
 
 /** Drags the lil-gui slider of `param` with the real mouse from its centre by dx pixels. */
@@ -129,7 +108,6 @@ describe('the euler page with a bad model stays usable', () => {
       await page.click('button.lang');
       expect(await page.$eval('h1', (n) => n.textContent)).toBe('欧拉角');
       await page.click('button.lang');
-      await page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
       expect(problems).toEqual([]);
       await close();
     });

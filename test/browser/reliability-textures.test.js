@@ -9,43 +9,14 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
-import { browser, baseURL } from './setup/page.js';
+import { openPage, baseURL } from './setup/page.js';
 import { shot } from './setup/pixels.js';
 
 const fixture = (name) => readFileSync(fileURLToPath(new URL(`../fixtures/models/${name}`, import.meta.url)));
 const EULER = '/examples/euler/index.html';
-const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
 
-/**
- * Opens `path` with `route(url)` answering some requests (null lets a request through).
- * Collects page errors and console errors/warnings, except the browser's own "Failed to load
- * resource" line for a response we made fail on purpose.
- */
-async function open(path, route = () => null, { width = 1100, height = 700 } = {}) {
-  const page = await (await browser()).newPage();
-  await page.setViewport({ width, height });
-  await page.setRequestInterception(true);
-  const routed = new Set();
-  page.on('request', (req) => {
-    const answer = route(req.url());
-    if (answer) {
-      routed.add(req.url());
-      req.respond(answer);
-    } else req.continue();
-  });
-  const problems = [];
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  page.on('console', (msg) => {
-    const type = msg.type();
-    if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
-    const text = msg.text();
-    if (IGNORED.some((re) => re.test(text))) return;
-    if (/^Failed to load resource/.test(text) && routed.has(msg.location()?.url ?? '')) return;
-    problems.push(`console.${type}: ${text}`);
-  });
-  await page.goto(baseURL() + path, { waitUntil: 'load' });
-  return { page, problems, close: () => page.close() };
-}
+/** Opens `path` with `route(url)` answering some requests (null lets a request through). */
+const open = (path, route = null, { width = 1100, height = 700 } = {}) => openPage(path, { width, height, intercept: route });
 
 /** A w×h opaque PNG (a gradient, so that it is a real image). */
 function png(w, h) {
@@ -240,7 +211,6 @@ describe('the euler demo with a broken airplane texture', () => {
     await page.click('.notices .notice button');
     expect(await page.$$('.notices .notice')).toHaveLength(0);
     expect(await page.evaluate(() => window.demo.notices[0].shown)).toBe(false);
-    await page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
     expect(problems).toEqual([]);
     await close();
   });

@@ -1,27 +1,14 @@
-// vitest globalSetup for the browser tests: one Vite dev server on 127.0.0.1 and a free
-// port (root = the project, so /examples/... and /test/browser/pages/... are both served),
-// and one headless Chromium. Both stop at the end of the run.
-import { createServer } from 'vite';
-import { resolve, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
+// vitest globalSetup of the `browser` project: one Vite dev server (server.js) and one
+// headless Chromium (scripts/chrome.js). Both stop at the end of the run.
 import { launchChrome } from '../../../scripts/chrome.js';
-
-const root = resolve(dirname(fileURLToPath(import.meta.url)), '../../..');
+import { startServer } from './server.js';
 
 export default async function setup({ provide }) {
-  const server = await createServer({
-    configFile: resolve(root, 'vite.config.js'),
-    root,
-    logLevel: 'warn',
-    server: { host: '127.0.0.1', port: 0, strictPort: false, open: false, hmr: false },
-  });
-  await server.listen();
-  const { port } = server.httpServer.address();
+  const server = await startServer();
   const browser = await launchChrome();
-
-  provide('baseURL', `http://127.0.0.1:${port}`);
+  provide('baseURL', server.url);
   provide('wsEndpoint', browser.wsEndpoint());
-
+  provide('browserName', 'chrome');
   return async () => {
     await browser.close().catch(() => {});
     await server.close();
