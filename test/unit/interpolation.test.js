@@ -1,7 +1,7 @@
 // The interpolation page's math (examples/interpolation/interpolate.js) against closed forms
 // derived here: the lesson's Euler matrix, the relative-rotation angle of two quaternions,
 // and the angle and speed of nlerp worked out in the plane of q1 and q2.
-import { describe, it, expect } from 'vitest';
+import { describe, it, expect, beforeEach } from 'vitest';
 import * as THREE from 'three';
 import {
   METHODS,
@@ -18,7 +18,7 @@ import { Quat } from '../../src/index.js';
 
 const DEG = Math.PI / 180;
 
-// LESSON.md §3: R = Ry(a)·Rx(b)·Rz(g), rows.
+// docs/lesson.md#yxz-matrix: R = Ry(a)·Rx(b)·Rz(g), rows.
 function lessonR(a, b, g) {
   const [c1, s1, c2, s2, c3, s3] = [Math.cos(a), Math.sin(a), Math.cos(b), Math.sin(b), Math.cos(g), Math.sin(g)];
   return [
@@ -27,7 +27,7 @@ function lessonR(a, b, g) {
     [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
   ];
 }
-// LESSON.md §6: the matrix of a unit quaternion, rows.
+// docs/lesson.md#quaternion-matrix: the matrix of a unit quaternion, rows.
 function quatR([x, y, z, w]) {
   return [
     [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
@@ -51,7 +51,11 @@ function relAngle(a, b) {
 }
 const dot4 = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
 
+// Every test starts from the same seed, so its numbers do not depend on which tests ran first.
 let seed = 12345;
+beforeEach(() => {
+  seed = 12345;
+});
 const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
 const randomKey = () => [rnd() * 360 - 180, rnd() * 180 - 90, rnd() * 360 - 180];
 
