@@ -3,7 +3,9 @@
 // 1. axe-core (node_modules/axe-core) finds no violation of the WCAG 2.1 A and AA rules;
 // 2. with the keyboard only, Tab reaches every slider and the arrow keys change its value.
 import { describe, it, expect } from 'vitest';
-import { readFileSync } from 'node:fs';
+import { readFileSync, readdirSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
 import { PAGES } from '../../examples/common/pages.js';
 import { openPage } from './setup/page.js';
@@ -11,9 +13,15 @@ import { openPage } from './setup/page.js';
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
 
+// The demo pages of pages.js, and every other examples/<name>/index.html (the Notes page).
+const EXAMPLES = fileURLToPath(new URL('../../examples/', import.meta.url));
+const others = readdirSync(EXAMPLES)
+  .filter((n) => existsSync(join(EXAMPLES, n, 'index.html')) && !PAGES.some((p) => p.name === n))
+  .map((n) => ({ name: n, path: `/examples/${n}/index.html`, ready: () => document.querySelector('h1')?.textContent }));
 const TARGETS = [
   { name: 'the gallery', path: '/examples/index.html', ready: () => document.querySelector('.card h2')?.textContent },
-  ...PAGES.map((p) => ({ name: p.name, path: `/examples/${p.name}/index.html`, ready: () => window.demo && window.demo.ready })),
+  ...PAGES.map((p) => ({ name: p.name, path: `/examples/${p.name}/index.html`, ready: () => window.demo && window.demo.ready, demo: true })),
+  ...others,
 ];
 
 /** One readable line per failing node: rule, impact, what it wants, where, and why it failed. */
@@ -76,8 +84,7 @@ async function keyboardOnly(page) {
   expect(stuck.map(([i, m]) => `${sliders[i]}: ${m.key} ${m.before} -> ${m.after}`), 'sliders the arrow keys did not move').toEqual([]);
 }
 
-describe.each(TARGETS)('$name', ({ path, ready }) => {
-  const isDemo = !path.endsWith('/examples/index.html');
+describe.each(TARGETS)('$name', ({ path, ready, demo: isDemo = false }) => {
   it(`no WCAG 2.1 A/AA violation (axe-core) in English and Chinese${isDemo ? '; sliders work from the keyboard' : ''}`, async () => {
     const { page, problems, close } = await open(path, 'en', ready);
     expect(await axe(page), 'en').toEqual([]);

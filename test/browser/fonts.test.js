@@ -114,17 +114,22 @@ async function fontsUsed(page) {
 
 const SHIPPED = ['Noto Sans CJK SC', 'DejaVu Sans', 'DejaVu Sans Mono'];
 
+// The gallery, the demo pages of pages.js and every other examples/<name>/index.html (Notes).
+const EXAMPLES = join(ROOT, 'examples');
+const OTHERS = readdirSync(EXAMPLES).filter((n) => existsSync(join(EXAMPLES, n, 'index.html')) && !PAGES.some((p) => p.name === n));
+
 describe.each([
   ['the gallery', '/examples/index.html'],
   ...PAGES.map((p) => [p.name, `/examples/${p.name}/index.html`]),
+  ...OTHERS.map((n) => [n, `/examples/${n}/index.html`]),
 ])('%s', (name, path) => {
   it('draws all its text with the shipped fonts, in English and in Chinese', async () => {
-    const isDemo = name !== 'the gallery';
+    const isDemo = PAGES.some((p) => p.name === name);
     const { page, problems, close } = await openPage(path, {
       width: 1100,
       height: 800,
       lang: 'en',
-      waitFor: isDemo ? () => window.demo && window.demo.ready : () => document.querySelector('.card h2')?.textContent,
+      waitFor: isDemo ? () => window.demo && window.demo.ready : () => document.querySelector('h1')?.textContent,
     });
     if (isDemo) expect(await page.evaluate(() => window.demo.ready)).toEqual({ ok: true });
     for (const lang of ['en', 'zh']) {
