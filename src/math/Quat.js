@@ -1,16 +1,13 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
+import { SQ_MIN, SQ_MAX } from './unitVector.js';
 import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
 
-// Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
-// reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
-// 2^-75 relative. The common path tests this range only; outside it (huge, tiny, zero or
-// non-finite components) a slow branch divides by the largest |component| first.
-const SQ_MIN = 2 ** -1000;
-const SQ_MAX = 2 ** 1000;
+// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside it (huge,
+// tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
 
 // Scratch for the rotation toolkit's methods (no allocation per call).
 const UA = /* @__PURE__ */ new Float64Array(3);
@@ -30,7 +27,7 @@ function noop() {}
  *
  * Change notification: every method that changes the quaternion, and the `x`/`y`/`z`/`w`
  * setters, call `this.onChange()` exactly once, after the new value is in place. Writing an
- * index directly (`q[0] = 1`) does NOT notify (OGL's Proxy did); call `q.onChange()` yourself
+ * index directly (`q[0] = 1`) does NOT notify (docs/differences-from-ogl.md); call `q.onChange()` yourself
  * or use the setters. `fromEuler(e, true)` skips the notification, to keep an Euler and a
  * quaternion in sync without loops. Values are stored as given: a quaternion that was set
  * reads back bit-for-bit (no renormalisation on set/copy/fromArray).
@@ -461,8 +458,7 @@ export class Quat extends Array {
 
   /**
    * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle): q = (u sin(t/2), cos(t/2)) with
-   * u = axis / |axis|. The axis is normalised here (OGL and three.js expect a unit axis and
-   * return a non-unit quaternion otherwise). Notifies.
+   * u = axis / |axis|. The axis is normalised here. Notifies.
    * @param {ArrayLike<number>} axis any non-zero finite length
    * @param {number} angle radians, right-handed (counter-clockwise looking against the axis)
    * @returns {this}
@@ -694,11 +690,11 @@ export class Quat extends Array {
     let w;
     if (c >= 0) {
       w = hh / 2;
-    } else if (vv > 1e-30 * hh) {
+    } else if (vv >= SQ_MIN && vv > 1e-30 * hh) {
       w = vv / (1 - c);
     } else {
-      // â × h is rounding noise (or 0): opposite directions, to within |h| < 1e-15
-      oppositeArc(this, ax, ay, az);
+      // â × h is rounding noise, 0, or so small that its square underflows.
+      nearlyOpposite(this, ax, ay, az, x, y, z, hx, hy, hz, c);
       this.onChange();
       return this;
     }
@@ -1101,6 +1097,36 @@ function checkMatrix3(m) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
+}
+
+/**
+ * The nearly-opposite branch of {@link Quat#fromUnitVectors} where |v|² = |â × h|² would
+ * underflow or v is rounding noise (|v| <= 1e-15·|h|): measured with rescaling, a v that is
+ * not noise gives q = (v/|v|, |v|/(1 − cos θ)) (the fast branch's q, whose length is 1 to
+ * rounding here); noise means opposite to within 1e-15, see {@link oppositeArc}.
+ * Does not notify.
+ * @param {Quat} out
+ * @param {number} ax unit from
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} x â × h
+ * @param {number} y
+ * @param {number} z
+ * @param {number} hx h = â + b̂
+ * @param {number} hy
+ * @param {number} hz
+ * @param {number} c cos θ = â · b̂ (< 0)
+ */
+function nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c) {
+  const vn = norm3Scaled(x, y, z);
+  if (!(vn > 1e-15 * norm3Scaled(hx, hy, hz))) {
+    oppositeArc(out, ax, ay, az);
+    return;
+  }
+  out[0] = x / vn;
+  out[1] = y / vn;
+  out[2] = z / vn;
+  out[3] = vn / (1 - c);
 }
 
 /**

@@ -1,5 +1,6 @@
-// The unit vector of (x, y, z) for any finite size, shared by Mat4#lookAt and the matrix
-// path of conventions.js (internal: not exported from gyrogl/math).
+// The range of sums of squares that the math classes use without rescaling, and the unit
+// vector of (x, y, z) for any finite size (Mat4#lookAt, the matrix path of conventions.js).
+// Internal: not exported from gyrogl/math.
 
 // Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
 // reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
