@@ -19,6 +19,7 @@ import { createPanel } from './panel.js';
 import { describePose, createPoseAnnouncer } from './pose.js';
 import { holdMotion } from './motion.js';
 import { createAxisLabels } from './axis-labels.js';
+import { fontsLoaded } from './fonts.js';
 
 /** @typedef {{ en: string, zh: string }} Text */
 
@@ -159,7 +160,9 @@ export function startDemo(def) {
     }
   }
 
-  Promise.resolve()
+  // The site's fonts first: canvas labels drawn in init or apply, and every test that waits
+  // for demo.ready, see the shipped fonts and the layout they give.
+  fontsLoaded()
     .then(() => def.init(ctx))
     .then((result) => {
       demo.mesh = result && result.mesh;

@@ -246,7 +246,7 @@ async function loseAndRestore(page, getGL) {
 describe.each(['euler', 'axis'])('the lesson program %s survives a context loss without a handler', (name) => {
   let h;
   beforeAll(async () => {
-    h = await openPage(`/test/browser/pages/lesson/index.html?src=${name}-gyrogl`, { width: 512, height: 512 });
+    h = await openPage(`/test/browser/pages/lesson/index.html?program=${name}&lib=gyrogl`, { width: 512, height: 512 });
     await h.page.waitForFunction(() => window.lesson, { timeout: 30_000 });
     await h.page.evaluate(() => window.lesson.then(() => true));
   });
