@@ -1199,9 +1199,16 @@ function nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c) {
     oppositeArc(out, ax, ay, az);
     return;
   }
-  out[0] = x / vn;
-  out[1] = y / vn;
-  out[2] = z / vn;
+  // The direction from v divided by its largest component: vn itself may be subnormal, and
+  // dividing by it would carry its rounding (up to ~1e-4 relative) into the axis.
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  const ux = x / m;
+  const uy = y / m;
+  const uz = z / m;
+  const k = 1 / Math.sqrt(ux * ux + uy * uy + uz * uz);
+  out[0] = ux * k;
+  out[1] = uy * k;
+  out[2] = uz * k;
   out[3] = vn / (1 - c);
 }
 

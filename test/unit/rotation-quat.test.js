@@ -39,6 +39,15 @@ function notifications(q, f) {
 }
 
 describe('Quat.fromUnitVectors (docs/rotations.md#shortest-arc)', () => {
+  it('stays unit when the nearly opposite target has subnormal components', () => {
+    // Found by the property below: b̂ − (−â) is ~1e-321, so |â × h| is subnormal.
+    const a = [0, -0.0010000000000000002, 0];
+    const b = [5e-324, 0.0016822407552994506, 5e-324];
+    const q = new Quat().fromUnitVectors(a, b);
+    expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThan(1e-15);
+    expect(dist3(rotate(q, unit(a)), unit(b))).toBeLessThan(1e-12);
+  });
+
   it('maps from onto to (matrix oracle), on the shortest arc, for any lengths', () => {
     property(
       fc.property(vecArb(), vecArb(), (a, b) => {
