@@ -2,7 +2,7 @@
 // R(α + δ, 90°, γ + δ) = R(α, 90°, γ) seen in matrices and pixels, the degrees of freedom,
 // the lock indicator, and the two animations.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openPage, until } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { AXIS, ELEMENTARY, Rx, Ry, Rz, apply, mul, rodrigues } from '../oracles.js';
 
@@ -188,13 +188,26 @@ describe('gimbal-lock page', () => {
 
   it('"show me" sweeps alpha, then gamma, at β = 90°, and ends where it started', async () => {
     await pose({ order: 'YXZ', alpha: 10, beta: 30, gamma: -20 });
+    // Every frame of the animation is sampled in the page, so no phase can fall between samples.
+    await h.page.evaluate(() => {
+      const samples = (window.__samples = []);
+      let started = false;
+      const sample = () => {
+        const anim = window.demo.animation();
+        if (anim) {
+          started = true;
+          samples.push({ anim: { phase: anim.phase }, s: { ...window.demo.state } });
+        }
+        if (anim || !started) requestAnimationFrame(sample);
+        else window.__samplesDone = true;
+      };
+      requestAnimationFrame(sample);
+    });
     await h.page.focus('[data-action="show-me"]');
     await h.page.keyboard.press('Enter');
+    await until(h.page, () => window.__samplesDone === true);
     const seen = { beta: false, alpha: false, gamma: false };
-    const t0 = Date.now();
-    for (;;) {
-      const a = await h.page.evaluate(() => ({ anim: window.demo.animation(), s: { ...window.demo.state } }));
-      if (!a.anim) break;
+    for (const a of await h.page.evaluate(() => window.__samples)) {
       if (a.anim.phase === 'beta') seen.beta = true;
       if (a.anim.phase === 'alpha' && Math.abs(a.s.alpha - 10) > 5) {
         seen.alpha = true;
@@ -205,8 +218,6 @@ describe('gimbal-lock page', () => {
         seen.gamma = true;
         expect(a.s.alpha).toBe(10);
       }
-      if (Date.now() - t0 > 20_000) throw new Error('show-me did not finish in 20 s');
-      await new Promise((r) => setTimeout(r, 100));
     }
     expect(seen).toEqual({ beta: true, alpha: true, gamma: true });
     const s = await h.page.evaluate(() => ({ ...window.demo.state, hash: location.hash }));
@@ -219,11 +230,7 @@ describe('gimbal-lock page', () => {
     const [a, b, g] = [20, 90, 15];
     await pose({ order: 'YXZ', alpha: a, beta: b, gamma: g });
     await h.page.click('[data-action="quaternion-path"]');
-    const t0 = Date.now();
-    while (await h.page.evaluate(() => window.demo.animation())) {
-      if (Date.now() - t0 > 20_000) throw new Error('quaternion path did not finish in 20 s');
-      await new Promise((r) => setTimeout(r, 100));
-    }
+    await until(h.page, () => !window.demo.animation());
     const r = await h.page.evaluate(() => ({
       airplane: Array.from(window.demo.airplane.worldMatrix),
       scale: window.demo.airplane.scale[0],

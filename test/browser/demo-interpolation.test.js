@@ -2,7 +2,7 @@
 // lesson's Euler matrix, quaternion products, the slerp and nlerp angle laws), the real
 // lil-gui t slider, play, the speed chart's pixels, and the URL hash.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openPage, frames, until } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, hamilton, yxzMatrix } from '../oracles.js';
 
@@ -153,13 +153,13 @@ describe('interpolation page', () => {
   it('plays and pauses with the button', async () => {
     await read({ t: 0.2, playing: false });
     await h.page.click('button[data-action="play"]');
-    await new Promise((r) => setTimeout(r, 600));
+    await until(h.page, () => Math.abs(window.demo.state.t - 0.2) > 0.001);
     const s = await h.page.evaluate(() => ({ ...window.demo.state }));
     expect(s.playing).toBe(true);
     expect(s.t).not.toBeCloseTo(0.2, 3);
     await h.page.click('button[data-action="play"]');
     const t1 = await h.page.evaluate(() => window.demo.state.t);
-    await new Promise((r) => setTimeout(r, 300));
+    await frames(h.page, 10);
     expect(await h.page.evaluate(() => window.demo.state)).toMatchObject({ playing: false, t: t1 });
     expect(h.problems).toEqual([]);
   });

@@ -2,7 +2,7 @@
 // a pure function of the simulated time, so 30 and 60 frames per second draw the same
 // picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openPage, frames, until } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { Rx, Ry, apply, mul, quatMatrix } from '../oracles.js';
 
@@ -32,7 +32,6 @@ let page, problems, close;
 const set = (partial) => page.evaluate((p) => window.demo.set(p), partial);
 const state = () => page.evaluate(() => ({ ...window.demo.state }));
 const matrix = () => page.evaluate(() => Array.from(window.demo.mesh.worldMatrix));
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 beforeAll(async () => {
   ({ page, problems, close } = await openPage(PAGE + '#playing=false', { width: 800, height: 600, waitFor: ready }));
@@ -114,7 +113,7 @@ describe('spinning-top page', () => {
     await page.click('button[data-action="play"]');
     expect((await state()).playing).toBe(true);
     expect(await page.$eval('button[data-action="play"]', (b) => b.textContent)).toMatch(/pause/i);
-    await sleep(500);
+    await until(page, () => window.demo.state.time > 0.55);
     const t1 = (await state()).time;
     expect(t1).toBeGreaterThan(0.55);
     expect(diffRatio(paused, await shot(page))).toBeGreaterThan(0.005);
@@ -122,7 +121,7 @@ describe('spinning-top page', () => {
     const s = await state();
     expect(s.playing).toBe(false);
     const frozen = await shot(page);
-    await sleep(300);
+    await frames(page, 10);
     expect((await state()).time).toBe(s.time);
     expect(diffRatio(frozen, await shot(page))).toBe(0);
     expect(await page.evaluate(() => location.hash)).toMatch(/playing=false/);
@@ -182,7 +181,7 @@ describe('spinning-top page', () => {
     expect(s).toMatchObject({ spin: -300, precession: 45, tilt: 40, time: 2.25, playing: false });
     const m = await second.page.evaluate(() => Array.from(window.demo.mesh.worldMatrix));
     expect(maxDiff(model(s), m)).toBeLessThan(1e-12);
-    await sleep(200);
+    await frames(second.page, 10);
     expect(await second.page.evaluate(() => window.demo.state.time)).toBe(2.25);
     expect(await second.page.evaluate(() => location.hash)).toMatch(/playing=false&time=2\.25/);
     const fromLink = await shot(second.page);

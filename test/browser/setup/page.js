@@ -151,3 +151,26 @@ export async function openPage(
     close: () => context.close(),
   };
 }
+
+/**
+ * Waits until the page has drawn `n` animation frames: "nothing moved" checks count frames
+ * instead of sleeping, so a slow machine cannot make them pass or fail by accident.
+ * @param {import('puppeteer').Page} page
+ * @param {number} [n=10]
+ */
+export function frames(page, n = 10) {
+  return page.evaluate(
+    (count) =>
+      new Promise((resolve) => {
+        let seen = 0;
+        const next = () => (++seen >= count ? resolve(undefined) : requestAnimationFrame(next));
+        requestAnimationFrame(next);
+      }),
+    n,
+  );
+}
+
+/** Waits for `fn` to become true in the page, with a limit only a hang can reach. */
+export function until(page, fn, arg) {
+  return page.waitForFunction(fn, { timeout: 180_000, polling: 'raf' }, arg);
+}
