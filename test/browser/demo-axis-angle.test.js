@@ -2,7 +2,7 @@
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openPage, selectAll } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, mat4Point, normalized, rodrigues } from '../oracles.js';
 
@@ -162,7 +162,7 @@ describe('axis-angle page', () => {
         const row = [...document.querySelectorAll('.controls .lil-controller.lil-number')].find((r) => r.querySelector('.lil-name').textContent === name);
         row.querySelector('input').id = 'typing-here';
       }, name);
-      await h.page.click('#typing-here', { clickCount: 3 });
+      await selectAll(h.page, '#typing-here');
       await h.page.keyboard.type('0');
       await h.page.keyboard.press('Enter');
       await h.page.evaluate(() => document.getElementById('typing-here').removeAttribute('id'));

@@ -7,7 +7,7 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import * as THREE from 'three';
 import * as glMatrix from 'gl-matrix';
 import * as gyrogl from '../../src/index.js';
-import { openPage, baseURL } from './setup/page.js';
+import { openPage, baseURL, selectAll, browserName } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 import { eulerMatrix, quatMatrix, rodrigues, rowsOf } from '../oracles.js';
 
@@ -79,7 +79,7 @@ describe('conversions page', () => {
       const c = [...document.querySelectorAll('.controls .lil-controller, .controls .controller')].find((n) => n.textContent.startsWith('quaternion w'));
       c.querySelector('input').id = 'qw-box';
     });
-    await h.page.click('#qw-box', { clickCount: 3 });
+    await selectAll(h.page, '#qw-box');
     await h.page.keyboard.type('0.9');
     await h.page.keyboard.press('Enter');
     const { s, world, note } = await now();
@@ -116,7 +116,7 @@ describe('conversions page', () => {
     const typeGrid = async (values) => {
       for (let i = 0; i < 9; i++) {
         const sel = `.conv-cell[data-index="${i}"]`;
-        await h.page.click(sel, { clickCount: 3 });
+        await selectAll(h.page, sel);
         await h.page.keyboard.type(values[i].toFixed(6));
       }
       await h.page.keyboard.press('Enter');
@@ -138,7 +138,7 @@ describe('conversions page', () => {
     expect(r.s).toEqual(before);
     expect(await h.page.$eval('[data-readout="note"]', (n) => n.textContent)).toMatch(/reflection/);
     // Not a number: said next to the grid, nothing changes.
-    await h.page.click('.conv-cell[data-index="4"]', { clickCount: 3 });
+    await selectAll(h.page, '.conv-cell[data-index="4"]');
     await h.page.keyboard.type('abc');
     await h.page.keyboard.press('Enter');
     expect(await h.page.$eval('.conv-matrix .conv-status', (n) => n.textContent)).toMatch(/Row 2, column 2: “abc” is not a number/);
@@ -180,7 +180,11 @@ describe('conversions page', () => {
       const q = new Function(...names, lines.filter((l) => !l.startsWith('import ')).join('\n') + '\nreturn q;')(...values);
       return q instanceof THREE.Quaternion ? [q.x, q.y, q.z, q.w] : Array.from(q);
     };
-    await h.page.browserContext().overridePermissions(baseURL(), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+    // Chromium asks for clipboard permissions; Firefox lets a click write the clipboard and has no
+    // such permission names.
+    if (browserName() !== 'firefox') {
+      await h.page.browserContext().overridePermissions(baseURL(), ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+    }
     for (const [order, e] of [['YXZ', [40, 25, 15]], ['zxz', [-120, 60, 33.3]], ['XZY', [170, -80.5, 10]], ['yxy', [5, 150, -45]]]) {
       await set({ order, alpha: e[0], beta: e[1], gamma: e[2] });
       for (const lib of ['gyrogl', 'three', 'gl-matrix']) {

@@ -2,7 +2,7 @@
 // a pure function of the simulated time, so 30 and 60 frames per second draw the same
 // picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage, frames, until } from './setup/page.js';
+import { openPage, frames, until, selectAll } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { Rx, Ry, apply, mul, quatMatrix } from '../oracles.js';
 
@@ -133,9 +133,9 @@ describe('spinning-top page', () => {
 
     // Space toggles playing when the focus is not on a control.
     await page.evaluate(() => document.activeElement && document.activeElement.blur());
-    await page.keyboard.press('Space');
+    await page.keyboard.press(' ');
     expect((await state()).playing).toBe(true);
-    await page.keyboard.press('Space');
+    await page.keyboard.press(' ');
     expect((await state()).playing).toBe(false);
 
     await page.click('button[data-action="reset-time"]');
@@ -163,7 +163,7 @@ describe('spinning-top page', () => {
     expect((await state()).tilt).toBe(24);
     expect(await page.evaluate(() => location.hash)).toMatch(/tilt=24/);
 
-    await page.click('#time-input', { clickCount: 3 });
+    await selectAll(page, '#time-input');
     await page.keyboard.type('2.5');
     await page.keyboard.press('Enter');
     const s = await state();

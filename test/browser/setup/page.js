@@ -174,3 +174,14 @@ export function frames(page, n = 10) {
 export function until(page, fn, arg) {
   return page.waitForFunction(fn, { timeout: 180_000, polling: 'raf' }, arg);
 }
+
+/**
+ * Clicks a text input and selects its whole value, as a triple click does (WebDriver BiDi,
+ * which drives Firefox, has no triple click), so that typing replaces the value.
+ * @param {import('puppeteer').Page} page
+ * @param {string} selector
+ */
+export async function selectAll(page, selector) {
+  await page.click(selector);
+  await page.$eval(selector, (n) => /** @type {HTMLInputElement} */ (n).select());
+}
