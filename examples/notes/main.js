@@ -98,6 +98,8 @@ function typeset(root) {
       throwOnError: false,
       output: 'htmlAndMathml',
     });
+    // A wide display formula scrolls sideways: focusable, so the keyboard can scroll it too.
+    if (node.classList.contains('math-display')) node.tabIndex = 0;
   }
 }
 

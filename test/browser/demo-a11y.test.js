@@ -2,7 +2,7 @@
 // screen readers, colour never the only signal, and prefers-reduced-motion (nothing moves
 // by itself until the reader presses play). Contrast is checked by the axe-core test.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openPage, browserName } from './setup/page.js';
 
 const DEG = Math.PI / 180;
 const ready = () => window.demo && window.demo.ready;
@@ -168,7 +168,9 @@ async function openReduced(path) {
 /** Waits for two frames of the page, so that a running animation would have moved. */
 const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 200)))));
 
-describe('prefers-reduced-motion', () => {
+// Chromium only: puppeteer emulates prefers-reduced-motion through CDP, which WebDriver BiDi
+// (Firefox) does not offer; vitest lists these as skipped in the Firefox project.
+describe.runIf(browserName() !== 'firefox')('prefers-reduced-motion (Chromium: emulated through CDP)', () => {
   it('the spinning top starts paused, says why, and plays from the keyboard', async () => {
     const h = await openReduced('/examples/spinning-top/index.html');
     const first = await h.page.evaluate(() => ({ ...window.demo.state, button: document.querySelector('[data-action="play"]').textContent }));
