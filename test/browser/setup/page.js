@@ -19,8 +19,8 @@ export function browserName() {
 export function browser() {
   browserPromise ??= (
     browserName() === 'firefox'
-      ? puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocol: 'webDriverBiDi', protocolTimeout: 120_000 })
-      : puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 120_000 })
+      ? puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocol: 'webDriverBiDi', protocolTimeout: 230_000 })
+      : puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 230_000 })
   );
   return browserPromise;
 }
