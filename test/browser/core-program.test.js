@@ -243,9 +243,9 @@ describe('core: a missing uniform', () => {
       const r = await own.page.evaluate(() => window.core.missingUniform());
       expect(r.errors).toEqual([]);
       expect(r.pixel).toEqual([0, 0, 0, 255]);
-      expect(own.problems).toEqual([
-        "console.warn: gyrogl Program: active uniform 'uColor' has not been supplied",
-      ]);
+      // One warning, however many frames (the collector adds where it came from).
+      expect(own.problems).toHaveLength(1);
+      expect(own.problems[0]).toMatch(/^console\.warn: gyrogl Program: active uniform 'uColor' has not been supplied( \(at .*\))?$/);
     } finally {
       await own.close();
     }
