@@ -132,6 +132,8 @@ describe.each([
       waitFor: isDemo ? () => window.demo && window.demo.ready : () => document.querySelector('h1')?.textContent,
     });
     if (isDemo) expect(await page.evaluate(() => window.demo.ready)).toEqual({ ok: true });
+    // A playing page rewrites its readouts every frame, and DevTools' node ids go stale.
+    if (isDemo) await page.evaluate(() => 'playing' in window.demo.state && window.demo.set({ playing: false }));
     for (const lang of ['en', 'zh']) {
       if (lang === 'zh') await page.click('button.lang');
       await page.evaluate(() => document.fonts.ready.then(() => true));
