@@ -14,7 +14,7 @@ afterAll(async () => {
   await handle?.close();
 });
 
-// --- independent oracles (LESSON.md §2, §3, §6), 3x3 as rows -----------------------------
+// --- independent oracles (docs/lesson.md#elementary-rotations, #euler-angles, #quaternion-matrix), 3x3 as rows -----------------------------
 
 // From test/oracles.js: the YXZ matrix written out, the Hamilton product of axis quaternions.
 const eulerYXZ = yxzMatrix;

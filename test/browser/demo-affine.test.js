@@ -1,4 +1,4 @@
-// The affine page (issue 4, page 2; LESSON.md §1-§2): the model matrix is the product of
+// The affine page (docs/lesson.md#affine-transforms to #elementary-rotations): the model matrix is the product of
 // T, R = Ry(α)·Rx(β)·Rz(γ) and S in the selected order, and the picture shows that the
 // order matters exactly when the matrices differ. The oracle is written here from the
 // lesson's closed forms, in plain row-major arrays.
@@ -12,7 +12,7 @@ const URL = '/examples/affine/index.html';
 const ready = () => window.demo && window.demo.ready;
 const ORDERS = ['TRS', 'TSR', 'RTS', 'RST', 'STR', 'SRT'];
 
-// ---- the oracle: 4×4 row-major matrices from LESSON.md ----
+// ---- the oracle: 4×4 row-major matrices from docs/lesson.md ----
 const translation = (x, y, z) => [
   [1, 0, 0, x],
   [0, 1, 0, y],
@@ -92,7 +92,7 @@ describe('affine page', () => {
       expect(maxDiff(expected(state, p.composition), m), JSON.stringify(p)).toBeLessThan(1e-12);
       // T·R·S is an order none of the others agrees with here (t, R and S are all generic).
       if (p.composition !== 'TRS') expect(maxDiff(expected(state, 'TRS'), m)).toBeGreaterThan(1e-3);
-      // The quaternion readout (3 decimals) is the same rotation (LESSON.md §6).
+      // The quaternion readout (3 decimals) is the same rotation (docs/lesson.md#quaternion-matrix).
       const q = await page.$eval('[data-readout="quaternion"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
       const Rq = quatMatrix(q);
       const Ro = rotation(state);

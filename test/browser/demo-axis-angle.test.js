@@ -1,4 +1,4 @@
-// The axis-angle page (LESSON.md §6-§7): the quaternion assigned to the airplane against
+// The axis-angle page (docs/lesson.md#quaternion-matrix to #axis-angle): the quaternion assigned to the airplane against
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';

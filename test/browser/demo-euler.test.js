@@ -1,4 +1,4 @@
-// The Euler-angle page (LESSON.md §3-§5): matrices against the lesson's closed form, the
+// The Euler-angle page (docs/lesson.md#euler-angles to #gimbal-lock): matrices against the lesson's closed form, the
 // symbolic matrix against the lesson's, and gimbal lock seen in pixels.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';

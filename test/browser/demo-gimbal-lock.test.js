@@ -1,4 +1,4 @@
-// The gimbal-lock page (LESSON.md §5): the nested rings as a scene graph, the lock identity
+// The gimbal-lock page (docs/lesson.md#gimbal-lock): the nested rings as a scene graph, the lock identity
 // R(α + δ, 90°, γ + δ) = R(α, 90°, γ) seen in matrices and pixels, the degrees of freedom,
 // the lock indicator, and the two animations.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';

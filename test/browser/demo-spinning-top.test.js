@@ -1,4 +1,4 @@
-// The spinning-top page (issue 4, page 6; LESSON.md §8): the pose is M(t) = Ry(ωp·t)·Rx(θ)·Ry(ωs·t),
+// The spinning-top page (docs/lesson.md#spinning-top): the pose is M(t) = Ry(ωp·t)·Rx(θ)·Ry(ωs·t),
 // a pure function of the simulated time, so 30 and 60 frames per second draw the same
 // picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
@@ -70,7 +70,7 @@ describe('spinning-top page', () => {
       expect(Math.abs(Math.hypot(...axis) - 1)).toBeLessThan(1e-12);
       // The spin drops out of the axis, the precession does not.
       expect(oracle[1]).toBeCloseTo(Math.cos(p.tilt * DEG), 12);
-      // The quaternion readout (3 decimals) is the same rotation (LESSON.md §6).
+      // The quaternion readout (3 decimals) is the same rotation (docs/lesson.md#quaternion-matrix).
       const q = await page.$eval('[data-readout="quaternion"] .vector', (n) => n.textContent.match(/-?\d+\.\d+/g).map(Number));
       const Rq = quatMatrix(q);
       const Ro = model(s);
