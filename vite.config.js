@@ -54,9 +54,29 @@ function notesPlugin() {
   };
 }
 
+// What every page's <head> starts with, written once here; each index.html holds only its own
+// title and script. A page that already declares one of these keeps its own.
+const HEAD_TAGS = [
+  { test: /<meta\s+charset/i, tag: { tag: 'meta', attrs: { charset: 'utf-8' } } },
+  { test: /<meta\s+name="viewport"/i, tag: { tag: 'meta', attrs: { name: 'viewport', content: 'width=device-width, initial-scale=1' } } },
+  // No favicon request: the pages work offline and the CSP stays quiet.
+  { test: /<link\s+rel="icon"/i, tag: { tag: 'link', attrs: { rel: 'icon', href: 'data:,' } } },
+];
+
+function headPlugin() {
+  return {
+    name: 'gyrogl-head',
+    transformIndexHtml: {
+      order: 'post',
+      handler: (html) =>
+        HEAD_TAGS.filter(({ test }) => !test.test(html)).map(({ tag }) => ({ ...tag, injectTo: 'head-prepend' })),
+    },
+  };
+}
+
 export default defineConfig({
   root: examples,
-  plugins: [notesPlugin()],
+  plugins: [headPlugin(), notesPlugin()],
   // Relative base: the built site works under any path it is served from.
   base: './',
   publicDir: false,

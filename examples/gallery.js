@@ -1,7 +1,7 @@
 // The gallery: a card per demo with its thumbnail and one line on what it teaches.
 import './common/gallery.css';
 import { PAGES } from './common/pages.js';
-import { el } from './common/dom.js';
+import { appRoot, el } from './common/dom.js';
 import { readLang, saveLang } from './common/lang.js';
 
 const TEXT = {
@@ -15,7 +15,7 @@ const TEXT = {
 };
 
 let lang = readLang();
-const app = document.getElementById('app');
+const app = appRoot();
 const header = app.appendChild(el('header', { className: 'gallery-header' }));
 const h1 = header.appendChild(el('h1'));
 const notesLink = header.appendChild(el('a', { href: './notes/index.html', className: 'notes' }));

@@ -2,14 +2,14 @@
 // title, language button), the stage (canvas, messages, notices, hint) on the left and the
 // panel (lead, controls, actions, readouts, formula, explanation) on the right. Styles are
 // in demo.css; texts are bound through the page's texts (see lang.js).
-import { el } from './dom.js';
+import { appRoot, el } from './dom.js';
 
 /**
  * @param {any} def the page's definition (see demo.js)
  * @param {ReturnType<typeof import('./lang.js').createTexts>} texts
  */
 export function buildLayout(def, texts) {
-  const app = document.getElementById('app') || document.body.appendChild(el('div', { id: 'app' }));
+  const app = appRoot();
   app.classList.add('demo');
   const header = buildHeader(app, def, texts);
   const main = app.appendChild(el('main', { className: 'demo-main' }));

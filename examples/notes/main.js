@@ -7,7 +7,7 @@ import 'katex/dist/katex.min.css';
 import '../common/gallery.css';
 import './notes.css';
 import documents from 'virtual:gyrogl-notes';
-import { el } from '../common/dom.js';
+import { appRoot, el } from '../common/dom.js';
 import { readLang, saveLang } from '../common/lang.js';
 
 const TEXT = {
@@ -27,7 +27,7 @@ const TEXT = {
 };
 
 let lang = readLang();
-const app = document.getElementById('app');
+const app = appRoot();
 app.classList.add('notes-page');
 const header = app.appendChild(el('header', { className: 'gallery-header' }));
 const back = header.appendChild(el('a', { href: '../index.html', className: 'back' }));
