@@ -589,10 +589,11 @@ function mix(data) {
 
 /**
  * Runs the math benchmark.
- * @param {{quick?: boolean, mixed?: boolean, log?: (s: string) => void}} [options]
+ * @param {{quick?: boolean, mixed?: boolean, ops?: string[], log?: (s: string) => void}} [options]
+ *   ops: time only the operations with these ids (all when absent)
  * @returns {{mode: string, skipped: string[], rows: any[]}}
  */
-export function runMath({ quick = false, mixed = false, log = () => {} } = {}) {
+export function runMath({ quick = false, mixed = false, ops, log = () => {} } = {}) {
   const rounds = quick ? 5 : 15;
   const samplesPerRound = quick ? 9 : 41;
   const warmup = quick ? 200 : 500;
@@ -602,6 +603,7 @@ export function runMath({ quick = false, mixed = false, log = () => {} } = {}) {
   // Warm the measurement itself (gc, heap statistics) on an empty loop first.
   allocationPerOp(compile({}, ''));
   for (const op of OPS) {
+    if (ops && !ops.includes(op.id)) continue;
     const libs = LIBRARIES.filter((l) => op.libs[l]);
     const runs = {};
     const agreement = {};
@@ -651,12 +653,14 @@ export function runMath({ quick = false, mixed = false, log = () => {} } = {}) {
   return { mode: mixed ? 'mixed' : 'fresh', skipped, rows };
 }
 
-// Standalone: node --expose-gc --min-semi-space-size=64 --max-semi-space-size=64 bench/math.js [--quick] [--json] [--mixed]
+// Standalone: node --expose-gc --min-semi-space-size=64 --max-semi-space-size=64 bench/math.js
+//   [--quick] [--json] [--mixed] [--ops=quat.pow,mat4.multiply]
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const quick = process.argv.includes('--quick');
   const json = process.argv.includes('--json');
   const mixed = process.argv.includes('--mixed');
-  const result = runMath({ quick, mixed, log: json ? () => {} : (s) => console.log(s) });
+  const ops = process.argv.find((a) => a.startsWith('--ops='))?.slice(6).split(',');
+  const result = runMath({ quick, mixed, ops, log: json ? () => {} : (s) => console.log(s) });
   const rows = result.rows;
   if (json) process.stdout.write(JSON.stringify(result));
   else console.table(rows.map((r) => ({ op: r.label, ...r.ns, speedup: r.speedup.toFixed(2), alloc: JSON.stringify(r.alloc) })));

@@ -815,7 +815,7 @@ export class Quat extends Array {
    * @throws {RangeError} if a component is not finite
    */
   fromRotationVector(v) {
-    expInto(this, v[0], v[1], v[2], 'Quat.fromRotationVector', 'v');
+    expInto(this, v, 'Quat.fromRotationVector', 'v');
     this.onChange();
     return this;
   }
@@ -831,7 +831,7 @@ export class Quat extends Array {
    * @throws {RangeError} if a component is not finite, or this is the zero quaternion
    */
   toRotationVector(out) {
-    logInto(out, this[0], this[1], this[2], this[3], 'Quat.toRotationVector', 'this');
+    logInto(out, this, 'Quat.toRotationVector', 'this');
     return out;
   }
 
@@ -846,8 +846,11 @@ export class Quat extends Array {
    */
   pow(t) {
     checkNumber('Quat.pow', 't', t);
-    logInto(LOG, this[0], this[1], this[2], this[3], 'Quat.pow', 'this');
-    expInto(this, LOG[0] * t, LOG[1] * t, LOG[2] * t, 'Quat.pow', 't · log(this)');
+    logInto(LOG, this, 'Quat.pow', 'this');
+    LOG[0] *= t;
+    LOG[1] *= t;
+    LOG[2] *= t;
+    expInto(this, LOG, 'Quat.pow', 't · log(this)');
     this.onChange();
     return this;
   }
@@ -887,8 +890,13 @@ export class Quat extends Array {
     const ox = omega[0];
     const oy = omega[1];
     const oz = omega[2];
-    if (ox - ox + (oy - oy) + (oz - oz) !== 0) checkFinite3('Quat.integrate', 'omega', omega);
-    expInto(STEP, ox * dt, oy * dt, oz * dt, 'Quat.integrate', 'omega · dt');
+    if (!(Number.isFinite(ox) && Number.isFinite(oy) && Number.isFinite(oz))) {
+      checkFinite3('Quat.integrate', 'omega', omega);
+    }
+    STEP[0] = ox * dt;
+    STEP[1] = oy * dt;
+    STEP[2] = oz * dt;
+    expInto(STEP, STEP, 'Quat.integrate', 'omega · dt');
     if (frame === 'world') productNormalized(this, STEP, this);
     else productNormalized(this, this, STEP);
     this.onChange();

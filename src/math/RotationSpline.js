@@ -55,7 +55,7 @@ export class RotationSpline {
   at(t, out) {
     const i = this._interval('RotationSpline.at', t);
     this._rotationVector(i, t - this.times[i], R, null);
-    expInto(E, R[0], R[1], R[2], 'RotationSpline.at', 'r(t)');
+    expInto(E, R, 'RotationSpline.at', 'r(t)');
     keyTimes(out, this._keys, 4 * i, E);
     notify(out);
     return out;

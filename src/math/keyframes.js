@@ -62,15 +62,13 @@ export function readKeyframes(fn, times, quats) {
     const by = keys[b + 1];
     const bz = keys[b + 2];
     const bw = keys[b + 3];
-    logInto(
-      step,
+    const relative = [
       aw * bx + ax * bw + ay * bz - az * by,
       aw * by + ay * bw + az * bx - ax * bz,
       aw * bz + az * bw + ax * by - ay * bx,
       aw * bw - ax * bx - ay * by - az * bz,
-      fn,
-      `quats[${i}]⁻¹·quats[${i + 1}]`,
-    );
+    ];
+    logInto(step, relative, fn, `quats[${i}]⁻¹·quats[${i + 1}]`);
     steps.set(step, 3 * i);
   }
   return { times: t, keys, steps };

@@ -4,23 +4,25 @@
 import { SQ_MIN, SQ_MAX, checkFinite3, checkQuat } from './rotationInput.js';
 
 /**
- * exp: writes into out[0..3] the unit quaternion of the rotation vector (x, y, z), i.e. the
- * rotation by θ = |(x, y, z)| radians about (x, y, z) / θ:
+ * exp: writes into out[0..3] the unit quaternion of the rotation vector v = (x, y, z), i.e.
+ * the rotation by θ = |v| radians about v / θ:
  * q = (v · sin(θ/2)/θ, cos(θ/2)). Below θ = 1e-3 the factor sin(θ/2)/θ is its Taylor series
  * 1/2 − θ²/48 + θ⁴/3840 (the next term, θ⁶/645120, is under 2e-24), so θ = 0 needs no
- * division.
- * @param {{ [index: number]: number }} out receives [x, y, z, w]
- * @param {number} x
- * @param {number} y
- * @param {number} z
+ * division. Takes arrays, not numbers: a double passed to a call that is not inlined is
+ * boxed on the heap, and these run in inner loops that must not allocate.
+ * @param {{ [index: number]: number }} out receives [x, y, z, w]; may be v
+ * @param {ArrayLike<number>} v the rotation vector
  * @param {string} fn the public function, for the error message
  * @param {string} name its argument
  * @throws {RangeError} if a component is not finite
  */
-export function expInto(out, x, y, z, fn, name) {
+export function expInto(out, v, fn, name) {
+  const x = v[0];
+  const y = v[1];
+  const z = v[2];
   const t2 = x * x + y * y + z * z;
   if (!(t2 <= SQ_MAX)) {
-    expScaled(out, x, y, z, fn, name);
+    expScaled(out, v, fn, name);
     return;
   }
   const theta = Math.sqrt(t2);
@@ -36,14 +38,15 @@ export function expInto(out, x, y, z, fn, name) {
  * overflows: checks, then takes θ/2 = (m/2)·|v/m| with m the largest |component|, which is
  * finite even where θ itself would overflow.
  * @param {{ [index: number]: number }} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
+ * @param {ArrayLike<number>} v
  * @param {string} fn
  * @param {string} name
  */
-function expScaled(out, x, y, z, fn, name) {
-  checkFinite3(fn, name, [x, y, z]);
+function expScaled(out, v, fn, name) {
+  checkFinite3(fn, name, v);
+  const x = v[0];
+  const y = v[1];
+  const z = v[2];
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   const ux = x / m;
   const uy = y / m;
@@ -63,22 +66,23 @@ function expScaled(out, x, y, z, fn, name) {
  * axis. q need not be unit: its length is ignored. With r = |v|/|w| below 1e-3 the factor
  * θ/|v| is (2/|w|)·(1 − r²/3 + r⁴/5), the series of 2·atan(r)/(r·|w|) (next term r⁶/7, under
  * 1.5e-19), so the identity needs no division by |v| = 0.
- * @param {{ [index: number]: number }} out receives (x, y, z)
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
+ * @param {{ [index: number]: number }} out receives (x, y, z); may be q
+ * @param {ArrayLike<number>} q [x, y, z, w]
  * @param {string} fn the public function, for the error message
  * @param {string} name its argument
  * @throws {RangeError} if a component is not finite, or q is zero
  */
-export function logInto(out, x, y, z, w, fn, name) {
+export function logInto(out, q, fn, name) {
+  let x = q[0];
+  let y = q[1];
+  let z = q[2];
+  let w = q[3];
   let s2 = x * x + y * y + z * z;
   let n2 = s2 + w * w;
   if (!(n2 >= SQ_MIN && n2 <= SQ_MAX)) {
     // Not finite, zero, or huge or tiny: check, then divide all four by the largest |one|
     // (the rotation does not change).
-    checkQuat(fn, name, [x, y, z, w]);
+    checkQuat(fn, name, q);
     const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
     x /= m;
     y /= m;
