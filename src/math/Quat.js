@@ -680,27 +680,24 @@ export class Quat extends Array {
     const bx = to[0];
     const by = to[1];
     const bz = to[2];
-    const l2 = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-      const l = Math.sqrt(l2); // |a||b|
-      const c = ax * bx + ay * by + az * bz;
-      if (c > -0.99 * l) {
-        // Up to 172° (cos θ > −0.99) the textbook form (a × b, |a||b| + a · b) loses at most
-        // a few ulps to cancellation.
-        const x = ay * bz - az * by;
-        const y = az * bx - ax * bz;
-        const z = ax * by - ay * bx;
-        const w = l + c;
-        const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-        this[0] = x * k;
-        this[1] = y * k;
-        this[2] = z * k;
-        this[3] = w * k;
-        this.onChange();
-        return this;
-      }
+    // Unit vectors up to 172° (cos θ > −0.99): the textbook q = (a × b, 1 + a · b),
+    // normalised. Its squared length is |a|²|b|² − 1 + 2(1 + a · b), which tells whether
+    // the inputs were unit, so other lengths (and zero, NaN) take the general path.
+    const x = ay * bz - az * by;
+    const y = az * bx - ax * bz;
+    const z = ax * by - ay * bx;
+    const w = 1 + (ax * bx + ay * by + az * bz);
+    const n2 = x * x + y * y + z * z + w * w;
+    const lengthError = n2 - 2 * w; // |a|²|b|² − 1
+    if (w > 0.01 && lengthError > -1e-14 && lengthError < 1e-14) {
+      const k = 1 / Math.sqrt(n2);
+      this[0] = x * k;
+      this[1] = y * k;
+      this[2] = z * k;
+      this[3] = w * k;
+    } else {
+      shortestArc(this, from, to);
     }
-    shortestArcHalfway(this, from, to);
     this.onChange();
     return this;
   }
@@ -1140,6 +1137,41 @@ function checkMatrix3(m) {
       throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
+}
+
+/**
+ * {@link Quat#fromUnitVectors} for inputs of any length: q = (a × b, |a||b| + a · b)
+ * normalised up to 172°, where it loses at most a few ulps to cancellation; beyond, and for
+ * lengths whose squares over- or underflow, the half-way form. Does not notify.
+ * @param {Quat} out
+ * @param {ArrayLike<number>} from
+ * @param {ArrayLike<number>} to
+ */
+function shortestArc(out, from, to) {
+  const ax = from[0];
+  const ay = from[1];
+  const az = from[2];
+  const bx = to[0];
+  const by = to[1];
+  const bz = to[2];
+  const l2 = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
+  if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+    const l = Math.sqrt(l2); // |a||b|
+    const c = ax * bx + ay * by + az * bz;
+    if (c > -0.99 * l) {
+      const x = ay * bz - az * by;
+      const y = az * bx - ax * bz;
+      const z = ax * by - ay * bx;
+      const w = l + c;
+      const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+      out[0] = x * k;
+      out[1] = y * k;
+      out[2] = z * k;
+      out[3] = w * k;
+      return;
+    }
+  }
+  shortestArcHalfway(out, from, to);
 }
 
 /**

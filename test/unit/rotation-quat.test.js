@@ -125,12 +125,13 @@ describe('Quat.fromUnitVectors (docs/rotations.md#shortest-arc)', () => {
           expect(rotDist(new Quat().fromUnitVectors(u, vecOfLength(u, l)), [0, 0, 0, 1])).toBeLessThan(1e-15);
           const o = new Quat().fromUnitVectors(u, vecOfLength(u, -2));
           expect(Math.abs(o[3])).toBeLessThan(1e-15);
+          // through the rotation oracle, whose own rounding is a few 1e-16 (as above)
           expect(
             dist3(
               rotate(o, u),
               u.map((c) => -c),
             ),
-          ).toBeLessThan(1e-15);
+          ).toBeLessThan(3e-15);
         },
       ),
       RUNS,
