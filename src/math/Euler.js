@@ -3,10 +3,11 @@ import { describe } from './describe.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
-// Column lengths in this range are safe to square and divide by in fromRotationMatrix.
-// Outside it the general path (conventions.js) runs.
-const LEN_MIN = 2 ** -300;
-const LEN_MAX = 2 ** 300;
+// Squared column lengths in this range (lengths 2^-300 to 2^300) are safe to take the
+// square root of and divide by in fromRotationMatrix. Outside it the general path
+// (conventions.js) runs.
+const SQUARE_MIN = 2 ** -600;
+const SQUARE_MAX = 2 ** 600;
 // The largest |sin β| (middle angle β) that fromRotationMatrix reads from the entries.
 const LOCK = 0.99999;
 
@@ -207,41 +208,57 @@ export class Euler extends Array {
     // The current order was checked when it was set.
     const next = order === this.#order ? this.#order : checkOrder(order, 'Euler.fromRotationMatrix');
     // Column c of m is column c of the rotation R times its length: Rrc = m[4c + r] / lc.
-    const l0 = columnLength(m, 0);
-    const l1 = columnLength(m, 1);
-    const l2 = columnLength(m, 2);
-    if (isSafeLength(l0) && isSafeLength(l1) && isSafeLength(l2)) {
-      const k0 = 1 / l0;
-      const k1 = 1 / l1;
-      const k2 = 1 / l2;
-      const r00 = m[0] * k0, r01 = m[4] * k1, r02 = m[8] * k2; // prettier-ignore
-      const r10 = m[1] * k0, r11 = m[5] * k1, r12 = m[9] * k2; // prettier-ignore
-      const r20 = m[2] * k0, r21 = m[6] * k1, r22 = m[10] * k2; // prettier-ignore
+    // A pure rotation's columns are unit to rounding, and then R is m's 3×3 itself.
+    const s0 = columnSquare(m, 0);
+    const s1 = columnSquare(m, 1);
+    const s2 = columnSquare(m, 2);
+    if (isSafeSquare(s0) && isSafeSquare(s1) && isSafeSquare(s2)) {
+      let k0 = 1;
+      let k1 = 1;
+      let k2 = 1;
+      if (!(isUnitSquare(s0) && isUnitSquare(s1) && isUnitSquare(s2))) {
+        k0 = 1 / Math.sqrt(s0);
+        k1 = 1 / Math.sqrt(s1);
+        k2 = 1 / Math.sqrt(s2);
+      }
       // Each order's product of elementary rotations, multiplied out: the middle angle's
       // sine is one entry, the outer angles are atan2 of two entries each. For the lesson's
       // 'YXZ', R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix): R12 = -sin x,
       // R02 = sin y cos x, R22 = cos y cos x, R10 = cos x sin z, R11 = cos x cos z.
       // Away from the gimbal lock (|sin| < 0.99999, cos ≥ 0.0045) atan2 of the entries
-      // loses at most ~1e-13 rad to their rounding.
+      // loses at most ~1e-13 rad to their rounding. Each case reads only its five entries.
       switch (next) {
-        case 'YXZ':
+        case 'YXZ': {
+          const r12 = m[9] * k2, r02 = m[8] * k2, r22 = m[10] * k2, r10 = m[1] * k0, r11 = m[5] * k1; // prettier-ignore
           if (isNearLock(r12)) break;
           return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
-        case 'XYZ':
+        }
+        case 'XYZ': {
+          const r02 = m[8] * k2, r12 = m[9] * k2, r22 = m[10] * k2, r00 = m[0] * k0, r01 = m[4] * k1; // prettier-ignore
           if (isNearLock(r02)) break;
           return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
-        case 'XZY':
+        }
+        case 'XZY': {
+          const r01 = m[4] * k1, r21 = m[6] * k1, r11 = m[5] * k1, r02 = m[8] * k2, r00 = m[0] * k0; // prettier-ignore
           if (isNearLock(r01)) break;
           return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
-        case 'YZX':
+        }
+        case 'YZX': {
+          const r10 = m[1] * k0, r12 = m[9] * k2, r11 = m[5] * k1, r20 = m[2] * k0, r00 = m[0] * k0; // prettier-ignore
           if (isNearLock(r10)) break;
           return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
-        case 'ZXY':
+        }
+        case 'ZXY': {
+          const r21 = m[6] * k1, r20 = m[2] * k0, r22 = m[10] * k2, r01 = m[4] * k1, r11 = m[5] * k1; // prettier-ignore
           if (isNearLock(r21)) break;
           return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
-        default: // 'ZYX'
+        }
+        default: {
+          // 'ZYX'
+          const r20 = m[2] * k0, r21 = m[6] * k1, r22 = m[10] * k2, r10 = m[1] * k0, r00 = m[0] * k0; // prettier-ignore
           if (isNearLock(r20)) break;
           return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
+        }
       }
     }
     // Near the gimbal lock (docs/lesson.md#gimbal-lock), the first and third angles turn
@@ -373,21 +390,29 @@ function isNearLock(sine) {
 /**
  * @param {ArrayLike<number>} m a column-major 4x4 matrix
  * @param {number} c 0, 1 or 2
- * @returns {number} the length of column c of the upper 3x3
+ * @returns {number} the squared length of column c of the upper 3x3
  */
-function columnLength(m, c) {
+function columnSquare(m, c) {
   const x = m[4 * c];
   const y = m[4 * c + 1];
   const z = m[4 * c + 2];
-  return Math.sqrt(x * x + y * y + z * z);
+  return x * x + y * y + z * z;
 }
 
 /**
- * @param {number} l
- * @returns {boolean} whether l is in [LEN_MIN, LEN_MAX] (false for NaN and ±Infinity)
+ * @param {number} s a squared length
+ * @returns {boolean} whether it is in [SQUARE_MIN, SQUARE_MAX] (false for NaN and ±Infinity)
  */
-function isSafeLength(l) {
-  return l >= LEN_MIN && l <= LEN_MAX;
+function isSafeSquare(s) {
+  return s >= SQUARE_MIN && s <= SQUARE_MAX;
+}
+
+/**
+ * @param {number} s a squared length
+ * @returns {boolean} whether it is 1 to rounding (a unit column of a rotation matrix)
+ */
+function isUnitSquare(s) {
+  return s > 1 - 1e-14 && s < 1 + 1e-14;
 }
 
 /**
