@@ -37,6 +37,7 @@ import {
   allFinite,
   maxAbsDiff,
   rotOfQuat,
+  rotScale,
   eulerMatrix,
   upper,
   orthoError,
@@ -102,24 +103,7 @@ describe('Euler conventions with angles to 1e6 rad and beyond', () => {
     property(
       fc.property(unitQuat, fc.array(pow2, { minLength: 3, maxLength: 3 }), seq, (q, s, sq) => {
         const R = rotOfQuat(q);
-        const M = [
-          R[0] * s[0],
-          R[1] * s[0],
-          R[2] * s[0],
-          0,
-          R[3] * s[1],
-          R[4] * s[1],
-          R[5] * s[1],
-          0,
-          R[6] * s[2],
-          R[7] * s[2],
-          R[8] * s[2],
-          0,
-          7,
-          8,
-          9,
-          1,
-        ];
+        const M = rotScale(q, s, [7, 8, 9]);
         const a = eulerFromMat4([0, 0, 0], M, sq);
         expect(inCanonicalRange(a, sq)).toBe(true);
         expect(maxAbsDiff(eulerMatrix(a, sq), R)).toBeLessThanOrEqual(1e-9);

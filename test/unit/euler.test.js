@@ -37,7 +37,10 @@ function threeQuat(x, y, z, order) {
  */
 function productMatrix(x, y, z, order) {
   const by = { X: x, Y: y, Z: z };
-  return eulerMatrix([...order].map((a) => by[a]), order);
+  return eulerMatrix(
+    [...order].map((a) => by[a]),
+    order,
+  );
 }
 
 describe('Euler construction and order', () => {

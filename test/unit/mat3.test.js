@@ -6,6 +6,17 @@ import * as OGL from 'ogl';
 import { Mat3 } from '../../src/math/Mat3.js';
 import { closeTo, num, vec3, unitQuat, mat3 as arbMat3, angle, posScale } from './helpers/matchers.js';
 import { quatMatrix, rowsOf } from '../oracles.js';
+import {
+  RUNS as EXTREME_RUNS,
+  QUICK,
+  moderate,
+  affineScales,
+  allFinite,
+  maxAbsDiff,
+  rotScale,
+  inverseRow,
+  upper,
+} from './helpers/extremes.js';
 
 glMatrix.setMatrixArrayType(Array);
 
@@ -134,6 +145,59 @@ describe('Mat3', () => {
         expect(closeTo(run(Mat3), run(OGL.Mat3), 1e-10)).toBe(true);
       }),
       { numRuns: 500 },
+    );
+  });
+});
+
+describe('Mat3.inverse and getNormalMatrix are finite, and right when the determinant is representable', () => {
+  /** `tol`: relative accuracy expected (a subnormal determinant carries fewer bits). */
+  const closedFormInverse =
+    (tol) =>
+    ([q, e, t]) => {
+      const s = e.map((k) => 2 ** k);
+      const M = rotScale(q, s, t);
+      const inv3 = new Mat3().inverse(upper(M));
+      const nm = new Mat3().getNormalMatrix(M);
+      expect(allFinite(inv3)).toBe(true);
+      expect(allFinite(nm)).toBe(true);
+      // (R·S)⁻¹ = S⁻¹·Rᵀ: compare row by row, relative to 1/s_i.
+      for (let i = 0; i < 3; i++) {
+        const wantRow = inverseRow(q, s, i);
+        expect(maxAbsDiff([inv3[i], inv3[3 + i], inv3[6 + i]], wantRow) * s[i]).toBeLessThanOrEqual(tol);
+        // The normal matrix is (M⁻¹)ᵀ: its column i is row i of M⁻¹.
+        expect(maxAbsDiff([nm[3 * i], nm[3 * i + 1], nm[3 * i + 2]], wantRow) * s[i]).toBeLessThanOrEqual(
+          tol,
+        );
+      }
+    };
+
+  it('scales 2^-330 … 2^330 (normal determinant): the closed-form inverse', () => {
+    property(fc.property(affineScales(-330, 330), closedFormInverse(1e-9)), EXTREME_RUNS);
+  });
+
+  it('scales near 2^-345 (subnormal determinant): still the inverse', () => {
+    // det = 2^-1026 … 2^-1056 keeps 18 to 48 bits: relative accuracy 1e-5 at worst.
+    property(fc.property(affineScales(-352, -342), closedFormInverse(1e-5)), QUICK);
+  });
+
+  it('a determinant that under- or overflows gives a finite result, never NaN', () => {
+    for (const s of [1e-300, 1e-120, 1e120, 1e300]) {
+      const M3 = new Mat3().scale([s, s]).multiply(new Mat3(s, 0, 0, 0, 1, 0, 0, 0, s));
+      expect(allFinite(new Mat3().inverse(M3)), String(s)).toBe(true);
+    }
+  });
+
+  // Entries ≤ 1e75 keep every cofactor finite; the inverse itself may honestly overflow to
+  // ±Infinity (a nearly singular matrix), but NaN is never a right answer.
+  it('arbitrary matrices with entries ≤ 1e75 never invert to NaN', () => {
+    property(
+      fc.property(fc.array(moderate, { minLength: 9, maxLength: 9 }), (a) => {
+        expect(new Mat3().inverse(a).some(Number.isNaN)).toBe(false);
+      }),
+      {
+        ...QUICK,
+        examples: [[[4.7168991209119284e-14, 0, 0, 0, 0, -5.888991277050576e-64, 0, 0, 0]]],
+      },
     );
   });
 });

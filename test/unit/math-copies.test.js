@@ -1,5 +1,6 @@
-// Math under fuzz, part 1 of 7 (the others: math-arithmetic, math-scale-free, mat-inverses,
-// conventions-extremes, mat4-projections, math-errors): fast-check over every public function of src/math with extreme finite
+// Math under fuzz, organised by property across the classes (this file, math-arithmetic,
+// math-scale-free, math-errors, conventions-extremes; Mat4's own in test/unit/mat4/ and Mat3's
+// in mat3.test.js): fast-check over every public function of src/math with extreme finite
 // values (±1e-300, ±1e300, -0, subnormals down to Number.MIN_VALUE, powers of two from
 // 2^-1000 to 2^1000), angles up to 1e6 rad (and 1e300 rad), and non-orthonormal matrices
 // (extreme and mirrored scale, shear, arbitrary entries) fed to eulerFromMat4, Euler,

@@ -5,7 +5,6 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
 import {
-  Mat4,
   Quat,
   Euler,
   Color,
@@ -117,17 +116,6 @@ describe('the documented errors for non-finite input', () => {
       QUICK,
     );
     expect(() => new Euler(0, 0, 0, /** @type {any} */ ('XXY'))).toThrow(/unknown Euler order/);
-  });
-
-  it('Mat4.rotate: a non-finite or zero axis throws RangeError', () => {
-    for (const v of BAD) {
-      expect(() => new Mat4().rotate(1, [v, 0, 0])).toThrow(
-        /Mat4\.rotate: axis must be a finite non-zero vector/,
-      );
-      expect(() => new Mat4().rotate(1, [0, 1, v])).toThrow(RangeError);
-    }
-    expect(() => new Mat4().rotate(1, [0, 0, 0])).toThrow(RangeError);
-    expect(() => new Mat4().rotate(1, [0, -0, 0])).toThrow(RangeError);
   });
 
   it('Color: non-finite or out-of-range numbers throw RangeError; bad strings throw', () => {

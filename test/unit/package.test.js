@@ -2,7 +2,15 @@
 // the generated types in an editor (tsc on a TypeScript file of a sibling project).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, mkdirSync, writeFileSync, symlinkSync, rmSync, readFileSync, existsSync } from 'node:fs';
+import {
+  mkdtempSync,
+  mkdirSync,
+  writeFileSync,
+  symlinkSync,
+  rmSync,
+  readFileSync,
+  existsSync,
+} from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -40,12 +48,18 @@ describe('a sibling project', () => {
   let dir;
   beforeAll(() => {
     // Types are generated from the JSDoc, as `npm run types` (and `npm install`) do.
-    execFileSync(process.execPath, [tsc, '-p', join(root, 'tsconfig.types.json')], { cwd: root, stdio: 'pipe' });
+    execFileSync(process.execPath, [tsc, '-p', join(root, 'tsconfig.types.json')], {
+      cwd: root,
+      stdio: 'pipe',
+    });
     dir = mkdtempSync(join(tmpdir(), 'gyrogl-sibling-'));
     mkdirSync(join(dir, 'node_modules'));
     // What `npm install <path to gyrogl>` makes: a link to the package folder.
     symlinkSync(root, join(dir, 'node_modules/gyrogl'), 'dir');
-    writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'sibling', type: 'module', private: true }));
+    writeFileSync(
+      join(dir, 'package.json'),
+      JSON.stringify({ name: 'sibling', type: 'module', private: true }),
+    );
   }, 120_000);
   afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
 
@@ -83,7 +97,15 @@ describe('a sibling project', () => {
     writeFileSync(
       join(dir, 'tsconfig.json'),
       JSON.stringify({
-        compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false, lib: ['ES2022', 'DOM'] },
+        compilerOptions: {
+          target: 'ES2022',
+          module: 'NodeNext',
+          moduleResolution: 'NodeNext',
+          strict: true,
+          noEmit: true,
+          skipLibCheck: false,
+          lib: ['ES2022', 'DOM'],
+        },
         files: ['check.ts'],
       }),
     );

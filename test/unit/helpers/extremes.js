@@ -1,4 +1,4 @@
-// Shared by the math-*-extremes tests: fast-check generators of extreme finite values and the
+// Shared by the tests of extreme values (math-*, conventions-extremes, mat3, mat4/*): fast-check generators of extreme finite values and the
 // closed forms those tests need (see test/unit/math-copies.test.js for what "defined" means).
 import fc from 'fast-check';
 import { glMatrix } from 'gl-matrix';
@@ -75,6 +75,13 @@ export const unitQuat = dir(4).map((d) => {
   const l = Math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2 + d[3] ** 2);
   return d.map((x) => x / l);
 });
+/** [q, e, t] for T·R(q)·S with scales 2^e (each e in [lo, hi]) and a translation t within ±1e3. */
+export const affineScales = (lo, hi) =>
+  fc.tuple(
+    unitQuat,
+    fc.array(fc.integer({ min: lo, max: hi }), { minLength: 3, maxLength: 3 }),
+    fc.array(fc.double({ min: -1e3, max: 1e3, noNaN: true }), { minLength: 3, maxLength: 3 }),
+  );
 export const seq = fc.constantFrom(...EULER_SEQUENCES);
 export const order = fc.constantFrom('XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX');
 
@@ -89,6 +96,20 @@ export const maxAbsDiff = (a, b) => Math.max(...Array.from(a, (x, i) => Math.abs
 export const rotOfQuat = (q) => columnMajor(quatMatrix(q));
 /** Column-major 3x3 of an Euler sequence, the product of elementary rotations (test/oracles.js). */
 export const eulerMatrix = (angles, s) => columnMajor(productOfElementary(angles, s));
+/**
+ * R(q)·diag(s) as a column-major 4x4 with translation t: column i of the rotation of unit
+ * quaternion q (docs/lesson.md#quaternion-matrix) times s[i].
+ */
+export const rotScale = (q, s, t = [0, 0, 0]) => {
+  const R = rotOfQuat(q);
+  const column = (i) => [R[3 * i] * s[i], R[3 * i + 1] * s[i], R[3 * i + 2] * s[i], 0];
+  return [...column(0), ...column(1), ...column(2), ...t, 1];
+};
+/** Row i of (R(q)·diag(s))⁻¹ = diag(1/s)·R(q)ᵀ: column i of R(q) divided by s[i]. */
+export const inverseRow = (q, s, i) => {
+  const R = rotOfQuat(q);
+  return [R[3 * i], R[3 * i + 1], R[3 * i + 2]].map((x) => x / s[i]);
+};
 /** Upper 3x3 of a column-major 4x4. */
 export const upper = (m) => [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
 /** max |RᵀR - I| for a column-major 3x3. */
