@@ -2,7 +2,7 @@
 // screen readers, colour never the only signal, and prefers-reduced-motion (nothing moves
 // by itself until the reader presses play). Contrast is checked by the axe-core test.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage, browserName } from './setup/page.js';
+import { openPage, browserName, frames } from './setup/page.js';
 
 const DEG = Math.PI / 180;
 const ready = () => window.demo && window.demo.ready;
@@ -152,21 +152,19 @@ describe('colour is never the only signal', () => {
   });
 });
 
-/** Opens a page with prefers-reduced-motion: reduce (emulated before the page's scripts run). */
+/** Opens a page in English with prefers-reduced-motion: reduce, emulated before its scripts run. */
 async function openReduced(path) {
-  // A first, light page of the same origin, so that the emulation is in place before the
-  // demo's scripts run.
-  const h = await openPage('/examples/index.html', { width: 1000, height: 640 });
-  await h.page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
-  await h.page.evaluate(() => localStorage.setItem('gyrogl.lang', 'en'));
-  await h.page.goto(new URL(path, h.page.url()).href, { waitUntil: 'load', timeout: 60_000 });
-  await h.page.waitForFunction(ready, { timeout: 60_000 });
+  const h = await openPage(path, {
+    width: 1000,
+    height: 640,
+    lang: 'en',
+    beforeLoad: (page) => page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]),
+    waitFor: ready,
+    waitTimeout: 60_000,
+  });
   await h.page.evaluate(() => window.demo.ready);
   return h;
 }
-
-/** Waits for two frames of the page, so that a running animation would have moved. */
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 200)))));
 
 // Chromium only: puppeteer emulates prefers-reduced-motion through CDP, which WebDriver BiDi
 // (Firefox) does not offer; vitest lists these as skipped in the Firefox project.

@@ -8,14 +8,10 @@ import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PAGES } from '../../examples/common/pages.js';
-import { browser, baseURL, openPage } from './setup/page.js';
+import { baseURL, openPage } from './setup/page.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const CSP = "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'";
-const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
-// The dev server's own client opens a WebSocket (for hot reload, which the tests turn off);
-// the built site has no such client, so what the CSP says about that socket is not the page's.
-const DEV_SOCKET = /WebSocket connection to 'ws:|Connecting to 'ws:/;
 const NOTES = '/examples/notes/index.html';
 const SLOW = 180_000; // a loaded 2-core machine takes tens of seconds to serve and typeset it
 
@@ -35,44 +31,18 @@ const ANCHORS = HAS_ROTATIONS ? [...LESSON_ANCHORS, ...ROTATIONS_ANCHORS] : LESS
 
 /**
  * Opens the Notes page with the site's CSP header added to the document (the dev server sends
- * none), recording violations, page errors, console errors and failed requests.
+ * none); openPage records violations, page errors, console errors and failed requests.
  */
-async function openNotes(hash = '', { lang = 'en', width = 1100, height = 800 } = {}) {
-  const context = await (await browser()).createBrowserContext();
-  const page = await context.newPage();
-  await page.setViewport({ width, height });
-  await page.evaluateOnNewDocument((l) => {
-    localStorage.setItem('gyrogl.lang', l);
-    window.__csp = [];
-    document.addEventListener('securitypolicyviolation', (e) => {
-      if (e.blockedURI.startsWith('ws:')) return; // the dev server's socket, see DEV_SOCKET
-      window.__csp.push(`${e.violatedDirective} blocked ${e.blockedURI} (${e.sourceFile}:${e.lineNumber})`);
-    });
-  }, lang);
-  await page.setRequestInterception(true);
-  page.on('request', async (req) => {
-    if (!req.isNavigationRequest()) return req.continue();
-    const res = await fetch(req.url());
-    const headers = Object.fromEntries(res.headers);
-    delete headers['content-length'];
-    delete headers['content-encoding'];
-    req.respond({ status: res.status, headers: { ...headers, 'content-security-policy': CSP }, body: await res.text() });
+function openNotes(hash = '', { lang = 'en', width = 1100, height = 800 } = {}) {
+  return openPage(`${NOTES}${hash}`, {
+    width,
+    height,
+    lang,
+    csp: CSP,
+    httpErrors: true,
+    waitFor: () => window.notes?.ready,
+    waitTimeout: SLOW,
   });
-  const problems = [];
-  page.on('pageerror', (err) => problems.push(`pageerror: ${err.message}`));
-  page.on('console', (msg) => {
-    const type = msg.type();
-    if (type !== 'error' && type !== 'warn' && type !== 'warning') return;
-    if (IGNORED.some((re) => re.test(msg.text())) || DEV_SOCKET.test(msg.text())) return;
-    problems.push(`console.${type}: ${msg.text()}`);
-  });
-  page.on('requestfailed', (req) => problems.push(`requestfailed: ${req.url()} ${req.failure()?.errorText}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) problems.push(`HTTP ${res.status()}: ${res.url()}`);
-  });
-  await page.goto(`${baseURL()}${NOTES}${hash}`, { waitUntil: 'load', timeout: SLOW });
-  await page.waitForFunction(() => window.notes?.ready, { timeout: SLOW });
-  return { page, problems, close: () => context.close() };
 }
 
 /** What the page shows: ids and how often each occurs, formulas, headings, TOC links. */
@@ -152,8 +122,9 @@ describe('the Notes page', () => {
   }, SLOW);
 
   it('opens at the section its URL names', async () => {
-    const { page, problems, close } = await openNotes('#quaternion-matrix', { lang: 'zh' });
+    const { page, problems, response, close } = await openNotes('#quaternion-matrix', { lang: 'zh' });
     try {
+      expect(response?.headers()['content-security-policy']).toBe(CSP);
       const top = await page.evaluate(() => document.getElementById('quaternion-matrix').getBoundingClientRect().top);
       expect(top).toBeGreaterThanOrEqual(-1);
       expect(top).toBeLessThan(60);

@@ -35,6 +35,19 @@ export async function disconnect() {
 
 // The browsers' own performance notes about ReadPixels are not errors of ours.
 const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
+// The dev server's own client opens a WebSocket (for hot reload, which the tests turn off);
+// the built site has no such client, so what a policy says about that socket is not the page's.
+const DEV_SOCKET = /WebSocket connection to 'ws:|Connecting to 'ws:/;
+
+/** The server's answer to `url`, fetched from Node, with a Content-Security-Policy header added. */
+async function withPolicy(url, policy) {
+  const res = await fetch(url);
+  const headers = Object.fromEntries(res.headers);
+  // fetch has already decoded the body: its length and encoding are no longer the server's.
+  delete headers['content-length'];
+  delete headers['content-encoding'];
+  return { status: res.status, headers: { ...headers, 'content-security-policy': policy }, body: await res.text() };
+}
 
 /**
  * Opens `path` (relative to the server root, or an absolute http URL) in a new page of a
@@ -52,13 +65,16 @@ const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
  * @param {number} [o.height]
  * @param {number} [o.deviceScaleFactor]
  * @param {(() => any) | string | null} [o.waitFor]  a page function to wait for after load
- * @param {number} [o.waitTimeout]  ms for waitFor
+ * @param {number} [o.waitTimeout]  ms for the load and for waitFor
  * @param {'en' | 'zh' | null} [o.lang]  the remembered language, set before any page script runs
  * @param {RegExp[]} [o.ignore]  problem lines that are expected by this test (matched against the whole line)
  * @param {((url: string) => object | 'abort' | null) | null} [o.intercept]  answers a request
  *   (puppeteer's respond() argument, or 'abort' for a dropped connection) or lets it through (null)
  * @param {boolean} [o.httpErrors]  also count responses with status >= 400 as problems
  * @param {boolean} [o.bypassCSP]  ignore the page's Content-Security-Policy (only to inject test tools)
+ * @param {string | null} [o.csp]  serve the document with this Content-Security-Policy header, as the
+ *   built site is served (the dev server sends none); what the policy says about the dev server's
+ *   own hot-reload WebSocket is not counted (the built site has no such socket)
  * @param {((page: import('puppeteer').Page) => Promise<void>) | null} [o.beforeLoad]  runs before the
  *   page is loaded (e.g. page.evaluateOnNewDocument to take WebGL away)
  * @returns {Promise<{page: import('puppeteer').Page, problems: string[], response: import('puppeteer').HTTPResponse | null,
@@ -77,6 +93,7 @@ export async function openPage(
     intercept = null,
     httpErrors = false,
     bypassCSP = false,
+    csp = null,
     beforeLoad = null,
   } = {},
 ) {
@@ -88,20 +105,22 @@ export async function openPage(
   await page.setViewport({ width, height, deviceScaleFactor });
   if (bypassCSP) await page.setBypassCSP(true);
   await page.evaluateOnNewDocument(
-    (lang) => {
+    (lang, devSocket) => {
       window.__csp = [];
       document.addEventListener('securitypolicyviolation', (e) => {
+        if (devSocket && e.blockedURI.startsWith('ws:')) return; // see DEV_SOCKET
         window.__csp.push(`${e.violatedDirective} blocked ${e.blockedURI} (${e.sourceFile}:${e.lineNumber})`);
       });
       if (lang) localStorage.setItem('gyrogl.lang', lang);
     },
     lang,
+    csp !== null,
   );
 
   const problems = [];
   // The URLs this page's intercept answered, so a test can tell them from the rest.
   const answered = new Set();
-  const skip = [...IGNORED, ...ignore];
+  const skip = [...IGNORED, ...(csp ? [DEV_SOCKET] : []), ...ignore];
   const report = (line) => {
     if (!skip.some((re) => re.test(line))) problems.push(line);
   };
@@ -127,20 +146,23 @@ export async function openPage(
     });
   }
 
-  if (intercept) {
+  if (intercept || csp) {
     await page.setRequestInterception(true);
-    page.on('request', (req) => {
-      const answer = intercept(req.url());
-      if (!answer) return void req.continue();
-      answered.add(req.url());
-      if (answer === 'abort') req.abort('connectionreset');
-      else req.respond(answer);
+    page.on('request', async (req) => {
+      const answer = intercept ? intercept(req.url()) : null;
+      if (answer) {
+        answered.add(req.url());
+        if (answer === 'abort') req.abort('connectionreset');
+        else req.respond(answer);
+      } else if (csp && req.isNavigationRequest()) {
+        req.respond(await withPolicy(req.url(), csp));
+      } else req.continue();
     });
   }
 
   if (beforeLoad) await beforeLoad(page);
   const url = /^https?:/.test(path) ? path : baseURL() + path;
-  const response = await page.goto(url, { waitUntil: 'load' });
+  const response = await page.goto(url, { waitUntil: 'load', timeout: waitTimeout });
   if (waitFor) await page.waitForFunction(waitFor, { timeout: waitTimeout });
   return {
     page,
