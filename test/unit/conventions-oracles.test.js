@@ -6,34 +6,17 @@ import fc from 'fast-check';
 import { property } from '../property.js';
 import * as THREE from 'three';
 import { quatFromEuler, mat4FromEuler, eulerFromQuat } from '../../src/math/conventions.js';
-import { ELEMENTARY, eulerMatrix, maxDiff, normalized, quatMatrix, rowsOf } from '../oracles.js';
+import {
+  ELEMENTARY,
+  EULER_SEQUENCES as ALL,
+  eulerMatrix,
+  maxDiff,
+  normalized,
+  quatMatrix,
+  rowsOf,
+  yxzMatrix,
+} from '../oracles.js';
 
-const ALL = [
-  'XYZ',
-  'YZX',
-  'ZXY',
-  'XZY',
-  'ZYX',
-  'YXZ',
-  'ZXZ',
-  'XYX',
-  'YZY',
-  'ZYZ',
-  'XZX',
-  'YXY',
-  'xyz',
-  'yzx',
-  'zxy',
-  'xzy',
-  'zyx',
-  'yxz',
-  'zxz',
-  'xyx',
-  'yzy',
-  'zyz',
-  'xzx',
-  'yxy',
-];
 const TAIT_BRYAN_INTRINSIC = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ'];
 
 // The oracles (test/oracles.js): products of elementary rotations for every sequence, the
@@ -94,22 +77,8 @@ describe('elementary-rotation products (docs/lesson.md#elementary-rotations), al
 });
 
 describe("the lesson's y-x-z sequence (docs/lesson.md#euler-angles)", () => {
-  // typed in from the lesson, with c1 = cos a, s1 = sin a, c2 = cos b, ...
-  function lessonYXZ(a, b, g) {
-    const [c1, s1, c2, s2, c3, s3] = [
-      Math.cos(a),
-      Math.sin(a),
-      Math.cos(b),
-      Math.sin(b),
-      Math.cos(g),
-      Math.sin(g),
-    ];
-    return [
-      [c1 * c3 + s1 * s2 * s3, c3 * s1 * s2 - c1 * s3, c2 * s1],
-      [c2 * s3, c2 * c3, -s2],
-      [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * c3 * s2, c1 * c2],
-    ];
-  }
+  // typed in from the lesson (test/oracles.js), with c1 = cos a, s1 = sin a, c2 = cos b, ...
+  const lessonYXZ = yxzMatrix;
 
   it("'YXZ' with [a, b, g] is the closed form R = Ry(a)·Rx(b)·Rz(g)", () => {
     const m = new Array(16);

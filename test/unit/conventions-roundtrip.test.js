@@ -7,36 +7,19 @@ import { describe, it, expect, afterAll } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
 import { quatFromEuler, eulerFromQuat, mat4FromEuler, eulerFromMat4 } from '../../src/math/conventions.js';
-import { affineRows, columnMajor, eulerMatrix, eulerQuat, mul, normalized, quatMatrix } from '../oracles.js';
+import {
+  EULER_SEQUENCES as ALL,
+  affineRows,
+  columnMajor,
+  eulerMatrix,
+  eulerQuat,
+  isIntrinsic,
+  mul,
+  normalized,
+  quatMatrix,
+} from '../oracles.js';
 
-const ALL = [
-  'XYZ',
-  'YZX',
-  'ZXY',
-  'XZY',
-  'ZYX',
-  'YXZ',
-  'ZXZ',
-  'XYX',
-  'YZY',
-  'ZYZ',
-  'XZX',
-  'YXY',
-  'xyz',
-  'yzx',
-  'zxy',
-  'xzy',
-  'zyx',
-  'yxz',
-  'zxz',
-  'xyx',
-  'yzy',
-  'zyz',
-  'xzx',
-  'yxy',
-];
 const isProper = (seq) => seq[0].toLowerCase() === seq[2].toLowerCase();
-const isIntrinsic = (seq) => seq === seq.toUpperCase();
 const family = (seq) =>
   `${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'} ${isProper(seq) ? 'proper' : 'Tait-Bryan'}`;
 const GOAL_DEG = 1e-6;

@@ -25,16 +25,26 @@ import {
 glMatrix.setMatrixArrayType(Array);
 
 describe('scale-free functions are defined over the whole finite range', () => {
+  /** Vec2, Vec3 and Vec4 with the first 2, 3, 4 components of d (when those still give a direction). */
+  const vectorsOf = (d) =>
+    [
+      [Vec2, d.slice(0, 2)],
+      [Vec3, d.slice(0, 3)],
+      [Vec4, d.slice(0, 4)],
+    ].filter(([, x]) => x.some((c) => Math.abs(c) >= 0.25));
+  /** The runs of a (direction, 2^e) property, with both ends of the exponent range among them. */
+  const AT_THE_EXTREMES = {
+    ...RUNS,
+    examples: [
+      [[1, 1, 1, 1], 2 ** 1000],
+      [[1, 1, 1, 1], 2 ** -1000],
+    ],
+  };
+
   it('Vec2/Vec3/Vec4.len, distance of 2^e·d equal 2^e·|d|', () => {
     property(
       fc.property(dir(4), pow2, (d, s) => {
-        for (const [C, n] of [
-          [Vec2, 2],
-          [Vec3, 3],
-          [Vec4, 4],
-        ]) {
-          const x = d.slice(0, n);
-          if (!x.some((c) => Math.abs(c) >= 0.25)) continue;
+        for (const [C, x] of vectorsOf(d)) {
           const want = hyp(x) * s;
           const v = new C(...x.map((c) => c * s));
           expect(Math.abs(v.len() - want) / want).toBeLessThanOrEqual(1e-15);
@@ -43,37 +53,19 @@ describe('scale-free functions are defined over the whole finite range', () => {
           }
         }
       }),
-      {
-        ...RUNS,
-        examples: [
-          [[1, 1, 1, 1], 2 ** 1000],
-          [[1, 1, 1, 1], 2 ** -1000],
-        ],
-      },
+      AT_THE_EXTREMES,
     );
   });
 
   it('Vec2/Vec3/Vec4.normalize of 2^e·d is the unit vector of d', () => {
     property(
       fc.property(dir(4), pow2, (d, s) => {
-        for (const [C, n] of [
-          [Vec2, 2],
-          [Vec3, 3],
-          [Vec4, 4],
-        ]) {
-          const x = d.slice(0, n);
-          if (!x.some((c) => Math.abs(c) >= 0.25)) continue;
+        for (const [C, x] of vectorsOf(d)) {
           const v = new C(...x.map((c) => c * s)).normalize();
           expect(maxAbsDiff(v, unit(x))).toBeLessThanOrEqual(1e-15);
         }
       }),
-      {
-        ...RUNS,
-        examples: [
-          [[1, 1, 1, 1], 2 ** 1000],
-          [[1, 1, 1, 1], 2 ** -1000],
-        ],
-      },
+      AT_THE_EXTREMES,
     );
   });
 
