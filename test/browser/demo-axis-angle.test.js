@@ -2,8 +2,9 @@
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage, selectAll } from './setup/page.js';
-import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { selectAll } from './setup/page.js';
+import { openDemo, expectDrawnWithNotes, seededRandom } from './setup/demo.js';
+import { shot, diffRatio } from './setup/pixels.js';
 import { axisAngleQuat, mat4Point, normalized, rodrigues } from '../oracles.js';
 
 const DEG = Math.PI / 180;
@@ -19,10 +20,8 @@ const mat4mul = (a, b) => {
 };
 
 let h;
-const ready = () => window.demo && window.demo.ready;
 beforeAll(async () => {
-  h = await openPage('/examples/axis-angle/index.html', { width: 1000, height: 700, waitFor: ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('axis-angle');
 });
 afterAll(() => h?.close());
 
@@ -45,14 +44,11 @@ const setAndRead = (p) =>
 
 describe('axis-angle page', () => {
   it('loads and draws without problems', async () => {
-    expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
-    expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(2);
-    expect(h.problems).toEqual([]);
+    await expectDrawnWithNotes(h, { formulas: 2 });
   });
 
   it('mesh.quaternion is exactly (u sin(α/2), cos(α/2)) for random sliders, and the mesh turns by the axis-angle rotation', async () => {
-    let seed = 12345;
-    const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+    const rnd = seededRandom(12345);
     for (let k = 0; k < 20; k++) {
       const v = [0, 1, 2].map(() => Math.round((rnd() * 20 - 10) * 10) / 10);
       if (Math.hypot(...v) === 0) continue;
@@ -201,8 +197,7 @@ describe('axis-angle page', () => {
   });
 
   it('restores axis and angle from the URL hash, and speaks Chinese', async () => {
-    const p = await openPage('/examples/axis-angle/index.html#x=0&y=0&z=2&alpha=90', { width: 800, height: 600, waitFor: ready });
-    await p.page.evaluate(() => window.demo.ready);
+    const p = await openDemo('axis-angle', { hash: 'x=0&y=0&z=2&alpha=90', width: 800, height: 600 });
     const r = await p.page.evaluate(() => ({ s: { ...window.demo.state }, q: Array.from(window.demo.mesh.quaternion), u: window.demo.axis().u }));
     expect(r.s).toMatchObject({ x: 0, y: 0, z: 2, alpha: 90 });
     expect(r.u).toEqual([0, 0, 1]);

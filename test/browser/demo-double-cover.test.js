@@ -4,33 +4,17 @@
 // (as turned, or relaxed to the shortest arc, which for 720° is no twist at all); the inset's
 // point is the stereographic projection u·tan(α/4). Oracles are the closed forms, written here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openDemo, expectDrawnWithNotes, seededRandom } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { axisAngleQuat, normalized as unit, rodrigues } from '../oracles.js';
 
 const DEG = Math.PI / 180;
-const unit = (v) => {
-  const l = Math.hypot(...v);
-  return v.map((c) => c / l);
-};
 /** (u sin(a/2), cos(a/2)) for a in degrees, unit u: the lesson's axis-angle quaternion. */
-const axisAngle = (u, a) => [...u.map((c) => c * Math.sin((a * DEG) / 2)), Math.cos((a * DEG) / 2)];
-/** Rodrigues' rotation matrix, row-major: independent of quaternions. */
-function rodrigues([x, y, z], t) {
-  const c = Math.cos(t);
-  const s = Math.sin(t);
-  const C = 1 - c;
-  return [
-    [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
-    [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
-    [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
-  ];
-}
+const axisAngle = (u, a) => axisAngleQuat(u, a * DEG);
 
 let h;
-const ready = () => window.demo && window.demo.ready;
 beforeAll(async () => {
-  h = await openPage('/examples/double-cover/index.html', { width: 1000, height: 700, waitFor: ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('double-cover');
 });
 afterAll(() => h?.close());
 
@@ -53,18 +37,13 @@ const setAndRead = (p) =>
 
 describe('double-cover page', () => {
   it('loads, draws, typesets its formulas and links the notes', async () => {
-    expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
-    expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(2);
-    const links = await h.page.$$eval('.notes-links a, .readout-label a', (as) => as.map((a) => a.getAttribute('href')));
-    expect(links).toContain('../notes/#double-cover');
-    expect(links).toContain('../notes/#demo-double-cover');
+    await expectDrawnWithNotes(h, { formulas: 2, notes: ['double-cover', 'demo-double-cover'] });
     expect(coverage(await shot(h.page, 'canvas.cover-inset'))).toBeGreaterThan(0.01);
     expect(h.problems).toEqual([]);
   });
 
   it('demo.quaternion is (u sin(α/2), cos(α/2)) exactly, not sign-normalised, over 0…720°', async () => {
-    let seed = 4242;
-    const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+    const rnd = seededRandom(4242);
     for (let k = 0; k < 16; k++) {
       const v = [0, 1, 2].map(() => Math.round((rnd() * 2 - 1) * 20) / 20);
       if (Math.hypot(...v) < 0.05) continue;
@@ -181,8 +160,7 @@ describe('double-cover page', () => {
   });
 
   it('restores from the URL hash and speaks Chinese', async () => {
-    const p = await openPage('/examples/double-cover/index.html#x=0&y=1&z=0&alpha=540&relaxed=true', { width: 800, height: 600, waitFor: ready });
-    await p.page.evaluate(() => window.demo.ready);
+    const p = await openDemo('double-cover', { hash: 'x=0&y=1&z=0&alpha=540&relaxed=true', width: 800, height: 600 });
     const r = await p.page.evaluate(() => ({ s: { ...window.demo.state }, q: window.demo.quaternion, turn: window.demo.belt.turn }));
     expect(r.s).toMatchObject({ x: 0, y: 1, z: 0, alpha: 540, relaxed: true });
     axisAngle([0, 1, 0], 540).forEach((c, i) => expect(r.q[i]).toBeCloseTo(c, 12));

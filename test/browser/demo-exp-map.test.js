@@ -3,33 +3,19 @@
 // closed form exp(ωt/2)·q0 at its end, stays in the ball of radius π, and jumps across it as
 // often as the turned angle passes π + 2πk. Oracles: closed forms and the Hamilton product here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
-import { shot, coverage } from './setup/pixels.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation } from './setup/demo.js';
+import { hamilton as mul } from '../oracles.js';
 
-function mul(a, b) {
-  return [
-    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
-  ];
-}
 /** exp of the rotation vector v, written here: (v/θ · sin(θ/2), cos(θ/2)). */
 function expOf(v) {
   const t = Math.hypot(...v);
   if (t === 0) return [0, 0, 0, 1];
   return [...v.map((c) => (c / t) * Math.sin(t / 2)), Math.cos(t / 2)];
 }
-function expectSameRotation(got, want, digits = 9) {
-  const s = Math.sign(got.reduce((acc, c, i) => acc + c * want[i], 0)) || 1;
-  got.forEach((c, i) => expect(c * s).toBeCloseTo(want[i], digits));
-}
 
 let h;
-const ready = () => window.demo && window.demo.ready;
 beforeAll(async () => {
-  h = await openPage('/examples/exp-map/index.html', { width: 1000, height: 700, waitFor: ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('exp-map');
 });
 afterAll(() => h?.close());
 
@@ -42,16 +28,11 @@ const setAndRead = (p) =>
 
 describe('exp-map page', () => {
   it('loads, draws, typesets and links the notes', async () => {
-    expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
-    expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(1);
-    const links = await h.page.$$eval('.notes-links a, .readout-label a', (as) => as.map((a) => a.getAttribute('href')));
-    for (const a of ['rotation-vectors', 'integrate', 'demo-exp-map']) expect(links).toContain(`../notes/#${a}`);
-    expect(h.problems).toEqual([]);
+    await expectDrawnWithNotes(h, { formulas: 1, notes: ['rotation-vectors', 'integrate', 'demo-exp-map'] });
   });
 
   it('turns the airplane by exp(v) and integrates ω to the closed form', async () => {
-    let seed = 31337;
-    const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+    const rnd = seededRandom(31337);
     for (let k = 0; k < 12; k++) {
       const v = [0, 1, 2].map(() => Math.round((rnd() * 2 - 1) * 300) / 100);
       const w = [0, 1, 2].map(() => Math.round((rnd() * 6 - 3) * 10) / 10);
@@ -60,13 +41,13 @@ describe('exp-map page', () => {
       r.q.forEach((c, i) => expect(c).toBeCloseTo(expOf(v)[i], 12));
       expect(r.mesh).toEqual(r.q);
       const steps = Math.round(time / 0.05);
-      expectSameRotation(r.end, mul(expOf(w.map((c) => c * steps * 0.05)), expOf(v)));
+      expectSameRotation(r.end, mul(expOf(w.map((c) => c * steps * 0.05)), expOf(v)), 9);
       expect(r.ghost).toEqual(r.end);
       expect(r.path).toHaveLength(steps + 1);
       for (const p of r.path) expect(Math.hypot(...p)).toBeLessThanOrEqual(Math.PI + 1e-9);
       // each point of the path is the rotation vector of the rotation at that step
       const i = Math.floor(steps / 2);
-      expectSameRotation(expOf(r.path[i]), mul(expOf(w.map((c) => c * i * 0.05)), expOf(v)));
+      expectSameRotation(expOf(r.path[i]), mul(expOf(w.map((c) => c * i * 0.05)), expOf(v)), 9);
     }
   });
 
@@ -89,8 +70,7 @@ describe('exp-map page', () => {
   });
 
   it('restores from the URL hash and speaks Chinese', async () => {
-    const p = await openPage('/examples/exp-map/index.html#vx=0.5&vy=-1&vz=2&wx=1&wy=0&wz=0&time=2', { width: 800, height: 600, waitFor: ready });
-    await p.page.evaluate(() => window.demo.ready);
+    const p = await openDemo('exp-map', { hash: 'vx=0.5&vy=-1&vz=2&wx=1&wy=0&wz=0&time=2', width: 800, height: 600 });
     const r = await p.page.evaluate(() => ({ s: { ...window.demo.state }, q: window.demo.quaternion }));
     expect(r.s).toMatchObject({ vx: 0.5, vy: -1, vz: 2, wx: 1, wy: 0, wz: 0, time: 2 });
     r.q.forEach((c, i) => expect(c).toBeCloseTo(expOf([0.5, -1, 2])[i], 12));

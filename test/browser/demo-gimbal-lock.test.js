@@ -2,7 +2,8 @@
 // R(α + δ, 90°, γ + δ) = R(α, 90°, γ) seen in matrices and pixels, the degrees of freedom,
 // the lock indicator, and the two animations.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage, until } from './setup/page.js';
+import { until } from './setup/page.js';
+import { openDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { AXIS, ELEMENTARY, Rx, Ry, Rz, apply, mul, rodrigues } from '../oracles.js';
 
@@ -18,10 +19,8 @@ const maxDiff = (A, B) => Math.max(...A.flat().map((v, i) => Math.abs(v - B.flat
 const maxDiff16 = (a, b) => Math.max(...a.map((v, i) => Math.abs(v - b[i])));
 
 let h;
-const ready = () => window.demo && window.demo.ready;
 beforeAll(async () => {
-  h = await openPage('/examples/gimbal-lock/index.html', { width: 1100, height: 700, waitFor: ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('gimbal-lock', { width: 1100 });
 });
 afterAll(() => h?.close());
 
@@ -177,8 +176,7 @@ describe('gimbal-lock page', () => {
   });
 
   it('restores a locked pose from the URL hash', async () => {
-    const p = await openPage('/examples/gimbal-lock/index.html#alpha=12&beta=-90&gamma=34&order=ZXY', { width: 800, height: 600, waitFor: ready });
-    await p.page.evaluate(() => window.demo.ready);
+    const p = await openDemo('gimbal-lock', { hash: 'alpha=12&beta=-90&gamma=34&order=ZXY', width: 800, height: 600 });
     const s = await p.page.evaluate(() => ({ ...window.demo.state, lamp: document.querySelector('.lock-lamp').classList.contains('locked'), dofShown: document.querySelector('.controls .lil-controller.lil-disabled input').value }));
     expect(s).toMatchObject({ alpha: 12, beta: -90, gamma: 34, order: 'ZXY', dof: 2, lamp: true });
     expect(s.dofShown).toBe('2');

@@ -4,28 +4,17 @@
 // above stay finite; the target is dragged with the mouse without moving the orbit camera.
 // Oracles: the quaternion's rotation matrix written here and plain vector algebra.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
-import { shot, coverage } from './setup/pixels.js';
+import { openDemo, expectDrawnWithNotes, seededRandom } from './setup/demo.js';
+import { quatMatrix as matrix, normalized as unit } from '../oracles.js';
 
 const DEG = Math.PI / 180;
-/** Rows of the rotation matrix of a unit quaternion (docs/lesson.md#quaternion-matrix), written here. */
-function matrix([x, y, z, w]) {
-  return [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w],
-    [2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w],
-    [2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y],
-  ];
-}
 const column = (R, c) => [R[0][c], R[1][c], R[2][c]];
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const unit = (v) => v.map((c) => c / Math.hypot(...v));
 
 let h;
-const ready = () => window.demo && window.demo.ready;
 beforeAll(async () => {
-  h = await openPage('/examples/look-at/index.html', { width: 1000, height: 700, waitFor: ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('look-at');
 });
 afterAll(() => h?.close());
 
@@ -48,16 +37,11 @@ const setAndRead = (p) =>
 
 describe('look-at page', () => {
   it('loads, draws, typesets and links the notes', async () => {
-    expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
-    expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(2);
-    const links = await h.page.$$eval('.notes-links a, .readout-label a', (as) => as.map((a) => a.getAttribute('href')));
-    for (const a of ['shortest-arc', 'look-rotation', 'demo-look-at']) expect(links).toContain(`../notes/#${a}`);
-    expect(h.problems).toEqual([]);
+    await expectDrawnWithNotes(h, { formulas: 2, notes: ['shortest-arc', 'look-rotation', 'demo-look-at'] });
   });
 
   it('both quaternions point the nose at the target; the shortest arc is the smallest turn, lookRotation keeps the wings level', async () => {
-    let seed = 777;
-    const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+    const rnd = seededRandom(777);
     for (let k = 0; k < 20; k++) {
       const t = [0, 1, 2].map(() => Math.round((rnd() * 16 - 8) * 10) / 10);
       if (Math.hypot(t[0], t[2]) < 0.2) continue;
@@ -171,8 +155,7 @@ describe('look-at page', () => {
   });
 
   it('restores from the URL hash and speaks Chinese', async () => {
-    const p = await openPage('/examples/look-at/index.html#tx=1&ty=2&tz=-3&method=lookRotation', { width: 800, height: 600, waitFor: ready });
-    await p.page.evaluate(() => window.demo.ready);
+    const p = await openDemo('look-at', { hash: 'tx=1&ty=2&tz=-3&method=lookRotation', width: 800, height: 600 });
     const r = await p.page.evaluate(() => ({ s: { ...window.demo.state }, q: Array.from(window.demo.mesh.quaternion), look: window.demo.lookRotation }));
     expect(r.s).toMatchObject({ tx: 1, ty: 2, tz: -3, method: 'lookRotation' });
     expect(r.q).toEqual(r.look);

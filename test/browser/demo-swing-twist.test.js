@@ -4,34 +4,19 @@
 // mesh.quaternion = swing · twist; the ±45° joint limit clamps the twist and keeps the swing.
 // Oracles: the product of elementary quaternions and the Hamilton product, written here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
-import { shot, diffRatio, coverage } from './setup/pixels.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation } from './setup/demo.js';
+import { shot, diffRatio } from './setup/pixels.js';
+import { hamilton as mul } from '../oracles.js';
 
 const DEG = Math.PI / 180;
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
-/** Hamilton product a·b of [x, y, z, w] quaternions. */
-function mul(a, b) {
-  return [
-    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
-  ];
-}
 const about = (axis, deg) => [...AXES[axis].map((c) => c * Math.sin((deg * DEG) / 2)), Math.cos((deg * DEG) / 2)];
 /** y-x-z: Ry(α)·Rx(β)·Rz(γ) as the product of elementary quaternions. */
 const yxz = (a, b, g) => mul(mul(about('y', a), about('x', b)), about('z', g));
-/** q and −q are the same rotation. */
-function expectSameRotation(got, want, digits = 12) {
-  const s = Math.sign(got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3]) || 1;
-  got.forEach((c, i) => expect(c * s).toBeCloseTo(want[i], digits));
-}
 
 let h;
-const ready = () => window.demo && window.demo.ready;
 beforeAll(async () => {
-  h = await openPage('/examples/swing-twist/index.html', { width: 1000, height: 700, waitFor: ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('swing-twist');
 });
 afterAll(() => h?.close());
 
@@ -51,17 +36,11 @@ const setAndRead = (p) =>
 
 describe('swing-twist page', () => {
   it('loads, draws, typesets and links the notes', async () => {
-    expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
-    expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(2);
-    const links = await h.page.$$eval('.notes-links a, .readout-label a', (as) => as.map((a) => a.getAttribute('href')));
-    expect(links).toContain('../notes/#swing-twist');
-    expect(links).toContain('../notes/#demo-swing-twist');
-    expect(h.problems).toEqual([]);
+    await expectDrawnWithNotes(h, { formulas: 2, notes: ['swing-twist', 'demo-swing-twist'] });
   });
 
   it('swing · twist = q, the twist about the body axis, the swing perpendicular to it, for every axis', async () => {
-    let seed = 99;
-    const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+    const rnd = seededRandom(99);
     for (let k = 0; k < 24; k++) {
       const [a, b, g] = [0, 1, 2].map(() => Math.round(rnd() * 360 - 180));
       const axis = ['x', 'y', 'z'][k % 3];
@@ -115,8 +94,7 @@ describe('swing-twist page', () => {
   });
 
   it('restores from the URL hash and speaks Chinese', async () => {
-    const p = await openPage('/examples/swing-twist/index.html#alpha=10&beta=20&gamma=30&twistAxis=y&limit=true', { width: 800, height: 600, waitFor: ready });
-    await p.page.evaluate(() => window.demo.ready);
+    const p = await openDemo('swing-twist', { hash: 'alpha=10&beta=20&gamma=30&twistAxis=y&limit=true', width: 800, height: 600 });
     const r = await p.page.evaluate(() => ({ s: { ...window.demo.state }, swing: window.demo.swing, twist: window.demo.twist }));
     expect(r.s).toMatchObject({ alpha: 10, beta: 20, gamma: 30, twistAxis: 'y', limit: true });
     expectSameRotation(mul(r.swing, r.twist), yxz(10, 20, 30));

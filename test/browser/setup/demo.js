@@ -1,0 +1,59 @@
+// What the tests of the demo pages (test/browser/demo-*.test.js) share: opening a page once for
+// a file, the first check of every page (it draws, typesets its formulas and links the notes,
+// with no problems), a seeded random sequence so that every run drives the same poses, and
+// comparing quaternions up to sign. The closed forms they compare against: test/oracles.js.
+import { expect } from 'vitest';
+import { openPage } from './page.js';
+import { shot, coverage } from './pixels.js';
+
+/** Runs in the page: true once the demo has started (then `await window.demo.ready`). */
+export const ready = () => window.demo && window.demo.ready;
+
+/**
+ * Opens examples/<name>/index.html (at `hash`, a shared link's pose, when given; 1000x700
+ * unless `options` say otherwise) and waits until window.demo.ready has resolved. Returns
+ * openPage's handle.
+ * @param {string} name
+ * @param {{ hash?: string } & Parameters<typeof openPage>[1]} [options]
+ */
+export async function openDemo(name, { hash = '', ...options } = {}) {
+  const url = `/examples/${name}/index.html${hash ? `#${hash}` : ''}`;
+  const h = await openPage(url, { width: 1000, height: 700, waitFor: ready, ...options });
+  await h.page.evaluate(() => window.demo.ready);
+  return h;
+}
+
+/**
+ * The page drew the airplane (over 2 % of the screenshot is not background), typeset more than
+ * `formulas` formulas, links each of `notes` (anchors of the Notes page) from its notes links or
+ * readout labels, and reported no problem.
+ * @param {{ page: import('puppeteer').Page, problems: string[] }} h
+ * @param {{ formulas: number, notes?: string[] }} expected
+ */
+export async function expectDrawnWithNotes(h, { formulas, notes = [] }) {
+  expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
+  expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(formulas);
+  const links = await h.page.$$eval('.notes-links a, .readout-label a', (as) => as.map((a) => a.getAttribute('href')));
+  for (const a of notes) expect(links).toContain(`../notes/#${a}`);
+  expect(h.problems).toEqual([]);
+}
+
+/**
+ * The Park-Miller sequence in (0, 1) from `seed`: random-looking poses, the same on every run.
+ * @param {number} seed  an integer in [1, 2^31 - 2]
+ */
+export function seededRandom(seed) {
+  let s = seed;
+  return () => (s = (s * 16807) % 2147483647) / 2147483647;
+}
+
+/**
+ * q and −q are the same rotation: `got`, turned to the sign of `want`, equals it to `digits` decimals.
+ * @param {number[]} got
+ * @param {number[]} want
+ * @param {number} [digits]
+ */
+export function expectSameRotation(got, want, digits = 12) {
+  const s = Math.sign(got[0] * want[0] + got[1] * want[1] + got[2] * want[2] + got[3] * want[3]) || 1;
+  got.forEach((c, i) => expect(c * s).toBeCloseTo(want[i], digits));
+}
