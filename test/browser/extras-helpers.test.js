@@ -9,7 +9,7 @@ const W = 400;
 const H = 300;
 let h;
 beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras-helpers.html', {
+  h = await openPage('/test/browser/pages/extras.html?part=helpers', {
     width: 900,
     height: 400,
     waitFor: () => window.extrasReady,

@@ -12,7 +12,7 @@ const W = 64;
 const H = 64;
 let h;
 beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras-loaders.html', {
+  h = await openPage('/test/browser/pages/extras.html?part=loaders', {
     width: 300,
     height: 200,
     waitFor: () => window.extrasReady,

@@ -6,7 +6,7 @@ import { openPage } from './setup/page.js';
 
 let h;
 beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras-polyline.html', {
+  h = await openPage('/test/browser/pages/extras.html?part=polyline', {
     width: 1000,
     height: 700,
     waitFor: () => window.extrasReady,
