@@ -1,7 +1,7 @@
 // The Euler-angle page (docs/lesson.md#euler-angles to #gimbal-lock): matrices against the lesson's closed form, the
 // symbolic matrix against the lesson's, and gimbal lock seen in pixels.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { openDemo, seededRandom } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { YXZ_TEXT, eulerMatrix, yxzMatrix } from '../oracles.js';
 
@@ -23,15 +23,14 @@ const canon = (text) =>
 
 let h;
 beforeAll(async () => {
-  h = await openPage('/examples/euler/index.html', { width: 1100, height: 700, waitFor: () => window.demo && window.demo.ready });
-  await h.page.evaluate(() => window.demo.ready);
+  h = await openDemo('euler', { width: 1100 });
 });
 afterAll(() => h?.close());
 
 describe('euler page', () => {
   it('mesh.worldMatrix equals the lesson closed form for random slider values', async () => {
-    let seed = 7;
-    const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 360 - 180;
+    const random = seededRandom(7);
+    const rnd = () => random() * 360 - 180;
     for (let k = 0; k < 25; k++) {
       const [alpha, beta, gamma] = [Math.round(rnd()), Math.round(rnd()), Math.round(rnd())];
       const m = await h.page.evaluate((p) => {
