@@ -8,6 +8,7 @@ import * as THREE from 'three';
 import * as glMatrix from 'gl-matrix';
 import * as gyrogl from '../../src/index.js';
 import { openPage, baseURL, selectAll, browserName } from './setup/page.js';
+import { seededRandom } from './setup/demo.js';
 import { shot, coverage } from './setup/pixels.js';
 import { eulerMatrix, quatMatrix, rodrigues, rowsOf } from '../oracles.js';
 
@@ -34,8 +35,7 @@ function expectAll(s, world, R, tol = 1e-9, msg = '') {
   expectRows(worldRows(world), R, 1e-6, `${msg} mesh`);
 }
 
-let seed = 99;
-const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+const rnd = seededRandom(99);
 
 let h;
 beforeAll(async () => {
