@@ -6,17 +6,21 @@ import { SANS } from '../common/fonts.js';
  * Draws the chart into `canvas`, sized to its CSS box times devicePixelRatio.
  * @param {HTMLCanvasElement} canvas
  * @param {object} o
- * @param {Record<string, ArrayLike<number>>} o.curves  per method, samples on t = 0 … 1 (evenly spaced)
+ * @param {Record<string, ArrayLike<number>>} o.curves  per method, samples on t = 0 … 1: evenly
+ *   spaced, or at the times `o.times` (where a time may appear twice, to draw a jump)
+ * @param {ArrayLike<number>} [o.times]  the t of every sample, the same for all curves
+ * @param {ArrayLike<number>} [o.marks]  times marked by a vertical line (the interior keys)
+ * @param {string} [o.markLabel]  written at the top of each mark, followed by its number (2, 3, …)
  * @param {number} o.t  current t, drawn as a vertical line
  * @param {Record<string, string>} o.colors  CSS colour per method
  * @param {Record<string, number[]>} [o.dashes]  line dash per method (canvas setLineDash), so
  *   that the curves differ by more than their colour
  * @param {ReadonlyArray<string>} o.methods  drawing order (the last one on top)
- * @param {number} o.constant  slerp's constant speed, marked on the y axis
+ * @param {number} [o.constant=0]  a speed the y axis reaches at least (slerp's constant speed)
  * @param {string} o.xLabel
  * @param {string} o.yLabel
  */
-export function drawSpeedChart(canvas, { curves, t, colors, dashes = {}, methods, constant, xLabel, yLabel }) {
+export function drawSpeedChart(canvas, { curves, times, marks = [], markLabel = '', t, colors, dashes = {}, methods, constant = 0, xLabel, yLabel }) {
   const dpr = Math.min(window.devicePixelRatio || 1, 2);
   const cssW = Math.max(1, canvas.clientWidth);
   const cssH = Math.max(1, canvas.clientHeight);
@@ -67,6 +71,19 @@ export function drawSpeedChart(canvas, { curves, t, colors, dashes = {}, methods
   g.textBaseline = 'top';
   g.fillText(yLabel, 4, 2);
 
+  // Marked times (the keys), under the curves.
+  g.strokeStyle = '#9aa1ad';
+  g.setLineDash([]);
+  g.textAlign = 'center';
+  g.textBaseline = 'bottom';
+  Array.from(marks).forEach((u, i) => {
+    g.beginPath();
+    g.moveTo(Math.round(X(u)) + 0.5, top);
+    g.lineTo(Math.round(X(u)) + 0.5, top + ph);
+    g.stroke();
+    if (markLabel) g.fillText(`${markLabel} ${i + 2}`, X(u), top - 2);
+  });
+
   // Curves.
   g.lineWidth = 2;
   g.lineJoin = 'round';
@@ -77,7 +94,7 @@ export function drawSpeedChart(canvas, { curves, t, colors, dashes = {}, methods
     g.setLineDash(dashes[m] ?? []);
     g.beginPath();
     for (let i = 0; i <= n; i++) {
-      const x = X(i / n);
+      const x = X(times ? times[i] : i / n);
       const y = Y(c[i]);
       if (i === 0) g.moveTo(x, y);
       else g.lineTo(x, y);

@@ -23,7 +23,7 @@ const STATES = {
   'gimbal-lock': [{}, { alpha: 25, beta: 60, gamma: 20 }, { alpha: 0, beta: 90, gamma: 0 }],
   'axis-angle': [{}, { x: 0, y: 1, z: 0, alpha: 90 }, { x: 1, y: 2, z: 3, alpha: -150 }],
   'spinning-top': [{ time: 0 }, { time: 0.4 }, { time: 2.5, tilt: 35 }],
-  interpolation: [{ t: 0, playing: false }, { t: 0.5, playing: false }],
+  interpolation: [{ t: 0, playing: false }, { t: 0.5, playing: false }, { keys: '4', t: 0.4, playing: false }],
   conversions: [{}, { alpha: 30, beta: 20, gamma: 10 }],
   'look-at': [{}, { tx: 0, ty: 0.1, tz: -5 }, { tx: -4, ty: 3, tz: -2, method: 'lookRotation' }],
   'double-cover': [{ alpha: 300, playing: false }, { x: 0, y: 1, z: 1, alpha: 360, relaxed: true }, { alpha: 720 }],
