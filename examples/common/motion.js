@@ -47,3 +47,36 @@ export function playLabel(playing, held) {
   if (held) return { en: `▶ play (${HELD_REASON.en})`, zh: `▶ 播放（${HELD_REASON.zh}）` };
   return { en: '▶ play', zh: '▶ 播放' };
 }
+
+/**
+ * A number parameter that a page plays back and forth between two values while its
+ * `playing` parameter is true (the interpolation page's t, the double-cover page's α).
+ * @param {{ key: string, from: number, to: number, seconds: number }} o  `seconds` for one
+ *   sweep from `from` to `to`
+ * @returns {{ step: (dt: number, state: any) => boolean, playAction: { id: string, label: (state: any, ctx: any) => { en: string, zh: string }, run: (ctx: any) => void } }}
+ *   `step` for the page's tick (true when it moved the value); `playAction` the play/pause
+ *   button, which starts back the other way at either end
+ */
+export function pingPong({ key, from, to, seconds }) {
+  let direction = 1;
+  return {
+    step(dt, state) {
+      if (!state.playing) return false;
+      let v = state[key] + (direction * (to - from) * dt) / seconds;
+      if (v >= to) (v = to), (direction = -1);
+      if (v <= from) (v = from), (direction = 1);
+      state[key] = v;
+      return true;
+    },
+    playAction: {
+      id: 'play',
+      label: (state, ctx) => playLabel(state.playing, ctx.motion.held),
+      run(ctx) {
+        const playing = !ctx.state.playing;
+        if (playing && ctx.state[key] >= to) direction = -1;
+        if (playing && ctx.state[key] <= from) direction = 1;
+        ctx.set({ playing });
+      },
+    },
+  };
+}

@@ -2,6 +2,7 @@
 // obliquely, in which the unit 3-sphere appears through the stereographic projection from −1
 // (cover.js). The turns about u form one great circle through 1 and −1, which projects to the
 // line through the origin along u; q runs out along it to infinity and back from the other side.
+import { prepareCanvas2D } from '../common/canvas2d.js';
 import { stereographic } from './cover.js';
 
 const DEG = Math.PI / 180;
@@ -24,17 +25,9 @@ const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
  *   u the unit axis, alpha the angle in degrees (0 … 720)
  */
 export function drawInset(canvas, { u, alpha, title, labels }) {
-  const dpr = Math.min(window.devicePixelRatio || 1, 2);
-  const cssW = Math.max(1, canvas.clientWidth);
-  const cssH = Math.max(1, canvas.clientHeight);
-  const w = Math.round(cssW * dpr);
-  const h = Math.round(cssH * dpr);
-  if (canvas.width !== w) canvas.width = w;
-  if (canvas.height !== h) canvas.height = h;
-  const g = canvas.getContext('2d');
-  if (!g) return;
-  g.setTransform(dpr, 0, 0, dpr, 0, 0);
-  g.clearRect(0, 0, cssW, cssH);
+  const surface = prepareCanvas2D(canvas);
+  if (!surface) return;
+  const { g, width: cssW, height: cssH } = surface;
 
   const top = 22;
   const size = Math.min(cssW, cssH - top);

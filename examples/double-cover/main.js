@@ -5,13 +5,13 @@
 // cross-section follows a quaternion path from 1 to q: one turn leaves it twisted, two can
 // be relaxed to no twist at all.
 import { startDemo } from '../common/demo.js';
-import { playLabel } from '../common/motion.js';
+import { pingPong } from '../common/motion.js';
 import { loadAirplane } from '../common/airplane.js';
 import { fmt } from '../common/format.js';
 import { el } from '../common/dom.js';
 import { notesLinks } from '../common/notes.js';
 import { Mesh, Program, Geometry, Box, Quat, Vec3, Mat3 } from '../../src/index.js';
-import { NORMAL_VERTEX } from '../common/shaders.js';
+import { solidProgram } from '../common/solid.js';
 import { stereographic, beltTurn } from './cover.js';
 import { drawInset } from './inset.js';
 import './double-cover.css';
@@ -25,6 +25,7 @@ const WALL_Z = -7;
 const BELT_SEGMENTS = 96;
 const BELT_HALF_WIDTH = 0.45;
 const SWEEP_SECONDS = 12; // α from 0 to 720° while playing
+const sweep = pingPong({ key: 'alpha', from: 0, to: 720, seconds: SWEEP_SECONDS });
 const MIN_AXIS_LENGTH = 1e-9;
 
 const BELT_VERTEX = /* glsl */ `
@@ -59,15 +60,6 @@ void main() {
 }
 `;
 
-const WALL_FRAGMENT = /* glsl */ `
-precision highp float;
-varying vec3 vNormal;
-void main() {
-  float shade = 0.65 + 0.35 * max(dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
-  gl_FragColor = vec4(vec3(0.62, 0.64, 0.69) * shade, 1.0);
-}
-`;
-
 // Page state that is not a parameter.
 const q = new Quat();
 const frame = new Quat();
@@ -79,7 +71,6 @@ let axisIsZero = false;
 let belt = null;
 let inset = null;
 let writeNotes = null;
-let direction = 1;
 const pPlus = [0, 0, 0];
 const pMinus = [0, 0, 0];
 
@@ -213,7 +204,7 @@ startDemo({
     mesh.setParent(scene);
     const wallMesh = new Mesh(gl, {
       geometry: new Box(gl, { width: 3.2, height: 2.6, depth: 0.3 }),
-      program: new Program(gl, { vertex: NORMAL_VERTEX, fragment: WALL_FRAGMENT }),
+      program: solidProgram(gl, { color: [0.62, 0.64, 0.69], ambient: 0.65 }),
     });
     wallMesh.position.set(0, 0, WALL_Z);
     wallMesh.setParent(scene);
@@ -255,25 +246,11 @@ startDemo({
   },
 
   tick(dt, state) {
-    if (!state.playing) return false;
-    let a = state.alpha + (direction * 720 * dt) / SWEEP_SECONDS;
-    if (a >= 720) (a = 720), (direction = -1);
-    if (a <= 0) (a = 0), (direction = 1);
-    state.alpha = a;
-    return true;
+    return sweep.step(dt, state);
   },
 
   actions: [
-    {
-      id: 'play',
-      label: (state, ctx) => playLabel(state.playing, ctx.motion.held),
-      run(ctx) {
-        const playing = !ctx.state.playing;
-        if (playing && ctx.state.alpha >= 720) direction = -1;
-        if (playing && ctx.state.alpha <= 0) direction = 1;
-        ctx.set({ playing });
-      },
-    },
+    sweep.playAction,
     { id: 'one-turn', label: { en: 'α = 360°', zh: 'α = 360°' }, run: (ctx) => ctx.set({ alpha: 360 }) },
     { id: 'two-turns', label: { en: 'α = 720°', zh: 'α = 720°' }, run: (ctx) => ctx.set({ alpha: 720 }) },
   ],

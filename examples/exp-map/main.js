@@ -9,8 +9,8 @@ import { loadAirplane } from '../common/airplane.js';
 import { ghostAirplane } from '../common/ghost.js';
 import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
-import { Transform, Mesh, Program, Sphere, Polyline, Color, Quat } from '../../src/index.js';
-import { NORMAL_VERTEX } from '../common/shaders.js';
+import { Transform, Mesh, Sphere, Polyline, Color, Quat } from '../../src/index.js';
+import { solidProgram } from '../common/solid.js';
 
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const BALL_AT = [3.6, 0, 0]; // the centre of the ball of rotation vectors
@@ -19,17 +19,6 @@ const DT = 0.05; // seconds per integration step
 const MAX_STEPS = 200; // 10 s
 const RUNS = 10; // path pieces between crossings of the surface (enough for 10 s at the top speed)
 const RIM_POINTS = 97;
-
-const FLAT_FRAGMENT = /* glsl */ `
-precision highp float;
-uniform vec3 uColor;
-uniform float uAlpha;
-varying vec3 vNormal;
-void main() {
-  float shade = 0.65 + 0.35 * abs(dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6))));
-  gl_FragColor = vec4(uColor * shade, uAlpha);
-}
-`;
 
 // Page state that is not a parameter.
 const q = new Quat();
@@ -45,10 +34,11 @@ let path = [];
 const lines = [];
 
 function flat(gl, hex, alpha = 1) {
-  return new Program(gl, {
-    vertex: NORMAL_VERTEX,
-    fragment: FLAT_FRAGMENT,
-    uniforms: { uColor: { value: new Color(hex) }, uAlpha: { value: alpha } },
+  return solidProgram(gl, {
+    color: new Color(hex),
+    alpha,
+    ambient: 0.65,
+    twoSided: true,
     transparent: alpha < 1,
     depthWrite: alpha >= 1,
     cullFace: false,

@@ -1,5 +1,6 @@
 // A small line chart drawn with the canvas 2D API: angular speed of each interpolation
 // method against t, with a cursor at the current t. No DOM strings, no library.
+import { prepareCanvas2D } from '../common/canvas2d.js';
 import { SANS } from '../common/fonts.js';
 
 /**
@@ -21,17 +22,9 @@ import { SANS } from '../common/fonts.js';
  * @param {string} o.yLabel
  */
 export function drawSpeedChart(canvas, { curves, times, marks = [], markLabel = '', t, colors, dashes = {}, methods, constant = 0, xLabel, yLabel }) {
-  const dpr = Math.min(window.devicePixelRatio || 1, 2);
-  const cssW = Math.max(1, canvas.clientWidth);
-  const cssH = Math.max(1, canvas.clientHeight);
-  const w = Math.round(cssW * dpr);
-  const h = Math.round(cssH * dpr);
-  if (canvas.width !== w) canvas.width = w;
-  if (canvas.height !== h) canvas.height = h;
-  const g = canvas.getContext('2d');
-  if (!g) return;
-  g.setTransform(dpr, 0, 0, dpr, 0, 0);
-  g.clearRect(0, 0, cssW, cssH);
+  const surface = prepareCanvas2D(canvas);
+  if (!surface) return;
+  const { g, width: cssW, height: cssH } = surface;
 
   const left = 40;
   const right = 10;

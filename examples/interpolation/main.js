@@ -8,15 +8,15 @@ import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';
 import { fmt } from '../common/format.js';
 import { el } from '../common/dom.js';
-import { Mesh, Program, Transform, Polyline, Sphere, Color, Quat, Vec3 } from '../../src/index.js';
+import { Mesh, Transform, Polyline, Sphere, Color, Quat, Vec3 } from '../../src/index.js';
 import { METHODS, makeKeys, orientationAt, turnedAngle, fillNosePath, nosePoint, speedCurves } from './interpolate.js';
 import { PATHS, KEY_TIMES, makeKeyframes, pathAt, pathSpeed, keyframeSpeedCurves } from './keyframes.js';
 import { describePose } from '../common/pose.js';
 import { parseHash } from '../common/state.js';
 import { drawSpeedChart } from './chart.js';
-import { NORMAL_VERTEX } from '../common/shaders.js';
+import { solidProgram } from '../common/solid.js';
 import './interpolation.css';
-import { playLabel } from '../common/motion.js';
+import { pingPong } from '../common/motion.js';
 
 const DEG = Math.PI / 180;
 const SPACING = 3.9; // x distance between the three airplanes
@@ -28,6 +28,7 @@ const CHART_SAMPLES_PER_INTERVAL = 70;
 /** Key dots of the four-key view, small (key 1) to large (key 4). */
 const KEY_DOT_RADII = [0.06, 0.08, 0.1, 0.12];
 const SWEEP_SECONDS = 4; // t from 0 to 1 while playing
+const sweep = pingPong({ key: 't', from: 0, to: 1, seconds: SWEEP_SECONDS });
 
 /** Legend colours, shared by the 3D paths, the labels and the chart. */
 export const COLORS = { euler: '#e07b00', nlerp: '#8e44ad', slerp: '#00897b', piecewise: '#00897b', spline: '#c2185b' };
@@ -50,17 +51,6 @@ const fourKeys = (state) => state.keys === '4';
 /** The airplanes shown in the state's view. */
 const shownOf = (state) => (fourKeys(state) ? PATHS : METHODS);
 
-const COLOR_VERTEX = NORMAL_VERTEX;
-const COLOR_FRAGMENT = /* glsl */ `
-precision highp float;
-uniform vec3 uColor;
-varying vec3 vNormal;
-void main() {
-  float shade = 0.6 + 0.4 * max(dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
-  gl_FragColor = vec4(uColor * shade, 1.0);
-}
-`;
-
 // Page state that is not a parameter.
 let keys = null;
 let keysId = '';
@@ -69,7 +59,6 @@ let frames = null; // the four-key view's Keyframes
 let framesId = '';
 let frameCurves = null;
 let shownId = ''; // the view the legend, labels and layout were made for
-let direction = 1; // ping-pong while playing
 const parts = {}; // per method: { group, plane, path, points, marker }
 const labels = {};
 let chartCanvas = null;
@@ -112,10 +101,6 @@ function framesOf(state) {
     }
   }
   return frames;
-}
-
-function colorProgram(gl, hex) {
-  return new Program(gl, { vertex: COLOR_VERTEX, fragment: COLOR_FRAGMENT, uniforms: { uColor: { value: new Color(hex) } } });
 }
 
 function circle(gl, plane) {
@@ -237,7 +222,7 @@ startDemo({
     const { gl, scene } = ctx;
     const plane = await loadAirplane(gl);
     const stage = ctx.canvas.parentElement;
-    const dotProgram = colorProgram(gl, '#59606e');
+    const dotProgram = solidProgram(gl, { color: new Color('#59606e') });
     const smallDot = new Sphere(gl, { radius: 0.07, widthSegments: 12 });
     const bigDot = new Sphere(gl, { radius: 0.11, widthSegments: 12 });
     const markerDot = new Sphere(gl, { radius: 0.12, widthSegments: 16 });
@@ -259,7 +244,7 @@ startDemo({
       const dots = METHODS.includes(m)
         ? [smallDot, bigDot].map((geometry) => new Mesh(gl, { geometry, program: dotProgram }))
         : keyDots.map((geometry) => new Mesh(gl, { geometry, program: dotProgram }));
-      const marker = new Mesh(gl, { geometry: markerDot, program: colorProgram(gl, COLORS[m]) });
+      const marker = new Mesh(gl, { geometry: markerDot, program: solidProgram(gl, { color: new Color(COLORS[m]) }) });
       for (const d of [...dots, marker]) d.setParent(group);
       parts[m] = { group, airplane, path, points, start: dots[0], end: dots[1], dots, marker };
       // On the stage only while its airplane is shown (showView).
@@ -337,25 +322,11 @@ startDemo({
 
   tick(dt, state, ctx) {
     placeLabels(ctx);
-    if (!state.playing) return false;
-    let t = state.t + (direction * dt) / SWEEP_SECONDS;
-    if (t >= 1) (t = 1), (direction = -1);
-    if (t <= 0) (t = 0), (direction = 1);
-    state.t = t;
-    return true;
+    return sweep.step(dt, state);
   },
 
   actions: [
-    {
-      id: 'play',
-      label: (state, ctx) => playLabel(state.playing, ctx.motion.held),
-      run(ctx) {
-        const playing = !ctx.state.playing;
-        if (playing && ctx.state.t >= 1) direction = -1;
-        if (playing && ctx.state.t <= 0) direction = 1;
-        ctx.set({ playing });
-      },
-    },
+    sweep.playAction,
     { id: 'start', label: { en: 't = 0', zh: 't = 0' }, run: (ctx) => ctx.set({ t: 0 }) },
     { id: 'end', label: { en: 't = 1', zh: 't = 1' }, run: (ctx) => ctx.set({ t: 1 }) },
   ],

@@ -9,8 +9,8 @@ import { loadAirplane } from '../common/airplane.js';
 import { ghostAirplane } from '../common/ghost.js';
 import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
-import { Mesh, Program, Sphere, Polyline, Color, Quat, Vec3 } from '../../src/index.js';
-import { NORMAL_VERTEX } from '../common/shaders.js';
+import { Mesh, Sphere, Polyline, Color, Quat, Vec3 } from '../../src/index.js';
+import { solidProgram } from '../common/solid.js';
 
 const DEG = Math.PI / 180;
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
@@ -21,15 +21,6 @@ const ARC_RADIUS = 2.5; // the nose's path is drawn on a sphere of this radius
 const ARC_POINTS = 65;
 const MIN_TARGET_DISTANCE = 1e-6;
 const PICK_PIXELS = 18; // a press this close to the target marker drags it
-
-const TARGET_FRAGMENT = /* glsl */ `
-precision highp float;
-varying vec3 vNormal;
-void main() {
-  float shade = 0.6 + 0.4 * max(dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
-  gl_FragColor = vec4(vec3(0.84, 0.2, 0.54) * shade, 1.0);
-}
-`;
 
 // Page state that is not a parameter.
 const shortest = new Quat();
@@ -130,7 +121,7 @@ startDemo({
     ghost.setParent(scene);
     marker = new Mesh(gl, {
       geometry: new Sphere(gl, { radius: 0.28, widthSegments: 20, heightSegments: 12 }),
-      program: new Program(gl, { vertex: NORMAL_VERTEX, fragment: TARGET_FRAGMENT }),
+      program: solidProgram(gl, { color: [0.84, 0.2, 0.54] }),
     });
     marker.setParent(scene);
     arc = new Polyline(gl, {
