@@ -98,4 +98,13 @@ export const PAGES = [
       zh: '把任意旋转拆成绕飞机自身轴的扭转和倾斜该轴的摆动；像关节一样限制扭转。',
     },
   },
+  {
+    name: 'challenges',
+    thumbState: { level: '2', target: 1, alpha: 20, beta: 10, gamma: 0 },
+    title: { en: 'Challenges', zh: '挑战' },
+    line: {
+      en: 'Match a ghost airplane: one slider, then three Euler angles, then axis-angle, then a typed quaternion; a hint says which control brings you closer.',
+      zh: '对准一架虚影飞机：先一个滑块，再三个欧拉角，然后轴角，最后输入四元数；提示告诉你调哪个控件会更近。',
+    },
+  },
 ];

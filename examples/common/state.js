@@ -3,7 +3,9 @@
 //   { alpha: { type: 'number', min: -180, max: 180, step: 1, default: 0 },
 //     order: { type: 'select', options: ['YXZ', ...], default: 'YXZ' },
 //     playing: { type: 'boolean', default: true },
-//     dof: { type: 'number', readonly: true, default: 3 } }
+//     dof: { type: 'number', readonly: true, default: 3 },
+//     set: { type: 'text', default: '' } }
+// A text parameter has no lil-gui control; the page reads and checks it (e.g. a shared list).
 // Read-only parameters are reported in the state but never read from the hash.
 
 /**
@@ -38,6 +40,7 @@ export function coerce(spec, value) {
     return undefined;
   }
   if (spec.type === 'select') return spec.options.includes(value) ? value : undefined;
+  if (spec.type === 'text') return typeof value === 'string' && value.length <= (spec.maxLength ?? Infinity) ? value : undefined;
   return undefined;
 }
 
