@@ -454,6 +454,7 @@ function showControls(keys) {
   order.forEach((key, i) => {
     const row = /** @type {HTMLElement | undefined} */ (rows[i]);
     if (!row) return;
+    row.dataset.param = key;
     const off = !shown.includes(key);
     row.classList.toggle('ch-off', off);
     // lil-gui's own mark for a control that does not take input.

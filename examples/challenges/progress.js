@@ -7,14 +7,14 @@ const MAX_IDS = 1000;
 const MAX_ID_LENGTH = 80;
 
 /**
- * @param {(problem: 'read' | 'write') => void} onProblem called once per kind of failure
+ * @param {(problem: 'read' | 'write') => void} onProblem called at the first failure only
  * @returns {{ has: (id: string) => boolean, add: (id: string) => void, ids: () => string[] }}
  */
 export function createProgress(onProblem) {
-  const said = new Set();
+  let said = false;
   const problem = (kind) => {
-    if (said.has(kind)) return;
-    said.add(kind);
+    if (said) return;
+    said = true;
     onProblem(kind);
   };
   const solved = new Set(read(problem));

@@ -60,6 +60,8 @@ function fuzzStates({ n, seed, sampleEvery }) {
     if (spec.type === 'number') return numberFor(spec);
     if (spec.type === 'boolean') return rand() < 0.5;
     if (spec.type === 'select') return pick(spec.options);
+    // Text parameters (e.g. a shared list of targets) get hostile and harmless strings alike.
+    if (spec.type === 'text') return pick(['', 'x', '[]', 'null', '[{"q":[0,0,0,1]}]', '{"__proto__":{"polluted":1}}', '[{"q":[0,0,0,0]}]', '['.repeat(5000)]);
     return undefined;
   }
 
