@@ -29,6 +29,7 @@ const STATES = {
   'double-cover': [{ alpha: 300, playing: false }, { x: 0, y: 1, z: 1, alpha: 360, relaxed: true }, { alpha: 720 }],
   'exp-map': [{}, { vx: 0, vy: 0, vz: 0, wx: 0, wy: 1, wz: 0, time: 10 }],
   'swing-twist': [{}, { alpha: 60, beta: 40, gamma: 0, twistAxis: 'z' }, { alpha: 30, beta: -20, gamma: 120, twistAxis: 'z', limit: true }],
+  challenges: [{}, { level: '2', target: 3, alpha: 50, beta: 90, gamma: 20 }, { level: '3', target: 1, axisX: 1, axisY: 1, axisZ: 0, angle: 45 }],
 };
 
 describe.each(Object.keys(STATES))('golden pictures of %s', (name) => {
