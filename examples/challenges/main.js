@@ -179,7 +179,7 @@ startDemo({
         'Start at level 1: one slider, one axis. Watch the “closer” hint: it says which way one arrow-key step helps.',
         'Level 2, targets 3 and 4 sit at the gimbal lock (β = ±90°): there α and γ turn the airplane about the same axis, so the hint says both help, and many (α, γ) pairs match.',
         'Level 3: point the axis first (the airplane turns about it), then find the angle. A target with a half turn (180°) is reached from θ = 180° or θ = −180°.',
-        'Level 4: work out the quaternion from the ghost’s y-x-z angles with the half-angle formula, or write the rotation matrix row by row, and type it in.',
+        'Level 4: work out the quaternion from the y-x-z angles of the ghost with the half-angle formula, or write the rotation matrix row by row, and type it in.',
       ],
       see: [
         'The “off by” angle is the angle of the one rotation that takes your airplane onto the ghost: 2·arccos|q·q_target|. It is the same for q and −q, which are the same rotation.',
@@ -372,12 +372,12 @@ startDemo({
         kind: 'text',
         wide: true,
         notes: { anchor: 'quaternions', text: NOTES_TEXT },
-        label: { en: 'clue: the ghost’s y-x-z angles', zh: '提示：虚影的 y-x-z 角' },
+        label: { en: 'clue: the y-x-z angles of the ghost', zh: '提示：虚影的 y-x-z 角' },
         value: { en: `α = ${a}°, β = ${b}°, γ = ${g}°: type its quaternion or its matrix`, zh: `α = ${a}°，β = ${b}°，γ = ${g}°：输入它的四元数或矩阵` },
       });
     }
     list.push(
-      { id: 'q', kind: 'vector', wide: true, names: ['x', 'y', 'z', 'w'], digits: 4, label: { en: 'your airplane’s quaternion q', zh: '你的飞机的四元数 q' }, value: airplane },
+      { id: 'q', kind: 'vector', wide: true, names: ['x', 'y', 'z', 'w'], digits: 4, label: { en: 'the quaternion q of your airplane', zh: '你的飞机的四元数 q' }, value: airplane },
       {
         id: 'progress',
         kind: 'text',

@@ -110,7 +110,7 @@ export function buildMatrixForm(after, ctx, use) {
       message = { en: `Not used: ${r.error.en}.`, zh: `未采用：${r.error.zh}。` };
       status.classList.add('warn');
     } else {
-      message = { en: 'Used: the quaternion sliders now hold this matrix’s q.', zh: '已采用：四元数滑块现在是这个矩阵的 q。' };
+      message = { en: 'Used: the quaternion sliders now hold the q of this matrix.', zh: '已采用：四元数滑块现在是这个矩阵的 q。' };
       status.classList.remove('warn');
       use(r.q);
     }
