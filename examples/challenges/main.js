@@ -207,8 +207,9 @@ startDemo({
   view: { position: [3.2, 2.6, 7.6], target: [0, 0, 0], fov: 40, axesSize: 2.4 },
 
   beforeSet(partial, state) {
-    if ('set' in partial && partial.set !== '' && 'error' in parseTargetSet(partial.set)) {
-      const { error } = /** @type {any} */ (parseTargetSet(partial.set));
+    const checked = 'set' in partial && partial.set !== '' ? parseTargetSet(partial.set) : null;
+    if (checked && 'error' in checked) {
+      const { error } = checked;
       const text = {
         en: `The targets in this link were not used (${error.en}); here is the default set.`,
         zh: `此链接中的目标未被采用（${error.zh}）；现在显示默认目标集。`,

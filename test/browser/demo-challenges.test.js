@@ -6,8 +6,8 @@
 // the angle between them as 2·atan2(|v|, |w|) of p⁻¹·q), progress across a reload and with broken storage,
 // hostile teacher's links (the default set, a notice, no console error), and the hash round trip.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage, selectAll } from './setup/page.js';
-import { shot, coverage } from './setup/pixels.js';
+import { openPage, selectAll, frames, until } from './setup/page.js';
+import { shot, coverage, diffRatio } from './setup/pixels.js';
 import { hamilton, axisAngleQuat, normalized, quatMatrix } from '../oracles.js';
 
 const DEG = Math.PI / 180;
@@ -249,6 +249,18 @@ describe('challenges page', () => {
     expect(h.problems).toEqual([]);
   });
 
+  it('says both poses in words (aria-live) and nothing moves by itself', async () => {
+    await h.page.evaluate(() => window.demo.set({ level: '1', target: 1, alpha: 90 }));
+    await until(h.page, () => /target/.test(document.querySelector('[data-pose]').textContent) && /Matched/.test(document.querySelector('[data-pose]').textContent));
+    const pose = await h.page.$eval('[data-pose]', (n) => ({ text: n.textContent, live: n.getAttribute('aria-live') }));
+    expect(pose.live).toBe('polite');
+    expect(pose.text).toMatch(/^Your airplane: nose 90° left and level, wings level\. The target: nose 90° left and level, wings level\. Matched/);
+    const before = await shot(h.page);
+    await frames(h.page, 20);
+    expect(diffRatio(before, await shot(h.page))).toBe(0);
+    expect(h.problems).toEqual([]);
+  });
+
   it('speaks Chinese: the hint names the control in Chinese', async () => {
     await h.page.evaluate(() => window.demo.set({ level: '2', target: 1, alpha: 0, beta: 0, gamma: 0 }));
     await h.page.click('button.lang');
@@ -262,29 +274,27 @@ describe('challenges page', () => {
 });
 
 describe('challenges through the URL hash', () => {
-  it('each level is solved by its link, and the link round-trips', async () => {
-    const links = [
-      ['#level=1&target=3&gamma=120', 'gamma'],
-      ['#level=2&target=4&alpha=25&beta=-90&gamma=35', null], // gimbal lock: α + γ = 60
-      ['#level=3&target=2&axisX=1&axisY=1&axisZ=1&angle=120', null],
-      ['#level=4&target=3&' + ['qx', 'qy', 'qz', 'qw'].map((k, i) => `${k}=${yxz(-30, 45, 60)[i].toFixed(3)}`).join('&'), null],
-    ];
-    for (const [hash, slider] of links) {
-      const p = await openPage(url(hash), { width: 900, height: 640, lang: 'en', waitFor: ready });
-      await p.page.evaluate(() => window.demo.ready);
-      const r = await read(p.page);
-      expectAgreesWithOracle(r, slider);
-      expect(r.solved, hash).toBe(true);
-      const written = await p.page.evaluate(() => location.hash);
-      const again = await openPage(url(written), { width: 900, height: 640, lang: 'en', waitFor: ready });
-      await again.page.evaluate(() => window.demo.ready);
-      const r2 = await read(again.page);
-      expect(r2.state).toEqual(r.state);
-      expect(await again.page.evaluate(() => location.hash)).toBe(written);
-      expect([...p.problems, ...again.problems]).toEqual([]);
-      await again.close();
-      await p.close();
-    }
+  // One test per level: each opens two pages (the link, then the link the page wrote back).
+  it.each([
+    ['1', '#level=1&target=3&gamma=120', 'gamma'],
+    ['2', '#level=2&target=4&alpha=25&beta=-90&gamma=35', null], // gimbal lock: α + γ = 60
+    ['3', '#level=3&target=2&axisX=1&axisY=1&axisZ=1&angle=120', null],
+    ['4', '#level=4&target=3&' + ['qx', 'qy', 'qz', 'qw'].map((k, i) => `${k}=${yxz(-30, 45, 60)[i].toFixed(3)}`).join('&'), null],
+  ])('level %s is solved by its link, and the link round-trips', async (_, hash, slider) => {
+    const p = await openPage(url(hash), { width: 900, height: 640, lang: 'en', waitFor: ready });
+    await p.page.evaluate(() => window.demo.ready);
+    const r = await read(p.page);
+    expectAgreesWithOracle(r, slider);
+    expect(r.solved, hash).toBe(true);
+    const written = await p.page.evaluate(() => location.hash);
+    const again = await openPage(url(written), { width: 900, height: 640, lang: 'en', waitFor: ready });
+    await again.page.evaluate(() => window.demo.ready);
+    const r2 = await read(again.page);
+    expect(r2.state).toEqual(r.state);
+    expect(await again.page.evaluate(() => location.hash)).toBe(written);
+    expect([...p.problems, ...again.problems]).toEqual([]);
+    await again.close();
+    await p.close();
   });
 
   it("a teacher's set: its own targets, levels without targets are skipped, and it survives the round trip", async () => {
