@@ -391,7 +391,7 @@ startDemo({
   },
 
   formula(state) {
-    const measure = `\\theta = 2\\arccos\\left|\\, q \\cdot q_{\\text{target}} \\right| = ${fmt(angleOff / DEG, 1)}^\\circ \\;${solved ? '\\le' : '>'}\\; ${TOLERANCE_DEG}^\\circ`;
+    const measure = `\\delta = 2\\arccos\\left|\\, q \\cdot q_{\\text{target}} \\right| = ${fmt(angleOff / DEG, 1)}^\\circ \\;${solved ? '\\le' : '>'}\\; ${TOLERANCE_DEG}^\\circ`;
     if (state.level === '3') return [measure, 'q = \\left(\\hat{\\mathbf u}\\,\\sin\\tfrac{\\theta}{2},\\; \\cos\\tfrac{\\theta}{2}\\right),\\qquad \\hat{\\mathbf u} = \\frac{(u_x, u_y, u_z)}{\\lVert (u_x, u_y, u_z) \\rVert}'];
     if (state.level === '4')
       return [
