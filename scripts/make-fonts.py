@@ -89,6 +89,11 @@ def page_characters():
     return {ch for ch in chars if not re.match(r"[\u00ad\u200b-\u200f\u2028-\u202e\u2060-\u206f\ufe00-\ufe0f\ufeff]", ch)}
 
 
+# Noto Sans CJK SC draws these full-width (the Chinese form), which leaves a gap after an
+# English apostrophe; DejaVu Sans (the Symbols file) draws them at the width of Latin text.
+PROPORTIONAL = set("\u2018\u2019\u201c\u201d")
+
+
 def open_font(path, face=None):
     if not path.exists():
         sys.exit(f"make-fonts.py: source font {path} not found (Debian: fonts-noto-cjk / fonts-dejavu-core)")
@@ -129,7 +134,7 @@ def main():
     noto_cmap = set()
     for weight, path in NOTO.items():
         font = open_font(path, NOTO_FACE)
-        cmap = {chr(c) for c in font.getBestCmap()}
+        cmap = {chr(c) for c in font.getBestCmap()} - PROPORTIONAL
         noto_cmap = cmap
         held = chars & cmap
         write_subset(font, held, f"gyrogl-sans-{weight}.woff2")
