@@ -251,10 +251,10 @@ describe('challenges page', () => {
 
   it('says both poses in words (aria-live) and nothing moves by itself', async () => {
     await h.page.evaluate(() => window.demo.set({ level: '1', target: 1, alpha: 90 }));
-    await until(h.page, () => /target/.test(document.querySelector('[data-pose]').textContent) && /Matched/.test(document.querySelector('[data-pose]').textContent));
-    const pose = await h.page.$eval('[data-pose]', (n) => ({ text: n.textContent, live: n.getAttribute('aria-live') }));
-    expect(pose.live).toBe('polite');
-    expect(pose.text).toMatch(/^Your airplane: nose 90° left and level, wings level\. The target: nose 90° left and level, wings level\. Matched/);
+    // The announcer writes once the changes have settled; an earlier state's text may be there until then.
+    const want = 'Your airplane: nose 90° left and level, wings level. The target: nose 90° left and level, wings level. Matched, 0.0° off.';
+    await until(h.page, (w) => document.querySelector('[data-pose]').textContent === w, want);
+    expect(await h.page.$eval('[data-pose]', (n) => n.getAttribute('aria-live'))).toBe('polite');
     const before = await shot(h.page);
     await frames(h.page, 20);
     expect(diffRatio(before, await shot(h.page))).toBe(0);
