@@ -5,7 +5,9 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
-import { openPage } from './setup/page.js';
+import { openLesson, poseAndRead as poseAndReadLesson } from './setup/lesson.js';
+import { openPage, frames as animationFrames } from './setup/page.js';
+import { openDemo } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { PAGES } from '../../examples/common/pages.js';
 
@@ -111,63 +113,46 @@ function checkCycle({ setup, before, results }, problems) {
   expect(problems).toEqual([]);
 }
 
-describe('context loss and restore in a scene with every kind of resource', () => {
-  let h;
-  beforeAll(async () => {
-    h = await openPage('/test/browser/pages/context-loss.html', { waitFor: () => window.contextLossReady });
-  });
-  afterAll(() => h?.close());
+// Each cycle on a fresh page, so that none starts from what another left behind.
+const CYCLES = [
+  {
+    suite: 'context loss and restore in a scene with every kind of resource',
+    test: 'WebGL 2: stops on loss, rebuilds every object on restore, draws the same picture',
+    options: { webgl: 2 },
+  },
+  {
+    suite: 'context loss and restore, WebGL 1 (extension objects fetched again)',
+    test: 'WebGL 1: the same picture after a restore',
+    options: { webgl: 1 },
+  },
+  {
+    suite: 'context loss and restore, twice in a row',
+    test: 'a second loss and restore works like the first',
+    options: { webgl: 2, rounds: 2 },
+  },
+];
+for (const { suite, test, options } of CYCLES) {
+  describe(suite, () => {
+    let h;
+    beforeAll(async () => {
+      h = await openPage('/test/browser/pages/context-loss.html', { waitFor: () => window.contextLossReady });
+    });
+    afterAll(() => h?.close());
 
-  it('WebGL 2: stops on loss, rebuilds every object on restore, draws the same picture', async () => {
-    checkCycle(await cycle(h.page, { webgl: 2 }), h.problems);
+    it(test, async () => {
+      checkCycle(await cycle(h.page, options), h.problems);
+    });
   });
-});
-
-describe('context loss and restore, WebGL 1 (extension objects fetched again)', () => {
-  let h;
-  beforeAll(async () => {
-    h = await openPage('/test/browser/pages/context-loss.html', { waitFor: () => window.contextLossReady });
-  });
-  afterAll(() => h?.close());
-
-  it('WebGL 1: the same picture after a restore', async () => {
-    checkCycle(await cycle(h.page, { webgl: 1 }), h.problems);
-  });
-});
-
-describe('context loss and restore, twice in a row', () => {
-  let h;
-  beforeAll(async () => {
-    h = await openPage('/test/browser/pages/context-loss.html', { waitFor: () => window.contextLossReady });
-  });
-  afterAll(() => h?.close());
-
-  it('a second loss and restore works like the first', async () => {
-    checkCycle(await cycle(h.page, { webgl: 2, rounds: 2 }), h.problems);
-  });
-});
+}
 
 describe('a demo page survives a context loss', () => {
   let h;
   beforeAll(async () => {
-    h = await openPage('/examples/euler/index.html', {
-      width: 1100,
-      height: 700,
-      waitFor: () => window.demo && window.demo.ready,
-    });
-    await h.page.evaluate(() => window.demo.ready);
+    h = await openDemo('euler', { width: 1100 });
   });
   afterAll(() => h?.close());
 
-  const frames = (n = 3) =>
-    h.page.evaluate(
-      (n) =>
-        new Promise((resolve) => {
-          const step = (k) => (k ? requestAnimationFrame(() => step(k - 1)) : resolve());
-          step(n);
-        }),
-      n,
-    );
+  const frames = (n = 3) => animationFrames(h.page, n);
   const set = async (state) => {
     await h.page.evaluate((s) => window.demo.set(s), state);
     await frames();
@@ -246,27 +231,12 @@ async function loseAndRestore(page, getGL) {
 describe.each(['euler', 'axis'])('the lesson program %s survives a context loss without a handler', (name) => {
   let h;
   beforeAll(async () => {
-    h = await openPage(`/test/browser/pages/lesson/index.html?program=${name}&lib=gyrogl`, { width: 512, height: 512 });
-    await h.page.waitForFunction(() => window.lesson, { timeout: 30_000 });
-    await h.page.evaluate(() => window.lesson.then(() => true));
+    h = await openLesson(name, 'gyrogl');
   });
   afterAll(() => h?.close());
 
   // Moves the lesson's sliders (each change renders), then reads the frame in the same task.
-  const poseAndRead = (values) =>
-    h.page
-      .evaluate(async (values) => {
-        const { gui, gl } = await window.lesson;
-        for (const c of gui.controllers) if (c.property in values) c.setValue(values[c.property]);
-        const w = gl.drawingBufferWidth;
-        const hh = gl.drawingBufferHeight;
-        const px = new Uint8Array(w * hh * 4);
-        gl.readPixels(0, 0, w, hh, gl.RGBA, gl.UNSIGNED_BYTE, px);
-        let bin = '';
-        for (let i = 0; i < px.length; i += 0x8000) bin += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
-        return { width: w, height: hh, pixels: btoa(bin), error: gl.getError(), handler: gl.renderer.onContextRestored };
-      }, values)
-      .then((r) => ({ ...decode(r), error: r.error, handler: r.handler }));
+  const poseAndRead = (values) => poseAndReadLesson(h.page, values);
 
   it('draws the same pixels after a loss and restore, on white', async () => {
     const pose = name === 'euler' ? { alpha: 30, beta: 20, gamma: -40 } : { x: 1, y: 2, z: 0.5, alpha: 60 };
@@ -292,24 +262,11 @@ describe.each(['euler', 'axis'])('the lesson program %s survives a context loss 
 describe.each(PAGES.map((p) => [p.name, p.thumbState ?? {}]))('demo page %s survives a context loss', (name, state) => {
   let h;
   beforeAll(async () => {
-    h = await openPage(`/examples/${name}/index.html`, {
-      width: 1100,
-      height: 700,
-      waitFor: () => window.demo && window.demo.ready,
-    });
-    await h.page.evaluate(() => window.demo.ready);
+    h = await openDemo(name, { width: 1100 });
   });
   afterAll(() => h?.close());
 
-  const frames = (n = 3) =>
-    h.page.evaluate(
-      (n) =>
-        new Promise((resolve) => {
-          const step = (k) => (k ? requestAnimationFrame(() => step(k - 1)) : resolve());
-          step(n);
-        }),
-      n,
-    );
+  const frames = (n = 3) => animationFrames(h.page, n);
   const canvasShot = async () => {
     const handle = await h.page.evaluateHandle(() => window.demo.renderer.gl.canvas);
     const png = PNG.sync.read(Buffer.from(await handle.asElement().screenshot()));
