@@ -4,6 +4,7 @@
 // lesson's closed forms, in plain row-major arrays.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage } from './setup/page.js';
+import { openDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { Rx, Ry, Rz, affineRows, mul, quatMatrix } from '../oracles.js';
 
@@ -192,8 +193,7 @@ describe('affine page', () => {
 
   it('restores a pose from the URL hash', async () => {
     const hash = '#tx=-1.5&ty=2&tz=0.5&sx=0.5&sy=2.5&sz=1.2&alpha=-120&beta=35&gamma=80&composition=SRT';
-    const second = await openPage(URL + hash, { width: 900, height: 600, waitFor: ready });
-    await second.page.evaluate(() => window.demo.ready);
+    const second = await openDemo('affine', { hash, width: 900, height: 600 });
     const state = await second.page.evaluate(() => ({ ...window.demo.state }));
     expect(state).toMatchObject({ tx: -1.5, ty: 2, tz: 0.5, sx: 0.5, sy: 2.5, sz: 1.2, alpha: -120, beta: 35, gamma: 80, composition: 'SRT' });
     const m = await second.page.evaluate(() => Array.from(window.demo.mesh.worldMatrix));

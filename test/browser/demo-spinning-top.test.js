@@ -3,6 +3,7 @@
 // picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { openPage, frames, until, selectAll } from './setup/page.js';
+import { openDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { Rx, Ry, apply, mul, quatMatrix } from '../oracles.js';
 
@@ -175,8 +176,7 @@ describe('spinning-top page', () => {
 
   it('restores the pose from a link with a time in it (and stays paused there)', async () => {
     const hash = '#spin=-300&precession=45&tilt=40&time=2.25';
-    const second = await openPage(PAGE + hash, { width: 800, height: 600, waitFor: ready });
-    await second.page.evaluate(() => window.demo.ready);
+    const second = await openDemo('spinning-top', { hash, width: 800, height: 600 });
     const s = await second.page.evaluate(() => ({ ...window.demo.state }));
     expect(s).toMatchObject({ spin: -300, precession: 45, tilt: 40, time: 2.25, playing: false });
     const m = await second.page.evaluate(() => Array.from(window.demo.mesh.worldMatrix));

@@ -3,34 +3,7 @@
 // its import line, must run on gyrogl and draw the same picture as on OGL.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import pixelmatch from 'pixelmatch';
-import { openPage } from './setup/page.js';
-
-async function open(program, lib) {
-  const handle = await openPage(`/test/browser/pages/lesson/index.html?program=${program}&lib=${lib}`, {
-    width: 512,
-    height: 512,
-    waitFor: () => window.lesson,
-  });
-  await handle.page.evaluate(() => window.lesson.then(() => true));
-  return handle;
-}
-
-// Moves the lesson's lil-gui sliders as a user would (setValue fires onChange, which
-// renders), then reads the frame back in the same task, before the buffer is presented.
-async function poseAndRead(page, values) {
-  const { width, height, data } = await page.evaluate(async (values) => {
-    const { gui, gl } = await window.lesson;
-    for (const c of gui.controllers) if (c.property in values) c.setValue(values[c.property]);
-    const w = gl.drawingBufferWidth;
-    const h = gl.drawingBufferHeight;
-    const px = new Uint8Array(w * h * 4);
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    let bin = '';
-    for (let i = 0; i < px.length; i += 0x8000) bin += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
-    return { width: w, height: h, data: btoa(bin) };
-  }, values);
-  return { width, height, data: Buffer.from(data, 'base64') };
-}
+import { openLesson as open, poseAndRead } from './setup/lesson.js';
 
 function diffRatio(a, b) {
   const n = pixelmatch(a.data, b.data, null, a.width, a.height);
@@ -73,6 +46,8 @@ describe.each([
       const b = await poseAndRead(ours.page, pose);
       expect(nonWhite(a), `OGL drew something at ${JSON.stringify(pose)}`).toBeGreaterThan(0.01);
       expect(diffRatio(a, b), `pose ${JSON.stringify(pose)}`).toBeLessThanOrEqual(0.005);
+      // poseAndRead reads gl.getError() after each frame (which also clears it).
+      expect(b.error, `gyrogl gl.getError() at ${JSON.stringify(pose)}`).toBe(0);
     }
     expect(ogl.problems).toEqual([]);
     expect(ours.problems).toEqual([]);

@@ -10,14 +10,15 @@ import { shot, coverage } from './pixels.js';
 export const ready = () => window.demo && window.demo.ready;
 
 /**
- * Opens examples/<name>/index.html (at `hash`, a shared link's pose, when given; 1000x700
- * unless `options` say otherwise) and waits until window.demo.ready has resolved. Returns
- * openPage's handle.
+ * Opens examples/<name>/index.html (at `hash`, a shared link's pose, with or without its '#',
+ * when given; 1000x700 unless `options` say otherwise) and waits until window.demo.ready has
+ * resolved. Returns openPage's handle.
  * @param {string} name
  * @param {{ hash?: string } & Parameters<typeof openPage>[1]} [options]
  */
 export async function openDemo(name, { hash = '', ...options } = {}) {
-  const url = `/examples/${name}/index.html${hash ? `#${hash}` : ''}`;
+  const fragment = hash.replace(/^#/, '');
+  const url = `/examples/${name}/index.html${fragment ? `#${fragment}` : ''}`;
   const h = await openPage(url, { width: 1000, height: 700, waitFor: ready, ...options });
   await h.page.evaluate(() => window.demo.ready);
   return h;
