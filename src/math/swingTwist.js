@@ -1,4 +1,4 @@
-import { checkQuat, notify, unitInto } from './rotationInput.js';
+import { SQ_MIN, checkQuat, notify, unitInto } from './rotationInput.js';
 
 const U = /* @__PURE__ */ new Float64Array(3);
 
@@ -47,8 +47,11 @@ export function swingTwist(q, axis, swingOut, twistOut) {
   let tw = 1;
   if (p !== 0 || w !== 0) {
     // (p, w)/|(p, w)|, divided rather than multiplied by 1/|(p, w)|, which overflows when
-    // both are subnormal
-    const n = w < 0 ? -Math.hypot(p, w) : Math.hypot(p, w);
+    // both are subnormal. Math.hypot (which boxes its arguments: an allocation per call)
+    // only where the squares underflow.
+    const h2 = p * p + w * w;
+    const h = h2 >= SQ_MIN ? Math.sqrt(h2) : Math.hypot(p, w);
+    const n = w < 0 ? -h : h;
     const c = p / n;
     tx = ax * c;
     ty = ay * c;
