@@ -43,8 +43,6 @@ export function buildControls(box, { schema, state, t, commit, reset }) {
       for (const [key, c] of Object.entries(controllers)) {
         const label = schema[key].label ?? { en: key, zh: key };
         c.name(t(typeof label === 'function' ? label(state) : label));
-        // visible: (state) => boolean hides a parameter that does not apply to the state
-        if (schema[key].visible) c.show(schema[key].visible(state));
       }
       resetButton.name(t(RESET));
     },

@@ -45,6 +45,17 @@ const NAMES = {
   piecewise: { en: 'piecewise slerp', zh: '分段 slerp' },
   spline: { en: 'rotation spline', zh: '旋转样条' },
 };
+/** The picture's accessible name in each view. */
+const CANVAS_LABELS = {
+  two: {
+    en: 'Three airplanes interpolating between two orientations, with the nose paths on spheres',
+    zh: '三架飞机在两个朝向之间插值，机头路径画在球面上',
+  },
+  four: {
+    en: 'Two airplanes through four key orientations, by piecewise slerp and by the rotation spline, with the nose paths on spheres',
+    zh: '两架飞机经过四个关键朝向，分别用分段 slerp 和旋转样条，机头路径画在球面上',
+  },
+};
 /** Every airplane of the page: the two-key view's three, then the four-key view's two. */
 const ALL = [...METHODS, ...PATHS];
 const fourKeys = (state) => state.keys === '4';
@@ -133,8 +144,6 @@ const angleParam = (key, which, def) => ({
   step: 1,
   default: def,
   label: angleLabel(key, which),
-  // keys 3 and 4 only in the four-key view
-  ...(key > 2 ? { visible: fourKeys } : {}),
 });
 
 startDemo({
@@ -156,7 +165,7 @@ startDemo({
         'The numbers below: the quaternion of each airplane at t, and how far each has turned from key 1. For slerp it is exactly t·θ.',
         'With four keys: piecewise slerp turns at a constant speed between two keys, 3θᵢ per unit of t for a step of θᵢ, so its speed changes all at once at a key (an airplane would feel a jolt). The spline bends its path so that both the angular velocity and its rate of change are continuous.',
       ],
-      canvasLabel: 'Three airplanes interpolating between two orientations, with the nose paths on spheres',
+      canvasLabel: CANVAS_LABELS.two.en,
     },
     zh: {
       title: '旋转插值',
@@ -173,7 +182,7 @@ startDemo({
         '下面的数字：每架飞机在 t 时刻的四元数，以及它离关键帧 1 已经转过的角度。对 slerp 来说恰好是 t·θ。',
         '四个关键帧时：分段 slerp 在两个关键帧之间匀速转动，转角为 θᵢ 的一段每单位 t 转 3θᵢ，所以它的速度在关键帧处一下子改变（飞机会感到一次冲击）。样条则弯曲自己的路径，使角速度和角加速度都连续。',
       ],
-      canvasLabel: '三架飞机在两个朝向之间插值，机头路径画在球面上',
+      canvasLabel: CANVAS_LABELS.two.zh,
     },
   },
   params: {
@@ -208,8 +217,8 @@ startDemo({
     },
     // motion: a shared link that plays starts paused when the reader asks for reduced motion.
     playing: { type: 'boolean', default: false, motion: true, label: { en: 'playing', zh: '播放中' } },
-    // Slerp and RotationSpline take the short way between neighbouring keys by themselves.
-    shortest: { type: 'boolean', default: true, visible: (state) => !fourKeys(state), label: { en: 'shortest path (q₂ or −q₂)', zh: '最短路径（q₂ 或 −q₂）' } },
+    // Two keys only: Slerp and RotationSpline take the short way between neighbouring keys.
+    shortest: { type: 'boolean', default: true, label: { en: 'shortest path (q₂ or −q₂)', zh: '最短路径（q₂ 或 −q₂）' } },
   },
   view: { position: [0, 4, 16.5], target: [0, -0.3, 0], fov: 35, axesSize: 2.2 },
 
@@ -395,6 +404,8 @@ function panelTexts(state, ctx) {
     en: 'angular speed (degrees per unit of t) against t',
     zh: '角速度（度 / 单位 t）随 t 的变化',
   });
+  // The picture's name follows the view (the frame sets the two-key one from text.canvasLabel).
+  ctx.canvas.setAttribute('aria-label', ctx.t(fourKeys(state) ? CANVAS_LABELS.four : CANVAS_LABELS.two));
   chartCanvas.setAttribute(
     'aria-label',
     ctx.t(

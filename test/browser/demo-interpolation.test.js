@@ -234,18 +234,17 @@ describe('interpolation page, four keys', () => {
   // The step angles θᵢ from key i to key i + 1, and slerp's speeds θᵢ/Δt (degrees per unit t).
   const slerpSpeeds = keyQs.slice(1).map((q, i) => (distance(keyQs[i], q) / (TIMES4[i + 1] - TIMES4[i])) * RAD);
 
-  it('shows two labelled airplanes and hides the two-key controls', async () => {
+  it('shows two labelled airplanes, a chart of both and the formulas', async () => {
     await read({ ...KEYS, keys: '2', t: 0.4 });
     const two = await shot(h.page);
     await read({ ...KEYS4, t: 0.4 });
     expect(diffRatio(two, await shot(h.page))).toBeGreaterThan(0.01);
     expect(await h.page.$$eval('.interp-label', (n) => n.map((e) => e.textContent))).toEqual(['piecewise slerp', 'rotation spline']);
     expect(await h.page.$$eval('.interp-legend .legend-name', (n) => n.map((e) => e.textContent))).toEqual(['piecewise slerp', 'rotation spline']);
-    const shown = await h.page.evaluate(() =>
-      [...document.querySelectorAll('.controls .lil-controller, .controls .controller')].filter((c) => c.offsetParent !== null).map((c) => c.textContent),
-    );
-    expect(shown.some((t) => t.includes('key 4 γ4'))).toBe(true);
-    expect(shown.some((t) => t.includes('shortest'))).toBe(false);
+    const controls = await h.page.$$eval('.controls .lil-controller, .controls .controller', (n) => n.map((c) => c.textContent));
+    expect(controls.some((t) => t.includes('key 4 γ4'))).toBe(true);
+    expect(controls.some((t) => t.includes('t (0 = key 1, 1 = key 4)'))).toBe(true);
+    expect(await h.page.$eval('canvas', (c) => c.getAttribute('aria-label'))).toMatch(/four key orientations/);
     expect(await h.page.$$eval('.formula .katex', (n) => n.length)).toBeGreaterThan(2);
     expect(h.problems).toEqual([]);
   });
