@@ -15,6 +15,7 @@ import { solidProgram } from '../common/solid.js';
 import { stereographic, beltTurn } from './cover.js';
 import { drawInset } from './inset.js';
 import './double-cover.css';
+import { quaternionReadout } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
@@ -276,16 +277,12 @@ startDemo({
     out.push(
       { id: 'u', kind: 'vector', label: { en: 'unit axis u', zh: '单位轴 u' }, value: lastU },
       { id: 'angle', kind: 'text', label: { en: 'turned by α', zh: '转过 α' }, value: `${fmt(state.alpha, 1)}° = ${fmt(state.alpha / 360, 3)} × 360°` },
-      {
+      quaternionReadout({
         id: 'quaternion',
-        kind: 'vector',
-        wide: true,
-        names: ['x', 'y', 'z', 'w'],
-        digits: 4,
         notes: { anchor: 'double-cover', text: NOTES_TEXT },
         label: { en: 'q = (u·sin(α/2), cos(α/2)), not sign-normalised', zh: 'q = (u·sin(α/2), cos(α/2))，不做符号归一' },
         value: q,
-      },
+      }),
       {
         id: 'sheet',
         kind: 'text',

@@ -11,6 +11,7 @@ import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
 import { Mesh, Sphere, Polyline, Color, Quat, Vec3 } from '../../src/index.js';
 import { solidProgram } from '../common/solid.js';
+import { quaternionReadout } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
@@ -208,26 +209,18 @@ startDemo({
     }
     out.push(
       { id: 'direction', kind: 'vector', wide: true, label: { en: 'direction d = target / |target|', zh: '方向 d = 目标 / |目标|' }, value: d },
-      {
+      quaternionReadout({
         id: 'shortest',
-        kind: 'vector',
-        wide: true,
-        names: ['x', 'y', 'z', 'w'],
-        digits: 4,
         notes: { anchor: 'shortest-arc', text: NOTES_TEXT },
         label: { en: 'shortest arc q₁ = fromUnitVectors(+z, d)', zh: '最短弧 q₁ = fromUnitVectors(+z, d)' },
         value: shortest,
-      },
-      {
+      }),
+      quaternionReadout({
         id: 'look',
-        kind: 'vector',
-        wide: true,
-        names: ['x', 'y', 'z', 'w'],
-        digits: 4,
         notes: { anchor: 'look-rotation', text: NOTES_TEXT },
         label: { en: 'q₂ = lookRotation(d, up = +y)', zh: 'q₂ = lookRotation(d, up = +y)' },
         value: look,
-      },
+      }),
       { id: 'arc-angle', kind: 'text', label: { en: 'turn of the shortest arc', zh: '最短弧的转角' }, value: `${fmt(arcAngle, 2)}°` },
       {
         id: 'roll',

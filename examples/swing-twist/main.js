@@ -11,6 +11,7 @@ import { el } from '../common/dom.js';
 import { notesLinks } from '../common/notes.js';
 import { Transform, Polyline, Color, Quat, Vec3, quatFromEuler, swingTwist } from '../../src/index.js';
 import './swing-twist.css';
+import { quaternionReadout } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
@@ -176,27 +177,19 @@ startDemo({
     const rawAngle = angleAbout(twistRaw, a);
     const limited = state.limit && Math.abs(rawAngle) > LIMIT_DEG;
     return [
-      { id: 'q', kind: 'vector', wide: true, names: ['x', 'y', 'z', 'w'], digits: 4, label: { en: 'q from y-x-z Euler angles', zh: 'q（由 y-x-z 欧拉角得到）' }, value: q },
-      {
+      quaternionReadout({ id: 'q', label: { en: 'q from y-x-z Euler angles', zh: 'q（由 y-x-z 欧拉角得到）' }, value: q }),
+      quaternionReadout({
         id: 'swing',
-        kind: 'vector',
-        wide: true,
-        names: ['x', 'y', 'z', 'w'],
-        digits: 4,
         notes: { anchor: 'swing-twist', text: NOTES_TEXT },
         label: { en: `swing (orange): turns ${fmt(swingAngle, 2)}°, component along ${state.twistAxis} = ${fmt(swingAlong, 4)}`, zh: `摆动（橙色）：转过 ${fmt(swingAngle, 2)}°，沿 ${state.twistAxis} 的分量 = ${fmt(swingAlong, 4)}` },
         value: swing,
-      },
-      {
+      }),
+      quaternionReadout({
         id: 'twist',
-        kind: 'vector',
-        wide: true,
-        names: ['x', 'y', 'z', 'w'],
-        digits: 4,
         notes: { anchor: 'swing-twist', text: NOTES_TEXT },
         label: { en: `twist (blue): ${fmt(angleAbout(twist, a), 2)}° about ${state.twistAxis}`, zh: `扭转（蓝色）：绕 ${state.twistAxis} 转 ${fmt(angleAbout(twist, a), 2)}°` },
         value: twist,
-      },
+      }),
       { id: 'axis', kind: 'text', label: { en: 'twist axis', zh: '扭转轴' }, value: AXIS_NAMES[state.twistAxis] },
       {
         id: 'limit',
@@ -209,7 +202,7 @@ startDemo({
             ? { en: `twist ${fmt(rawAngle, 1)}° clamped to ${fmt(Math.sign(rawAngle) * LIMIT_DEG, 0)}°`, zh: `扭转 ${fmt(rawAngle, 1)}° 被限制为 ${fmt(Math.sign(rawAngle) * LIMIT_DEG, 0)}°` }
             : { en: `twist ${fmt(rawAngle, 1)}° is within ±${LIMIT_DEG}°`, zh: `扭转 ${fmt(rawAngle, 1)}° 在 ±${LIMIT_DEG}° 以内` },
       },
-      { id: 'mesh', kind: 'vector', wide: true, names: ['x', 'y', 'z', 'w'], digits: 4, label: { en: 'mesh.quaternion = swing · twist', zh: 'mesh.quaternion = swing · twist' }, value: ctx.mesh.quaternion },
+      quaternionReadout({ id: 'mesh', label: { en: 'mesh.quaternion = swing · twist', zh: 'mesh.quaternion = swing · twist' }, value: ctx.mesh.quaternion }),
     ];
   },
 
