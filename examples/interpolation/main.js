@@ -152,7 +152,7 @@ startDemo({
     en: {
       title: 'Interpolating rotations',
       lead:
-        'How do you turn smoothly from one orientation to another? Three airplanes go from key 1 to key 2 in step with t, each its own way (see the labels): by interpolating the three Euler angles, by quaternion nlerp and by quaternion slerp. Each coloured line is the path of that airplane’s nose.',
+        'How do you turn smoothly from one orientation to another? Three airplanes go from key 1 to key 2 in step with t, each its own way (see the labels): by interpolating the three Euler angles, by quaternion nlerp and by quaternion slerp. Each coloured line is the path of that airplane’s nose. With “keys” set to 4, two airplanes pass through four keys instead: piecewise slerp and the rotation spline.',
       try: [
         'Press play (or drag t). All three start at key 1 and end at key 2, but they do not agree in between.',
         'Watch the chart: slerp’s line is flat, it turns at a constant speed θ per unit of t; nlerp is slow at the ends and fast in the middle; Euler lerp can do anything.',
@@ -169,7 +169,7 @@ startDemo({
     },
     zh: {
       title: '旋转插值',
-      lead: '怎样从一个朝向平滑地转到另一个朝向？三架飞机随 t 同步地从关键帧 1 转向关键帧 2，各用一种方法（见标签）：对三个欧拉角做线性插值、四元数 nlerp、四元数 slerp。彩色曲线是每架飞机机头走过的路径。',
+      lead: '怎样从一个朝向平滑地转到另一个朝向？三架飞机随 t 同步地从关键帧 1 转向关键帧 2，各用一种方法（见标签）：对三个欧拉角做线性插值、四元数 nlerp、四元数 slerp。彩色曲线是每架飞机机头走过的路径。把“关键帧数”设为 4，则改为两架飞机经过四个关键帧：分段 slerp 与旋转样条。',
       try: [
         '按“播放”（或拖动 t）。三架飞机都从关键帧 1 出发、到关键帧 2 结束，但中途并不一致。',
         '看下面的图：slerp 是一条水平线，每单位 t 匀速转过 θ；nlerp 两端慢、中间快；欧拉角插值的速度则可能忽快忽慢。',
