@@ -212,62 +212,72 @@ export class Euler extends Array {
     const s0 = columnSquare(m, 0);
     const s1 = columnSquare(m, 1);
     const s2 = columnSquare(m, 2);
-    if (isSafeSquare(s0) && isSafeSquare(s1) && isSafeSquare(s2)) {
-      let k0 = 1;
-      let k1 = 1;
-      let k2 = 1;
-      if (!(isUnitSquare(s0) && isUnitSquare(s1) && isUnitSquare(s2))) {
-        k0 = 1 / Math.sqrt(s0);
-        k1 = 1 / Math.sqrt(s1);
-        k2 = 1 / Math.sqrt(s2);
+    let k0 = 1;
+    let k1 = 1;
+    let k2 = 1;
+    if (!(isUnitSquare(s0) && isUnitSquare(s1) && isUnitSquare(s2))) {
+      if (!(isSafeSquare(s0) && isSafeSquare(s1) && isSafeSquare(s2))) return this._fromMatrixExact(m, next);
+      k0 = 1 / Math.sqrt(s0);
+      k1 = 1 / Math.sqrt(s1);
+      k2 = 1 / Math.sqrt(s2);
+    }
+    // Each order's product of elementary rotations, multiplied out: the middle angle's
+    // sine is one entry, the outer angles are atan2 of two entries each. For the lesson's
+    // 'YXZ', R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix): R12 = -sin x,
+    // R02 = sin y cos x, R22 = cos y cos x, R10 = cos x sin z, R11 = cos x cos z.
+    // Away from the gimbal lock (|sin| < 0.99999, cos ≥ 0.0045) atan2 of the entries
+    // loses at most ~1e-13 rad to their rounding. Each case reads only its five entries.
+    switch (next) {
+      case 'YXZ': {
+        const r12 = m[9] * k2, r02 = m[8] * k2, r22 = m[10] * k2, r10 = m[1] * k0, r11 = m[5] * k1; // prettier-ignore
+        if (isNearLock(r12)) break;
+        return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
       }
-      // Each order's product of elementary rotations, multiplied out: the middle angle's
-      // sine is one entry, the outer angles are atan2 of two entries each. For the lesson's
-      // 'YXZ', R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix): R12 = -sin x,
-      // R02 = sin y cos x, R22 = cos y cos x, R10 = cos x sin z, R11 = cos x cos z.
-      // Away from the gimbal lock (|sin| < 0.99999, cos ≥ 0.0045) atan2 of the entries
-      // loses at most ~1e-13 rad to their rounding. Each case reads only its five entries.
-      switch (next) {
-        case 'YXZ': {
-          const r12 = m[9] * k2, r02 = m[8] * k2, r22 = m[10] * k2, r10 = m[1] * k0, r11 = m[5] * k1; // prettier-ignore
-          if (isNearLock(r12)) break;
-          return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
-        }
-        case 'XYZ': {
-          const r02 = m[8] * k2, r12 = m[9] * k2, r22 = m[10] * k2, r00 = m[0] * k0, r01 = m[4] * k1; // prettier-ignore
-          if (isNearLock(r02)) break;
-          return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
-        }
-        case 'XZY': {
-          const r01 = m[4] * k1, r21 = m[6] * k1, r11 = m[5] * k1, r02 = m[8] * k2, r00 = m[0] * k0; // prettier-ignore
-          if (isNearLock(r01)) break;
-          return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
-        }
-        case 'YZX': {
-          const r10 = m[1] * k0, r12 = m[9] * k2, r11 = m[5] * k1, r20 = m[2] * k0, r00 = m[0] * k0; // prettier-ignore
-          if (isNearLock(r10)) break;
-          return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
-        }
-        case 'ZXY': {
-          const r21 = m[6] * k1, r20 = m[2] * k0, r22 = m[10] * k2, r01 = m[4] * k1, r11 = m[5] * k1; // prettier-ignore
-          if (isNearLock(r21)) break;
-          return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
-        }
-        default: {
-          // 'ZYX'
-          const r20 = m[2] * k0, r21 = m[6] * k1, r22 = m[10] * k2, r10 = m[1] * k0, r00 = m[0] * k0; // prettier-ignore
-          if (isNearLock(r20)) break;
-          return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
-        }
+      case 'XYZ': {
+        const r02 = m[8] * k2, r12 = m[9] * k2, r22 = m[10] * k2, r00 = m[0] * k0, r01 = m[4] * k1; // prettier-ignore
+        if (isNearLock(r02)) break;
+        return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
+      }
+      case 'XZY': {
+        const r01 = m[4] * k1, r21 = m[6] * k1, r11 = m[5] * k1, r02 = m[8] * k2, r00 = m[0] * k0; // prettier-ignore
+        if (isNearLock(r01)) break;
+        return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
+      }
+      case 'YZX': {
+        const r10 = m[1] * k0, r12 = m[9] * k2, r11 = m[5] * k1, r20 = m[2] * k0, r00 = m[0] * k0; // prettier-ignore
+        if (isNearLock(r10)) break;
+        return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
+      }
+      case 'ZXY': {
+        const r21 = m[6] * k1, r20 = m[2] * k0, r22 = m[10] * k2, r01 = m[4] * k1, r11 = m[5] * k1; // prettier-ignore
+        if (isNearLock(r21)) break;
+        return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
+      }
+      default: {
+        // 'ZYX'
+        const r20 = m[2] * k0, r21 = m[6] * k1, r22 = m[10] * k2, r10 = m[1] * k0, r00 = m[0] * k0; // prettier-ignore
+        if (isNearLock(r20)) break;
+        return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
       }
     }
-    // Near the gimbal lock (docs/lesson.md#gimbal-lock), the first and third angles turn
-    // about nearly the same axis and the entries above lose their digits; the quaternion
-    // path of eulerFromMat4 stays exact up to the lock and sets the third angle to 0 there.
-    // It also takes columns too long or too short to square, and reports non-finite entries.
+    return this._fromMatrixExact(m, next);
+  }
+
+  /**
+   * {@link Euler#fromRotationMatrix} near the gimbal lock (docs/lesson.md#gimbal-lock), where
+   * the first and third angles turn about nearly the same axis and the entries lose their
+   * digits: the quaternion path of eulerFromMat4 stays exact up to the lock and sets the
+   * third angle to 0 there. It also takes columns too long or too short to square, and
+   * reports non-finite entries.
+   * @private
+   * @param {ArrayLike<number>} m
+   * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} order
+   * @returns {this}
+   */
+  _fromMatrixExact(m, order) {
     badMatrix(m);
-    eulerFromMat4(tmpAngles, m, next);
-    this._fromSequence(tmpAngles, next);
+    eulerFromMat4(tmpAngles, m, order);
+    this._fromSequence(tmpAngles, order);
     this.onChange();
     return this;
   }
