@@ -1,9 +1,9 @@
 // The axis-angle page (docs/lesson.md#quaternion-matrix to #axis-angle): the quaternion assigned to the airplane against
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { selectAll } from './setup/page.js';
-import { openDemo, expectDrawnWithNotes, seededRandom } from './setup/demo.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { axisAngleQuat, mat4Point, normalized, rodrigues } from '../oracles.js';
 
@@ -19,11 +19,7 @@ const mat4mul = (a, b) => {
   return out;
 };
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('axis-angle');
-});
-afterAll(() => h?.close());
+const h = useDemo('axis-angle');
 
 const setAndRead = (p) =>
   h.page.evaluate((p) => {

@@ -3,8 +3,8 @@
 // and α + 720° gives q again; the belt's cross-sections follow the quaternion path from 1 to q
 // (as turned, or relaxed to the shortest arc, which for 720° is no twist at all); the inset's
 // point is the stereographic projection u·tan(α/4). Oracles are the closed forms, written here.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openDemo, expectDrawnWithNotes, seededRandom } from './setup/demo.js';
+import { describe, it, expect } from 'vitest';
+import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, normalized as unit, rodrigues } from '../oracles.js';
 
@@ -12,11 +12,7 @@ const DEG = Math.PI / 180;
 /** (u sin(a/2), cos(a/2)) for a in degrees, unit u: the lesson's axis-angle quaternion. */
 const axisAngle = (u, a) => axisAngleQuat(u, a * DEG);
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('double-cover');
-});
-afterAll(() => h?.close());
+const h = useDemo('double-cover');
 
 const setAndRead = (p) =>
   h.page.evaluate((p) => {

@@ -1,7 +1,7 @@
 // The Euler-angle page (docs/lesson.md#euler-angles to #gimbal-lock): matrices against the lesson's closed form, the
 // symbolic matrix against the lesson's, and gimbal lock seen in pixels.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openDemo, seededRandom } from './setup/demo.js';
+import { describe, it, expect } from 'vitest';
+import { useDemo, seededRandom } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { YXZ_TEXT, eulerMatrix, yxzMatrix } from '../oracles.js';
 
@@ -21,11 +21,7 @@ const canon = (text) =>
     .sort()
     .join('+');
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('euler', { width: 1100 });
-});
-afterAll(() => h?.close());
+const h = useDemo('euler', { width: 1100 });
 
 describe('euler page', () => {
   it('mesh.worldMatrix equals the lesson closed form for random slider values', async () => {

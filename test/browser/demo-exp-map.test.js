@@ -2,8 +2,8 @@
 // is (u sin(θ/2), cos(θ/2)) for v = θu; ±π·u give the same airplane; the integrated path is the
 // closed form exp(ωt/2)·q0 at its end, stays in the ball of radius π, and jumps across it as
 // often as the turned angle passes π + 2πk. Oracles: closed forms and the Hamilton product here.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation } from './setup/demo.js';
+import { describe, it, expect } from 'vitest';
+import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo } from './setup/demo.js';
 import { hamilton as mul } from '../oracles.js';
 
 /** exp of the rotation vector v, written here: (v/θ · sin(θ/2), cos(θ/2)). */
@@ -13,11 +13,7 @@ function expOf(v) {
   return [...v.map((c) => (c / t) * Math.sin(t / 2)), Math.cos(t / 2)];
 }
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('exp-map');
-});
-afterAll(() => h?.close());
+const h = useDemo('exp-map');
 
 const setAndRead = (p) =>
   h.page.evaluate((p) => {

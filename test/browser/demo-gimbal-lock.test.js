@@ -1,9 +1,9 @@
 // The gimbal-lock page (docs/lesson.md#gimbal-lock): the nested rings as a scene graph, the lock identity
 // R(α + δ, 90°, γ + δ) = R(α, 90°, γ) seen in matrices and pixels, the degrees of freedom,
 // the lock indicator, and the two animations.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { until } from './setup/page.js';
-import { openDemo } from './setup/demo.js';
+import { openDemo, useDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { AXIS, ELEMENTARY, Rx, Ry, Rz, apply, mul, rodrigues } from '../oracles.js';
 
@@ -18,11 +18,7 @@ const rot3 = (m, s = 1) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c * 4 + r
 const maxDiff = (A, B) => Math.max(...A.flat().map((v, i) => Math.abs(v - B.flat()[i])));
 const maxDiff16 = (a, b) => Math.max(...a.map((v, i) => Math.abs(v - b[i])));
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('gimbal-lock', { width: 1100 });
-});
-afterAll(() => h?.close());
+const h = useDemo('gimbal-lock', { width: 1100 });
 
 /** Sets state and returns the world matrices the test needs (and the airplane's scale). */
 const pose = (p) =>

@@ -3,8 +3,8 @@
 // d about +z × d, lookRotation keeps the wing axis horizontal; straight behind and straight
 // above stay finite; the target is dragged with the mouse without moving the orbit camera.
 // Oracles: the quaternion's rotation matrix written here and plain vector algebra.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openDemo, expectDrawnWithNotes, seededRandom } from './setup/demo.js';
+import { describe, it, expect } from 'vitest';
+import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
 import { quatMatrix as matrix, normalized as unit } from '../oracles.js';
 
 const DEG = Math.PI / 180;
@@ -12,11 +12,7 @@ const column = (R, c) => [R[0][c], R[1][c], R[2][c]];
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('look-at');
-});
-afterAll(() => h?.close());
+const h = useDemo('look-at');
 
 const setAndRead = (p) =>
   h.page.evaluate((p) => {

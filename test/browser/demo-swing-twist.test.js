@@ -3,8 +3,8 @@
 // turns about the chosen body axis, the swing's axis is perpendicular to it, and
 // mesh.quaternion = swing · twist; the ±45° joint limit clamps the twist and keeps the swing.
 // Oracles: the product of elementary quaternions and the Hamilton product, written here.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation } from './setup/demo.js';
+import { describe, it, expect } from 'vitest';
+import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { hamilton as mul } from '../oracles.js';
 
@@ -14,11 +14,7 @@ const about = (axis, deg) => [...AXES[axis].map((c) => c * Math.sin((deg * DEG) 
 /** y-x-z: Ry(α)·Rx(β)·Rz(γ) as the product of elementary quaternions. */
 const yxz = (a, b, g) => mul(mul(about('y', a), about('x', b)), about('z', g));
 
-let h;
-beforeAll(async () => {
-  h = await openDemo('swing-twist');
-});
-afterAll(() => h?.close());
+const h = useDemo('swing-twist');
 
 const setAndRead = (p) =>
   h.page.evaluate((p) => {

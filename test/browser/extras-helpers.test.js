@@ -1,21 +1,17 @@
 // AxesHelper and GridHelper: pixels against OGL's helpers, and colours where the axes and
 // grid lines project (projection computed in Node with gl-matrix, an independent oracle).
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import pixelmatch from 'pixelmatch';
 import { mat4, vec4 } from 'gl-matrix';
-import { openPage } from './setup/page.js';
+import { usePage } from './setup/page.js';
 
 const W = 400;
 const H = 300;
-let h;
-beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras.html?part=helpers', {
+const h = usePage('/test/browser/pages/extras.html?part=helpers', {
     width: 900,
     height: 400,
     waitFor: () => window.extrasReady,
   });
-});
-afterAll(() => h?.close());
 
 async function draw(opts) {
   const out = await h.page.evaluate((o) => window.extras.draw(o), { width: W, height: H, ...opts });

@@ -1,24 +1,20 @@
 // loadModel and loadTexture in headless Chrome against the Vite server: good and bad
 // fixtures give geometry or the documented errors (URL, field, index), textures decode
 // like OGL's `texture.image = img` path, and gl.getError() stays NO_ERROR.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { PNG } from 'pngjs';
 import { readFileSync } from 'node:fs';
 import pixelmatch from 'pixelmatch';
-import { openPage, baseURL } from './setup/page.js';
+import { usePage, baseURL } from './setup/page.js';
 
 const M = '/test/fixtures/models/';
 const W = 64;
 const H = 64;
-let h;
-beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras.html?part=loaders', {
+const h = usePage('/test/browser/pages/extras.html?part=loaders', {
     width: 300,
     height: 200,
     waitFor: () => window.extrasReady,
   });
-});
-afterAll(() => h?.close());
 
 const call = (name, ...args) => h.page.evaluate((n, a) => window.extras[n](...a), name, args);
 

@@ -1,8 +1,8 @@
 // Orbit: synthetic pointer/wheel input moves the camera where the closed forms say
 // (spherical coordinates about the target; inertia sums to 1/(1 - inertia)), real mouse
 // input moves it exactly as OGL's Orbit does, and remove() detaches everything.
-import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
-import { openPage } from './setup/page.js';
+import { describe, it, expect, beforeEach } from 'vitest';
+import { usePage } from './setup/page.js';
 
 const H = 300; // the canvas's CSS height: drag amounts are per element height
 const ROTATE_SPEED = 0.1;
@@ -10,15 +10,11 @@ const PAN_SPEED = 0.1;
 const INERTIA = 0.85;
 const FOV = 35;
 
-let h;
-beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras-orbit.html', {
+const h = usePage('/test/browser/pages/extras-orbit.html', {
     width: 820,
     height: 320,
     waitFor: () => window.extrasReady,
   });
-});
-afterAll(() => h?.close());
 beforeEach(async () => {
   await h.page.evaluate(() => window.extras.reset());
 });

@@ -1,18 +1,14 @@
 // Polyline: gyrogl's and OGL 1.0.11's draw the same pixels for the same points (OGL is the
 // oracle), including after updateGeometry() and resize(), and at dpr 2.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import pixelmatch from 'pixelmatch';
-import { openPage } from './setup/page.js';
+import { usePage } from './setup/page.js';
 
-let h;
-beforeAll(async () => {
-  h = await openPage('/test/browser/pages/extras.html?part=polyline', {
+const h = usePage('/test/browser/pages/extras.html?part=polyline', {
     width: 1000,
     height: 700,
     waitFor: () => window.extrasReady,
   });
-});
-afterAll(() => h?.close());
 
 const decode = (img) => new Uint8Array(Buffer.from(img.base64, 'base64'));
 

@@ -2,6 +2,7 @@
 // a canvas and a typed array, a RenderTarget, a Polyline, an AxesHelper), its context lost and
 // restored with WEBGL_lose_context. window.contextLoss is ready when window.contextLossReady.
 import { installCounter, liveCounts, forgetLive } from './lifetime-counter.js';
+import { TEXTURED_FRAGMENT } from './textured.js';
 import { Renderer } from '/src/core/Renderer.js';
 import { Camera } from '/src/core/Camera.js';
 import { Transform } from '/src/core/Transform.js';
@@ -33,13 +34,7 @@ void main() {
   float light = uShade + (1.0 - uShade) * max(dot(normalize(vNormal), normalize(vec3(0.3, 0.8, 0.5))), 0.0);
   gl_FragColor = vec4(texture2D(tMap, vUv).rgb * light, 1.0);
 }`;
-const FLAT_FRAGMENT = /* glsl */ `
-precision highp float;
-uniform sampler2D tMap;
-varying vec2 vUv;
-void main() {
-  gl_FragColor = texture2D(tMap, vUv);
-}`;
+const FLAT_FRAGMENT = TEXTURED_FRAGMENT;
 const SOLID_FRAGMENT = /* glsl */ `
 precision highp float;
 uniform vec3 uColor;

@@ -8,6 +8,7 @@ import { Program } from '/src/core/Program.js';
 import { Mesh } from '/src/core/Mesh.js';
 import { loadModel, loadTexture, ModelError, TextureError } from '/src/extras/loaders.js';
 import * as OGL from '/node_modules/ogl/src/index.js';
+import { TEXTURED_VERTEX, TEXTURED_FRAGMENT } from './textured.js';
 
 const W = 64;
 const H = 64;
@@ -15,25 +16,8 @@ const ours = new Renderer({ canvas: document.getElementById('ours'), width: W, h
 const ogl = new OGL.Renderer({ canvas: document.getElementById('ogl'), width: W, height: H });
 for (const r of [ours, ogl]) r.gl.clearColor(1, 1, 1, 1);
 
-const vertex = /* glsl */ `
-attribute vec3 position;
-attribute vec2 uv;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-varying vec2 vUv;
-void main() {
-    vUv = uv;
-    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
-const fragment = /* glsl */ `
-precision highp float;
-uniform sampler2D tMap;
-varying vec2 vUv;
-void main() {
-    gl_FragColor = texture2D(tMap, vUv);
-}
-`;
+const vertex = TEXTURED_VERTEX;
+const fragment = TEXTURED_FRAGMENT;
 
 function glErrors(gl) {
   const list = [];

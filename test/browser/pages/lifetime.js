@@ -2,6 +2,7 @@
 // by the wrappers of lifetime-counter.js (installed before the library makes anything).
 // window.lifetime is ready when window.lifetimeReady is true.
 import { installCounter, liveCounts, createdCounts } from './lifetime-counter.js';
+import { TEXTURED_VERTEX, TEXTURED_FRAGMENT } from './textured.js';
 import { Renderer } from '/src/core/Renderer.js';
 import { Camera } from '/src/core/Camera.js';
 import { Transform } from '/src/core/Transform.js';
@@ -31,28 +32,12 @@ void main() {
   vUv = uv;
   gl_Position = vec4(position + offset, 0.0, 1.0);
 }`;
-const FRAGMENT = /* glsl */ `
-precision highp float;
-uniform sampler2D tMap;
-varying vec2 vUv;
-void main() {
-  gl_FragColor = texture2D(tMap, vUv);
-}`;
+const FRAGMENT = TEXTURED_FRAGMENT;
 // Own sources per program: a different constant makes a different program.
 const fragmentFor = (i) =>
   FRAGMENT.replace('texture2D(tMap, vUv)', `texture2D(tMap, vUv) * ${(1 - i * 1e-6).toFixed(6)}`);
 
-const LIT_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-attribute vec2 uv;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-varying vec2 vUv;
-void main() {
-  vUv = uv;
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}`;
+const LIT_VERTEX = TEXTURED_VERTEX;
 
 function setup({ webgl = 2, size = 64 } = {}) {
   const canvas = document.createElement('canvas');

@@ -2,7 +2,7 @@
 // a file, the first check of every page (it draws, typesets its formulas and links the notes,
 // with no problems), a seeded random sequence so that every run drives the same poses, and
 // comparing quaternions up to sign. The closed forms they compare against: test/oracles.js.
-import { expect } from 'vitest';
+import { afterAll, beforeAll, expect } from 'vitest';
 import { openPage } from './page.js';
 import { shot, coverage } from './pixels.js';
 
@@ -21,6 +21,20 @@ export async function openDemo(name, { hash = '', ...options } = {}) {
   const url = `/examples/${name}/index.html${fragment ? `#${fragment}` : ''}`;
   const h = await openPage(url, { width: 1000, height: 700, waitFor: ready, ...options });
   await h.page.evaluate(() => window.demo.ready);
+  return h;
+}
+
+/**
+ * {@link openDemo} before the file's tests and closed after them; the handle returned is
+ * filled in when the page is ready.
+ * @param {string} name
+ * @param {Parameters<typeof openDemo>[1]} [options]
+ * @returns {Awaited<ReturnType<typeof openDemo>>}
+ */
+export function useDemo(name, options) {
+  const h = /** @type {any} */ ({});
+  beforeAll(async () => Object.assign(h, await openDemo(name, options)));
+  afterAll(() => h.close?.());
   return h;
 }
 

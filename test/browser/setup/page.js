@@ -3,7 +3,7 @@
 // warning, failed request and Content-Security-Policy violation, so a test can assert there
 // were none. Tests pass options to openPage instead of collecting these themselves.
 import puppeteer from 'puppeteer';
-import { inject } from 'vitest';
+import { afterAll, beforeAll, inject } from 'vitest';
 
 let browserPromise;
 
@@ -172,6 +172,19 @@ export async function openPage(
     violations: () => page.evaluate(() => window.__csp),
     close: () => context.close(),
   };
+}
+
+/**
+ * {@link openPage} before the file's tests and its context closed after them (vitest's
+ * beforeAll/afterAll): the handle returned is filled in when the page is open.
+ * @param {Parameters<typeof openPage>} args
+ * @returns {Awaited<ReturnType<typeof openPage>>}
+ */
+export function usePage(...args) {
+  const h = /** @type {any} */ ({});
+  beforeAll(async () => Object.assign(h, await openPage(...args)));
+  afterAll(() => h.close?.());
+  return h;
 }
 
 /**

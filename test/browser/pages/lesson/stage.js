@@ -1,6 +1,7 @@
 // What the lesson's two programs share, as the course wrote it for OGL: a 512x512 white canvas,
 // a camera 10 units back looking at the origin, and the airplane model drawn with its texture
 // by the simplest textured shader. The library (OGL's module or gyrogl's) is passed in.
+import { TEXTURED_VERTEX, TEXTURED_FRAGMENT } from '../textured.js';
 
 /** @param {any} lib  a module with OGL's API */
 export function airplaneStage({ Renderer, Camera, Transform, Geometry, Program, Mesh, Texture }) {
@@ -14,27 +15,8 @@ export function airplaneStage({ Renderer, Camera, Transform, Geometry, Program, 
 
   const scene = new Transform();
 
-  const vertex = /* glsl */ `
-    precision highp float;
-    attribute vec3 position;
-    attribute vec3 normal;
-    attribute vec2 uv;
-    uniform mat4 modelViewMatrix;
-    uniform mat4 projectionMatrix;
-    varying vec2 vUv;
-    void main() {
-      vUv = uv;
-      gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-    }
-  `;
-  const fragment = /* glsl */ `
-    precision highp float;
-    uniform sampler2D tMap;
-    varying vec2 vUv;
-    void main() {
-      gl_FragColor = texture2D(tMap, vUv);
-    }
-  `;
+  const vertex = TEXTURED_VERTEX;
+  const fragment = TEXTURED_FRAGMENT;
 
   function loadModel(src) {
     return fetch(src)
