@@ -12,9 +12,9 @@ import { describePose } from '../common/pose.js';
 import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
 import { Quat, Euler } from '../../src/index.js';
-import { LEVELS, MAX_TARGETS, defaultSet, parseTargetSet, targetId } from './targets.js';
+import { LEVELS, MAX_TARGETS, defaultSet, parseTargetSet, singleSlider, targetId } from './targets.js';
 import { createProgress } from './progress.js';
-import { buildTargetPicker, buildMatrixForm } from './widgets.js';
+import { buildTargetPicker, buildMatrixForm, buildClassLink } from './widgets.js';
 import './challenges.css';
 
 const DEG = Math.PI / 180;
@@ -180,6 +180,7 @@ startDemo({
         'Level 2, targets 3 and 4 sit at the gimbal lock (β = ±90°): there α and γ turn the airplane about the same axis, so the hint says both help, and many (α, γ) pairs match.',
         'Level 3: point the axis first (the airplane turns about it), then find the angle. A target with a half turn (180°) is reached from θ = 180° or θ = −180°.',
         'Level 4: work out the quaternion from the y-x-z angles of the ghost with the half-angle formula, or write the rotation matrix row by row, and type it in.',
+        'For teachers: turn the airplane to a pose at any level and press “add my pose to a class link”; repeat, then copy the link that appears and give it to your class.',
       ],
       see: [
         'The “off by” angle is the angle of the one rotation that takes your airplane onto the ghost: 2·arccos|q·q_target|. It is the same for q and −q, which are the same rotation.',
@@ -195,6 +196,7 @@ startDemo({
         '第 2 级的第 3、4 个目标处于万向节死锁（β = ±90°）：此时 α 和 γ 绕同一根轴转动飞机，所以提示说两个都有用，而且许多 (α, γ) 组合都能对准。',
         '第 3 级：先对准转轴（飞机绕它转动），再找转角。转半圈（180°）的目标用 θ = 180° 或 θ = −180° 都能达到。',
         '第 4 级：根据虚影的 y-x-z 角用半角公式算出四元数，或者逐行写出旋转矩阵，然后输入。',
+        '给老师：在任意级别把飞机转到一个姿态，按“把我的姿态加入给学生的链接”；重复几次，然后复制出现的链接发给学生。',
       ],
       see: [
         '“相差”的角度是把你的飞机转到虚影上的那个旋转的转角：2·arccos|q·q_target|。q 与 −q 表示同一个旋转，得到的角度相同。',
@@ -253,8 +255,9 @@ startDemo({
     );
     const panel = document.querySelector('.panel .actions');
     const picker = buildTargetPicker(panel, ctx, (i) => ctx.set({ target: i }));
+    const classLink = buildClassLink(picker.box, ctx, MAX_TARGETS);
     const matrixForm = buildMatrixForm(picker.box, ctx, (q) => ctx.set({ qx: q[0], qy: q[1], qz: q[2], qw: q[3] }));
-    page = { ctx, progress, ghost, ghostSolved, picker, matrixForm, writeNotes };
+    page = { ctx, progress, ghost, ghostSolved, picker, matrixForm, classLink, writeNotes };
     if (pendingNotice) showNotice(ctx, pendingNotice);
     pendingNotice = null;
 
@@ -271,6 +274,7 @@ startDemo({
     });
     Object.defineProperty(demo, 'targetSet', { get: () => (ctx.state.set === '' ? 'default' : 'link'), enumerable: true });
     Object.defineProperty(demo, 'progress', { get: () => progress.ids(), enumerable: true });
+    Object.defineProperty(demo, 'classLink', { get: () => classLink.link(), enumerable: true });
     demo.tolerance = TOLERANCE_DEG;
     demo.ghost = ghost;
     return { mesh: plane };
@@ -298,6 +302,12 @@ startDemo({
 
   actions: [
     {
+      // For teachers: the pose on screen becomes a target of a link for the class.
+      id: 'add-target',
+      label: { en: 'add my pose to a class link (for teachers)', zh: '把我的姿态加入给学生的链接（供老师用）' },
+      run: (ctx) => page.classLink.add(airplane, ctx.state.level === '1' && !singleSlider(airplane) ? '2' : ctx.state.level),
+    },
+    {
       id: 'next',
       label: () => (solved ? { en: 'next target ▶', zh: '下一个目标 ▶' } : { en: 'skip to the next target ▶', zh: '跳到下一个目标 ▶' }),
       run: (ctx) => ctx.set(nextTarget(ctx.state)),
@@ -321,6 +331,7 @@ startDemo({
     page.writeNotes(ctx.t);
     page.picker.relabel(ctx.t);
     page.matrixForm.relabel(ctx.t);
+    page.classLink.relabel();
     const target = currentTarget(state);
     const targets = targetsOf(state.set);
     const group = groupOf(targets, state.level);

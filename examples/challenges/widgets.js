@@ -123,3 +123,69 @@ export function buildMatrixForm(after, ctx, use) {
     relabel: write,
   };
 }
+
+/**
+ * For teachers: a link to this page with their own targets (targets.js reads it), built one
+ * pose at a time with "add my pose" while the page keeps its own set on screen, and shown to
+ * copy. Each target is the airplane's quaternion to 4 decimals and the level it was made at.
+ * @param {HTMLElement} after
+ * @param {any} ctx
+ * @param {number} max the most targets a set may hold
+ */
+export function buildClassLink(after, ctx, max) {
+  /** @type {Array<{ q: number[], level: number }>} */
+  const list = [];
+  const box = el('div', { className: 'ch-class' });
+  after.after(box);
+  const label = box.appendChild(el('label', { htmlFor: 'ch-class-link' }));
+  const input = box.appendChild(el('input', { id: 'ch-class-link', type: 'text', readOnly: true, spellcheck: false }));
+  const row = box.appendChild(el('div', { className: 'ch-class-row' }));
+  const copy = row.appendChild(el('button', { type: 'button', className: 'ch-class-copy' }));
+  const clear = row.appendChild(el('button', { type: 'button', className: 'ch-class-clear' }));
+  const status = box.appendChild(el('p', { className: 'ch-class-status' }));
+  status.setAttribute('aria-live', 'polite');
+  let message = null;
+  const link = () => `${location.origin}${location.pathname}#set=${encodeURIComponent(JSON.stringify(list))}`;
+  const write = () => {
+    box.hidden = list.length === 0;
+    label.textContent = ctx.t({ en: `Link for your class (${list.length} of at most ${max} targets):`, zh: `给学生的链接（${list.length} 个目标，最多 ${max} 个）：` });
+    input.value = list.length ? link() : '';
+    copy.textContent = ctx.t({ en: 'copy the link', zh: '复制链接' });
+    clear.textContent = ctx.t({ en: 'start over', zh: '重新开始' });
+    status.textContent = message ? ctx.t(message) : '';
+  };
+  copy.addEventListener('click', async () => {
+    input.select();
+    try {
+      await navigator.clipboard.writeText(input.value);
+      message = { en: 'Copied.', zh: '已复制。' };
+    } catch {
+      message = { en: 'Selected: press Ctrl+C to copy it.', zh: '已选中：按 Ctrl+C 复制。' };
+    }
+    write();
+  });
+  clear.addEventListener('click', () => {
+    list.length = 0;
+    message = null;
+    write();
+  });
+  write();
+  return {
+    /**
+     * @param {ArrayLike<number>} q
+     * @param {string} level
+     */
+    add(q, level) {
+      if (list.length >= max) {
+        message = { en: `A set holds at most ${max} targets.`, zh: `一个目标集最多有 ${max} 个目标。` };
+      } else {
+        list.push({ q: Array.from(q, (v) => Number(v.toFixed(4))), level: Number(level) });
+        message = { en: `Added as target ${list.length}, level ${level}.`, zh: `已加为第 ${list.length} 个目标（第 ${level} 级）。` };
+      }
+      write();
+    },
+    /** @returns {string | null} */
+    link: () => (list.length ? link() : null),
+    relabel: write,
+  };
+}

@@ -330,6 +330,39 @@ describe('challenges through the URL hash', () => {
     await again.close();
   });
 
+  it("a teacher's link made on the page: each pose added is a target at its level; the page keeps its own set", async () => {
+    const p = await openPage(url('#level=2'), { width: 900, height: 900, lang: 'en', waitFor: ready });
+    await p.page.evaluate(() => window.demo.ready);
+    expect(await p.page.evaluate(() => window.demo.classLink)).toBe(null);
+    expect(await p.page.$eval('.ch-class', (b) => b.hidden)).toBe(true);
+    await p.page.evaluate(() => window.demo.set({ alpha: 40, beta: -25, gamma: 70 }));
+    await p.page.click('[data-action="add-target"]');
+    await p.page.evaluate(() => window.demo.set({ level: '3' }));
+    await p.page.evaluate(() => window.demo.set({ axisX: 1, axisY: 0, axisZ: 1, angle: 150 }));
+    await p.page.click('[data-action="add-target"]');
+    const link = await p.page.evaluate(() => window.demo.classLink);
+    expect(await p.page.$eval('#ch-class-link', (i) => i.value)).toBe(link);
+    expect(await p.page.$eval('.ch-class label', (l) => l.textContent)).toContain('2 of at most');
+    expect((await read(p.page)).targetSet).toBe('default');
+    // a student opens the link: the two poses (to 4 decimals) are the targets, with their levels
+    const hash = new URL(link).hash;
+    const student = await openPage(url(hash), { width: 900, height: 640, lang: 'en', waitFor: ready });
+    await student.page.evaluate(() => window.demo.ready);
+    const r = await read(student.page);
+    expect(r.targetSet).toBe('link');
+    expect(r.targets.map((t) => t.level)).toEqual(['2', '3']);
+    expect(between(r.targets[0].q, yxz(40, -25, 70))).toBeLessThan(0.02);
+    expect(between(r.targets[1].q, aa([1, 0, 1], 150))).toBeLessThan(0.02);
+    expect(await student.page.evaluate(() => window.demo.notices.length)).toBe(0);
+    await student.close();
+    // start over: no link
+    await p.page.click('.ch-class-clear');
+    expect(await p.page.evaluate(() => window.demo.classLink)).toBe(null);
+    expect(await p.page.$eval('.ch-class', (b) => b.hidden)).toBe(true);
+    expect([...p.problems, ...student.problems]).toEqual([]);
+    await p.close();
+  });
+
   const valid = (q, extra = {}) => ({ q, ...extra });
   const HOSTILE = [
     ['a number', '5'],
