@@ -33,8 +33,10 @@ export async function disconnect() {
   await b.disconnect();
 }
 
-// The browsers' own performance notes about ReadPixels are not errors of ours.
-const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/];
+// Not the page's problems: Chrome's notes on its own GPU work; Firefox's line for a font download that a navigation
+// (reload, goto) cancelled: status 2152398850 is NS_BINDING_ABORTED, the same cancel that
+// requestfailed skips below. A font that really fails to load has another status.
+const IGNORED = [/GPU stall due to ReadPixels/, /GL Driver Message/, /downloadable font: download failed .*status=2152398850\b/];
 // The dev server's own client opens a WebSocket (for hot reload, which the tests turn off);
 // the built site has no such client, so what a policy says about that socket is not the page's.
 const DEV_SOCKET = /WebSocket connection to 'ws:|Connecting to 'ws:/;
