@@ -796,8 +796,10 @@ export class Quat extends Array {
       this.onChange();
       return this;
     }
-    // The slerp weights sin(Ω − φ)/sin Ω = cos φ − (cos Ω/sin Ω)·sin φ and sin φ/sin Ω.
-    const s0 = cosPhi - (ac / s) * sinPhi;
+    // The slerp weights sin(Ω − φ)/sin Ω = cos φ − cos Ω·sin φ/sin Ω and sin φ/sin Ω; out of
+    // reach, sin φ/sin Ω < cos φ/cos Ω, so neither overflows even for a subnormal sin Ω (and
+    // φ = 0 gives 0, where cos Ω/sin Ω alone would be Infinity).
+    const s0 = cosPhi - (ac * sinPhi) / s;
     const s1 = (c < 0 ? -sinPhi : sinPhi) / s;
     const rx = s0 * px + s1 * qx;
     const ry = s0 * py + s1 * qy;

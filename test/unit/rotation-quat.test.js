@@ -456,6 +456,13 @@ describe('Quat.lookRotation (docs/rotations.md#look-rotation)', () => {
 });
 
 describe('no NaN from finite input (fuzz, extremes included)', () => {
+  it('rotateTowards by 0 towards a rotation a subnormal away stays put (was NaN: cos Ω/sin Ω overflowed)', () => {
+    // found by the fuzz below (seed 1788311917): q and p differ by 5e-324 in y
+    const q = new Quat(0, 0, -0.5590204376664931, 0.829153876111764);
+    const p = [0, -5e-324, -0.5590204376664931, 0.829153876111764];
+    expect([...q.clone().rotateTowards(p, 0)]).toEqual([...q]);
+    expect(rotDist(q.clone().rotateTowards(p, 1e-320), q)).toBeLessThan(1e-15);
+  });
   const finiteQuat = (q) => q.every(Number.isFinite);
   it('every method, any finite doubles', () => {
     property(
