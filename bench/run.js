@@ -32,9 +32,9 @@ const GOALS = { mathSpeedup: 1.0, mathMixed: 0.9, renderVsOgl: 0.8, renderVsRaw:
 // Printed under a goal only while that goal is missed; re-check when the code changes.
 const DIAGNOSIS = {
   'mat4.multiply':
-    'Both inputs affine (the benchmark\'s compose() matrices): `Mat4.multiply` takes a 36-product path with a constant last row (ef9307b); the work is bound by the 48 loads and stores OGL also makes (a 16-element unrolled copy alone costs ~13 ns), so about 1.0–1.1× is the ceiling, and noise on this loaded machine moves it by ±10%.',
+    'One textbook body for every matrix (64 products, a column of b at a time). The affine shortcut (36 products) it replaced won 5–10% on affine × affine only while nothing else was multiplied, and cost 15–25% on projective matrices and in the mixed mode. Against gl-matrix on its own Float32Arrays, the fresh row moves between 0.8× and 1.0× from one process to the next (the same code measured 17 or 23 ns per product in separate runs), which is why the table takes the median of several processes.',
   'mat4.multiplyProjective':
-    'Not one of the ten goal operations: added to show what the affine fast path costs when it does not apply (a perspective matrix times a model matrix, the viewProjection product). The general 64-product path plus the failed affine test: 0.78–0.95× OGL in quick runs. In an isolated micro-benchmark (min of 400 alternated loops, OGL and gyrogl on the same inputs) the general path alone, without the affine test, is 0.96–1.01× OGL and 0.90× with it; unrolling the general loop fully gained ~3%, within the noise, and the whole chain (multiply → mul4 → isAffine, mulFull) is inlined (--trace-turbo-inlining), so the ~5% left is in the generated code of the product itself, not located. A third body for any × affine (48 products, the viewProjection case) measured slower still (0.78–0.86× in the same micro-benchmark) and was not kept. Cameras multiply one projective matrix per frame, meshes one affine product each, so the trade is kept.',
+    'A perspective matrix times a model matrix (the viewProjection product): the same single body as the affine row, so the two rows now measure the same code on different numbers.',
   'mat4.invert': 'Affine inputs take the 3×3 adjugate path (about half the products); within the noise of OGL if this row misses.',
   'mat4.invertProjective':
     'Not one of the ten goal operations: the general Laplace-expansion inverse (the same algorithm as OGL) after the failed affine test; 0.89–0.98× OGL in quick runs.',
@@ -75,6 +75,33 @@ function runMathChild(mode) {
       else resolvePromise(JSON.parse(out));
     });
   });
+}
+
+const MATH_PROCESSES = quick ? 1 : 5;
+
+/**
+ * One table from several processes of the same mode: per operation and library the median
+ * ns/op, the largest allocation and every agreement check; the fastest peer chosen again.
+ */
+function mergeMathRuns(runs) {
+  const rows = runs[0].rows.map((row) => {
+    const same = runs.map((run) => run.rows.find((r) => r.id === row.id));
+    const libs = Object.keys(row.ns);
+    const ns = Object.fromEntries(libs.map((l) => [l, median(same.map((r) => r.ns[l]))]));
+    const alloc = Object.fromEntries(libs.map((l) => [l, same.some((r) => r.alloc[l] === null) ? null : Math.max(...same.map((r) => r.alloc[l]))]));
+    const agreement = Object.fromEntries(libs.map((l) => [l, same.every((r) => r.agreement[l])]));
+    const deviations = Object.fromEntries(libs.map((l) => [l, Math.max(...same.map((r) => r.deviations[l]))]));
+    const peers = libs.filter((l) => l !== 'gyrogl');
+    const fastestPeer = peers.reduce((a, b) => (ns[a] <= ns[b] ? a : b));
+    return { ...row, ns, alloc, agreement, deviations, fastestPeer, speedup: ns[fastestPeer] / ns.gyrogl, processes: runs.length };
+  });
+  return { ...runs[0], rows };
+}
+
+function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 }
 
 const f = (x, d = 1) => (x === null || x === undefined ? '—' : x.toFixed(d));
@@ -180,7 +207,11 @@ if (fromJson) {
     log('math (Node) ...');
     results.math = {};
     for (const mode of ['fresh', 'mixed']) {
-      results.math[mode] = await runMathChild(mode);
+      // Several processes per mode, their medians merged: one process's code layout can move
+      // a single library's row by ±20% (measured: the same code 17 or 23 ns from run to run).
+      const runs = [];
+      for (let k = 0; k < MATH_PROCESSES; k++) runs.push(await runMathChild(mode));
+      results.math[mode] = mergeMathRuns(runs);
       for (const r of results.math[mode].rows) log(`  ${mode} ${r.label}: gyrogl ${f(r.ns.gyrogl)} ns, ${r.fastestPeer} ${f(r.ns[r.fastestPeer])} ns (${r.speedup.toFixed(2)}×)`);
     }
   }
@@ -222,7 +253,7 @@ if (results.math) {
   const r0 = results.math.fresh.rows[0];
   md.push('## 1. Math (Node)');
   md.push('');
-  md.push(`Each sample is a loop of ${r0.opsPerSample} operations over pre-built inputs (a compiled function per library and operation, so that no call site is shared); a round takes the median of ${r0.samplesPerRound} samples per library, the libraries in a rotated order each round; the table shows the median of ${r0.rounds} rounds in ns per operation. Speed vs fastest peer > 1 means gyrogl is faster. Allocation: used-heap growth over 20,000 operations after gc() (young generation 64 MB, so no collection hides it), least of 5 trials; "yes" from 1 byte per operation. Every library's result is checked against an independent closed form first. Two modes, each in a process of its own: **fresh**, each operation timed where only the operations timed before it have run; **mixed**, as in a real program: before anything is timed, every operation of every library runs once on its library's objects and once on plain arrays (gyrogl, gl-matrix, OGL; three.js's methods take its objects only), in a shuffled order, so the engine's type feedback inside each library has seen both.${results.math.mixed.skipped.length ? ` Plain-array passes that cannot run (a method called on an input) were skipped: ${results.math.mixed.skipped.join(', ')}.` : ''}`);
+  md.push(`Each sample is a loop of ${r0.opsPerSample} operations over pre-built inputs (a compiled function per library and operation, so that no call site is shared); a round takes the median of ${r0.samplesPerRound} samples per library, the libraries in a rotated order each round; the table shows the median of ${r0.rounds} rounds in ns per operation${r0.processes > 1 ? `, and then the median over ${r0.processes} processes per mode (the code layout of one process can move one library's row by ±20%; allocation: the largest of the processes)` : ''}. Speed vs fastest peer > 1 means gyrogl is faster. Allocation: used-heap growth over 20,000 operations after gc() (young generation 64 MB, so no collection hides it), least of 5 trials; "yes" from 1 byte per operation. Every library's result is checked against an independent closed form first. Two modes, each in a process of its own: **fresh**, each operation timed where only the operations timed before it have run; **mixed**, as in a real program: before anything is timed, every operation of every library runs once on its library's objects and once on plain arrays (gyrogl, gl-matrix, OGL; three.js's methods take its objects only), in a shuffled order, so the engine's type feedback inside each library has seen both.${results.math.mixed.skipped.length ? ` Plain-array passes that cannot run (a method called on an input) were skipped: ${results.math.mixed.skipped.join(', ')}.` : ''}`);
   md.push('');
   md.push(s.table);
   md.push('');

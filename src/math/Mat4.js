@@ -169,8 +169,7 @@ export class Mat4 extends Array {
    */
   multiply(ma, mb) {
     if (typeof ma === 'number') return this.multiplyScalar(ma);
-    if (mb) return mul4(this, ma, mb);
-    return mul4(this, this, ma);
+    return mb ? mul4(this, ma, mb) : mul4(this, this, ma);
   }
 
   /**
@@ -359,56 +358,7 @@ export class Mat4 extends Array {
    */
   inverse(m = this) {
     if (isAffine(m) && invAffine(this, m)) return this;
-    // Laplace expansion by 2x2 minors of rows (0,1) and (2,3): D. Eberly, "The Laplace
-    // Expansion Theorem: Computing the Determinants and Inverses of Matrices", Geometric Tools.
-    // The identity holds for the transpose too, so reading column-major storage as if it were
-    // row-major and writing back the same way yields the inverse directly.
-    const a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3]; // prettier-ignore
-    const a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7]; // prettier-ignore
-    const a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11]; // prettier-ignore
-    const a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15]; // prettier-ignore
-    const s0 = a00 * a11 - a10 * a01;
-    const s1 = a00 * a12 - a10 * a02;
-    const s2 = a00 * a13 - a10 * a03;
-    const s3 = a01 * a12 - a11 * a02;
-    const s4 = a01 * a13 - a11 * a03;
-    const s5 = a02 * a13 - a12 * a03;
-    const c5 = a22 * a33 - a32 * a23;
-    const c4 = a21 * a33 - a31 * a23;
-    const c3 = a21 * a32 - a31 * a22;
-    const c2 = a20 * a33 - a30 * a23;
-    const c1 = a20 * a32 - a30 * a22;
-    const c0 = a20 * a31 - a30 * a21;
-    const det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-    const ad = Math.abs(det);
-    let k = 1 / det;
-    const rare = !(ad >= SQ_MIN && ad <= SQ_MAX);
-    if (rare) {
-      if (ad === 0 || !Number.isFinite(ad)) {
-        for (let i = 0; i < 16; i++) this[i] = 0;
-        return this;
-      }
-      // 1/det would over- or underflow: write the cofactors, then divide them by det below.
-      k = 1;
-    }
-    this[0] = (a11 * c5 - a12 * c4 + a13 * c3) * k;
-    this[1] = (-a01 * c5 + a02 * c4 - a03 * c3) * k;
-    this[2] = (a31 * s5 - a32 * s4 + a33 * s3) * k;
-    this[3] = (-a21 * s5 + a22 * s4 - a23 * s3) * k;
-    this[4] = (-a10 * c5 + a12 * c2 - a13 * c1) * k;
-    this[5] = (a00 * c5 - a02 * c2 + a03 * c1) * k;
-    this[6] = (-a30 * s5 + a32 * s2 - a33 * s1) * k;
-    this[7] = (a20 * s5 - a22 * s2 + a23 * s1) * k;
-    this[8] = (a10 * c4 - a11 * c2 + a13 * c0) * k;
-    this[9] = (-a00 * c4 + a01 * c2 - a03 * c0) * k;
-    this[10] = (a30 * s4 - a31 * s2 + a33 * s0) * k;
-    this[11] = (-a20 * s4 + a21 * s2 - a23 * s0) * k;
-    this[12] = (-a10 * c3 + a11 * c1 - a12 * c0) * k;
-    this[13] = (a00 * c3 - a01 * c1 + a02 * c0) * k;
-    this[14] = (-a30 * s3 + a31 * s1 - a32 * s0) * k;
-    this[15] = (a20 * s3 - a21 * s1 + a22 * s0) * k;
-    if (rare) for (let i = 0; i < 16; i++) this[i] /= det;
-    return this;
+    return invGeneral(this, m);
   }
 
   /**
@@ -827,6 +777,65 @@ function isAffine(m) {
 }
 
 /**
+ * out = m⁻¹ for any 4x4 (the body of {@link Mat4#inverse}); out may be m.
+ * @param {Mat4} out
+ * @param {ArrayLike<number>} m
+ * @returns {Mat4}
+ */
+function invGeneral(out, m) {
+  // Laplace expansion by 2x2 minors of rows (0,1) and (2,3): D. Eberly, "The Laplace
+  // Expansion Theorem: Computing the Determinants and Inverses of Matrices", Geometric Tools.
+  // The identity holds for the transpose too, so reading column-major storage as if it were
+  // row-major and writing back the same way yields the inverse directly.
+  const a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3]; // prettier-ignore
+  const a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7]; // prettier-ignore
+  const a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11]; // prettier-ignore
+  const a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15]; // prettier-ignore
+  const s0 = a00 * a11 - a10 * a01;
+  const s1 = a00 * a12 - a10 * a02;
+  const s2 = a00 * a13 - a10 * a03;
+  const s3 = a01 * a12 - a11 * a02;
+  const s4 = a01 * a13 - a11 * a03;
+  const s5 = a02 * a13 - a12 * a03;
+  const c5 = a22 * a33 - a32 * a23;
+  const c4 = a21 * a33 - a31 * a23;
+  const c3 = a21 * a32 - a31 * a22;
+  const c2 = a20 * a33 - a30 * a23;
+  const c1 = a20 * a32 - a30 * a22;
+  const c0 = a20 * a31 - a30 * a21;
+  const det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+  const ad = Math.abs(det);
+  let k = 1 / det;
+  const rare = !(ad >= SQ_MIN && ad <= SQ_MAX);
+  if (rare) {
+    if (ad === 0 || !Number.isFinite(ad)) {
+      for (let i = 0; i < 16; i++) out[i] = 0;
+      return out;
+    }
+    // 1/det would over- or underflow: write the cofactors, then divide them by det below.
+    k = 1;
+  }
+  out[0] = (a11 * c5 - a12 * c4 + a13 * c3) * k;
+  out[1] = (-a01 * c5 + a02 * c4 - a03 * c3) * k;
+  out[2] = (a31 * s5 - a32 * s4 + a33 * s3) * k;
+  out[3] = (-a21 * s5 + a22 * s4 - a23 * s3) * k;
+  out[4] = (-a10 * c5 + a12 * c2 - a13 * c1) * k;
+  out[5] = (a00 * c5 - a02 * c2 + a03 * c1) * k;
+  out[6] = (-a30 * s5 + a32 * s2 - a33 * s1) * k;
+  out[7] = (a20 * s5 - a22 * s2 + a23 * s1) * k;
+  out[8] = (a10 * c4 - a11 * c2 + a13 * c0) * k;
+  out[9] = (-a00 * c4 + a01 * c2 - a03 * c0) * k;
+  out[10] = (a30 * s4 - a31 * s2 + a33 * s0) * k;
+  out[11] = (-a20 * s4 + a21 * s2 - a23 * s0) * k;
+  out[12] = (-a10 * c3 + a11 * c1 - a12 * c0) * k;
+  out[13] = (a00 * c3 - a01 * c1 + a02 * c0) * k;
+  out[14] = (-a30 * s3 + a31 * s1 - a32 * s0) * k;
+  out[15] = (a20 * s3 - a21 * s1 + a22 * s0) * k;
+  if (rare) for (let i = 0; i < 16; i++) out[i] /= det;
+  return out;
+}
+
+/**
  * out = m⁻¹ for an affine m = [A t; 0 1] (the caller checked the last row): [A⁻¹, -A⁻¹·t;
  * 0 1], about half the products of the general inverse. Returns false, writing nothing, when
  * det A is outside [SQ_MIN, SQ_MAX] (zero, subnormal, huge or not finite) or t is not finite:
@@ -879,10 +888,9 @@ function invAffine(out, m) {
 }
 
 /**
- * out = a · b for column-major 4x4 arrays; out may alias a or b. When both are affine (last
- * row exactly 0 0 0 1, as every TRS model matrix is), {@link mulAffine} skips the terms
- * known to be zero. Separate functions rather than one, so that each stays small for V8's
- * inlining (460 bytes of bytecode per function).
+ * out = a · b for column-major 4x4 arrays, the 64 products of the textbook (one body for
+ * every matrix: an affine shortcut measured no faster once both kinds are multiplied);
+ * out may alias a or b.
  * @template {ArrayLike<number>} T
  * @param {T} out
  * @param {ArrayLike<number>} a
@@ -890,27 +898,14 @@ function invAffine(out, m) {
  * @returns {T}
  */
 function mul4(out, a, b) {
-  return isAffine(a) && isAffine(b) ? mulAffine(out, a, b) : mulFull(out, a, b);
-}
-
-/**
- * out = a · b for any column-major 4x4 arrays; out may alias a or b.
- * @template {ArrayLike<number>} T
- * @param {T} out
- * @param {ArrayLike<number>} a
- * @param {ArrayLike<number>} b
- * @returns {T}
- */
-function mulFull(out, a, b) {
   const o = /** @type {any} */ (out);
   const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3]; // prettier-ignore
   const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7]; // prettier-ignore
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
-  // Column c of the product is a applied to column c of b; b is read one column at a time,
-  // before that column of out is written, which keeps out === b safe. (Written out with
-  // constant indices the projective product gained ~10% but the affine one, through mul4's
-  // inlining, lost ~12%: the loop stays.)
+  // (a·b)[r][c] = Σₖ a[r][k]·b[k][c] (docs/lesson.md#affine-transforms): column c of the
+  // product is a applied to column c of b, read before that column of out is written (out
+  // may be b).
   for (let c = 0; c < 16; c += 4) {
     const b0 = b[c];
     const b1 = b[c + 1];
@@ -921,44 +916,6 @@ function mulFull(out, a, b) {
     o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
     o[c + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
   }
-  return out;
-}
-
-/**
- * out = a · b for affine a and b (last row 0 0 0 1); out may alias a or b. 36
- * multiplications instead of 64, the other sums in the same order as {@link mulFull} (so the
- * same bits, but for the sign of a zero, and for a non-finite entry, which here does not
- * spread NaN through a 0 · Infinity into entries it does not touch).
- * @template {ArrayLike<number>} T
- * @param {T} out
- * @param {ArrayLike<number>} a
- * @param {ArrayLike<number>} b
- * @returns {T}
- */
-function mulAffine(out, a, b) {
-  const o = /** @type {any} */ (out);
-  const a00 = a[0], a01 = a[1], a02 = a[2]; // prettier-ignore
-  const a10 = a[4], a11 = a[5], a12 = a[6]; // prettier-ignore
-  const a20 = a[8], a21 = a[9], a22 = a[10]; // prettier-ignore
-  const a30 = a[12], a31 = a[13], a32 = a[14]; // prettier-ignore
-  // Column c of the product is a applied to column c of b, read before that column of out
-  // is written (out === b is safe); b's last row is 0 0 0 1.
-  for (let c = 0; c < 12; c += 4) {
-    const b0 = b[c];
-    const b1 = b[c + 1];
-    const b2 = b[c + 2];
-    o[c] = a00 * b0 + a10 * b1 + a20 * b2;
-    o[c + 1] = a01 * b0 + a11 * b1 + a21 * b2;
-    o[c + 2] = a02 * b0 + a12 * b1 + a22 * b2;
-    o[c + 3] = 0;
-  }
-  const b0 = b[12];
-  const b1 = b[13];
-  const b2 = b[14];
-  o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30;
-  o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31;
-  o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32;
-  o[15] = 1;
   return out;
 }
 
