@@ -816,20 +816,20 @@ function invGeneral(out, m) {
     k = 1;
   }
   out[0] = (a11 * c5 - a12 * c4 + a13 * c3) * k;
-  out[1] = (-a01 * c5 + a02 * c4 - a03 * c3) * k;
+  out[1] = (a02 * c4 - a01 * c5 - a03 * c3) * k;
   out[2] = (a31 * s5 - a32 * s4 + a33 * s3) * k;
-  out[3] = (-a21 * s5 + a22 * s4 - a23 * s3) * k;
-  out[4] = (-a10 * c5 + a12 * c2 - a13 * c1) * k;
+  out[3] = (a22 * s4 - a21 * s5 - a23 * s3) * k;
+  out[4] = (a12 * c2 - a10 * c5 - a13 * c1) * k;
   out[5] = (a00 * c5 - a02 * c2 + a03 * c1) * k;
-  out[6] = (-a30 * s5 + a32 * s2 - a33 * s1) * k;
+  out[6] = (a32 * s2 - a30 * s5 - a33 * s1) * k;
   out[7] = (a20 * s5 - a22 * s2 + a23 * s1) * k;
   out[8] = (a10 * c4 - a11 * c2 + a13 * c0) * k;
-  out[9] = (-a00 * c4 + a01 * c2 - a03 * c0) * k;
+  out[9] = (a01 * c2 - a00 * c4 - a03 * c0) * k;
   out[10] = (a30 * s4 - a31 * s2 + a33 * s0) * k;
-  out[11] = (-a20 * s4 + a21 * s2 - a23 * s0) * k;
-  out[12] = (-a10 * c3 + a11 * c1 - a12 * c0) * k;
+  out[11] = (a21 * s2 - a20 * s4 - a23 * s0) * k;
+  out[12] = (a11 * c1 - a10 * c3 - a12 * c0) * k;
   out[13] = (a00 * c3 - a01 * c1 + a02 * c0) * k;
-  out[14] = (-a30 * s3 + a31 * s1 - a32 * s0) * k;
+  out[14] = (a31 * s1 - a30 * s3 - a32 * s0) * k;
   out[15] = (a20 * s3 - a21 * s1 + a22 * s0) * k;
   if (rare) for (let i = 0; i < 16; i++) out[i] /= det;
   return out;
