@@ -35,6 +35,8 @@ const DIAGNOSIS = {
     "One textbook body for every matrix (64 products, a column of b at a time); the affine shortcut (36 products) it replaced won 5–10% on affine × affine only while nothing else was multiplied, and cost 15–25% on projective matrices and in the mixed mode. The fresh row's fastest peer is gl-matrix on its own Float32Arrays, and the gap is the storage, not the code: gl-matrix's multiply copied into the bench and run on gyrogl's Mat4s (an Array of doubles, as OGL's Mat4, which the OGL-compatible API keeps) takes 22–23 ns, the same as gyrogl, OGL and three.js, against 18–19 ns on Float32Arrays (three quick runs each, 2026-12-17). In the mixed mode, where gl-matrix's function has also seen plain arrays, gyrogl is the fastest but for three.js.",
   'mat4.multiplyProjective':
     'A perspective matrix times a model matrix (the viewProjection product): the same single body as the affine row, so the two rows now measure the same code on different numbers.',
+  'quat.random':
+    "The allocation is V8's Math.random: it returns a new 16-byte heap number on every call (a bare loop of three Math.random() calls and nothing else measured 48.9 B per iteration, Node 20, 2026-12-17), so three.js's random() shows the same 48 B. With a seeded JavaScript generator passed as randomQuat's second argument, the same loop measured 9 B per call.",
   'mat4.invert': 'Affine inputs take the 3×3 adjugate path (about half the products); within the noise of OGL if this row misses.',
   'mat4.invertProjective':
     'Not one of the ten goal operations: the general Laplace-expansion inverse (the same algorithm as OGL) after the failed affine test; 0.89–0.98× OGL in quick runs.',
