@@ -277,7 +277,7 @@ export class Mat3 extends Array {
    * @returns {this}
    */
   inverse(m = this) {
-    return invert3(this, m, false);
+    return inverseTransposed(this, m).transpose();
   }
 
   /**
@@ -286,7 +286,7 @@ export class Mat3 extends Array {
    * @returns {this}
    */
   invert(m = this) {
-    return invert3(this, m, false);
+    return this.inverse(m);
   }
 
   /**
@@ -298,7 +298,7 @@ export class Mat3 extends Array {
    */
   getNormalMatrix(m) {
     this.fromMatrix4(m);
-    return invert3(this, this, true);
+    return inverseTransposed(this, this);
   }
 
   /**
@@ -368,15 +368,15 @@ function mul3(out, a, b) {
 }
 
 /**
- * out = m⁻¹ (or its transpose). For columns c0, c1, c2 the rows of m⁻¹ are
- * (c1 × c2, c2 × c0, c0 × c1) / det, det = c0 · (c1 × c2).
+ * out = (m⁻¹)ᵀ, the normal matrix of m. For columns c0, c1, c2 the rows of m⁻¹ are
+ * (c1 × c2, c2 × c0, c0 × c1) / det, det = c0 · (c1 × c2), so these cross products are the
+ * columns of (m⁻¹)ᵀ. out may be m.
  * @template {ArrayLike<number>} T
  * @param {T} out
  * @param {ArrayLike<number>} m
- * @param {boolean} transposed
  * @returns {T}
  */
-function invert3(out, m, transposed) {
+function inverseTransposed(out, m) {
   const o = /** @type {any} */ (out);
   const ax = m[0], ay = m[1], az = m[2]; // prettier-ignore
   const bx = m[3], by = m[4], bz = m[5]; // prettier-ignore
@@ -404,28 +404,15 @@ function invert3(out, m, transposed) {
     }
     k = 1;
   }
-  if (transposed) {
-    // Columns of (m⁻¹)ᵀ are the rows of m⁻¹.
-    o[0] = r0x * k;
-    o[1] = r0y * k;
-    o[2] = r0z * k;
-    o[3] = r1x * k;
-    o[4] = r1y * k;
-    o[5] = r1z * k;
-    o[6] = r2x * k;
-    o[7] = r2y * k;
-    o[8] = r2z * k;
-  } else {
-    o[0] = r0x * k;
-    o[3] = r0y * k;
-    o[6] = r0z * k;
-    o[1] = r1x * k;
-    o[4] = r1y * k;
-    o[7] = r1z * k;
-    o[2] = r2x * k;
-    o[5] = r2y * k;
-    o[8] = r2z * k;
-  }
+  o[0] = r0x * k;
+  o[1] = r0y * k;
+  o[2] = r0z * k;
+  o[3] = r1x * k;
+  o[4] = r1y * k;
+  o[5] = r1z * k;
+  o[6] = r2x * k;
+  o[7] = r2y * k;
+  o[8] = r2z * k;
   if (rare) for (let i = 0; i < 9; i++) o[i] /= det;
   return out;
 }

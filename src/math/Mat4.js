@@ -248,26 +248,16 @@ export class Mat4 extends Array {
    * @throws {RangeError} if the axis has zero or non-finite length
    */
   rotate(angle, axis, m = this) {
-    let x = axis[0];
-    let y = axis[1];
-    let z = axis[2];
-    let l2 = x * x + y * y + z * z;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Zero, not finite, or of a size whose squares over- or underflow: check, then divide
-      // by the largest |component| so that l2 is in [1, 3].
-      const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (!(big > 0 && Number.isFinite(big))) {
-        throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${x}, ${y}, ${z})`);
-      }
-      x /= big;
-      y /= big;
-      z /= big;
-      l2 = x * x + y * y + z * z;
+    const ax = axis[0];
+    const ay = axis[1];
+    const az = axis[2];
+    const finite = Number.isFinite(ax) && Number.isFinite(ay) && Number.isFinite(az);
+    if (!finite || !normalizeInto(tmpVec, 0, ax, ay, az)) {
+      throw new RangeError(`Mat4.rotate: axis must be a finite non-zero vector, got (${ax}, ${ay}, ${az})`);
     }
-    const len = Math.sqrt(l2);
-    x /= len;
-    y /= len;
-    z /= len;
+    const x = tmpVec[0];
+    const y = tmpVec[1];
+    const z = tmpVec[2];
     const s = Math.sin(angle);
     const c = Math.cos(angle);
     const t = 1 - c;
@@ -641,16 +631,13 @@ export class Mat4 extends Array {
     let ux = up[0];
     let uy = up[1];
     let uz = up[2];
+    // A huge or tiny up is made unit first (its length does not matter), so that up × z
+    // neither overflows nor underflows component by component.
     const u2 = ux * ux + uy * uy + uz * uz;
-    if (!(u2 >= SQ_MIN && u2 <= SQ_MAX)) {
-      // A huge or tiny up: rescale it (its length does not matter), so that up × z neither
-      // overflows nor underflows component by component.
-      const big = Math.max(Math.abs(ux), Math.abs(uy), Math.abs(uz));
-      if (big > 0) {
-        ux /= big;
-        uy /= big;
-        uz /= big;
-      }
+    if (!(u2 >= SQ_MIN && u2 <= SQ_MAX) && normalizeInto(tmpVec, 0, ux, uy, uz)) {
+      ux = tmpVec[0];
+      uy = tmpVec[1];
+      uz = tmpVec[2];
     }
     // x = up × z
     if (!normalizeInto(tmpVec, 0, uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx)) {
@@ -778,9 +765,10 @@ function isAffine(m) {
 
 /**
  * out = m⁻¹ for any 4x4 (the body of {@link Mat4#inverse}); out may be m.
- * @param {Mat4} out
+ * @template {{ [index: number]: number }} T
+ * @param {T} out
  * @param {ArrayLike<number>} m
- * @returns {Mat4}
+ * @returns {T}
  */
 function invGeneral(out, m) {
   // Laplace expansion by 2x2 minors of rows (0,1) and (2,3): D. Eberly, "The Laplace
