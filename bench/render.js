@@ -16,11 +16,11 @@
 // (a separate page load, so the counting wrappers never slow the timed runs), checks
 // gl.getError() and a non-empty picture, saves a screenshot to bench/.out/ and times a few
 // full frames for the "fps, full airplane" column.
-import { createServer } from 'vite';
 import { mkdirSync } from 'node:fs';
 import { resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launchChrome } from '../scripts/chrome.js';
+import { startViteServer } from '../scripts/vite-server.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 // floor: the raw loop plus the per-mesh math of a scene graph (bench/pages/scene-floor.js).
@@ -36,26 +36,14 @@ function median(xs) {
 
 /** Starts the Vite dev server (project root) and Chromium. */
 export async function startBrowser() {
-  const server = await createServer({
-    configFile: resolve(root, 'vite.config.js'),
-    root,
-    logLevel: 'warn',
-    server: {
-      host: '127.0.0.1',
-      port: 0,
-      strictPort: false,
-      open: false,
-      hmr: false,
-      // Cross-origin isolation: performance.now() is then precise to 5 µs instead of 100 µs.
-      headers: { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' },
-    },
+  // Cross-origin isolation: performance.now() is then precise to 5 µs instead of 100 µs.
+  const server = await startViteServer({
+    headers: { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' },
   });
-  await server.listen();
-  const { port } = server.httpServer.address();
   const browser = await launchChrome();
   const version = await browser.version();
   return {
-    baseURL: `http://127.0.0.1:${port}`,
+    baseURL: server.url,
     browser,
     version,
     async close() {

@@ -5,6 +5,7 @@
 import { startDemo } from '../common/demo.js';
 import { loadAirplane } from '../common/airplane.js';
 import { fmt } from '../common/format.js';
+import { warningReadout } from '../common/readouts.js';
 import { Polyline, Color, Quat } from '../../src/index.js';
 import './axis.css';
 
@@ -198,17 +199,14 @@ startDemo({
       ? ctx.t({ en: 'Axis (0, 0, 0) has no direction: keeping the last valid axis.', zh: '轴 (0, 0, 0) 没有方向：保留上一根有效的轴。' })
       : '';
     if (axisIsZero) {
-      out.push({
+      out.push(warningReadout({
         id: 'axis-warning',
-        kind: 'text',
-        className: 'value warn',
-        wide: true,
         label: { en: 'axis', zh: '轴' },
         value: {
           en: `The axis (0, 0, 0) has no direction, so it cannot be normalised. Still using the last valid axis u = (${u.map((v) => fmt(v)).join(', ')}). Move x, y or z away from 0.`,
           zh: `轴 (0, 0, 0) 没有方向，无法归一化。仍使用上一根有效的轴 u = (${u.map((v) => fmt(v)).join(', ')})。请把 x、y 或 z 调离 0。`,
         },
-      });
+      }));
     }
     out.push(
       {

@@ -9,3 +9,13 @@
 export function quaternionReadout({ id, label, value, notes }) {
   return { id, kind: 'vector', wide: true, names: ['x', 'y', 'z', 'w'], digits: 4, notes, label, value };
 }
+
+/**
+ * A warning: one wide line of text in the warning colour (a value the page could not use, a
+ * pose where a method breaks down).
+ * @param {{ id: string, label: any, value: any }} o label and value Texts
+ * @returns {object} a readout for a page's readouts()
+ */
+export function warningReadout({ id, label, value }) {
+  return { id, kind: 'text', wide: true, className: 'value warn', label, value };
+}

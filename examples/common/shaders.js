@@ -1,39 +1,38 @@
 // GLSL shared by the demos.
 
 /**
- * The inputs of a lit vertex shader: position and normal, OGL's matrix uniforms, and the
- * view-space normal passed on. A shader adds its own attributes, varyings and main().
+ * A lit vertex shader: position and normal, OGL's matrix uniforms, and the view-space normal
+ * passed on as vNormal. A shader adds its own attributes and varyings (`declarations`) and
+ * the statements main() starts with (`assignments`).
+ * @param {string} [declarations] GLSL declarations
+ * @param {string} [assignments] GLSL statements
+ * @returns {string} the vertex shader
  */
-export const LIT_VERTEX_INPUTS = /* glsl */ `
+export function litVertex(declarations = '', assignments = '') {
+  return /* glsl */ `
 attribute vec3 position;
 attribute vec3 normal;
 uniform mat4 modelViewMatrix;
 uniform mat4 projectionMatrix;
 uniform mat3 normalMatrix;
 varying vec3 vNormal;
-`;
-
-/** Vertex shader passing the view-space normal on: for flat-coloured, lit meshes. */
-export const NORMAL_VERTEX = LIT_VERTEX_INPUTS + /* glsl */ `
+${declarations}
 void main() {
+  ${assignments}
   vNormal = normalize(normalMatrix * normal);
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }
 `;
+}
+
+/** Vertex shader passing the view-space normal on: for flat-coloured, lit meshes. */
+export const NORMAL_VERTEX = litVertex();
 
 /**
  * The lit, textured airplane (airplane.js), also used by tests and scripts that draw it: the
  * view-space normal and the texture coordinates passed on.
  */
-export const LIT_TEXTURED_VERTEX = LIT_VERTEX_INPUTS + /* glsl */ `
-attribute vec2 uv;
-varying vec2 vUv;
-void main() {
-  vUv = uv;
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+export const LIT_TEXTURED_VERTEX = litVertex('attribute vec2 uv;\nvarying vec2 vUv;', 'vUv = uv;');
 
 /**
  * The start of a fragment shader after LIT_TEXTURED_VERTEX: its inputs (the texture, the
@@ -49,7 +48,9 @@ const vec3 LIGHT = vec3(0.4, 0.8, 0.6);
 `;
 
 /** Texture × (ambient 0.55 + diffuse 0.45 from the light). */
-export const LIT_TEXTURED_FRAGMENT = LIT_TEXTURED_INPUTS + /* glsl */ `
+export const LIT_TEXTURED_FRAGMENT =
+  LIT_TEXTURED_INPUTS +
+  /* glsl */ `
 void main() {
   float shade = 0.55 + 0.45 * max(dot(normalize(vNormal), normalize(LIGHT)), 0.0);
   vec4 tex = texture2D(tMap, vUv);

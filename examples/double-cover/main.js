@@ -15,7 +15,7 @@ import { solidProgram } from '../common/solid.js';
 import { stereographic, beltTurn } from './cover.js';
 import { drawInset } from './inset.js';
 import './double-cover.css';
-import { quaternionReadout } from '../common/readouts.js';
+import { quaternionReadout, warningReadout } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
@@ -262,17 +262,14 @@ startDemo({
     const turns = Math.abs(turn) / 360;
     const out = [];
     if (axisIsZero) {
-      out.push({
+      out.push(warningReadout({
         id: 'axis-warning',
-        kind: 'text',
-        className: 'value warn',
-        wide: true,
         label: { en: 'axis', zh: '轴' },
         value: {
           en: `The axis (0, 0, 0) has no direction; still using the last valid axis u = (${lastU.map((v) => fmt(v)).join(', ')}).`,
           zh: `轴 (0, 0, 0) 没有方向；仍使用上一根有效的轴 u = (${lastU.map((v) => fmt(v)).join(', ')})。`,
         },
-      });
+      }));
     }
     out.push(
       { id: 'u', kind: 'vector', label: { en: 'unit axis u', zh: '单位轴 u' }, value: lastU },

@@ -11,7 +11,7 @@ import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
 import { Mesh, Sphere, Polyline, Color, Quat, Vec3 } from '../../src/index.js';
 import { solidProgram } from '../common/solid.js';
-import { quaternionReadout } from '../common/readouts.js';
+import { quaternionReadout, warningReadout } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
 const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
@@ -195,17 +195,14 @@ startDemo({
     const upParallel = Math.hypot(d[0], d[2]) < 1e-12;
     const out = [];
     if (targetIsZero) {
-      out.push({
+      out.push(warningReadout({
         id: 'target-warning',
-        kind: 'text',
-        className: 'value warn',
-        wide: true,
         label: { en: 'target', zh: '目标' },
         value: {
           en: 'The target is at the airplane itself: there is no direction to point at. Keeping the last direction.',
           zh: '目标就在飞机所在处：没有可以指向的方向。保留上一个方向。',
         },
-      });
+      }));
     }
     out.push(
       { id: 'direction', kind: 'vector', wide: true, label: { en: 'direction d = target / |target|', zh: '方向 d = 目标 / |目标|' }, value: d },
@@ -242,30 +239,24 @@ startDemo({
       },
     );
     if (d[2] < -1 + 1e-9) {
-      out.push({
+      out.push(warningReadout({
         id: 'behind-note',
-        kind: 'text',
-        wide: true,
-        className: 'value warn',
         label: { en: 'straight behind', zh: '正后方' },
         value: {
           en: 'd = −z: every half turn about an axis across the nose takes +z to d. fromUnitVectors picks the half turn about +y; a target a hair off to the side or above picks a very different one.',
           zh: 'd = −z：绕任何与机头垂直的轴转半圈都能把 +z 转到 d。fromUnitVectors 选用绕 +y 的半圈；目标向旁边或向上偏一点点，结果就大不相同。',
         },
-      });
+      }));
     }
     if (upParallel) {
-      out.push({
+      out.push(warningReadout({
         id: 'up-note',
-        kind: 'text',
-        wide: true,
-        className: 'value warn',
         label: { en: 'straight up or down', zh: '正上方或正下方' },
         value: {
           en: 'd is parallel to up: up × d = 0 leaves no direction for the wings, so lookRotation returns the shortest arc.',
           zh: 'd 与 up 平行：up × d = 0，机翼没有方向可选，所以 lookRotation 返回最短弧。',
         },
-      });
+      }));
     }
     return out;
   },

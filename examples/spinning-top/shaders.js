@@ -1,15 +1,8 @@
 // Shaders of the spinning-top page: a striped, lit top (stripes by the angle around the
 // top's own axis, in model space, so they turn with the spin) and a plain floor.
-import { LIT_VERTEX_INPUTS } from '../common/shaders.js';
+import { litVertex } from '../common/shaders.js';
 
-export const TOP_VERTEX = LIT_VERTEX_INPUTS + /* glsl */ `
-varying vec3 vLocal;
-void main() {
-  vLocal = position;
-  vNormal = normalize(normalMatrix * normal);
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+export const TOP_VERTEX = litVertex('varying vec3 vLocal;', 'vLocal = position;');
 
 export const TOP_FRAGMENT = /* glsl */ `
 precision highp float;

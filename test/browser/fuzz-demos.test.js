@@ -12,6 +12,7 @@
 import { describe, it, expect } from 'vitest';
 import { PAGES } from '../../examples/common/pages.js';
 import { openPage } from './setup/page.js';
+import { rng } from '../rng.js';
 
 const STATES = 500;
 const DRAGS = 200;
@@ -161,18 +162,6 @@ function afterDrag({ sample }) {
   return { state: JSON.stringify(demo.state), finite, coverage, glError: demo.renderer.gl.getError() };
 }
 
-/** A small seeded generator for the test side (the drags). */
-function mulberry(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 describe.each(PAGES.map((p, i) => [p.name, i]))('demo page %s under fuzz', (name, pageIndex) => {
   it(`${STATES} random demo.set states and ${DRAGS} random slider drags`, { timeout: 180_000 }, async () => {
     const { page, problems, close } = await openPage(url(name), { ...VIEW, waitFor: ready });
@@ -202,7 +191,8 @@ describe.each(PAGES.map((p, i) => [p.name, i]))('demo page %s under fuzz', (name
       }
       return boxes.get(k);
     };
-    const rand = mulberry(SEED ^ ((pageIndex + 1) * 0x9e3779b9));
+    // The test side's seeded generator (the drags).
+    const rand = rng(SEED ^ ((pageIndex + 1) * 0x9e3779b9));
     let changed = 0;
     let last = await page.evaluate(() => JSON.stringify(window.demo.state));
     for (let i = 0; i < DRAGS; i++) {

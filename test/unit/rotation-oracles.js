@@ -6,6 +6,8 @@ import { quatMatrix as lessonQuatMatrix, hamilton, axisAngleQuat } from '../orac
 import './helpers/matchers.js'; // registers toEqualRotation and toBeCloseToArray for the rotation tests
 
 export { lessonQuatMatrix, hamilton, axisAngleQuat };
+/** Seeded generator (mulberry32) for deterministic sampling in the tests (test/rng.js). */
+export { rng } from '../rng.js';
 
 /** v / |v| (plain Math.hypot). */
 export const unit = (v) => {
@@ -66,18 +68,6 @@ export const angleOf = (r) => 2 * Math.atan2(Math.hypot(r[0], r[1], r[2]), Math.
 
 /** conj(a)·b, the rotation from a to b in a's frame. */
 export const relative = (a, b) => hamilton([-a[0], -a[1], -a[2], a[3]], b);
-
-/** Seeded generator (mulberry32) for deterministic sampling in the tests. */
-export function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // ---- fast-check arbitraries ----
 const num = (r) => fc.double({ min: -r, max: r, noNaN: true, noDefaultInfinity: true });

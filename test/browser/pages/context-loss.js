@@ -18,6 +18,7 @@ import { loadModel, loadTexture } from '/src/extras/loaders.js';
 import { Vec3 } from '/src/math/Vec3.js';
 import { Color } from '/src/math/Color.js';
 import { LIT_TEXTURED_VERTEX as LIT_VERTEX } from '/examples/common/shaders.js';
+import { toBase64, glErrors } from './gl-read.js';
 
 installCounter();
 
@@ -193,19 +194,6 @@ async function setup({ webgl = 2 } = {}) {
   return { parts: Object.keys(parts), registry: renderer.resourceCount };
 }
 
-function errors(gl) {
-  const out = [];
-  for (let e = gl.getError(), n = 0; e !== gl.NO_ERROR && n < 16; e = gl.getError(), n++) out.push(e);
-  return out;
-}
-
-function toBase64(bytes) {
-  let s = '';
-  for (let i = 0; i < bytes.length; i += 0x8000)
-    s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
-  return btoa(s);
-}
-
 /** Draws one frame: the render target's scene, then the main scene. */
 function frame() {
   const { renderer, scene, camera, target, inner, innerCamera } = S;
@@ -224,7 +212,7 @@ function picture(only = null) {
   const px = new Uint8Array(SIZE * SIZE * 4);
   gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
   for (const part of Object.values(parts)) part.visible = true;
-  return { width: SIZE, height: SIZE, pixels: toBase64(px), errors: errors(gl) };
+  return { width: SIZE, height: SIZE, pixels: toBase64(px), errors: glErrors(gl, 16) };
 }
 
 /** Every part alone, then all together. */
@@ -297,7 +285,7 @@ function whileLost() {
   out.glLost = gl.isContextLost();
   out.registry = renderer.resourceCount;
   // While lost, getError reports CONTEXT_LOST_WEBGL once, then NO_ERROR.
-  out.errorsAfter = errors(gl);
+  out.errorsAfter = glErrors(gl, 16);
   return out;
 }
 
@@ -327,7 +315,7 @@ async function restore() {
       sameObject: S.parts.airplane.geometry.glState === state,
     },
     liveAfterRestore: liveCounts(gl),
-    errors: errors(gl),
+    errors: glErrors(gl, 16),
   };
   frame();
   out.liveAfterFrame = liveCounts(gl);

@@ -10,6 +10,7 @@ import { Texture } from '/src/core/Texture.js';
 import { Vec3 } from '/src/math/Vec3.js';
 import { Mat3 } from '/src/math/Mat3.js';
 import { Mat4 } from '/src/math/Mat4.js';
+import { glErrors } from './gl-read.js';
 
 const SIZE = 32;
 
@@ -37,12 +38,6 @@ function centre(gl) {
   const p = new Uint8Array(4);
   gl.readPixels(SIZE / 2, SIZE / 2, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
   return Array.from(p);
-}
-
-function errors(gl) {
-  const out = [];
-  for (let e = gl.getError(); e !== gl.NO_ERROR && out.length < 10; e = gl.getError()) out.push(e);
-  return out;
 }
 
 function dataTexture(gl, rgba) {
@@ -156,7 +151,7 @@ function uniformTypes(webgl = 2) {
   });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
-  const result = { pixel: centre(gl), errors: errors(gl), isWebgl2: renderer.isWebgl2 };
+  const result = { pixel: centre(gl), errors: glErrors(gl), isWebgl2: renderer.isWebgl2 };
   dispose(ctx);
   return result;
 }
@@ -183,7 +178,7 @@ function inPlaceChanges() {
   out.push(centre(gl));
   renderer.render({ scene });
   out.push(centre(gl));
-  const result = { pixels: out, errors: errors(gl) };
+  const result = { pixels: out, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -295,7 +290,7 @@ function stateCache() {
 
   const result = {
     frames,
-    errors: errors(gl),
+    errors: glErrors(gl),
     cachedState: {
       cullFace: renderer.state.cullFace === gl.BACK,
       depthFunc: renderer.state.depthFunc === gl.LEQUAL,
@@ -368,7 +363,7 @@ function brokenShader(which) {
     programsMade: made.programs.length,
     shadersAlive: made.shaders.filter((s) => gl.isShader(s)).length,
     programsAlive: made.programs.filter((p) => gl.isProgram(p)).length,
-    errors: errors(gl),
+    errors: glErrors(gl),
   };
   dispose(ctx);
   return result;
@@ -401,7 +396,7 @@ function failedRecompile() {
   });
   renderer.render({ scene });
   const recompiled = centre(gl);
-  const result = { before, after, recompiled, stage, errors: errors(gl) };
+  const result = { before, after, recompiled, stage, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -413,7 +408,7 @@ function missingUniform() {
   const program = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   for (let i = 0; i < 5; i++) renderer.render({ scene });
-  const result = { pixel: centre(gl), errors: errors(gl) };
+  const result = { pixel: centre(gl), errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -465,7 +460,7 @@ function inputErrors() {
     const t = new Texture(gl, { image: new Uint8Array(4) });
     t.update();
   });
-  out.errors = errors(gl);
+  out.errors = glErrors(gl);
   dispose(ctx);
   return out;
 }
@@ -510,7 +505,7 @@ function removal() {
   const detached = scene.children.length === 0 && mesh.parent === null;
   const keptData = geometry.attributes.position.data.length;
   renderer.render({ scene });
-  const result = { drawn, before, after, detached, keptData, vaoCount: vaos.length, errors: errors(gl) };
+  const result = { drawn, before, after, detached, keptData, vaoCount: vaos.length, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -548,7 +543,7 @@ async function contextRestore() {
   texture.restore();
   renderer.render({ scene });
   const after = centre(gl);
-  const result = { before, after, errors: errors(gl) };
+  const result = { before, after, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -600,7 +595,7 @@ function withoutVAO() {
     isWebgl2: renderer.isWebgl2,
     left: px(4, 4),
     right: px(SIZE - 3, 4),
-    errors: errors(gl),
+    errors: glErrors(gl),
   };
   dispose(ctx);
   return result;
@@ -637,7 +632,7 @@ function sizes() {
   out.viewport = Array.from(gl.getParameter(gl.VIEWPORT));
   out.backReference = gl.renderer === renderer;
   out.ownKeys = Object.keys(gl);
-  out.errors = errors(gl);
+  out.errors = glErrors(gl);
   gl.getExtension('WEBGL_lose_context')?.loseContext();
   canvas.remove();
   return out;
@@ -693,7 +688,7 @@ function renderList() {
   child.onBeforeRender(() => order.push('hiddenChild'));
   child.setParent(hidden);
   renderer.render({ scene, camera });
-  const result = { order, errors: errors(gl) };
+  const result = { order, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -723,7 +718,7 @@ function instancing(webgl) {
   geometry.setInstancedCount(1);
   renderer.render({ scene });
   const one = [px(SIZE / 4, SIZE / 2 - 2), px((3 * SIZE) / 4, SIZE / 2 - 2)];
-  const result = { isInstanced: geometry.isInstanced, both, one, errors: errors(gl) };
+  const result = { isInstanced: geometry.isInstanced, both, one, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }

@@ -12,6 +12,7 @@ import { Texture } from '/src/core/Texture.js';
 import { Quat } from '/src/math/Quat.js';
 import { Euler } from '/src/math/Euler.js';
 import { LIT_TEXTURED_VERTEX as TEX_VERTEX } from '/examples/common/shaders.js';
+import { toBase64, glErrors } from './gl-read.js';
 
 const libs = {
   gyrogl: { Renderer, Camera, Transform, Geometry, Program, Mesh, Texture, Quat, Euler },
@@ -125,13 +126,6 @@ function canvasFor(name) {
   return canvas;
 }
 
-function toBase64(bytes) {
-  let s = '';
-  for (let i = 0; i < bytes.length; i += 0x8000)
-    s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
-  return btoa(s);
-}
-
 // Reads the drawing buffer top row first (as a PNG is stored).
 function readTopDown(gl, w, h) {
   const raw = new Uint8Array(w * h * 4);
@@ -139,12 +133,6 @@ function readTopDown(gl, w, h) {
   const out = new Uint8Array(raw.length);
   for (let y = 0; y < h; y++) out.set(raw.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
   return out;
-}
-
-function glErrors(gl) {
-  const errors = [];
-  for (let e = gl.getError(); e !== gl.NO_ERROR && errors.length < 10; e = gl.getError()) errors.push(e);
-  return errors;
 }
 
 /**

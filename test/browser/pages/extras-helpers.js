@@ -7,25 +7,10 @@ import { Mesh } from '/src/core/Mesh.js';
 import { AxesHelper } from '/src/extras/AxesHelper.js';
 import { GridHelper } from '/src/extras/GridHelper.js';
 import * as OGL from '/node_modules/ogl/src/index.js';
+import { readBase64, glErrors } from './gl-read.js';
 
 const libs = { ours: { Renderer, Camera, Transform, Mesh, AxesHelper, GridHelper }, ogl: OGL };
 const sessions = {};
-
-function read(gl) {
-  const { drawingBufferWidth: w, drawingBufferHeight: h } = gl;
-  const px = new Uint8Array(w * h * 4);
-  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  let s = '';
-  for (let i = 0; i < px.length; i += 0x8000)
-    s += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
-  return { width: w, height: h, base64: btoa(s) };
-}
-
-function glErrors(gl) {
-  const list = [];
-  for (let e = gl.getError(); e !== gl.NO_ERROR && list.length < 10; e = gl.getError()) list.push(e);
-  return list;
-}
 
 /** Draws the requested helpers; returns pixels, GL errors and vertex counts. */
 function draw(
@@ -60,7 +45,7 @@ function draw(
   camera.position.set(cameraPosition[0], cameraPosition[1], cameraPosition[2]);
   camera.lookAt([0, 0, 0]);
   renderer.render({ scene, camera });
-  return { ...read(gl), errors: glErrors(gl), counts, isMesh: scene.children[0] instanceof L.Mesh };
+  return { ...readBase64(gl), errors: glErrors(gl), counts, isMesh: scene.children[0] instanceof L.Mesh };
 }
 
 window.extras = {

@@ -9,6 +9,7 @@ import { Mesh } from '/src/core/Mesh.js';
 import { loadModel, loadTexture, ModelError, TextureError } from '/src/extras/loaders.js';
 import * as OGL from '/node_modules/ogl/src/index.js';
 import { TEXTURED_VERTEX, TEXTURED_FRAGMENT } from './textured.js';
+import { glErrors } from './gl-read.js';
 
 const W = 64;
 const H = 64;
@@ -18,12 +19,6 @@ for (const r of [ours, ogl]) r.gl.clearColor(1, 1, 1, 1);
 
 const vertex = TEXTURED_VERTEX;
 const fragment = TEXTURED_FRAGMENT;
-
-function glErrors(gl) {
-  const list = [];
-  for (let e = gl.getError(); e !== gl.NO_ERROR && list.length < 10; e = gl.getError()) list.push(e);
-  return list;
-}
 
 /** Serialisable form of an error. */
 function describe(err) {

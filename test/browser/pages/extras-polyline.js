@@ -7,27 +7,11 @@ import { Polyline } from '/src/extras/Polyline.js';
 import { Vec3 } from '/src/math/Vec3.js';
 import { Color } from '/src/math/Color.js';
 import * as OGL from '/node_modules/ogl/src/index.js';
+import { readBase64, glErrors } from './gl-read.js';
 
 const libs = {
   ours: { Renderer, Camera, Transform, Polyline, Vec3, Color },
   ogl: OGL,
-};
-
-/** RGBA bytes of the drawing buffer (bottom row first) as base64. */
-function read(gl) {
-  const { drawingBufferWidth: w, drawingBufferHeight: h } = gl;
-  const px = new Uint8Array(w * h * 4);
-  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  let s = '';
-  for (let i = 0; i < px.length; i += 0x8000)
-    s += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
-  return { width: w, height: h, base64: btoa(s) };
-}
-
-const glErrors = (gl) => {
-  const list = [];
-  for (let e = gl.getError(); e !== gl.NO_ERROR && list.length < 10; e = gl.getError()) list.push(e);
-  return list;
 };
 
 const sessions = {};
@@ -89,7 +73,7 @@ function draw(which, opts) {
   camera.position.set(cameraPosition[0], cameraPosition[1], cameraPosition[2]);
   camera.lookAt([0, 0, 0]);
   renderer.render({ scene, camera });
-  return { ...read(gl), errors: glErrors(gl) };
+  return { ...readBase64(gl), errors: glErrors(gl) };
 }
 
 window.extras = {

@@ -19,6 +19,7 @@ import { Sphere } from '/src/extras/Sphere.js';
 import { InstancedMesh } from '/src/extras/InstancedMesh.js';
 import { loadModel, loadTexture } from '/src/extras/loaders.js';
 import { Vec3 } from '/src/math/Vec3.js';
+import { glErrors } from './gl-read.js';
 
 installCounter();
 
@@ -51,13 +52,6 @@ function setup({ webgl = 2, size = 64 } = {}) {
 function dispose({ canvas, gl }) {
   gl.getExtension('WEBGL_lose_context')?.loseContext();
   canvas.remove();
-}
-
-/** Every error code the context has queued (WebGL may hold several). */
-function errors(gl) {
-  const out = [];
-  for (let e = gl.getError(), n = 0; e !== gl.NO_ERROR && n < 16; e = gl.getError(), n++) out.push(e);
-  return out;
 }
 
 function quadGeometry(gl, i) {
@@ -110,7 +104,7 @@ function manyMeshes({ count = 1000, ownProgram = false, webgl = 2, batch = 250 }
   const { renderer, gl, scene } = ctx;
   const stages = {};
   const snap = (name) => {
-    stages[name] = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl) };
+    stages[name] = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16) };
   };
   snap('start');
   const shared = ownProgram ? null : new Program(gl, { vertex: VERTEX, fragment: FRAGMENT, uniforms: {} });
@@ -146,7 +140,7 @@ function manyMeshes({ count = 1000, ownProgram = false, webgl = 2, batch = 250 }
     renderer.render({ scene, sort: false });
     if (round === 0) pixel = litPixels(gl);
     if (!peak) {
-      peak = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl), meshes: n };
+      peak = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16), meshes: n };
     }
     for (let k = 0; k < n; k++) {
       meshes[k].remove({ program: ownProgram });
@@ -258,7 +252,7 @@ function extras() {
     remove();
     renderer.render({ scene, camera });
     const after = { live: liveCounts(gl), registry: renderer.resourceCount };
-    results[name] = { before, during, after, children: scene.children.length, errors: errors(gl) };
+    results[name] = { before, during, after, children: scene.children.length, errors: glErrors(gl, 16) };
   }
   const end = { live: liveCounts(gl), registry: renderer.resourceCount };
   dispose(ctx);
@@ -287,7 +281,7 @@ async function airplane() {
   mesh.remove();
   texture.remove();
   renderer.render({ scene, camera });
-  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl) };
+  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16) };
   dispose(ctx);
   return { start, during, end };
 }
@@ -326,7 +320,7 @@ function manualRestore() {
     live: liveCounts(gl),
     registry: renderer.resourceCount,
     pixel: readCentre(gl),
-    errors: errors(gl),
+    errors: glErrors(gl, 16),
   };
 
   mesh.remove({ geometry: true, program: true });
@@ -351,7 +345,7 @@ function manualRestore() {
     live: liveCounts(gl),
     registry: renderer.resourceCount,
     pixel: readCentre(gl),
-    errors: errors(gl),
+    errors: glErrors(gl, 16),
   };
   dispose(ctx);
   return { first, restored, removed, back, useAfterRemove };
@@ -380,7 +374,7 @@ function failedConstructors() {
   } catch (err) {
     messages.push(err.message.split('\n')[0]);
   }
-  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl) };
+  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16) };
   dispose(ctx);
   return { start, end, messages };
 }
