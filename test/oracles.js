@@ -114,6 +114,19 @@ export const normalized = (q) => {
   return q.map((v) => v / l);
 };
 /**
+ * The rotation angle of p⁻¹q in degrees, 2·atan2(|vec|, |w|) of conj(p)·q: stable for tiny
+ * angles, free of the quaternions' lengths and signs.
+ * @param {number[]} p
+ * @param {number[]} q
+ */
+export function rotDistDeg(p, q) {
+  const w = p[3] * q[3] + p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+  const x = p[3] * q[0] - q[3] * p[0] - (p[1] * q[2] - p[2] * q[1]);
+  const y = p[3] * q[1] - q[3] * p[1] - (p[2] * q[0] - p[0] * q[2]);
+  const z = p[3] * q[2] - q[3] * p[2] - (p[0] * q[1] - p[1] * q[0]);
+  return (2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) * 180) / Math.PI;
+}
+/**
  * docs/lesson.md#axis-angle: q = (u sin(t/2), cos(t/2)). The axis is a unit vector, or an axis
  * letter ('x', 'Y', ...), or an index 0 | 1 | 2.
  * @param {number[] | string | number} axis

@@ -15,6 +15,7 @@ import {
   quatMatrix,
   rowsOf,
   yxzMatrix,
+  rotDistDeg,
 } from '../oracles.js';
 
 const TAIT_BRYAN_INTRINSIC = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ'];
@@ -24,14 +25,6 @@ const TAIT_BRYAN_INTRINSIC = ['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ'];
 const oracleMatrix = eulerMatrix;
 const quatMatrixOf = (q) => quatMatrix(normalized(q));
 const upper3 = (m) => rowsOf(m);
-/** rotation angle of p⁻¹q in degrees, 2·atan2(|vec|, |w|): stable for tiny angles, sign-free */
-function rotDistDeg(p, q) {
-  const w = p[3] * q[3] + p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-  const x = p[3] * q[0] - q[3] * p[0] - (p[1] * q[2] - p[2] * q[1]);
-  const y = p[3] * q[1] - q[3] * p[1] - (p[2] * q[0] - p[0] * q[2]);
-  const z = p[3] * q[2] - q[3] * p[2] - (p[0] * q[1] - p[1] * q[0]);
-  return (2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) * 180) / Math.PI;
-}
 const angDiff = (a, b) => Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b)));
 
 const angle = fc.double({ min: -4 * Math.PI, max: 4 * Math.PI, noNaN: true });

@@ -17,6 +17,7 @@ import {
   mul,
   normalized,
   quatMatrix,
+  rotDistDeg,
 } from '../oracles.js';
 
 const isProper = (seq) => seq[0].toLowerCase() === seq[2].toLowerCase();
@@ -30,14 +31,6 @@ const oracleQuat = eulerQuat;
 const oracleMatrix = eulerMatrix;
 /** The quaternion's matrix of q / |q| as a column-major 4x4, with a junk translation that must be ignored. */
 const quatToMat4 = (q) => columnMajor(affineRows(quatMatrix(normalized(q)), [5, -7, 3]));
-/** rotation angle of p⁻¹q in degrees, 2·atan2(|vec|, |w|): stable for tiny angles, scale- and sign-free */
-function rotDistDeg(p, q) {
-  const w = p[3] * q[3] + p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-  const x = p[3] * q[0] - q[3] * p[0] - (p[1] * q[2] - p[2] * q[1]);
-  const y = p[3] * q[1] - q[3] * p[1] - (p[2] * q[0] - p[0] * q[2]);
-  const z = p[3] * q[2] - q[3] * p[2] - (p[0] * q[1] - p[1] * q[0]);
-  return (2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) * 180) / Math.PI;
-}
 /** rotation angle between two 3x3 rotations, degrees: from |R1ᵀR2 - (R1ᵀR2)ᵀ| and the trace */
 function matDistDeg(A, B) {
   const C = mul(

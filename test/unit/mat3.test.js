@@ -4,7 +4,7 @@ import { property } from '../property.js';
 import { glMatrix, mat3 as glm3, mat4 as glm4 } from 'gl-matrix';
 import * as OGL from 'ogl';
 import { Mat3 } from '../../src/math/Mat3.js';
-import { closeTo, num, vec3, unitQuat, mat3 as arbMat3, angle, posScale } from './helpers/matchers.js';
+import { closeTo, expectAliasedOperands, num, vec3, unitQuat, mat3 as arbMat3, angle, posScale } from './helpers/matchers.js';
 import { quatMatrix, rowsOf } from '../oracles.js';
 import {
   RUNS as EXTREME_RUNS,
@@ -54,11 +54,7 @@ describe('Mat3', () => {
         expect(out.multiply(A, B)).toBe(out);
         expect(closeTo(out, want)).toBe(true);
         expect([...A, ...B]).toEqual([...a, ...b]);
-        expect(closeTo(new Mat3(...a).multiply(b), want)).toBe(true);
-        const A2 = new Mat3(...a);
-        expect(closeTo(A2.multiply(A2, b), want)).toBe(true);
-        const B2 = new Mat3(...b);
-        expect(closeTo(B2.multiply(a, B2), want)).toBe(true);
+        expectAliasedOperands((v) => new Mat3(...v), 'multiply', a, b, want);
         const S = new Mat3(...a);
         expect(closeTo(S.multiply(S, S), glm3.multiply([], a, a))).toBe(true);
         expect(closeTo(new Mat3(...b).premultiply(a), want)).toBe(true);

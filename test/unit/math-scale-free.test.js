@@ -9,6 +9,7 @@ import { glMatrix, vec3, mat4 } from 'gl-matrix';
 import { Vec2, Vec3, Vec4, Quat } from '../../src/math/index.js';
 import {
   MIN,
+  anySize,
   RUNS,
   pow2,
   dir,
@@ -158,10 +159,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   it('Quat.fromAxisAngle with an axis of any size, subnormal included', () => {
     property(
       fc.property(
-        fc.oneof(
-          dir(3).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
-          subnormalInts(3).map((k) => [k, k.map((c) => c * MIN)]),
-        ),
+        anySize(3),
         angle,
         ([d, axis], a) => {
           const q = new Quat().fromAxisAngle(axis, a);
@@ -188,10 +186,7 @@ describe('scale-free functions are defined over the whole finite range', () => {
   it('Quat.toAxisAngle of any finite quaternion: unit axis, angle in [0, π]', () => {
     property(
       fc.property(
-        fc.oneof(
-          dir(4).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
-          subnormalInts(4).map((k) => [k, k.map((c) => c * MIN)]),
-        ),
+        anySize(4),
         ([d, q]) => {
           const axis = [0, 0, 0];
           const a = new Quat(...q).toAxisAngle(axis);

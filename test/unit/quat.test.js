@@ -6,7 +6,7 @@ import * as THREE from 'three';
 import * as OGL from 'ogl';
 import { Quat } from '../../src/math/Quat.js';
 import { Euler } from '../../src/math/Euler.js';
-import { closeTo, quatEqual, quatAngle, num, angle, nonZeroVec3, unitQuat } from './helpers/matchers.js';
+import { closeTo, expectAliasedOperands, quatEqual, quatAngle, num, angle, nonZeroVec3, unitQuat } from './helpers/matchers.js';
 import { hamilton, axisAngleQuat, quatMatrix } from '../oracles.js';
 
 glMatrix.setMatrixArrayType(Array);
@@ -125,11 +125,7 @@ describe('Quat algebra (gl-matrix oracle)', () => {
         expect(closeTo(out, want)).toBe(true);
         expect([...A]).toEqual(a);
         expect([...B]).toEqual(b);
-        expect(closeTo(new Quat(...a).multiply(b), want)).toBe(true);
-        const A2 = new Quat(...a);
-        expect(closeTo(A2.multiply(A2, b), want)).toBe(true);
-        const B2 = new Quat(...b);
-        expect(closeTo(B2.multiply(a, B2), want)).toBe(true);
+        expectAliasedOperands((v) => new Quat(...v), 'multiply', a, b, want);
         const S = new Quat(...a);
         expect(closeTo(S.multiply(S, S), glq.multiply([], a, a))).toBe(true);
         expect(closeTo(new Quat(...b).premultiply(a), want)).toBe(true);

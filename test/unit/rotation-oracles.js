@@ -3,7 +3,8 @@
 // test/oracles.js may absorb these later.
 import fc from 'fast-check';
 import { quatMatrix as lessonQuatMatrix, hamilton, axisAngleQuat } from '../oracles.js';
-import './helpers/matchers.js'; // registers toEqualRotation and toBeCloseToArray for the rotation tests
+// matchers.js also registers toEqualRotation and toBeCloseToArray for the rotation tests.
+import { quatDistance } from './helpers/matchers.js';
 
 export { lessonQuatMatrix, hamilton, axisAngleQuat };
 /** Seeded generator (mulberry32) for deterministic sampling in the tests (test/rng.js). */
@@ -50,18 +51,7 @@ export const matDiff = (A, B) =>
   Math.max(...[0, 1, 2].flatMap((i) => [0, 1, 2].map((j) => Math.abs(A[i][j] - B[i][j]))));
 
 /** Distance between quaternions as rotations (q ~ −q), after normalising both. */
-export function rotDist(a, b) {
-  const u = unit([...a].slice(0, 4));
-  const v = unit([...b].slice(0, 4));
-  let dm = 0;
-  let dp = 0;
-  for (let i = 0; i < 4; i++) {
-    dm = Math.max(dm, Math.abs(u[i] - v[i]));
-    dp = Math.max(dp, Math.abs(u[i] + v[i]));
-  }
-  const d = Math.min(dm, dp);
-  return Number.isNaN(d) ? Infinity : d;
-}
+export const rotDist = (a, b) => quatDistance(unit([...a].slice(0, 4)), unit([...b].slice(0, 4)));
 
 /** Rotation angle of the unit quaternion r: 2·atan2(|v|, |w|). */
 export const angleOf = (r) => 2 * Math.atan2(Math.hypot(r[0], r[1], r[2]), Math.abs(r[3]));

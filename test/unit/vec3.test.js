@@ -10,6 +10,7 @@ import { Vec3 } from '../../src/math/Vec3.js';
 import { Vec4 } from '../../src/math/Vec4.js';
 import {
   closeTo,
+  expectAliasedOperands,
   num,
   nz,
   nzVec3,
@@ -81,11 +82,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
           expect(out[name](A, B)).toBe(out);
           expect(closeTo(out, want)).toBe(true);
           expect([...A, ...B]).toEqual([...a, ...b]);
-          expect(closeTo(new Vec3(...a)[name](b), want)).toBe(true); // this = this op b
-          const A2 = new Vec3(...a);
-          expect(closeTo(A2[name](A2, b), want)).toBe(true);
-          const B2 = new Vec3(...b);
-          expect(closeTo(B2[name](a, B2), want)).toBe(true);
+          expectAliasedOperands((v) => new Vec3(...v), name, a, b, want); // this = this op b, out = a, out = b
         }
         expect(closeTo(new Vec3(...a).multiply(b), glv.multiply([], a, b))).toBe(true);
         expect(closeTo(new Vec3(...a).multiply(s), glv.scale([], a, s))).toBe(true);
@@ -107,11 +104,7 @@ describe('Vec3 arithmetic (gl-matrix oracle), with every aliasing', () => {
       fc.property(vec3(), vec3(), fc.double({ min: -1, max: 2, noNaN: true }), (a, b, t) => {
         const want = glv.cross([], a, b);
         expect(closeTo(new Vec3().cross(a, b), want)).toBe(true);
-        expect(closeTo(new Vec3(...a).cross(b), want)).toBe(true);
-        const A = new Vec3(...a);
-        expect(closeTo(A.cross(A, b), want)).toBe(true);
-        const B = new Vec3(...b);
-        expect(closeTo(B.cross(a, B), want)).toBe(true);
+        expectAliasedOperands((v) => new Vec3(...v), 'cross', a, b, want);
         const S = new Vec3(...a);
         expect([...S.cross(S, S)].map(Math.abs)).toEqual([0, 0, 0]);
         const V = new Vec3(...a);

@@ -36,6 +36,15 @@ export const subnormalInts = (n) =>
   fc
     .array(fc.integer({ min: -(2 ** 20), max: 2 ** 20 }), { minLength: n, maxLength: n })
     .filter((k) => k.some((x) => x !== 0));
+/**
+ * [d, v]: a direction d and the same direction v at any size, d times an exact 2^e or the
+ * subnormal k·MIN (then d = k), so that v / |v| is exactly d / |d|.
+ */
+export const anySize = (n) =>
+  fc.oneof(
+    dir(n).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
+    subnormalInts(n).map((k) => [k, k.map((c) => c * MIN)]),
+  );
 /** Moderate values for the inner-loop arithmetic: |x| ≤ 1e75, plus the tiny ones and -0. */
 export const moderate = fc.oneof(
   { weight: 5, arbitrary: fc.double({ min: -1e75, max: 1e75, noNaN: true }) },

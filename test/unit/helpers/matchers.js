@@ -38,6 +38,24 @@ export function closeTo(a, b, tol = 1e-12) {
 }
 
 /**
+ * The aliasings of an operation out.op(a, b) (gl-matrix style) beyond a separate out:
+ * this.op(b) with this = a, a.op(a, b) (out is a) and b.op(a, b) (out is b). Each result
+ * must equal `want` (closeTo).
+ * @param {(values: number[]) => any} make a new object holding `values`
+ * @param {string} op the method's name
+ * @param {number[]} a
+ * @param {number[]} b
+ * @param {ArrayLike<number>} want
+ */
+export function expectAliasedOperands(make, op, a, b, want) {
+  expect(closeTo(make(a)[op](b), want)).toBe(true);
+  const A = make(a);
+  expect(closeTo(A[op](A, b), want)).toBe(true);
+  const B = make(b);
+  expect(closeTo(B[op](a, B), want)).toBe(true);
+}
+
+/**
  * Distance between two quaternions as rotations: min(|a - b|, |a + b|) (so q and -q are
  * equal). Infinity when a value is NaN.
  * @param {ArrayLike<number>} a

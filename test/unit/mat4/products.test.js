@@ -7,7 +7,7 @@ import fc from 'fast-check';
 import { property } from '../../property.js';
 import { glMatrix, mat4 as glm } from 'gl-matrix';
 import { Mat4 } from '../../../src/math/Mat4.js';
-import { closeTo, num, mat4 as arbMat4 } from '../helpers/matchers.js';
+import { closeTo, expectAliasedOperands, num, mat4 as arbMat4 } from '../helpers/matchers.js';
 import { affine, nearAffine } from '../helpers/matrices.js';
 
 glMatrix.setMatrixArrayType(Array); // float64 oracle
@@ -24,13 +24,8 @@ describe('Mat4 products (gl-matrix oracle)', () => {
         expect(closeTo(out, want)).toBe(true);
         expect([...A]).toEqual(a);
         expect([...B]).toEqual(b);
-        // out === a
-        expect(closeTo(new Mat4().copy(a).multiply(b), want)).toBe(true);
-        const A2 = new Mat4().copy(a);
-        expect(closeTo(A2.multiply(A2, b), want)).toBe(true);
-        // out === b
-        const B2 = new Mat4().copy(b);
-        expect(closeTo(B2.multiply(a, B2), want)).toBe(true);
+        // out === a, out === b
+        expectAliasedOperands((v) => new Mat4().copy(v), 'multiply', a, b, want);
         // out === a === b
         const S = new Mat4().copy(a);
         expect(closeTo(S.multiply(S, S), glm.multiply([], a, a))).toBe(true);

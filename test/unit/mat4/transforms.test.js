@@ -9,10 +9,8 @@ import { Mat4 } from '../../../src/math/Mat4.js';
 import { closeTo, vec3, nonZeroVec3, angle, mat4 as arbMat4 } from '../helpers/matchers.js';
 import {
   MIN,
+  anySize,
   RUNS,
-  pow2,
-  dir,
-  subnormalInts,
   angle as extremeAngle,
   unit,
   maxAbsDiff,
@@ -58,10 +56,7 @@ describe('Mat4.rotate over the whole finite range', () => {
   it('any axis size (subnormal to 2^1000), angles to 1e6 rad: equals Rodrigues (gl-matrix fromRotation)', () => {
     property(
       fc.property(
-        fc.oneof(
-          dir(3).chain((d) => pow2.map((s) => [d, d.map((c) => c * s)])),
-          subnormalInts(3).map((k) => [k, k.map((c) => c * MIN)]),
-        ),
+        anySize(3),
         extremeAngle,
         ([d, axis], a) => {
           const m = new Mat4().rotate(a, axis);
