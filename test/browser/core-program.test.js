@@ -1,17 +1,10 @@
 // Program uniforms, the renderer's state cache, shader and input errors, remove() and
 // restore(), in a real WebGL context.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { describe, it, expect, beforeAll } from 'vitest';
+import { openPage, usePage } from './setup/page.js';
 
-let handle;
+const handle = usePage('/test/browser/pages/core-program.html', { waitFor: () => window.coreReady });
 const call = (fn, ...args) => handle.page.evaluate((fn, args) => window.core[fn](...args), fn, args);
-
-beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/core-program.html', { waitFor: () => window.coreReady });
-});
-afterAll(async () => {
-  await handle?.close();
-});
 
 const GREEN = [0, 255, 0, 255];
 

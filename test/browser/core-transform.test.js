@@ -1,18 +1,11 @@
 // Transform, Mesh and Camera matrices in a real browser, against the lesson's closed forms
 // (computed here in Node) and against OGL 1.0.11 fed the same inputs.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { describe, it, expect, beforeAll } from 'vitest';
+import { usePage } from './setup/page.js';
 import { affineRows, axisAngleQuat, columnMajor, hamilton, mul4, quatMatrix, yxzMatrix } from '../oracles.js';
 
-let handle;
+const handle = usePage('/test/browser/pages/core-transform.html', { waitFor: () => window.coreReady });
 const call = (fn, ...args) => handle.page.evaluate((fn, args) => window.core[fn](...args), fn, args);
-
-beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/core-transform.html', { waitFor: () => window.coreReady });
-});
-afterAll(async () => {
-  await handle?.close();
-});
 
 // --- independent oracles (docs/lesson.md#elementary-rotations, #euler-angles, #quaternion-matrix), 3x3 as rows -----------------------------
 

@@ -1,16 +1,10 @@
 // Resource lifetime: remove() on Geometry, Program, Texture, Mesh (and RenderTarget) frees
 // every GL object. The oracle is a counter of live GL objects wrapped around the context's
 // create*/delete* methods by the test page (lifetime-counter.js), not the library.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { describe, it, expect } from 'vitest';
+import { usePage } from './setup/page.js';
 
-let handle;
-beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/lifetime.html', { waitFor: () => window.lifetimeReady });
-});
-afterAll(async () => {
-  await handle?.close();
-});
+const handle = usePage('/test/browser/pages/lifetime.html', { waitFor: () => window.lifetimeReady });
 
 const run = (name, arg) => handle.page.evaluate((name, arg) => window.lifetime[name](arg), name, arg);
 const total = (live) => Object.values(live).reduce((a, b) => a + b, 0);

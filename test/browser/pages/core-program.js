@@ -11,22 +11,11 @@ import { Vec3 } from '/src/math/Vec3.js';
 import { Mat3 } from '/src/math/Mat3.js';
 import { Mat4 } from '/src/math/Mat4.js';
 import { glErrors } from './gl-read.js';
+import { setup as scratch, dispose } from './scratch.js';
 
 const SIZE = 32;
 
-function setup(opts = {}) {
-  const canvas = document.createElement('canvas');
-  document.body.appendChild(canvas);
-  const renderer = new Renderer({ canvas, width: SIZE, height: SIZE, webgl: opts.webgl ?? 2 });
-  const gl = renderer.gl;
-  gl.clearColor(0, 0, 0, 1);
-  return { canvas, renderer, gl, scene: new Transform() };
-}
-
-function dispose({ gl, canvas }) {
-  gl.getExtension('WEBGL_lose_context')?.loseContext();
-  canvas.remove();
-}
+const setup = ({ webgl } = {}) => scratch({ webgl, size: SIZE });
 
 function fullScreen(gl) {
   return new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 3, -1, -1, 3]) } });
@@ -320,6 +309,14 @@ function trackObjects(gl) {
 
 const GOOD_FRAGMENT =
   'precision highp float;\nuniform vec3 uColor;\nvoid main() {\n  gl_FragColor = vec4(uColor, 1.0);\n}\n';
+/** Paints the clip-space geometry in one colour (RGB in 0..1). */
+function flatProgram(gl, color) {
+  return new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: color } },
+  });
+}
 const SHADERS = {
   vertex: {
     vertex:
@@ -373,11 +370,7 @@ function brokenShader(which) {
 function failedRecompile() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [0, 0, 1] } },
-  });
+  const program = flatProgram(gl, [0, 0, 1]);
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const before = centre(gl);
@@ -448,11 +441,7 @@ function inputErrors() {
     'meshNoGeometry',
     () =>
       new Mesh(gl, {
-        program: new Program(gl, {
-          vertex: CLIP_VERTEX,
-          fragment: GOOD_FRAGMENT,
-          uniforms: { uColor: { value: [1, 1, 1] } },
-        }),
+        program: flatProgram(gl, [1, 1, 1]),
       }),
   );
   attempt('programNoVertex', () => new Program(gl, { fragment: GOOD_FRAGMENT }));
@@ -566,16 +555,8 @@ function withoutVAO() {
     HTMLCanvasElement.prototype.getContext = original;
   }
   const { gl, renderer, scene } = ctx;
-  const a = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [1, 0, 0] } },
-  });
-  const b = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [0, 0, 1] } },
-  });
+  const a = flatProgram(gl, [1, 0, 0]);
+  const b = flatProgram(gl, [0, 0, 1]);
   const left = new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 0, -1, -1, 1]) } });
   const right = new Geometry(gl, {
     position: { size: 2, data: new Float32Array([0, -1, 1, -1, 1, 1]) },
@@ -619,11 +600,7 @@ function sizes() {
   ];
   gl.clearColor(0, 0, 0, 1);
   const scene = new Transform();
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [1, 1, 0] } },
-  });
+  const program = flatProgram(gl, [1, 1, 0]);
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const corner = new Uint8Array(4);

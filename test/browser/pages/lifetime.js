@@ -3,7 +3,6 @@
 // window.lifetime is ready when window.lifetimeReady is true.
 import { installCounter, liveCounts, createdCounts } from './lifetime-counter.js';
 import { TEXTURED_VERTEX, TEXTURED_FRAGMENT } from './textured.js';
-import { Renderer } from '/src/core/Renderer.js';
 import { Camera } from '/src/core/Camera.js';
 import { Transform } from '/src/core/Transform.js';
 import { Geometry } from '/src/core/Geometry.js';
@@ -20,6 +19,7 @@ import { InstancedMesh } from '/src/extras/InstancedMesh.js';
 import { loadModel, loadTexture } from '/src/extras/loaders.js';
 import { Vec3 } from '/src/math/Vec3.js';
 import { glErrors } from './gl-read.js';
+import { setup, dispose } from './scratch.js';
 
 installCounter();
 
@@ -39,20 +39,6 @@ const fragmentFor = (i) =>
   FRAGMENT.replace('texture2D(tMap, vUv)', `texture2D(tMap, vUv) * ${(1 - i * 1e-6).toFixed(6)}`);
 
 const LIT_VERTEX = TEXTURED_VERTEX;
-
-function setup({ webgl = 2, size = 64 } = {}) {
-  const canvas = document.createElement('canvas');
-  document.body.appendChild(canvas);
-  const renderer = new Renderer({ canvas, width: size, height: size, webgl });
-  const gl = renderer.gl;
-  gl.clearColor(0, 0, 0, 1);
-  return { canvas, renderer, gl, scene: new Transform() };
-}
-
-function dispose({ canvas, gl }) {
-  gl.getExtension('WEBGL_lose_context')?.loseContext();
-  canvas.remove();
-}
 
 function quadGeometry(gl, i) {
   // Each quad has its own data, so every geometry owns distinct buffers.
