@@ -7,10 +7,9 @@ import { Mat3 } from '../../src/math/Mat3.js';
 import { closeTo, expectAliasedOperands, num, vec3, unitQuat, mat3 as arbMat3, angle, posScale } from './helpers/matchers.js';
 import { quatMatrix, rowsOf } from '../oracles.js';
 import {
-  RUNS as EXTREME_RUNS,
   QUICK,
   moderate,
-  affineScales,
+  itInvertsAcrossScales,
   allFinite,
   maxAbsDiff,
   rotScale,
@@ -167,14 +166,7 @@ describe('Mat3.inverse and getNormalMatrix are finite, and right when the determ
       }
     };
 
-  it('scales 2^-330 … 2^330 (normal determinant): the closed-form inverse', () => {
-    property(fc.property(affineScales(-330, 330), closedFormInverse(1e-9)), EXTREME_RUNS);
-  });
-
-  it('scales near 2^-345 (subnormal determinant): still the inverse', () => {
-    // det = 2^-1026 … 2^-1056 keeps 18 to 48 bits: relative accuracy 1e-5 at worst.
-    property(fc.property(affineScales(-352, -342), closedFormInverse(1e-5)), QUICK);
-  });
+  itInvertsAcrossScales(closedFormInverse);
 
   it('a determinant that under- or overflows gives a finite result, never NaN', () => {
     for (const s of [1e-300, 1e-120, 1e120, 1e300]) {

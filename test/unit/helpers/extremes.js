@@ -1,6 +1,8 @@
 // Shared by the tests of extreme values (math-*, conventions-extremes, mat3, mat4/*): fast-check generators of extreme finite values and the
 // closed forms those tests need (see test/unit/math-copies.test.js for what "defined" means).
+import { it } from 'vitest';
 import fc from 'fast-check';
+import { property } from '../../property.js';
 import { glMatrix } from 'gl-matrix';
 import { columnMajor, eulerMatrix as productOfElementary, quatMatrix } from '../../oracles.js';
 import { EULER_SEQUENCES } from '../../../src/math/index.js';
@@ -93,6 +95,23 @@ export const affineScales = (lo, hi) =>
   );
 export const seq = fc.constantFrom(...EULER_SEQUENCES);
 export const order = fc.constantFrom('XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX');
+
+/**
+ * The two tests of a matrix inverse over affineScales: scales 2^-330 … 2^330 (a normal
+ * determinant) to 1e-9 relative, and scales near 2^-345 (a subnormal one) to 1e-5.
+ * @param {(tol: number) => (sample: any) => void} closedFormInverse checks one affineScales
+ *   sample against the closed-form inverse at relative accuracy `tol`
+ */
+export function itInvertsAcrossScales(closedFormInverse) {
+  it('scales 2^-330 … 2^330 (normal determinant): the closed-form inverse', () => {
+    property(fc.property(affineScales(-330, 330), closedFormInverse(1e-9)), RUNS);
+  });
+
+  it('scales near 2^-345 (subnormal determinant): still the inverse', () => {
+    // det = 2^-1026 … 2^-1056 keeps 18 to 48 bits: relative accuracy 1e-5 at worst.
+    property(fc.property(affineScales(-352, -342), closedFormInverse(1e-5)), QUICK);
+  });
+}
 
 // ---------------------------------------------------------------- closed forms (oracles)
 

@@ -10,10 +10,9 @@ import { Mat4 } from '../../../src/math/Mat4.js';
 import { closeTo } from '../helpers/matchers.js';
 import { well, affine, nearAffine } from '../helpers/matrices.js';
 import {
-  RUNS,
   QUICK,
   moderate,
-  affineScales,
+  itInvertsAcrossScales,
   hyp,
   allFinite,
   maxAbsDiff,
@@ -119,14 +118,7 @@ describe('Mat4.inverse is finite, and right when the determinant is representabl
       }
     };
 
-  it('scales 2^-330 … 2^330 (normal determinant): the closed-form inverse', () => {
-    property(fc.property(affineScales(-330, 330), closedFormInverse(1e-9)), RUNS);
-  });
-
-  it('scales near 2^-345 (subnormal determinant): still the inverse', () => {
-    // det = 2^-1026 … 2^-1056 keeps 18 to 48 bits: relative accuracy 1e-5 at worst.
-    property(fc.property(affineScales(-352, -342), closedFormInverse(1e-5)), QUICK);
-  });
+  itInvertsAcrossScales(closedFormInverse);
 
   it('a determinant that under- or overflows gives the documented zero matrix, never NaN', () => {
     for (const s of [1e-300, 1e-120, 1e120, 1e300]) {
