@@ -8,6 +8,13 @@ const handle = usePage('/test/browser/pages/lifetime.html', { waitFor: () => win
 
 const run = (name, arg) => handle.page.evaluate((name, arg) => window.lifetime[name](arg), name, arg);
 const total = (live) => Object.values(live).reduce((a, b) => a + b, 0);
+/** The same live GL objects, registry size and centre pixel as `first`, and no GL error. */
+function expectAsFirst(now, first) {
+  expect(now.live).toEqual(first.live);
+  expect(now.registry).toBe(first.registry);
+  expect(now.pixel).toEqual(first.pixel);
+  expect(now.errors).toEqual([]);
+}
 
 function checkMany(r, { count, ownProgram }) {
   const { start, shared, removed, end } = r.stages;
@@ -89,18 +96,12 @@ describe('remove() frees every GL object', () => {
   it('restore() on a live context replaces the GL objects without leaking; remove() + restore() brings them back', async () => {
     const r = await run('manualRestore');
     expect(r.first.pixel.slice(0, 3)).not.toEqual([0, 0, 0]);
-    expect(r.restored.live).toEqual(r.first.live);
-    expect(r.restored.registry).toBe(r.first.registry);
-    expect(r.restored.pixel).toEqual(r.first.pixel);
-    expect(r.restored.errors).toEqual([]);
+    expectAsFirst(r.restored, r.first);
     // Removed: only the renderer's own objects are left (none), and the registry is empty.
     expect(total(r.removed.live)).toBe(0);
     expect(r.removed.registry).toBe(0);
     expect(r.useAfterRemove).toMatch(/was removed/);
-    expect(r.back.live).toEqual(r.first.live);
-    expect(r.back.registry).toBe(r.first.registry);
-    expect(r.back.pixel).toEqual(r.first.pixel);
-    expect(r.back.errors).toEqual([]);
+    expectAsFirst(r.back, r.first);
     expect(handle.problems).toEqual([]);
   });
 

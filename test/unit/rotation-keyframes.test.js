@@ -28,6 +28,15 @@ function bodyRate(f, t, h) {
   return [d[0] * k, d[1] * k, d[2] * k];
 }
 
+/** s.at(t, q) into a Quat q returns q and notifies it exactly once. */
+function expectQuatOutNotifiedOnce(s, t) {
+  const q = new Quat();
+  let n = 0;
+  q.onChange = () => n++;
+  expect(s.at(t, q)).toBe(q);
+  expect(n).toBe(1);
+}
+
 describe('Slerp (docs/rotations.md#keyframe-slerp)', () => {
   it('passes through the keys and turns at a constant rate about a fixed axis in between', () => {
     for (let seed = 1; seed <= 20; seed++) {
@@ -51,11 +60,7 @@ describe('Slerp (docs/rotations.md#keyframe-slerp)', () => {
   it('out may be a plain array or a Quat (notified once); at() keeps no state', () => {
     const { times, quats } = keyframes(3, 4);
     const s = new Slerp(times, quats);
-    const q = new Quat();
-    let n = 0;
-    q.onChange = () => n++;
-    expect(s.at(times[1] + 0.1, q)).toBe(q);
-    expect(n).toBe(1);
+    expectQuatOutNotifiedOnce(s, times[1] + 0.1);
     const a = s.at(times[2], [0, 0, 0, 0]);
     s.at(times[0], [0, 0, 0, 0]);
     expect(s.at(times[2], [0, 0, 0, 0])).toEqual(a);
@@ -135,11 +140,7 @@ describe('RotationSpline (docs/rotations.md#rotation-spline)', () => {
   it('out may be a Quat (notified once); errors as Slerp; t outside the keys throws', () => {
     const { times, quats } = keyframes(2, 5);
     const s = new RotationSpline(times, quats);
-    const q = new Quat();
-    let n = 0;
-    q.onChange = () => n++;
-    expect(s.at(times[1] + 0.01, q)).toBe(q);
-    expect(n).toBe(1);
+    expectQuatOutNotifiedOnce(s, times[1] + 0.01);
     const v = [0, 0, 0];
     expect(s.angularVelocity(times[2], v)).toBe(v);
     expect(() => s.at(times[4] + 1e-9, [])).toThrow(/RotationSpline\.at: t is .*expected a number in \[/);

@@ -292,22 +292,17 @@ function manualRestore() {
   const target = new RenderTarget(gl, { width: 16, height: 16 });
   const mesh = new Mesh(gl, { geometry, program });
   mesh.setParent(scene);
-  renderer.render({ scene, target });
-  renderer.render({ scene });
-  const first = { live: liveCounts(gl), registry: renderer.resourceCount, pixel: readCentre(gl) };
-
-  geometry.restore();
-  program.restore();
-  texture.restore();
-  target.restore();
-  renderer.render({ scene, target });
-  renderer.render({ scene });
-  const restored = {
-    live: liveCounts(gl),
-    registry: renderer.resourceCount,
-    pixel: readCentre(gl),
-    errors: glErrors(gl, 16),
+  // Draws through the target and to the screen, then counts and reads the centre pixel.
+  const drawAndCount = () => {
+    renderer.render({ scene, target });
+    renderer.render({ scene });
+    return { live: liveCounts(gl), registry: renderer.resourceCount, pixel: readCentre(gl) };
   };
+  const restoreAll = () => [geometry, program, texture, target].forEach((r) => r.restore());
+  const first = drawAndCount();
+
+  restoreAll();
+  const restored = { ...drawAndCount(), errors: glErrors(gl, 16) };
 
   mesh.remove({ geometry: true, program: true });
   texture.remove();
@@ -320,19 +315,9 @@ function manualRestore() {
     useAfterRemove = err.message;
   }
 
-  geometry.restore();
-  program.restore();
-  texture.restore();
-  target.restore();
+  restoreAll();
   mesh.setParent(scene);
-  renderer.render({ scene, target });
-  renderer.render({ scene });
-  const back = {
-    live: liveCounts(gl),
-    registry: renderer.resourceCount,
-    pixel: readCentre(gl),
-    errors: glErrors(gl, 16),
-  };
+  const back = { ...drawAndCount(), errors: glErrors(gl, 16) };
   dispose(ctx);
   return { first, restored, removed, back, useAfterRemove };
 }
