@@ -4,6 +4,16 @@
 // Shown while there is no image yet: one transparent black texel.
 const EMPTY_PIXEL = /* @__PURE__ */ new Uint8Array(4);
 
+// The sampling parameters applyParameters keeps in step with the GL texture: the field of
+// this texture (and of its state) and the GL parameter it sets (TEXTURE_WRAP_R, WebGL 2 only,
+// and the anisotropy are set apart).
+const SAMPLING = [
+  ['minFilter', 'TEXTURE_MIN_FILTER'],
+  ['magFilter', 'TEXTURE_MAG_FILTER'],
+  ['wrapS', 'TEXTURE_WRAP_S'],
+  ['wrapT', 'TEXTURE_WRAP_T'],
+];
+
 /**
  * @param {number} n
  * @returns {boolean}
@@ -295,21 +305,11 @@ export class Texture {
     const gl = this.gl;
     const t = this.target;
     const s = this.state;
-    if (this.minFilter !== s.minFilter) {
-      gl.texParameteri(t, gl.TEXTURE_MIN_FILTER, this.minFilter);
-      s.minFilter = this.minFilter;
-    }
-    if (this.magFilter !== s.magFilter) {
-      gl.texParameteri(t, gl.TEXTURE_MAG_FILTER, this.magFilter);
-      s.magFilter = this.magFilter;
-    }
-    if (this.wrapS !== s.wrapS) {
-      gl.texParameteri(t, gl.TEXTURE_WRAP_S, this.wrapS);
-      s.wrapS = this.wrapS;
-    }
-    if (this.wrapT !== s.wrapT) {
-      gl.texParameteri(t, gl.TEXTURE_WRAP_T, this.wrapT);
-      s.wrapT = this.wrapT;
+    for (const [field, name] of SAMPLING) {
+      if (this[field] !== s[field]) {
+        gl.texParameteri(t, gl[name], this[field]);
+        s[field] = this[field];
+      }
     }
     // TEXTURE_WRAP_R does not exist in WebGL 1.
     if (gl.renderer.isWebgl2 && this.wrapR !== s.wrapR) {
