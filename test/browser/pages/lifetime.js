@@ -144,13 +144,19 @@ function manyMeshes({ count = 1000, ownProgram = false, webgl = 2, batch = 250 }
   return { stages, peak, made, created, pixel };
 }
 
+/** A 96-pixel scratch renderer and a camera at `eye` looking at the origin. */
+function setupWithCamera(eye) {
+  const ctx = setup({ size: 96 });
+  const camera = new Camera(ctx.gl, { fov: 40 });
+  camera.position.set(eye[0], eye[1], eye[2]);
+  camera.lookAt([0, 0, 0]);
+  return { ...ctx, camera };
+}
+
 /** Helpers and extras: made, drawn, removed. */
 function extras() {
-  const ctx = setup({ size: 96 });
-  const { renderer, gl, scene } = ctx;
-  const camera = new Camera(gl, { fov: 40 });
-  camera.position.set(3, 2, 5);
-  camera.lookAt([0, 0, 0]);
+  const ctx = setupWithCamera([3, 2, 5]);
+  const { renderer, gl, scene, camera } = ctx;
   const start = { live: liveCounts(gl), registry: renderer.resourceCount };
   const results = {};
   const cases = {
@@ -247,11 +253,8 @@ function extras() {
 
 /** The airplane from its files, drawn and removed. */
 async function airplane() {
-  const ctx = setup({ size: 96 });
-  const { renderer, gl, scene } = ctx;
-  const camera = new Camera(gl, { fov: 40 });
-  camera.position.set(0, 1, 6);
-  camera.lookAt([0, 0, 0]);
+  const ctx = setupWithCamera([0, 1, 6]);
+  const { renderer, gl, scene, camera } = ctx;
   const start = { live: liveCounts(gl), registry: renderer.resourceCount };
   const geometry = await loadModel(gl, '/assets/airplane.json');
   const texture = await loadTexture(gl, '/assets/airplane.png');
