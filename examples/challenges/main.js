@@ -11,6 +11,7 @@ import { ghostAirplane } from '../common/ghost.js';
 import { describePose } from '../common/pose.js';
 import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
+import { notesLink } from '../common/readouts.js';
 import { Quat, Euler } from '../../src/index.js';
 import { LEVELS, MAX_TARGETS, defaultSet, parseTargetSet, singleSlider, targetId } from './targets.js';
 import { createProgress } from './progress.js';
@@ -20,7 +21,6 @@ import './challenges.css';
 const DEG = Math.PI / 180;
 /** Within this angle (degrees, by Quat.angleTo) the airplane matches the target. */
 const TOLERANCE_DEG = 3;
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const COLORS = { ghost: '#2557d6', solved: '#1a7f37' };
 
 /** The controls of each level (level 1: the one slider its target needs). */
@@ -354,7 +354,7 @@ startDemo({
         kind: 'text',
         wide: true,
         className: solved ? 'value ok' : 'value warn',
-        notes: { anchor: 'angle-between', text: NOTES_TEXT },
+        notes: notesLink('angle-between'),
         label: { en: `off by (matched within ${TOLERANCE_DEG}°)`, zh: `相差（${TOLERANCE_DEG}° 以内算对准）` },
         value: solved ? { en: `matched: ${off}° off`, zh: `已对准：相差 ${off}°` } : { en: `${off}° still off`, zh: `还差 ${off}°` },
       },
@@ -368,7 +368,7 @@ startDemo({
         id: 'lock',
         kind: 'text',
         wide: true,
-        notes: { anchor: 'gimbal-lock', text: NOTES_TEXT },
+        notes: notesLink('gimbal-lock'),
         label: { en: 'gimbal lock', zh: '万向节死锁' },
         value:
           lock > 0
@@ -383,7 +383,7 @@ startDemo({
         id: 'clue',
         kind: 'text',
         wide: true,
-        notes: { anchor: 'quaternions', text: NOTES_TEXT },
+        notes: notesLink('quaternions'),
         label: { en: 'clue: the y-x-z angles of the ghost', zh: '提示：虚影的 y-x-z 角' },
         value: { en: `α = ${a}°, β = ${b}°, γ = ${g}°: type its quaternion or its matrix`, zh: `α = ${a}°，β = ${b}°，γ = ${g}°：输入它的四元数或矩阵` },
       });

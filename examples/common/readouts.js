@@ -19,3 +19,15 @@ export function quaternionReadout({ id, label, value, notes }) {
 export function warningReadout({ id, label, value }) {
   return { id, kind: 'text', wide: true, className: 'value warn', label, value };
 }
+
+/** The words after a readout's label that link it to the Notes page. */
+const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
+
+/**
+ * A link from a readout's label to a section of the Notes page (the readout's `notes`).
+ * @param {string} anchor the section's anchor on the Notes page
+ * @returns {{ anchor: string, text: { en: string, zh: string } }}
+ */
+export function notesLink(anchor) {
+  return { anchor, text: NOTES_TEXT };
+}

@@ -15,10 +15,9 @@ import { solidProgram } from '../common/solid.js';
 import { stereographic, beltTurn } from './cover.js';
 import { drawInset } from './inset.js';
 import './double-cover.css';
-import { quaternionReadout, warningReadout } from '../common/readouts.js';
+import { quaternionReadout, warningReadout, notesLink } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const PLANE_SCALE = 1.2;
 /** Where the belt is tied to the airplane, model coordinates × scale: the tail. */
 const TAIL = [0, 0, -1.15 * PLANE_SCALE];
@@ -276,7 +275,7 @@ startDemo({
       { id: 'angle', kind: 'text', label: { en: 'turned by α', zh: '转过 α' }, value: `${fmt(state.alpha, 1)}° = ${fmt(state.alpha / 360, 3)} × 360°` },
       quaternionReadout({
         id: 'quaternion',
-        notes: { anchor: 'double-cover', text: NOTES_TEXT },
+        notes: notesLink('double-cover'),
         label: { en: 'q = (u·sin(α/2), cos(α/2)), not sign-normalised', zh: 'q = (u·sin(α/2), cos(α/2))，不做符号归一' },
         value: q,
       }),
@@ -294,7 +293,7 @@ startDemo({
         id: 'projection',
         kind: 'text',
         wide: true,
-        notes: { anchor: 'double-cover', text: NOTES_TEXT },
+        notes: notesLink('double-cover'),
         label: { en: 'inset: p = (x, y, z) / (1 + w) = u·tan(α/4)', zh: '小图：p = (x, y, z) / (1 + w) = u·tan(α/4)' },
         value: pointText(stereographic(q, [0, 0, 0]), ctx),
       },
@@ -302,7 +301,7 @@ startDemo({
         id: 'belt',
         kind: 'text',
         wide: true,
-        notes: { anchor: 'demo-double-cover', text: NOTES_TEXT },
+        notes: notesLink('demo-double-cover'),
         label: state.relaxed ? { en: 'relaxed belt: shortest arc from 1 to q', zh: '放松的皮带：从 1 到 q 的最短弧' } : { en: 'belt as turned: the whole path from 1 to q', zh: '按实际转动的皮带：从 1 到 q 的整条路径' },
         className: turns > 0.5 + 1e-9 ? 'value warn' : 'value',
         value: {

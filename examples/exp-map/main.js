@@ -11,8 +11,8 @@ import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
 import { Transform, Mesh, Sphere, Polyline, Color, Quat } from '../../src/index.js';
 import { solidProgram } from '../common/solid.js';
+import { notesLink } from '../common/readouts.js';
 
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const BALL_AT = [3.6, 0, 0]; // the centre of the ball of rotation vectors
 const PLANE_AT = [-3.4, 0, 0];
 const DT = 0.05; // seconds per integration step
@@ -221,7 +221,7 @@ startDemo({
       {
         id: 'theta',
         kind: 'text',
-        notes: { anchor: 'rotation-vectors', text: NOTES_TEXT },
+        notes: notesLink('rotation-vectors'),
         label: { en: 'angle θ = |v|', zh: '角度 θ = |v|' },
         className: onSurface ? 'value warn' : 'value',
         value: onSurface
@@ -234,7 +234,7 @@ startDemo({
         kind: 'vector',
         wide: true,
         digits: 3,
-        notes: { anchor: 'integrate', text: NOTES_TEXT },
+        notes: notesLink('integrate'),
         label: { en: `after t = ${fmt(state.time, 2)} s (${path.length - 1} steps of ${DT} s): toRotationVector()`, zh: `t = ${fmt(state.time, 2)} 秒后（${path.length - 1} 步，每步 ${DT} 秒）：toRotationVector()` },
         value: end,
       },

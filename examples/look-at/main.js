@@ -11,10 +11,9 @@ import { fmt } from '../common/format.js';
 import { notesLinks } from '../common/notes.js';
 import { Mesh, Sphere, Polyline, Color, Quat, Vec3 } from '../../src/index.js';
 import { solidProgram } from '../common/solid.js';
-import { quaternionReadout, warningReadout } from '../common/readouts.js';
+import { quaternionReadout, warningReadout, notesLink } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const PLANE_SCALE = 1.5;
 const NOSE = [0, 0, 1];
 const UP = [0, 1, 0];
@@ -208,13 +207,13 @@ startDemo({
       { id: 'direction', kind: 'vector', wide: true, label: { en: 'direction d = target / |target|', zh: '方向 d = 目标 / |目标|' }, value: d },
       quaternionReadout({
         id: 'shortest',
-        notes: { anchor: 'shortest-arc', text: NOTES_TEXT },
+        notes: notesLink('shortest-arc'),
         label: { en: 'shortest arc q₁ = fromUnitVectors(+z, d)', zh: '最短弧 q₁ = fromUnitVectors(+z, d)' },
         value: shortest,
       }),
       quaternionReadout({
         id: 'look',
-        notes: { anchor: 'look-rotation', text: NOTES_TEXT },
+        notes: notesLink('look-rotation'),
         label: { en: 'q₂ = lookRotation(d, up = +y)', zh: 'q₂ = lookRotation(d, up = +y)' },
         value: look,
       }),
@@ -222,7 +221,7 @@ startDemo({
       {
         id: 'roll',
         kind: 'text',
-        notes: { anchor: 'angle-between', text: NOTES_TEXT },
+        notes: notesLink('angle-between'),
         label: { en: 'roll between them, q₁.angleTo(q₂)', zh: '两者的横滚差 q₁.angleTo(q₂)' },
         value: `${fmt(roll, 2)}°`,
       },

@@ -11,10 +11,9 @@ import { el } from '../common/dom.js';
 import { notesLinks } from '../common/notes.js';
 import { Transform, Polyline, Color, Quat, Vec3, quatFromEuler, swingTwist } from '../../src/index.js';
 import './swing-twist.css';
-import { quaternionReadout } from '../common/readouts.js';
+import { quaternionReadout, notesLink } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const SPACING = 4.2;
 const LIMIT_DEG = 45;
 const AXIS_LENGTH = 2.2;
@@ -180,13 +179,13 @@ startDemo({
       quaternionReadout({ id: 'q', label: { en: 'q from y-x-z Euler angles', zh: 'q（由 y-x-z 欧拉角得到）' }, value: q }),
       quaternionReadout({
         id: 'swing',
-        notes: { anchor: 'swing-twist', text: NOTES_TEXT },
+        notes: notesLink('swing-twist'),
         label: { en: `swing (orange): turns ${fmt(swingAngle, 2)}°, component along ${state.twistAxis} = ${fmt(swingAlong, 4)}`, zh: `摆动（橙色）：转过 ${fmt(swingAngle, 2)}°，沿 ${state.twistAxis} 的分量 = ${fmt(swingAlong, 4)}` },
         value: swing,
       }),
       quaternionReadout({
         id: 'twist',
-        notes: { anchor: 'swing-twist', text: NOTES_TEXT },
+        notes: notesLink('swing-twist'),
         label: { en: `twist (blue): ${fmt(angleAbout(twist, a), 2)}° about ${state.twistAxis}`, zh: `扭转（蓝色）：绕 ${state.twistAxis} 转 ${fmt(angleAbout(twist, a), 2)}°` },
         value: twist,
       }),
