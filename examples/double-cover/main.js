@@ -15,10 +15,9 @@ import { solidProgram } from '../common/solid.js';
 import { stereographic, beltTurn } from './cover.js';
 import { drawInset } from './inset.js';
 import './double-cover.css';
-import { quaternionReadout } from '../common/readouts.js';
+import { quaternionReadout, warningReadout, notesLink } from '../common/readouts.js';
 
 const DEG = Math.PI / 180;
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
 const PLANE_SCALE = 1.2;
 /** Where the belt is tied to the airplane, model coordinates × scale: the tail. */
 const TAIL = [0, 0, -1.15 * PLANE_SCALE];
@@ -262,24 +261,21 @@ startDemo({
     const turns = Math.abs(turn) / 360;
     const out = [];
     if (axisIsZero) {
-      out.push({
+      out.push(warningReadout({
         id: 'axis-warning',
-        kind: 'text',
-        className: 'value warn',
-        wide: true,
         label: { en: 'axis', zh: '轴' },
         value: {
           en: `The axis (0, 0, 0) has no direction; still using the last valid axis u = (${lastU.map((v) => fmt(v)).join(', ')}).`,
           zh: `轴 (0, 0, 0) 没有方向；仍使用上一根有效的轴 u = (${lastU.map((v) => fmt(v)).join(', ')})。`,
         },
-      });
+      }));
     }
     out.push(
       { id: 'u', kind: 'vector', label: { en: 'unit axis u', zh: '单位轴 u' }, value: lastU },
       { id: 'angle', kind: 'text', label: { en: 'turned by α', zh: '转过 α' }, value: `${fmt(state.alpha, 1)}° = ${fmt(state.alpha / 360, 3)} × 360°` },
       quaternionReadout({
         id: 'quaternion',
-        notes: { anchor: 'double-cover', text: NOTES_TEXT },
+        notes: notesLink('double-cover'),
         label: { en: 'q = (u·sin(α/2), cos(α/2)), not sign-normalised', zh: 'q = (u·sin(α/2), cos(α/2))，不做符号归一' },
         value: q,
       }),
@@ -297,7 +293,7 @@ startDemo({
         id: 'projection',
         kind: 'text',
         wide: true,
-        notes: { anchor: 'double-cover', text: NOTES_TEXT },
+        notes: notesLink('double-cover'),
         label: { en: 'inset: p = (x, y, z) / (1 + w) = u·tan(α/4)', zh: '小图：p = (x, y, z) / (1 + w) = u·tan(α/4)' },
         value: pointText(stereographic(q, [0, 0, 0]), ctx),
       },
@@ -305,7 +301,7 @@ startDemo({
         id: 'belt',
         kind: 'text',
         wide: true,
-        notes: { anchor: 'demo-double-cover', text: NOTES_TEXT },
+        notes: notesLink('demo-double-cover'),
         label: state.relaxed ? { en: 'relaxed belt: shortest arc from 1 to q', zh: '放松的皮带：从 1 到 q 的最短弧' } : { en: 'belt as turned: the whole path from 1 to q', zh: '按实际转动的皮带：从 1 到 q 的整条路径' },
         className: turns > 0.5 + 1e-9 ? 'value warn' : 'value',
         value: {

@@ -10,22 +10,12 @@ import { Texture } from '/src/core/Texture.js';
 import { Vec3 } from '/src/math/Vec3.js';
 import { Mat3 } from '/src/math/Mat3.js';
 import { Mat4 } from '/src/math/Mat4.js';
+import { glErrors } from './gl-read.js';
+import { setup as scratch, dispose } from './scratch.js';
 
 const SIZE = 32;
 
-function setup(opts = {}) {
-  const canvas = document.createElement('canvas');
-  document.body.appendChild(canvas);
-  const renderer = new Renderer({ canvas, width: SIZE, height: SIZE, webgl: opts.webgl ?? 2 });
-  const gl = renderer.gl;
-  gl.clearColor(0, 0, 0, 1);
-  return { canvas, renderer, gl, scene: new Transform() };
-}
-
-function dispose({ gl, canvas }) {
-  gl.getExtension('WEBGL_lose_context')?.loseContext();
-  canvas.remove();
-}
+const setup = ({ webgl } = {}) => scratch({ webgl, size: SIZE });
 
 function fullScreen(gl) {
   return new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 3, -1, -1, 3]) } });
@@ -37,12 +27,6 @@ function centre(gl) {
   const p = new Uint8Array(4);
   gl.readPixels(SIZE / 2, SIZE / 2, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
   return Array.from(p);
-}
-
-function errors(gl) {
-  const out = [];
-  for (let e = gl.getError(); e !== gl.NO_ERROR && out.length < 10; e = gl.getError()) out.push(e);
-  return out;
 }
 
 function dataTexture(gl, rgba) {
@@ -156,7 +140,7 @@ function uniformTypes(webgl = 2) {
   });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
-  const result = { pixel: centre(gl), errors: errors(gl), isWebgl2: renderer.isWebgl2 };
+  const result = { pixel: centre(gl), errors: glErrors(gl), isWebgl2: renderer.isWebgl2 };
   dispose(ctx);
   return result;
 }
@@ -183,7 +167,7 @@ function inPlaceChanges() {
   out.push(centre(gl));
   renderer.render({ scene });
   out.push(centre(gl));
-  const result = { pixels: out, errors: errors(gl) };
+  const result = { pixels: out, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -295,7 +279,7 @@ function stateCache() {
 
   const result = {
     frames,
-    errors: errors(gl),
+    errors: glErrors(gl),
     cachedState: {
       cullFace: renderer.state.cullFace === gl.BACK,
       depthFunc: renderer.state.depthFunc === gl.LEQUAL,
@@ -325,6 +309,14 @@ function trackObjects(gl) {
 
 const GOOD_FRAGMENT =
   'precision highp float;\nuniform vec3 uColor;\nvoid main() {\n  gl_FragColor = vec4(uColor, 1.0);\n}\n';
+/** Paints the clip-space geometry in one colour (RGB in 0..1). */
+function flatProgram(gl, color) {
+  return new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment: GOOD_FRAGMENT,
+    uniforms: { uColor: { value: color } },
+  });
+}
 const SHADERS = {
   vertex: {
     vertex:
@@ -368,7 +360,7 @@ function brokenShader(which) {
     programsMade: made.programs.length,
     shadersAlive: made.shaders.filter((s) => gl.isShader(s)).length,
     programsAlive: made.programs.filter((p) => gl.isProgram(p)).length,
-    errors: errors(gl),
+    errors: glErrors(gl),
   };
   dispose(ctx);
   return result;
@@ -378,11 +370,7 @@ function brokenShader(which) {
 function failedRecompile() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [0, 0, 1] } },
-  });
+  const program = flatProgram(gl, [0, 0, 1]);
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const before = centre(gl);
@@ -401,7 +389,7 @@ function failedRecompile() {
   });
   renderer.render({ scene });
   const recompiled = centre(gl);
-  const result = { before, after, recompiled, stage, errors: errors(gl) };
+  const result = { before, after, recompiled, stage, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -413,7 +401,7 @@ function missingUniform() {
   const program = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT });
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   for (let i = 0; i < 5; i++) renderer.render({ scene });
-  const result = { pixel: centre(gl), errors: errors(gl) };
+  const result = { pixel: centre(gl), errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -453,11 +441,7 @@ function inputErrors() {
     'meshNoGeometry',
     () =>
       new Mesh(gl, {
-        program: new Program(gl, {
-          vertex: CLIP_VERTEX,
-          fragment: GOOD_FRAGMENT,
-          uniforms: { uColor: { value: [1, 1, 1] } },
-        }),
+        program: flatProgram(gl, [1, 1, 1]),
       }),
   );
   attempt('programNoVertex', () => new Program(gl, { fragment: GOOD_FRAGMENT }));
@@ -465,7 +449,7 @@ function inputErrors() {
     const t = new Texture(gl, { image: new Uint8Array(4) });
     t.update();
   });
-  out.errors = errors(gl);
+  out.errors = glErrors(gl);
   dispose(ctx);
   return out;
 }
@@ -510,7 +494,7 @@ function removal() {
   const detached = scene.children.length === 0 && mesh.parent === null;
   const keptData = geometry.attributes.position.data.length;
   renderer.render({ scene });
-  const result = { drawn, before, after, detached, keptData, vaoCount: vaos.length, errors: errors(gl) };
+  const result = { drawn, before, after, detached, keptData, vaoCount: vaos.length, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -548,7 +532,7 @@ async function contextRestore() {
   texture.restore();
   renderer.render({ scene });
   const after = centre(gl);
-  const result = { before, after, errors: errors(gl) };
+  const result = { before, after, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -571,16 +555,8 @@ function withoutVAO() {
     HTMLCanvasElement.prototype.getContext = original;
   }
   const { gl, renderer, scene } = ctx;
-  const a = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [1, 0, 0] } },
-  });
-  const b = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [0, 0, 1] } },
-  });
+  const a = flatProgram(gl, [1, 0, 0]);
+  const b = flatProgram(gl, [0, 0, 1]);
   const left = new Geometry(gl, { position: { size: 2, data: new Float32Array([-1, -1, 0, -1, -1, 1]) } });
   const right = new Geometry(gl, {
     position: { size: 2, data: new Float32Array([0, -1, 1, -1, 1, 1]) },
@@ -600,7 +576,7 @@ function withoutVAO() {
     isWebgl2: renderer.isWebgl2,
     left: px(4, 4),
     right: px(SIZE - 3, 4),
-    errors: errors(gl),
+    errors: glErrors(gl),
   };
   dispose(ctx);
   return result;
@@ -624,11 +600,7 @@ function sizes() {
   ];
   gl.clearColor(0, 0, 0, 1);
   const scene = new Transform();
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: GOOD_FRAGMENT,
-    uniforms: { uColor: { value: [1, 1, 0] } },
-  });
+  const program = flatProgram(gl, [1, 1, 0]);
   new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const corner = new Uint8Array(4);
@@ -637,7 +609,7 @@ function sizes() {
   out.viewport = Array.from(gl.getParameter(gl.VIEWPORT));
   out.backReference = gl.renderer === renderer;
   out.ownKeys = Object.keys(gl);
-  out.errors = errors(gl);
+  out.errors = glErrors(gl);
   gl.getExtension('WEBGL_lose_context')?.loseContext();
   canvas.remove();
   return out;
@@ -693,7 +665,7 @@ function renderList() {
   child.onBeforeRender(() => order.push('hiddenChild'));
   child.setParent(hidden);
   renderer.render({ scene, camera });
-  const result = { order, errors: errors(gl) };
+  const result = { order, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }
@@ -723,7 +695,7 @@ function instancing(webgl) {
   geometry.setInstancedCount(1);
   renderer.render({ scene });
   const one = [px(SIZE / 4, SIZE / 2 - 2), px((3 * SIZE) / 4, SIZE / 2 - 2)];
-  const result = { isInstanced: geometry.isInstanced, both, one, errors: errors(gl) };
+  const result = { isInstanced: geometry.isInstanced, both, one, errors: glErrors(gl) };
   dispose(ctx);
   return result;
 }

@@ -3,7 +3,6 @@
 // window.lifetime is ready when window.lifetimeReady is true.
 import { installCounter, liveCounts, createdCounts } from './lifetime-counter.js';
 import { TEXTURED_VERTEX, TEXTURED_FRAGMENT } from './textured.js';
-import { Renderer } from '/src/core/Renderer.js';
 import { Camera } from '/src/core/Camera.js';
 import { Transform } from '/src/core/Transform.js';
 import { Geometry } from '/src/core/Geometry.js';
@@ -19,6 +18,8 @@ import { Sphere } from '/src/extras/Sphere.js';
 import { InstancedMesh } from '/src/extras/InstancedMesh.js';
 import { loadModel, loadTexture } from '/src/extras/loaders.js';
 import { Vec3 } from '/src/math/Vec3.js';
+import { glErrors } from './gl-read.js';
+import { setup, dispose } from './scratch.js';
 
 installCounter();
 
@@ -38,27 +39,6 @@ const fragmentFor = (i) =>
   FRAGMENT.replace('texture2D(tMap, vUv)', `texture2D(tMap, vUv) * ${(1 - i * 1e-6).toFixed(6)}`);
 
 const LIT_VERTEX = TEXTURED_VERTEX;
-
-function setup({ webgl = 2, size = 64 } = {}) {
-  const canvas = document.createElement('canvas');
-  document.body.appendChild(canvas);
-  const renderer = new Renderer({ canvas, width: size, height: size, webgl });
-  const gl = renderer.gl;
-  gl.clearColor(0, 0, 0, 1);
-  return { canvas, renderer, gl, scene: new Transform() };
-}
-
-function dispose({ canvas, gl }) {
-  gl.getExtension('WEBGL_lose_context')?.loseContext();
-  canvas.remove();
-}
-
-/** Every error code the context has queued (WebGL may hold several). */
-function errors(gl) {
-  const out = [];
-  for (let e = gl.getError(), n = 0; e !== gl.NO_ERROR && n < 16; e = gl.getError(), n++) out.push(e);
-  return out;
-}
 
 function quadGeometry(gl, i) {
   // Each quad has its own data, so every geometry owns distinct buffers.
@@ -110,7 +90,7 @@ function manyMeshes({ count = 1000, ownProgram = false, webgl = 2, batch = 250 }
   const { renderer, gl, scene } = ctx;
   const stages = {};
   const snap = (name) => {
-    stages[name] = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl) };
+    stages[name] = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16) };
   };
   snap('start');
   const shared = ownProgram ? null : new Program(gl, { vertex: VERTEX, fragment: FRAGMENT, uniforms: {} });
@@ -146,7 +126,7 @@ function manyMeshes({ count = 1000, ownProgram = false, webgl = 2, batch = 250 }
     renderer.render({ scene, sort: false });
     if (round === 0) pixel = litPixels(gl);
     if (!peak) {
-      peak = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl), meshes: n };
+      peak = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16), meshes: n };
     }
     for (let k = 0; k < n; k++) {
       meshes[k].remove({ program: ownProgram });
@@ -164,13 +144,19 @@ function manyMeshes({ count = 1000, ownProgram = false, webgl = 2, batch = 250 }
   return { stages, peak, made, created, pixel };
 }
 
+/** A 96-pixel scratch renderer and a camera at `eye` looking at the origin. */
+function setupWithCamera(eye) {
+  const ctx = setup({ size: 96 });
+  const camera = new Camera(ctx.gl, { fov: 40 });
+  camera.position.set(eye[0], eye[1], eye[2]);
+  camera.lookAt([0, 0, 0]);
+  return { ...ctx, camera };
+}
+
 /** Helpers and extras: made, drawn, removed. */
 function extras() {
-  const ctx = setup({ size: 96 });
-  const { renderer, gl, scene } = ctx;
-  const camera = new Camera(gl, { fov: 40 });
-  camera.position.set(3, 2, 5);
-  camera.lookAt([0, 0, 0]);
+  const ctx = setupWithCamera([3, 2, 5]);
+  const { renderer, gl, scene, camera } = ctx;
   const start = { live: liveCounts(gl), registry: renderer.resourceCount };
   const results = {};
   const cases = {
@@ -258,7 +244,7 @@ function extras() {
     remove();
     renderer.render({ scene, camera });
     const after = { live: liveCounts(gl), registry: renderer.resourceCount };
-    results[name] = { before, during, after, children: scene.children.length, errors: errors(gl) };
+    results[name] = { before, during, after, children: scene.children.length, errors: glErrors(gl, 16) };
   }
   const end = { live: liveCounts(gl), registry: renderer.resourceCount };
   dispose(ctx);
@@ -267,11 +253,8 @@ function extras() {
 
 /** The airplane from its files, drawn and removed. */
 async function airplane() {
-  const ctx = setup({ size: 96 });
-  const { renderer, gl, scene } = ctx;
-  const camera = new Camera(gl, { fov: 40 });
-  camera.position.set(0, 1, 6);
-  camera.lookAt([0, 0, 0]);
+  const ctx = setupWithCamera([0, 1, 6]);
+  const { renderer, gl, scene, camera } = ctx;
   const start = { live: liveCounts(gl), registry: renderer.resourceCount };
   const geometry = await loadModel(gl, '/assets/airplane.json');
   const texture = await loadTexture(gl, '/assets/airplane.png');
@@ -287,7 +270,7 @@ async function airplane() {
   mesh.remove();
   texture.remove();
   renderer.render({ scene, camera });
-  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl) };
+  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16) };
   dispose(ctx);
   return { start, during, end };
 }
@@ -312,22 +295,17 @@ function manualRestore() {
   const target = new RenderTarget(gl, { width: 16, height: 16 });
   const mesh = new Mesh(gl, { geometry, program });
   mesh.setParent(scene);
-  renderer.render({ scene, target });
-  renderer.render({ scene });
-  const first = { live: liveCounts(gl), registry: renderer.resourceCount, pixel: readCentre(gl) };
-
-  geometry.restore();
-  program.restore();
-  texture.restore();
-  target.restore();
-  renderer.render({ scene, target });
-  renderer.render({ scene });
-  const restored = {
-    live: liveCounts(gl),
-    registry: renderer.resourceCount,
-    pixel: readCentre(gl),
-    errors: errors(gl),
+  // Draws through the target and to the screen, then counts and reads the centre pixel.
+  const drawAndCount = () => {
+    renderer.render({ scene, target });
+    renderer.render({ scene });
+    return { live: liveCounts(gl), registry: renderer.resourceCount, pixel: readCentre(gl) };
   };
+  const restoreAll = () => [geometry, program, texture, target].forEach((r) => r.restore());
+  const first = drawAndCount();
+
+  restoreAll();
+  const restored = { ...drawAndCount(), errors: glErrors(gl, 16) };
 
   mesh.remove({ geometry: true, program: true });
   texture.remove();
@@ -340,19 +318,9 @@ function manualRestore() {
     useAfterRemove = err.message;
   }
 
-  geometry.restore();
-  program.restore();
-  texture.restore();
-  target.restore();
+  restoreAll();
   mesh.setParent(scene);
-  renderer.render({ scene, target });
-  renderer.render({ scene });
-  const back = {
-    live: liveCounts(gl),
-    registry: renderer.resourceCount,
-    pixel: readCentre(gl),
-    errors: errors(gl),
-  };
+  const back = { ...drawAndCount(), errors: glErrors(gl, 16) };
   dispose(ctx);
   return { first, restored, removed, back, useAfterRemove };
 }
@@ -380,7 +348,7 @@ function failedConstructors() {
   } catch (err) {
     messages.push(err.message.split('\n')[0]);
   }
-  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: errors(gl) };
+  const end = { live: liveCounts(gl), registry: renderer.resourceCount, errors: glErrors(gl, 16) };
   dispose(ctx);
   return { start, end, messages };
 }
