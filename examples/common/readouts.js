@@ -21,7 +21,7 @@ export function warningReadout({ id, label, value }) {
 }
 
 /** The words after a readout's label that link it to the Notes page. */
-const NOTES_TEXT = { en: ' (notes)', zh: '（讲义）' };
+const NOTES_TEXT = { en: '(notes)', zh: '（讲义）' };
 
 /**
  * A link from a readout's label to a section of the Notes page (the readout's `notes`).
