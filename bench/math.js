@@ -24,22 +24,12 @@ import * as gy from '../src/math/index.js';
 import * as glm from 'gl-matrix';
 import * as ogl from 'ogl';
 import * as THREE from 'three';
+// The tests' seeded generator (mulberry32): every run sees the same inputs.
+import { rng } from '../test/rng.js';
 
 export const LIBRARIES = ['gyrogl', 'gl-matrix', 'ogl', 'three'];
 const LOOP = 1000;
 const DEG = 180 / Math.PI;
-
-/** Small seeded generator (mulberry32), so every run sees the same inputs. */
-function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** Plain-number inputs shared by all libraries. */
 function makeData() {

@@ -1,4 +1,4 @@
-// A seeded generator (mulberry32) for the Node side of the unit and browser tests: the same
+// A seeded generator (mulberry32) for the Node side of the tests and for the bench: the same
 // inputs on every run, so a failure replays from its seed. Plain ESM, no imports.
 
 /**
