@@ -891,9 +891,9 @@ function mul4(out, a, b) {
   const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7]; // prettier-ignore
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
-  // (a·b)[r][c] = Σₖ a[r][k]·b[k][c] (docs/lesson.md#affine-transforms): column c of the
-  // product is a applied to column c of b, read before that column of out is written (out
-  // may be b).
+  // (a·b)[r][c] = Σ over k of a[r][k]·b[k][c] (docs/lesson.md#affine-transforms): column c
+  // of the product is a applied to column c of b, read before that column of out is written
+  // (out may be b).
   for (let c = 0; c < 16; c += 4) {
     const b0 = b[c];
     const b1 = b[c + 1];
