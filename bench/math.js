@@ -26,6 +26,7 @@ import * as ogl from 'ogl';
 import * as THREE from 'three';
 // The tests' seeded generator (mulberry32): every run sees the same inputs.
 import { rng } from '../test/rng.js';
+import { median } from './median.js';
 
 export const LIBRARIES = ['gyrogl', 'gl-matrix', 'ogl', 'three'];
 const LOOP = 1000;
@@ -498,11 +499,6 @@ function compile(ctx, body) {
   return f(...names.map((n) => ctx[n]));
 }
 
-function median(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  const n = s.length;
-  return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
-}
 
 function sample(run) {
   const t0 = process.hrtime.bigint();

@@ -20,6 +20,7 @@ import { mkdirSync } from 'node:fs';
 import { resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launchChrome } from '../scripts/chrome.js';
+import { median } from './median.js';
 import { startViteServer } from '../scripts/vite-server.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -28,11 +29,6 @@ export const RENDER_LIBS = ['gyrogl', 'ogl', 'three', 'raw', 'floor'];
 export const INSTANCED_LIBS = ['gyrogl', 'ogl', 'three'];
 export const RANGE = 36;
 
-function median(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  const n = s.length;
-  return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
-}
 
 /** Starts the Vite dev server (project root) and Chromium. */
 export async function startBrowser() {

@@ -9,6 +9,7 @@ import { resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runRender, RENDER_LIBS, INSTANCED_LIBS } from './render.js';
 import { runSize, sizeTable, fileTable } from './size.js';
+import { median } from './median.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const quick = process.argv.includes('--quick');
@@ -100,11 +101,6 @@ function mergeMathRuns(runs) {
   return { ...runs[0], rows };
 }
 
-function median(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-}
 
 const f = (x, d = 1) => (x === null || x === undefined ? '—' : x.toFixed(d));
 const kb = (b) => (b / 1024).toFixed(2);
