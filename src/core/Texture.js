@@ -305,7 +305,9 @@ export class Texture {
     const gl = this.gl;
     const t = this.target;
     const s = this.state;
-    for (const [field, name] of SAMPLING) {
+    for (let i = 0; i < SAMPLING.length; i++) {
+      const field = SAMPLING[i][0];
+      const name = SAMPLING[i][1];
       if (this[field] !== s[field]) {
         gl.texParameteri(t, gl[name], this[field]);
         s[field] = this[field];
