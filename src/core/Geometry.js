@@ -308,6 +308,18 @@ export class Geometry {
       this.bindAttributes(program);
     }
 
+    this.drawAgain(mode);
+  }
+
+  /**
+   * The draw call alone, with the uploads and the vertex array of the draw just before: for
+   * the next mesh of a run that shares this geometry and its program ({@link Mesh#draw}).
+   * @param {number} mode
+   */
+  drawAgain(mode) {
+    const gl = this.gl;
+    const r = gl.renderer;
+    const index = this.attributes.index;
     const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
     if (this.isInstanced) {
       if (index) {

@@ -109,7 +109,9 @@ export class Mesh extends Transform {
 
   /**
    * Draws the mesh. Its world matrix must be up to date (the renderer sees to that).
-   * @param {{camera?: import('./Camera.js').Camera}} [options] without a camera, the program's matrix uniforms are left as they are
+   * @param {{camera?: import('./Camera.js').Camera, previous?: any}} [options] without a
+   *   camera, the program's matrix uniforms are left as they are; `previous` is the node the
+   *   renderer drew just before this one, in the same loop
    */
   draw(options) {
     const camera = options ? options.camera : undefined;
@@ -140,11 +142,17 @@ export class Mesh extends Transform {
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
     USE.flipFaces = !!program.cullFace && this.worldMatrix.determinant() < 0;
-    program.use(USE);
-    DRAW.mode = this.mode;
-    DRAW.program = program;
-    this.geometry.draw(DRAW);
-    DRAW.program = null;
+    if (camera && drawsLikePrevious(this, options && options.previous)) {
+      // Only the matrices differ from the draw just before: send those, and draw.
+      program.useAgain(USE.flipFaces);
+      this.geometry.drawAgain(this.mode);
+    } else {
+      program.use(USE);
+      DRAW.mode = this.mode;
+      DRAW.program = program;
+      this.geometry.draw(DRAW);
+      DRAW.program = null;
+    }
 
     const after = this.afterRenderCallbacks;
     for (let i = 0; i < after.length; i++) if (after[i]) after[i]({ mesh: this, camera });
@@ -175,3 +183,24 @@ const MATRIX_UNIFORMS = [
   'projectionMatrix',
   'cameraPosition',
 ];
+
+/**
+ * Whether `mesh` is the next of a run that the renderer draws with one program and one
+ * geometry: `previous` was drawn just before it, by Mesh's own draw, and no callback of either
+ * runs in between. No code of the program's can then have changed a uniform, an attribute or
+ * the render state since the previous draw, except the matrices that draw sets itself.
+ * @param {Mesh} mesh
+ * @param {any} previous
+ * @returns {boolean}
+ */
+function drawsLikePrevious(mesh, previous) {
+  return (
+    !!previous &&
+    previous.program === mesh.program &&
+    previous.geometry === mesh.geometry &&
+    previous.draw === Mesh.prototype.draw &&
+    mesh.draw === Mesh.prototype.draw &&
+    previous.afterRenderCallbacks.length === 0 &&
+    mesh.beforeRenderCallbacks.length === 0
+  );
+}

@@ -37,6 +37,9 @@ const SETTERS = {
   0x8b6a: 'uniformMatrix4x3fv',
 };
 
+// The uniforms Mesh.draw sets to values of its own; the others it sets are the camera's.
+const PER_MESH = ['modelMatrix', 'modelViewMatrix', 'normalMatrix'];
+
 /**
  * A uniform value as a Program accepts it: a number or boolean, an array-like of numbers
  * (Vec3, Mat4, Color, typed array...), an array of array-likes (flattened), a
@@ -173,6 +176,12 @@ export class Program {
 
   // The renderer's contextGeneration when the GL program was made: older ones belong to a lost context.
   #generation = 0;
+
+  // The active uniforms among PER_MESH (for useAgain), and the list they were taken from.
+  /** @type {ActiveUniform[]} */
+  #perMesh = [];
+  /** @type {ActiveUniform[] | null} */
+  #perMeshOf = null;
 
   /**
    * Compiles and links new shader sources. On success the old GL objects are deleted and the
@@ -444,6 +453,31 @@ export class Program {
 
     this.applyState();
     if (flipFaces) gl.renderer.setFrontFace(this.frontFace === gl.CCW ? gl.CW : gl.CCW);
+  }
+
+  /**
+   * The second half of {@link Program#use} for the next mesh of a run that shares this program
+   * ({@link Mesh#draw}): the program, its textures, its other uniforms and its render state are
+   * those of the draw just before, so only the matrices a mesh sets per draw go up, and the
+   * front face.
+   * @param {boolean} flipFaces as {@link Program#use}'s option
+   */
+  useAgain(flipFaces) {
+    const uniforms = this.uniforms;
+    const actives = this.activeUniforms;
+    if (this.#perMeshOf !== actives) {
+      this.#perMeshOf = actives;
+      this.#perMesh = actives.filter((a) => a.nameComponents.length === 0 && PER_MESH.includes(a.uniformName));
+    }
+    const perMesh = this.#perMesh;
+    for (let i = 0; i < perMesh.length; i++) {
+      const active = perMesh[i];
+      const uniform = uniforms[active.uniformName];
+      if (uniform && uniform.value) this.uploadArray(active, uniform.value);
+    }
+    const gl = this.gl;
+    const face = flipFaces ? (this.frontFace === gl.CCW ? gl.CW : gl.CCW) : this.frontFace;
+    gl.renderer.setFrontFace(face);
   }
 
   /**

@@ -511,10 +511,14 @@ export class Renderer {
     const reuse = !this.#rendering;
     const list = this.#renderList.collect(scene, camera, frustumCull, sort, reuse);
     // One options object per frame, not per mesh.
-    const options = { camera };
+    /** @type {{camera: any, previous: any}} */
+    const options = { camera, previous: null };
     this.#rendering = true;
     try {
-      for (let i = 0; i < list.length; i++) list[i].draw(options);
+      for (let i = 0; i < list.length; i++) {
+        options.previous = i > 0 ? list[i - 1] : null;
+        list[i].draw(options);
+      }
     } finally {
       if (reuse) {
         this.#rendering = false;

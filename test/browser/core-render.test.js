@@ -185,6 +185,20 @@ describe('core: pixels', () => {
     expect(diffRatio(ours, plain)).toBeGreaterThan(0.01);
   });
 
+  it.each([false, true])(
+    'nine cubes sharing program and geometry (mirrored, squashed; callbacks %s) draw as OGL does',
+    async (callbacks) => {
+      const ours = await draw('gyrogl', 'cubes', { callbacks });
+      const theirs = await draw('ogl', 'cubes', { callbacks });
+      savePng(ours, `cubes-${callbacks ? 'callbacks' : 'plain'}.png`);
+      noGlErrors(ours);
+      expect(diffRatio(ours, theirs)).toBeLessThanOrEqual(0.005);
+      // the callbacks change the shading of some cubes (so the test sees a uniform left stale)
+      const other = await draw('gyrogl', 'cubes', { callbacks: !callbacks });
+      expect(diffRatio(ours, other)).toBeGreaterThan(0.005);
+    },
+  );
+
   it('a non-power-of-two texture draws like OGL (WebGL 2 mipmaps NPOT)', async () => {
     const ours = await draw('gyrogl', 'cube', { euler: [0.5, 0.5, 0], texW: 100, texH: 60 });
     const theirs = await draw('ogl', 'cube', { euler: [0.5, 0.5, 0], texW: 100, texH: 60 });

@@ -223,6 +223,47 @@ function draw(libName, name, opts = {}) {
     }
     if (opts.scale) mesh.scale.set(...opts.scale);
     facts.textureSize = [texture.width, texture.height];
+  } else if (name === 'cubes') {
+    // A grid of cubes, most sharing one program and one geometry (the renderer draws such a
+    // run with only the matrices sent again), some mirrored or squashed, and two with a
+    // program of their own. With callbacks, cube 4 darkens the shared program's light before
+    // its draw and cube 5 restores it after its own: cubes 4, 5 unlit, 6 lit. Every cube must
+    // look as OGL draws it.
+    const texture = new L.Texture(gl);
+    texture.image = paintTexture();
+    camera = new L.Camera(gl, { fov: 35 });
+    camera.position.set(0.3, 0.5, 9);
+    camera.lookAt([0, 0, 0]);
+    const d = cubeData();
+    const geometry = new L.Geometry(gl, {
+      position: { size: 3, data: d.position },
+      uv: { size: 2, data: d.uv },
+      normal: { size: 3, data: d.normal },
+      index: { data: d.index },
+    });
+    const makeProgram = () =>
+      new L.Program(gl, {
+        vertex: TEX_VERTEX,
+        fragment: TEX_FRAGMENT,
+        uniforms: { tMap: { value: texture }, uLight: { value: 1 } },
+      });
+    const shared = makeProgram();
+    const other = makeProgram();
+    const scales = [[1, 1, 1], [-1, 1, 1], [0.6, 1.3, 0.8], [1, -1, -1], [1, 1, 1], [1, 1, 1], [-0.7, 0.7, 0.7], [1, 1, 1], [1, 1, 1]];
+    for (let i = 0; i < 9; i++) {
+      const mesh = new L.Mesh(gl, { geometry, program: i === 2 || i === 7 ? other : shared });
+      mesh.position.set(((i % 3) - 1) * 2.4, (Math.floor(i / 3) - 1) * 2.4, 0);
+      mesh.rotation.set(0.5 + 0.3 * i, 0.7 - 0.2 * i, 0.1 * i);
+      mesh.scale.set(...scales[i]);
+      // Drawn in index order, so that the callbacks below sit between known neighbours.
+      mesh.renderOrder = i + 1;
+      mesh.setParent(scene);
+      if (opts.callbacks) {
+        if (i === 4) mesh.onBeforeRender(() => (shared.uniforms.uLight.value = 0));
+        if (i === 5) mesh.onAfterRender(() => (shared.uniforms.uLight.value = 1));
+        if (i === 6) mesh.onAfterRender(() => (shared.uniforms.uLight.value = 0.3));
+      }
+    }
   } else {
     throw new Error(`core-scene: unknown scene ${name}`);
   }
