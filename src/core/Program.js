@@ -467,7 +467,9 @@ export class Program {
     const actives = this.activeUniforms;
     if (this.#perMeshOf !== actives) {
       this.#perMeshOf = actives;
-      this.#perMesh = actives.filter((a) => a.nameComponents.length === 0 && PER_MESH.includes(a.uniformName));
+      this.#perMesh = actives.filter(
+        (a) => a.nameComponents.length === 0 && PER_MESH.includes(a.uniformName),
+      );
     }
     const perMesh = this.#perMesh;
     for (let i = 0; i < perMesh.length; i++) {

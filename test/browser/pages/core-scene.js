@@ -249,7 +249,17 @@ function draw(libName, name, opts = {}) {
       });
     const shared = makeProgram();
     const other = makeProgram();
-    const scales = [[1, 1, 1], [-1, 1, 1], [0.6, 1.3, 0.8], [1, -1, -1], [1, 1, 1], [1, 1, 1], [-0.7, 0.7, 0.7], [1, 1, 1], [1, 1, 1]];
+    const scales = [
+      [1, 1, 1],
+      [-1, 1, 1],
+      [0.6, 1.3, 0.8],
+      [1, -1, -1],
+      [1, 1, 1],
+      [1, 1, 1],
+      [-0.7, 0.7, 0.7],
+      [1, 1, 1],
+      [1, 1, 1],
+    ];
     for (let i = 0; i < 9; i++) {
       const mesh = new L.Mesh(gl, { geometry, program: i === 2 || i === 7 ? other : shared });
       mesh.position.set(((i % 3) - 1) * 2.4, (Math.floor(i / 3) - 1) * 2.4, 0);
