@@ -142,12 +142,14 @@ export class Mesh extends Transform {
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
     USE.flipFaces = !!program.cullFace && this.worldMatrix.determinant() < 0;
-    if (camera && drawsLikePrevious(this, options && options.previous)) {
-      // Only the matrices differ from the draw just before: send those, and draw.
-      program.useAgain(USE.flipFaces);
+    const previous = options ? options.previous : undefined;
+    const sameProgram = !!camera && usesProgramOf(this, previous);
+    // With the program of the draw just before, only the matrices of its uniforms differ.
+    if (sameProgram) program.useAgain(USE.flipFaces);
+    else program.use(USE);
+    if (sameProgram && previous.geometry === this.geometry) {
       this.geometry.drawAgain(this.mode);
     } else {
-      program.use(USE);
       DRAW.mode = this.mode;
       DRAW.program = program;
       this.geometry.draw(DRAW);
@@ -185,19 +187,18 @@ const MATRIX_UNIFORMS = [
 ];
 
 /**
- * Whether `mesh` is the next of a run that the renderer draws with one program and one
- * geometry: `previous` was drawn just before it, by Mesh's own draw, and no callback of either
- * runs in between. No code of the program's can then have changed a uniform, an attribute or
- * the render state since the previous draw, except the matrices that draw sets itself.
+ * Whether `mesh` draws right after `previous` with the same program: `previous` was drawn
+ * just before it by Mesh's own draw, and no callback of either runs in between. No code of
+ * the program's user can then have changed a uniform, a texture, an attribute or the render
+ * state since that draw; only the matrices Mesh.draw sets itself differ.
  * @param {Mesh} mesh
  * @param {any} previous
  * @returns {boolean}
  */
-function drawsLikePrevious(mesh, previous) {
+function usesProgramOf(mesh, previous) {
   return (
     !!previous &&
     previous.program === mesh.program &&
-    previous.geometry === mesh.geometry &&
     previous.draw === Mesh.prototype.draw &&
     mesh.draw === Mesh.prototype.draw &&
     previous.afterRenderCallbacks.length === 0 &&

@@ -186,7 +186,7 @@ describe('core: pixels', () => {
   });
 
   it.each([false, true])(
-    'nine cubes sharing program and geometry (mirrored, squashed; callbacks %s) draw as OGL does',
+    'nine cubes sharing a program, most also a geometry (mirrored, squashed; callbacks %s), draw as OGL does',
     async (callbacks) => {
       const ours = await draw('gyrogl', 'cubes', { callbacks });
       const theirs = await draw('ogl', 'cubes', { callbacks });

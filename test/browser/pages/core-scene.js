@@ -225,8 +225,8 @@ function draw(libName, name, opts = {}) {
     facts.textureSize = [texture.width, texture.height];
   } else if (name === 'cubes') {
     // A grid of cubes, most sharing one program and one geometry (the renderer draws such a
-    // run with only the matrices sent again), some mirrored or squashed, and two with a
-    // program of their own. With callbacks, cube 4 darkens the shared program's light before
+    // run with only the matrices sent again), some mirrored or squashed, two with a program
+    // of their own and two with a smaller cube's geometry. With callbacks, cube 4 darkens the shared program's light before
     // its draw and cube 5 restores it after its own: cubes 4, 5 unlit, 6 lit. Every cube must
     // look as OGL draws it.
     const texture = new L.Texture(gl);
@@ -237,6 +237,13 @@ function draw(libName, name, opts = {}) {
     const d = cubeData();
     const geometry = new L.Geometry(gl, {
       position: { size: 3, data: d.position },
+      uv: { size: 2, data: d.uv },
+      normal: { size: 3, data: d.normal },
+      index: { data: d.index },
+    });
+    // Cubes 5 and 8 are a smaller cube: the same program with another geometry.
+    const small = new L.Geometry(gl, {
+      position: { size: 3, data: d.position.map((v) => v * 0.6) },
       uv: { size: 2, data: d.uv },
       normal: { size: 3, data: d.normal },
       index: { data: d.index },
@@ -261,7 +268,10 @@ function draw(libName, name, opts = {}) {
       [1, 1, 1],
     ];
     for (let i = 0; i < 9; i++) {
-      const mesh = new L.Mesh(gl, { geometry, program: i === 2 || i === 7 ? other : shared });
+      const mesh = new L.Mesh(gl, {
+        geometry: i === 5 || i === 8 ? small : geometry,
+        program: i === 2 || i === 7 ? other : shared,
+      });
       mesh.position.set(((i % 3) - 1) * 2.4, (Math.floor(i / 3) - 1) * 2.4, 0);
       mesh.rotation.set(0.5 + 0.3 * i, 0.7 - 0.2 * i, 0.1 * i);
       mesh.scale.set(...scales[i]);
