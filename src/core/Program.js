@@ -452,7 +452,7 @@ export class Program {
     }
 
     this.applyState();
-    if (flipFaces) gl.renderer.setFrontFace(this.frontFace === gl.CCW ? gl.CW : gl.CCW);
+    if (flipFaces) gl.renderer.setFrontFace(this.frontFaceFor(true));
   }
 
   /**
@@ -477,9 +477,18 @@ export class Program {
       const uniform = uniforms[active.uniformName];
       if (uniform && uniform.value) this.uploadArray(active, uniform.value);
     }
+    this.gl.renderer.setFrontFace(this.frontFaceFor(flipFaces));
+  }
+
+  /**
+   * @private
+   * @param {boolean} flipFaces
+   * @returns {number} the front face to draw with: this program's, or the other winding
+   */
+  frontFaceFor(flipFaces) {
     const gl = this.gl;
-    const face = flipFaces ? (this.frontFace === gl.CCW ? gl.CW : gl.CCW) : this.frontFace;
-    gl.renderer.setFrontFace(face);
+    if (!flipFaces) return this.frontFace;
+    return this.frontFace === gl.CCW ? gl.CW : gl.CCW;
   }
 
   /**
