@@ -199,6 +199,18 @@ describe('core: pixels', () => {
     },
   );
 
+  it('a run of two cubes drawn for a second frame draws as OGL does (the first cube is sent again)', async () => {
+    // The second frame starts on what the first left: the second cube's matrices in GL. A
+    // uniform cache that still said "the first cube's" would skip sending them again.
+    const ours = await draw('gyrogl', 'cubes', { count: 2, frames: 2 });
+    const theirs = await draw('ogl', 'cubes', { count: 2, frames: 2 });
+    noGlErrors(ours);
+    expect(diffRatio(ours, theirs)).toBeLessThanOrEqual(0.005);
+    // both cubes are in the picture, apart (so a cube drawn in the other's place shows)
+    const one = await draw('ogl', 'cubes', { count: 1, frames: 2 });
+    expect(diffRatio(ours, one)).toBeGreaterThan(0.01);
+  });
+
   it('a non-power-of-two texture draws like OGL (WebGL 2 mipmaps NPOT)', async () => {
     const ours = await draw('gyrogl', 'cube', { euler: [0.5, 0.5, 0], texW: 100, texH: 60 });
     const theirs = await draw('ogl', 'cube', { euler: [0.5, 0.5, 0], texW: 100, texH: 60 });

@@ -267,7 +267,8 @@ function draw(libName, name, opts = {}) {
       [1, 1, 1],
       [1, 1, 1],
     ];
-    for (let i = 0; i < 9; i++) {
+    // opts.count: only the first cubes (with 2, a run of two meshes and nothing else).
+    for (let i = 0; i < (opts.count ?? 9); i++) {
       const mesh = new L.Mesh(gl, {
         geometry: i === 5 || i === 8 ? small : geometry,
         program: i === 2 || i === 7 ? other : shared,
