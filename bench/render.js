@@ -1,12 +1,12 @@
 // Rendering benchmark in headless Chrome (SwiftShader): N turning textured airplanes drawn by
 // gyrogl, OGL, three.js and a raw WebGL loop, plus one instanced draw of many airplanes.
 //
-// One page per library stays open for each N; rounds alternate between the pages (the
-// order rotated every round), each round timing a batch of frames. JS time = update +
-// render of one frame (performance.now() around it, 5 µs resolution: the pages are
-// cross-origin isolated); frame time runs until the GPU is done (gl.finish plus a 1-pixel
-// readPixels: Chrome's gl.finish alone does not wait for SwiftShader), fps = 1000 / median
-// frame time.
+// Pages stay open for each N, three per library for N = 100 and 1,000 and one for 10,000;
+// rounds alternate between the libraries (the order rotated every round), each round timing
+// a batch of frames on every page. JS time = update + render of one frame (performance.now()
+// around it, 5 µs resolution: the pages are cross-origin isolated); frame time runs until the
+// GPU is done (gl.finish plus a 1-pixel readPixels: Chrome's gl.finish alone does not wait for
+// SwiftShader), fps = 1000 / median frame time.
 //
 // SwiftShader needs about 0.7 s of CPU for the vertex work of 1,000 full airplanes (5,160
 // vertices each) on this machine, the same for every library, so 200-frame medians of full
@@ -28,6 +28,8 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 export const RENDER_LIBS = ['gyrogl', 'ogl', 'three', 'raw', 'floor'];
 export const INSTANCED_LIBS = ['gyrogl', 'ogl', 'three'];
 export const RANGE = 36;
+// Pages per library for N = 100 and 1,000 (see benchScene).
+export const PAGES_PER_LIB = 3;
 
 
 /** Starts the Vite dev server (project root) and Chromium. */
@@ -69,7 +71,7 @@ async function openBenchPage(env, { lib, n, mode, count = false, range = 0 }) {
  * Benchmarks one scene kind (meshes or instanced) for one N across libraries.
  * @returns {Promise<Record<string, any>>} per library: js and frame medians (ms), fps, draws, ...
  */
-async function benchScene(env, { n, mode, libs, rounds, framesPerRound, warmup, fullFrames, separateCheck = true, log, outDir }) {
+async function benchScene(env, { n, mode, libs, rounds, framesPerRound, warmup, fullFrames, separateCheck = true, pagesPerLib = 1, log, outDir }) {
   const result = {};
   const shot = (page, lib) => page.screenshot({ path: resolve(outDir, `${mode}-${lib}-${n}.png`), clip: { x: 0, y: 0, width: 320, height: 240 } });
   // Checking pass, full airplanes: draw calls, GL errors, a non-empty picture, a screenshot,
@@ -86,41 +88,58 @@ async function benchScene(env, { n, mode, libs, rounds, framesPerRound, warmup, 
       result[lib] = { check, full, problems: [...problems], js: [], frame: [] };
     }
   }
-  // Timing pass: all pages open, rounds alternate.
+  // Timing pass: all pages open, rounds alternate. With pagesPerLib > 1 each library has that
+  // many pages of the same scene, and its time is the median of their medians: one page's
+  // code layout alone can move its JS time by ±15%.
   const pages = {};
   for (const lib of libs) {
-    pages[lib] = await openBenchPage(env, { lib, n, mode, range: RANGE, count: !separateCheck });
-    if (!separateCheck) {
-      const check = await pages[lib].page.evaluate(() => window.bench.check(1));
-      if (n <= 1000) await shot(pages[lib].page, lib);
-      result[lib] = { check, full: null, problems: [], js: [], frame: [] };
+    pages[lib] = [];
+    for (let k = 0; k < pagesPerLib; k++) {
+      const opened = await openBenchPage(env, { lib, n, mode, range: RANGE, count: !separateCheck });
+      if (!separateCheck && k === 0) {
+        const check = await opened.page.evaluate(() => window.bench.check(1));
+        if (n <= 1000) await shot(opened.page, lib);
+        result[lib] = { check, full: null, problems: [], js: [], frame: [] };
+      }
+      await opened.page.evaluate((w) => window.bench.run(w, 0), warmup);
+      pages[lib].push({ ...opened, js: [], frame: [] });
     }
-    await pages[lib].page.evaluate((w) => window.bench.run(w, 0), warmup);
   }
   let frameNo = warmup;
   for (let r = 0; r < rounds; r++) {
     for (let j = 0; j < libs.length; j++) {
       const lib = libs[(r + j) % libs.length];
-      // The page being timed is the foreground tab, as a user's page would be.
-      await pages[lib].page.bringToFront();
-      const { js, total } = await pages[lib].page.evaluate((f, first) => window.bench.run(f, first), framesPerRound, frameNo);
-      result[lib].js.push(...js);
-      result[lib].frame.push(...total);
+      for (let k = 0; k < pagesPerLib; k++) {
+        const timed = pages[lib][(r + k) % pagesPerLib];
+        // The page being timed is the foreground tab, as a user's page would be.
+        await timed.page.bringToFront();
+        const { js, total } = await timed.page.evaluate((f, first) => window.bench.run(f, first), framesPerRound, frameNo);
+        timed.js.push(...js);
+        timed.frame.push(...total);
+      }
     }
     frameNo += framesPerRound;
   }
   for (const lib of libs) {
-    result[lib].problems.push(...pages[lib].problems);
-    await pages[lib].page.close();
-    const js = median(result[lib].js);
-    const frame = median(result[lib].frame);
+    const jsPages = [];
+    const framePages = [];
+    let frames = 0;
+    for (const timed of pages[lib]) {
+      result[lib].problems.push(...timed.problems);
+      await timed.page.close();
+      jsPages.push(median(timed.js));
+      framePages.push(median(timed.frame));
+      frames += timed.js.length;
+    }
     const full = result[lib].full;
     const fullFrameMs = full ? median(full.total) : null;
+    const frame = median(framePages);
     result[lib] = {
-      jsMs: js,
+      jsMs: median(jsPages),
+      jsMsPages: jsPages,
       frameMs: frame,
       fps: 1000 / frame,
-      frames: result[lib].js.length,
+      frames,
       fullFrameMs,
       fullFps: fullFrameMs ? 1000 / fullFrameMs : null,
       fullFrames: full ? full.total.length : 0,
@@ -156,6 +175,8 @@ export async function runRender({ quick = false, log = () => {} } = {}) {
         warmup: quick ? (big ? 2 : 10) : big ? 10 : 40,
         fullFrames: quick ? 0 : n === 100 ? 10 : n === 1000 ? 4 : 1,
         separateCheck: !quick,
+        // Several pages per library where it is cheap (15 WebGL contexts: Chrome keeps 16).
+        pagesPerLib: quick || big ? 1 : PAGES_PER_LIB,
         log,
         outDir,
       });

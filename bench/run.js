@@ -143,7 +143,11 @@ function renderSection(render) {
     const r = inst.libs[lib];
     ilines.push(`| ${inst.n} | ${lib} | ${f(r.jsMs, 3)} | ${f(r.jsMs / inst.libs.ogl.jsMs, 2)} | ${f(r.jsMs / inst.libs.three.jsMs, 2)} | ${f(r.frameMs, 2)} | ${f(r.fps)} | ${f(r.fullFps, 3)} | ${r.draws ?? '—'} | ${r.glError === 0 ? 'none' : r.glError} | ${r.frames} |`);
   }
-  return { table: lines.join('\n'), instanced: ilines.join('\n') };
+  // Each page's median where a library had several pages (older results have none).
+  const spread = Object.entries(render.meshes)
+    .filter(([, m]) => m.gyrogl.jsMsPages && m.gyrogl.jsMsPages.length > 1)
+    .map(([n, m]) => `N = ${n}: ${RENDER_LIBS.map((lib) => `${lib} ${m[lib].jsMsPages.map((x) => f(x, 3)).join(' / ')}`).join('; ')}`);
+  return { table: lines.join('\n'), instanced: ilines.join('\n'), spread };
 }
 
 function goalsSection({ math, render, size }) {
@@ -263,10 +267,14 @@ if (results.render) {
   const s = renderSection(results.render);
   md.push('## 2. Rendering (headless Chrome, SwiftShader)');
   md.push('');
-  md.push(`N textured airplanes (assets/airplane.json, 5,160 vertices, and assets/airplane.png), each turning about y every frame (\`mesh.rotation.y = t · rate\`), one shared geometry, program and texture, the same GLSL for every library; default renderer settings (frustum culling and sorting on). One page per library, the pages alternate in rounds. JS time = update + render of one frame; the frame then waits for the GPU (gl.finish and a 1-pixel readPixels: Chrome's gl.finish alone returns before SwiftShader has drawn). The timed frames draw only the first ${results.render.range} vertices of the airplane (setDrawRange: the same JS and WebGL calls, a 143rd of the vertex work), because SwiftShader needs about 0.7 s of CPU per 1,000 full airplanes on this machine — the same for every library — and 200-frame medians of full frames would take hours; "fps, full airplane" times a few full frames.${results.quick ? ' (--quick: no full-airplane frames.)' : ''} The raw loop is hand-written WebGL 2: state set once, then per airplane its modelView and normal matrices and the draw call. The floor is the raw loop plus, per airplane, the math any scene graph does, written out without a library (bench/pages/scene-floor.js): Euler angles to a quaternion, the TRS matrix, the general modelView product, the normal matrix by cofactors, the bounding-sphere frustum test, the sort depth and the float32 copies.`);
+  md.push(`N textured airplanes (assets/airplane.json, 5,160 vertices, and assets/airplane.png), each turning about y every frame (\`mesh.rotation.y = t · rate\`), one shared geometry, program and texture, the same GLSL for every library; default renderer settings (frustum culling and sorting on). Three pages per library at N = 100 and 1,000 (one at 10,000); every round times every page of every library, in a rotated order, and a library's JS time is the median of its pages' medians (one page's code layout alone can move its time by ±15%; the page medians are listed below the table). JS time = update + render of one frame; the frame then waits for the GPU (gl.finish and a 1-pixel readPixels: Chrome's gl.finish alone returns before SwiftShader has drawn). The timed frames draw only the first ${results.render.range} vertices of the airplane (setDrawRange: the same JS and WebGL calls, a 143rd of the vertex work), because SwiftShader needs about 0.7 s of CPU per 1,000 full airplanes on this machine — the same for every library — and 200-frame medians of full frames would take hours; "fps, full airplane" times a few full frames.${results.quick ? ' (--quick: no full-airplane frames.)' : ''} The raw loop is hand-written WebGL 2: state set once, then per airplane its modelView and normal matrices and the draw call. The floor is the raw loop plus, per airplane, the math any scene graph does, written out without a library (bench/pages/scene-floor.js): Euler angles to a quaternion, the TRS matrix, the general modelView product, the normal matrix by cofactors, the bounding-sphere frustum test, the sort depth and the float32 copies.`);
   md.push('');
   md.push(s.table);
   md.push('');
+  if (s.spread.length) {
+    md.push(`JS ms/frame of each page (the median of each is one page's): ${s.spread.join('. ')}.`);
+    md.push('');
+  }
   md.push(`### Instancing: ${results.render.instanced.n} airplanes in one draw call`);
   md.push('');
   md.push('gyrogl: `InstancedMesh` with `instancePosition` and `instanceQuaternion` (each frame: Euler → quaternion per instance, `setQuaternionAt`). OGL: its `InstancedMesh` with an `instanceMatrix` attribute (Euler → quaternion → `Mat4.compose` → `toArray`). three.js: `InstancedMesh.setMatrixAt` (Euler → quaternion → `Matrix4.compose`).');
