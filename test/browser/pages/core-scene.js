@@ -226,9 +226,10 @@ function draw(libName, name, opts = {}) {
   } else if (name === 'cubes') {
     // A grid of cubes, most sharing one program and one geometry (the renderer draws such a
     // run with only the matrices sent again), some mirrored or squashed, two with a program
-    // of their own and two with a smaller cube's geometry. With callbacks, cube 4 darkens the shared program's light before
-    // its draw and cube 5 restores it after its own: cubes 4, 5 unlit, 6 lit. Every cube must
-    // look as OGL draws it.
+    // of their own and two with a smaller cube's geometry. With callbacks, cube 4 darkens the
+    // shared program's light before its draw and cube 5 restores it after its own (cubes 4, 5
+    // unlit, 6 lit), and cube 6 dims it to 0.3 after its own (cube 8). Every cube must look as
+    // OGL draws it.
     const texture = new L.Texture(gl);
     texture.image = paintTexture();
     camera = new L.Camera(gl, { fov: 35 });
