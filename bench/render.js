@@ -85,7 +85,7 @@ async function benchScene(env, { n, mode, libs, rounds, framesPerRound, warmup, 
       await shot(page, lib);
       const full = fullFrames ? await page.evaluate((f) => window.bench.run(f, 2), fullFrames) : null;
       await page.close();
-      result[lib] = { check, full, problems: [...problems], js: [], frame: [] };
+      result[lib] = { check, full, problems: [...problems] };
     }
   }
   // Timing pass: all pages open, rounds alternate. With pagesPerLib > 1 each library has that
@@ -99,7 +99,7 @@ async function benchScene(env, { n, mode, libs, rounds, framesPerRound, warmup, 
       if (!separateCheck && k === 0) {
         const check = await opened.page.evaluate(() => window.bench.check(1));
         if (n <= 1000) await shot(opened.page, lib);
-        result[lib] = { check, full: null, problems: [], js: [], frame: [] };
+        result[lib] = { check, full: null, problems: [] };
       }
       await opened.page.evaluate((w) => window.bench.run(w, 0), warmup);
       pages[lib].push({ ...opened, js: [], frame: [] });
