@@ -30,7 +30,7 @@ import { fontsLoaded } from './fonts.js';
  * @property {Record<string, any>} params        schema (see state.js) + `label: Text` (or a function of the state),
  *   optional `hint: Text`;
  *   a boolean with `motion: true` (e.g. playing) starts false when the reader asks for reduced motion
- * @property {{ position?: number[], target?: number[], fov?: number, axesSize?: number }} [view]
+ * @property {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number }} [view]
  * @property {(ctx: any) => Promise<{ mesh: any }> | { mesh: any }} init  builds the scene
  * @property {(state: any, ctx: any) => void} apply   moves the scene to the state (may set read-only params)
  * @property {(state: any, ctx: any) => Array<any>} [readouts]

@@ -9,15 +9,18 @@ const dpr = () => Math.min(window.devicePixelRatio || 1, MAX_DPR);
 /**
  * Throws when WebGL is not available (the Renderer's error).
  * @param {HTMLCanvasElement} canvas
- * @param {{ position?: number[], target?: number[], fov?: number, axesSize?: number }} view
- *   camera position and orbit target (world units), vertical field of view in degrees
+ * @param {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number }} view
+ *   camera position and orbit target (world units), vertical field of view in degrees; a
+ *   scene wider than it is tall gives the stage aspect (width / height) at which it just fits
+ *   side to side, and on a narrower stage the view widens to keep it in (see {@link fieldOfView})
  */
 export function createViewport(canvas, view = {}) {
   const renderer = new Renderer({ canvas, dpr: dpr(), antialias: true });
   const gl = renderer.gl;
   const setClearColor = () => gl.clearColor(0.97, 0.97, 0.98, 1);
   setClearColor();
-  const camera = new Camera(gl, { fov: view.fov ?? 35 });
+  const fov = view.fov ?? 35;
+  const camera = new Camera(gl, { fov });
   camera.position.set(...(view.position ?? [0, 0, 10]));
   const scene = new Transform();
   const orbit = new Orbit(camera, { element: canvas, target: new Vec3(...(view.target ?? [0, 0, 0])) });
@@ -62,7 +65,7 @@ export function createViewport(canvas, view = {}) {
       const h = Math.max(1, Math.floor(rect.height));
       renderer.dpr = dpr();
       renderer.setSize(w, h);
-      camera.perspective({ aspect: w / h });
+      camera.perspective({ fov: fieldOfView(fov, view.minAspect ?? 0, w / h), aspect: w / h });
       dirty = true;
       return [w, h];
     },
@@ -86,6 +89,22 @@ export function createViewport(canvas, view = {}) {
     },
   };
   return viewport;
+}
+
+/**
+ * The vertical field of view that shows at least what `fov` shows side to side on a stage of
+ * aspect `minAspect`: the same `fov` on a wider stage, a wider one on a narrower stage, where
+ * tan(fov' / 2) · aspect = tan(fov / 2) · minAspect keeps the horizontal half-width (at most
+ * 100°).
+ * @param {number} fov degrees
+ * @param {number} minAspect 0 for none
+ * @param {number} aspect the stage's width / height
+ * @returns {number} degrees
+ */
+export function fieldOfView(fov, minAspect, aspect) {
+  if (!(aspect < minAspect)) return fov;
+  const half = Math.atan((Math.tan((fov / 2) * (Math.PI / 180)) * minAspect) / aspect);
+  return Math.min(100, (2 * half * 180) / Math.PI);
 }
 
 /**

@@ -108,7 +108,7 @@ startDemo({
     wz: wParam('z', 0.5),
     time: { type: 'number', min: 0, max: MAX_STEPS * DT, step: DT, default: 4, decimals: 2, label: { en: 'time t (s)', zh: '时间 t（秒）' } },
   },
-  view: { position: [0, 5, 17], target: [0, 0, 0], fov: 40, axesSize: 1.8 },
+  view: { position: [0, 5, 17], target: [0, 0, 0], fov: 40, minAspect: 1.15, axesSize: 1.8 },
 
   async init(ctx) {
     const { gl, scene } = ctx;

@@ -101,7 +101,7 @@ startDemo({
     twistAxis: { type: 'select', options: ['x', 'y', 'z'], default: 'z', label: { en: 'twist axis (the airplane’s own)', zh: '扭转轴（飞机自身的轴）' } },
     limit: { type: 'boolean', default: false, label: { en: `limit the twist to ±${LIMIT_DEG}°`, zh: `扭转限制在 ±${LIMIT_DEG}°` } },
   },
-  view: { position: [0, 3.6, 12.5], target: [0, 0.3, 0], fov: 40, axesSize: 1.6 },
+  view: { position: [0, 3.6, 12.5], target: [0, 0.3, 0], fov: 40, minAspect: 1.3, axesSize: 1.6 },
 
   async init(ctx) {
     const { gl, scene } = ctx;

@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { defaults, coerce, parseHash, formatHash } from '../../examples/common/state.js';
 import { fmt, matrixRows } from '../../examples/common/format.js';
+import { fieldOfView } from '../../examples/common/viewport.js';
 
 const schema = {
   alpha: { type: 'number', min: -180, max: 180, default: 0 },
@@ -53,5 +54,25 @@ describe('readout formatting', () => {
       ['2', '5', '8'],
       ['3', '6', '9'],
     ]);
+  });
+});
+
+describe('the demo camera field of view (viewport.js)', () => {
+  const rad = (deg) => (deg * Math.PI) / 180;
+  it('keeps the field of view on a stage at least as wide as the scene was framed for', () => {
+    expect(fieldOfView(40, 1.15, 1.15)).toBe(40);
+    expect(fieldOfView(40, 1.15, 2)).toBe(40);
+    expect(fieldOfView(35, 0, 0.5)).toBe(35);
+  });
+  it('widens it on a narrower stage so that the horizontal half-width stays', () => {
+    for (const [fov, minAspect, aspect] of [[40, 1.15, 1.03], [40, 1.15, 0.6], [35, 1.5, 1]]) {
+      const wider = fieldOfView(fov, minAspect, aspect);
+      expect(wider).toBeGreaterThan(fov);
+      // tan(half vertical angle) · aspect is the half-width seen at unit distance.
+      expect(Math.tan(rad(wider) / 2) * aspect).toBeCloseTo(Math.tan(rad(fov) / 2) * minAspect, 12);
+    }
+  });
+  it('stops at 100° on a very narrow stage', () => {
+    expect(fieldOfView(40, 1.15, 0.05)).toBe(100);
   });
 });
