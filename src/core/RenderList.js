@@ -70,13 +70,20 @@ export class RenderList {
       const w = pv[3] * x + pv[7] * y + pv[11] * z + pv[15] || 1;
       node.zDepth = (pv[2] * x + pv[6] * y + pv[10] * z + pv[14]) / w;
     }
-    // A frame's order is mostly the last frame's, and Array#sort copies the array even then.
-    for (let i = 1; i < count; i++) {
-      if (this.#compare(list[i - 1], list[i]) > 0) {
-        list.sort(this.#compare);
-        break;
-      }
+    // Array#sort copies the array even when it has nothing to do. Its first step finds a run
+    // (each item compares >= 0 with the one before, or each < 0, and then it reverses it); when
+    // that run is the whole list, so is the result, without the copy. Meshes that tie on all
+    // but their id give the reversed run: the scene has them oldest first, OGL draws them newest
+    // first.
+    const compare = this.#compare;
+    let ascending = true;
+    let descending = true;
+    for (let i = 1; i < count && (ascending || descending); i++) {
+      if (compare(list[i], list[i - 1]) < 0) ascending = false;
+      else descending = false;
     }
+    if (count > 1 && descending) list.reverse();
+    else if (!ascending) list.sort(compare);
     return list;
   }
 

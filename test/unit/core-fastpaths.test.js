@@ -11,6 +11,7 @@ import { glMatrix, mat4 as glm } from 'gl-matrix';
 import { Transform } from '../../src/core/Transform.js';
 import { Mesh } from '../../src/core/Mesh.js';
 import { Renderer } from '../../src/core/Renderer.js';
+import { RenderList } from '../../src/core/RenderList.js';
 import { unitQuat, vec3, posScale } from './helpers/matchers.js';
 
 glMatrix.setMatrixArrayType(Array); // float64 oracle
@@ -217,5 +218,128 @@ describe('Renderer: the enable/disable cache', () => {
       ['disable', DITHER],
       ['enable', DEPTH_TEST],
     ]);
+  });
+});
+
+describe('RenderList: the draw order without a copy when the scene order is one run', () => {
+  // OGL 1.0.11's three groups and comparators, written out here: opaque, transparent with
+  // depth test, transparent without ("UI"), each sorted by Array#sort and then joined.
+  const oglOpaque = (a, b) => {
+    if (a.renderOrder !== b.renderOrder) return a.renderOrder - b.renderOrder;
+    if (a.program.id !== b.program.id) return a.program.id - b.program.id;
+    if (a.zDepth !== b.zDepth) return a.zDepth - b.zDepth;
+    return b.id - a.id;
+  };
+  const oglTransparent = (a, b) => {
+    if (a.renderOrder !== b.renderOrder) return a.renderOrder - b.renderOrder;
+    if (a.zDepth !== b.zDepth) return b.zDepth - a.zDepth;
+    return b.id - a.id;
+  };
+  const oglUI = (a, b) => {
+    if (a.renderOrder !== b.renderOrder) return a.renderOrder - b.renderOrder;
+    if (a.program.id !== b.program.id) return a.program.id - b.program.id;
+    return b.id - a.id;
+  };
+  const PROGRAMS = [
+    { id: 1, transparent: false, depthTest: true },
+    { id: 2, transparent: false, depthTest: true },
+    { id: 3, transparent: true, depthTest: true },
+    { id: 4, transparent: true, depthTest: false },
+  ];
+  // Depths from a few values, so that many meshes tie; the camera's projection-view matrix is
+  // the identity, so a mesh's depth is the z of its translation.
+  const mesh = fc.record({
+    renderOrder: fc.constantFrom(0, 0, 0, 1, -2),
+    program: fc.constantFrom(...PROGRAMS),
+    z: fc.constantFrom(0, 0, 0, 0.5, -0.25, 0.75),
+  });
+  // Scene order: creation order, its reverse, or shuffled.
+  const sceneOf = (specs, how, shuffle) => {
+    const nodes = specs.map((s, i) => {
+      const worldMatrix = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, s.z, 1];
+      return { ...s, id: i + 1, visible: true, draw() {}, children: [], worldMatrix, zDepth: NaN };
+    });
+    if (how === 'reversed') nodes.reverse();
+    if (how === 'shuffled') {
+      for (let i = 0; i < Math.min(nodes.length, shuffle.length); i++) {
+        const j = shuffle[i] % nodes.length;
+        [nodes[i], nodes[j]] = [nodes[j], nodes[i]];
+      }
+    }
+    return { visible: true, children: nodes };
+  };
+  const camera = { projectionViewMatrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1] };
+  const ids = (list) => list.map((n) => n.id);
+
+  it('is the order OGL draws in, for ties, runs and shuffles', () => {
+    const list = new RenderList({ sortOpaque: oglOpaque, sortTransparent: oglTransparent, sortUI: oglUI });
+    property(
+      fc.property(
+        fc.array(mesh, { maxLength: 40 }),
+        fc.constantFrom('created', 'reversed', 'shuffled'),
+        fc.array(fc.nat(), { maxLength: 40 }),
+        (specs, how, shuffle) => {
+          const scene = sceneOf(specs, how, shuffle);
+          const inScene = [...scene.children];
+          const got = ids(list.collect(scene, /** @type {any} */ (camera), false, true, false));
+          for (const n of inScene)
+            expect(n.zDepth).toBe(n.renderOrder === 0 && n.program.depthTest ? n.worldMatrix[14] : 0);
+          const group = (g) => inScene.filter((n) => g(n.program));
+          const opaque = group((p) => !p.transparent).sort(oglOpaque);
+          const transparent = group((p) => p.transparent && p.depthTest).sort(oglTransparent);
+          const ui = group((p) => p.transparent && !p.depthTest).sort(oglUI);
+          expect(got).toEqual(ids([...opaque, ...transparent, ...ui]));
+        },
+      ),
+      { numRuns: 2000 },
+    );
+  });
+
+  it('draws meshes that tie on everything newest first (the reversed run)', () => {
+    const scene = sceneOf(
+      Array.from({ length: 50 }, () => ({ renderOrder: 0, program: PROGRAMS[0], z: 0 })),
+      'created',
+      [],
+    );
+    const list = new RenderList({ sortOpaque: oglOpaque, sortTransparent: oglTransparent, sortUI: oglUI });
+    expect(ids(list.collect(scene, /** @type {any} */ (camera), false, true, false))).toEqual(
+      Array.from({ length: 50 }, (_, i) => 50 - i),
+    );
+  });
+
+  it('gives what Array#sort gives with any replaced comparator, even an inconsistent one', () => {
+    const comparators = {
+      zero: () => 0,
+      one: () => 1,
+      minusOne: () => -1,
+      nan: () => NaN,
+      byId: (a, b) => a.id - b.id,
+      byIdDown: (a, b) => b.id - a.id,
+    };
+    const groupOf = (n) => (!n.program.transparent ? 0 : n.program.depthTest ? 1 : 2);
+    property(
+      fc.property(
+        fc.array(mesh, { maxLength: 30 }),
+        fc.constantFrom('created', 'reversed', 'shuffled'),
+        fc.array(fc.nat(), { maxLength: 30 }),
+        fc.constantFrom(...Object.keys(comparators)),
+        (specs, how, shuffle, name) => {
+          const sortOpaque = comparators[name];
+          const scene = sceneOf(specs, how, shuffle);
+          const inScene = [...scene.children];
+          const list = new RenderList({ sortOpaque, sortTransparent: oglTransparent, sortUI: oglUI });
+          const got = ids(list.collect(scene, /** @type {any} */ (camera), false, true, false));
+          // The renderer's one-list comparator: group first, then the group's comparator.
+          const compare = (a, b) => {
+            const ga = groupOf(a);
+            const gb = groupOf(b);
+            if (ga !== gb) return ga - gb;
+            return ga === 0 ? sortOpaque(a, b) : ga === 1 ? oglTransparent(a, b) : oglUI(a, b);
+          };
+          expect(got).toEqual(ids(inScene.sort(compare)));
+        },
+      ),
+      { numRuns: 2000 },
+    );
   });
 });
