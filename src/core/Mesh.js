@@ -2,7 +2,7 @@
 // OGL 1.0.11-compatible API.
 import { Transform } from './Transform.js';
 import { Mat3 } from '../math/Mat3.js';
-import { Mat4 } from '../math/Mat4.js';
+import { Mat4, mirrors } from '../math/Mat4.js';
 
 let ID = 0;
 
@@ -141,7 +141,7 @@ export class Mesh extends Transform {
     for (let i = 0; i < before.length; i++) if (before[i]) before[i]({ mesh: this, camera });
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
-    USE.flipFaces = !!program.cullFace && this.worldMatrix.determinant() < 0;
+    USE.flipFaces = !!program.cullFace && mirrors(this.worldMatrix);
     const previous = options ? options.previous : undefined;
     const sameProgram = !!camera && usesProgramOf(this, previous);
     // With the program of the draw just before, only the matrices of its uniforms differ.
@@ -172,7 +172,7 @@ export class Mesh extends Transform {
   }
 }
 
-// Option objects reused by every draw (a draw makes no option objects).
+// Option objects reused by every draw: a draw makes no objects.
 const USE = { flipFaces: false };
 /** @type {{mode: number, program: any}} */
 const DRAW = { mode: 0, program: null };

@@ -365,25 +365,7 @@ export class Mat4 extends Array {
    *   case) that of its upper 3x3, the same number from a quarter of the products
    */
   determinant() {
-    if (isAffine(this)) {
-      return (
-        this[0] * (this[5] * this[10] - this[6] * this[9]) -
-        this[4] * (this[1] * this[10] - this[2] * this[9]) +
-        this[8] * (this[1] * this[6] - this[2] * this[5])
-      );
-    }
-    const a00 = this[0], a01 = this[1], a02 = this[2], a03 = this[3]; // prettier-ignore
-    const a10 = this[4], a11 = this[5], a12 = this[6], a13 = this[7]; // prettier-ignore
-    const a20 = this[8], a21 = this[9], a22 = this[10], a23 = this[11]; // prettier-ignore
-    const a30 = this[12], a31 = this[13], a32 = this[14], a33 = this[15]; // prettier-ignore
-    return (
-      (a00 * a11 - a10 * a01) * (a22 * a33 - a32 * a23) -
-      (a00 * a12 - a10 * a02) * (a21 * a33 - a31 * a23) +
-      (a00 * a13 - a10 * a03) * (a21 * a32 - a31 * a22) +
-      (a01 * a12 - a11 * a02) * (a20 * a33 - a30 * a23) -
-      (a01 * a13 - a11 * a03) * (a20 * a32 - a30 * a22) +
-      (a02 * a13 - a12 * a03) * (a20 * a31 - a30 * a21)
-    );
+    return isAffine(this) ? det3(this) : det4(this);
   }
 
   /**
@@ -969,4 +951,47 @@ function unitColumns(m) {
     }
     tmpScale[c] = big * l;
   }
+}
+
+/**
+ * The determinant of the upper 3x3 of a column-major 4x4 (that of an affine matrix).
+ * @param {ArrayLike<number>} m
+ * @returns {number}
+ */
+function det3(m) {
+  return (
+    m[0] * (m[5] * m[10] - m[6] * m[9]) -
+    m[4] * (m[1] * m[10] - m[2] * m[9]) +
+    m[8] * (m[1] * m[6] - m[2] * m[5])
+  );
+}
+
+/**
+ * The determinant of any column-major 4x4, by 2x2 minors of its first two and last two columns.
+ * @param {ArrayLike<number>} m
+ * @returns {number}
+ */
+function det4(m) {
+  const a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3]; // prettier-ignore
+  const a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7]; // prettier-ignore
+  const a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11]; // prettier-ignore
+  const a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15]; // prettier-ignore
+  return (
+    (a00 * a11 - a10 * a01) * (a22 * a33 - a32 * a23) -
+    (a00 * a12 - a10 * a02) * (a21 * a33 - a31 * a23) +
+    (a00 * a13 - a10 * a03) * (a21 * a32 - a31 * a22) +
+    (a01 * a12 - a11 * a02) * (a20 * a33 - a30 * a23) -
+    (a01 * a13 - a11 * a03) * (a20 * a32 - a30 * a22) +
+    (a02 * a13 - a12 * a03) * (a20 * a31 - a30 * a21)
+  );
+}
+
+/**
+ * Whether a column-major 4x4 mirrors (its determinant is negative). A boolean, where
+ * `m.determinant() < 0` would make a number object per call when V8 does not inline it.
+ * @param {ArrayLike<number>} m
+ * @returns {boolean}
+ */
+export function mirrors(m) {
+  return (isAffine(m) ? det3(m) : det4(m)) < 0;
 }
