@@ -238,7 +238,7 @@ startDemo({
         label: { en: `after t = ${fmt(state.time, 2)} s (${path.length - 1} steps of ${DT} s): toRotationVector()`, zh: `t = ${fmt(state.time, 2)} 秒后（${path.length - 1} 步，每步 ${DT} 秒）：toRotationVector()` },
         value: end,
       },
-      { id: 'turned', kind: 'text', label: { en: 'turned by ω in that time', zh: '这段时间内 ω 转过' }, value: `|ω|·t = ${fmt(speed * state.time, 3)} rad` },
+      { id: 'turned', kind: 'text', label: { en: 'turned by ω in that time', zh: '这段时间内 ω 转过' }, value: { en: `|ω|·t = ${fmt(speed * state.time, 3)} rad`, zh: `|ω|·t = ${fmt(speed * state.time, 3)} 弧度` } },
       {
         id: 'crossings',
         kind: 'text',
