@@ -222,7 +222,7 @@ startDemo({
         id: 'angle',
         kind: 'text',
         label: { en: 'angle α', zh: '角度 α' },
-        value: `${fmt(state.alpha, 1)}° = ${fmt(state.alpha * DEG, 4)} rad`,
+        value: { en: `${fmt(state.alpha, 1)}° = ${fmt(state.alpha * DEG, 4)} rad`, zh: `${fmt(state.alpha, 1)}° = ${fmt(state.alpha * DEG, 4)} 弧度` },
       },
       {
         id: 'half',

@@ -274,7 +274,7 @@ startDemo({
     const psi = spinAngle(state);
     const phi = precessionAngle(state);
     return [
-      { id: 'time', kind: 'text', label: label('time t', '时间 t'), value: `${state.time.toFixed(3)} s` },
+      { id: 'time', kind: 'text', label: label('time t', '时间 t'), value: { en: `${state.time.toFixed(3)} s`, zh: `${state.time.toFixed(3)} 秒` } },
       {
         id: 'state',
         kind: 'text',
