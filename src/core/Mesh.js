@@ -172,7 +172,7 @@ export class Mesh extends Transform {
   }
 }
 
-// Option objects reused by every draw: a draw makes no objects.
+// Option objects reused by every draw: a draw without callbacks makes no objects.
 const USE = { flipFaces: false };
 /** @type {{mode: number, program: any}} */
 const DRAW = { mode: 0, program: null };
