@@ -58,9 +58,9 @@ const PER_MESH = ['modelMatrix', 'modelViewMatrix', 'normalMatrix'];
  * @property {'f' | 'i' | 'u' | 's'} kind float, int/bool, unsigned or sampler
  * @property {string} setter name of the context's uniform*v method for the type
  * @property {boolean} matrix whether the setter takes the transpose argument
- * @property {Float64Array | null} cache the values last sent, exactly as given (null before the first upload)
- * @property {Float32Array | Int32Array | Uint32Array | null} data the same values in the typed array
- *   WebGL takes: a plain Array (Mat4, Vec3 ...) would be converted element by element on every call
+ * @property {Float32Array | Int32Array | Uint32Array | null} data the values last sent, in the typed
+ *   array WebGL takes (null before the first upload): a plain Array (Mat4, Vec3 ...) would be
+ *   converted element by element on every call
  * @property {Float32Array | Int32Array | Uint32Array | null} scratch reused buffer for flattened arrays of vectors
  */
 
@@ -272,7 +272,6 @@ export class Program {
         kind: !SETTERS[info.type] ? 's' : setter.endsWith('fv') ? 'f' : setter.endsWith('uiv') ? 'u' : 'i',
         setter,
         matrix: setter.startsWith('uniformM'),
-        cache: null,
         data: null,
         scratch: null,
       };
@@ -529,11 +528,14 @@ export class Program {
    * @param {number} value
    */
   uploadScalar(active, value) {
-    if (active.cache && active.cache.length === 1 && active.cache[0] === value) return;
-    if (!active.cache || active.cache.length !== 1) active.cache = new Float64Array(1);
-    active.cache[0] = value;
+    const float = active.kind === 'f';
+    let data = active.data;
+    // Skip a value equal to the last upload: what was sent is in data, floats in float32.
+    if (data !== null && data.length === 1 && data[0] === (float ? Math.fround(value) : value)) return;
+    if (data === null || data.length !== 1) data = active.data = typedArray(active.kind, 1);
+    data[0] = value;
     const gl = /** @type {WebGL2RenderingContext} */ (this.gl);
-    if (active.kind === 'f') gl.uniform1f(active.location, value);
+    if (float) gl.uniform1f(active.location, value);
     else if (active.kind === 'u') gl.uniform1ui(active.location, value);
     else gl.uniform1i(active.location, value);
   }
@@ -545,23 +547,19 @@ export class Program {
    */
   uploadArray(active, value) {
     const n = value.length;
-    let cache = active.cache;
     let data = /** @type {any} */ (active.data);
-    // Skip the values that equal the last upload; a matrix that moved usually differs at once.
+    // Skip the values that equal the last upload, which data holds as it was sent (floats in
+    // float32); a matrix that moved usually differs at once.
     let i = 0;
-    if (cache !== null && cache.length === n) {
-      while (i < n && cache[i] === value[i]) i++;
+    if (data !== null && data.length === n) {
+      if (active.kind === 'f') while (i < n && data[i] === Math.fround(value[i])) i++;
+      else while (i < n && data[i] === value[i]) i++;
       if (i === n) return;
     } else {
-      cache = active.cache = new Float64Array(n);
       data = active.data = typedArray(active.kind, n);
     }
-    // From the first difference on, cache and data take the new values (before it they agree).
-    for (; i < n; i++) {
-      const v = value[i];
-      cache[i] = v;
-      data[i] = v;
-    }
+    // From the first difference on, data takes the new values (before it they agree).
+    for (; i < n; i++) data[i] = value[i];
 
     // Looked up at each call, so that wrappers installed on the context later (tools, tests) see
     // it. The two matrix types every mesh sends get call sites of their own: a site that calls

@@ -26,6 +26,19 @@ describe('core: Program uniforms', () => {
   });
 });
 
+describe('core: uniform values are compared as the shader gets them', () => {
+  it('a float change below float32 resolution is not sent again; one above it, and an int change, are', async () => {
+    const r = await call('float32Changes');
+    expect(r.errors).toEqual([]);
+    expect(r.steps.below).toEqual({ uniform1f: 0, uniform2fv: 0, uniform1i: 0 });
+    expect(r.steps.above).toEqual({ uniform1f: 1, uniform2fv: 1, uniform1i: 0 });
+    expect(r.steps.int).toEqual({ uniform1f: 0, uniform2fv: 0, uniform1i: 1 });
+    expect(r.steps.intSame).toEqual({ uniform1f: 0, uniform2fv: 0, uniform1i: 0 });
+    // uA, uB and uI reach the shader: (0.1, 0.25, 0.5, 2) in bytes, alpha clamped to 1
+    expect(r.pixel).toEqual([26, 64, 128, 255]);
+  });
+});
+
 describe('core: the state cache skips redundant GL calls', () => {
   let r;
   beforeAll(async () => {

@@ -172,6 +172,49 @@ function inPlaceChanges() {
   return result;
 }
 
+/**
+ * Upload counts when a value changes by less than, or by at least, what a float32 holds: the
+ * shader gets float32 numbers, so only a change that reaches them is sent again.
+ */
+function float32Changes() {
+  const ctx = setup();
+  const { gl, renderer, scene } = ctx;
+  const uB = [0.25, 0.5];
+  const program = new Program(gl, {
+    vertex: CLIP_VERTEX,
+    fragment:
+      'precision highp float; uniform float uA; uniform vec2 uB; uniform int uI; void main() { gl_FragColor = vec4(uA, uB, float(uI)); }',
+    uniforms: { uA: { value: 0.1 }, uB: { value: uB }, uI: { value: 1 } },
+  });
+  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
+  renderer.render({ scene });
+  const counter = countCalls(gl, ['uniform1f', 'uniform2fv', 'uniform1i']);
+  const steps = {};
+  const step = (name, change) => {
+    change();
+    renderer.render({ scene });
+    steps[name] = counter.take();
+  };
+  // 1e-12 is far below half a float32 step of these values (0.1: 7.5e-9, 0.5: 3e-8).
+  step('below', () => {
+    program.uniforms.uA.value = 0.1 + 1e-12;
+    uB[1] = 0.5 - 1e-12;
+  });
+  step('above', () => {
+    program.uniforms.uA.value = 0.1 + 1e-7;
+    uB[1] = 0.5 + 1e-7;
+  });
+  step('int', () => {
+    program.uniforms.uI.value = 2;
+  });
+  step('intSame', () => {
+    program.uniforms.uI.value = 2;
+  });
+  const result = { steps, pixel: centre(gl), errors: glErrors(gl) };
+  dispose(ctx);
+  return result;
+}
+
 const COUNTED = [
   'useProgram',
   'enable',
@@ -202,9 +245,9 @@ const COUNTED = [
   'vertexAttribPointer',
 ];
 
-function countCalls(gl) {
+function countCalls(gl, names = COUNTED) {
   const counts = {};
-  for (const name of COUNTED) {
+  for (const name of names) {
     const original = gl[name].bind(gl);
     counts[name] = 0;
     gl[name] = (...args) => {
@@ -706,6 +749,7 @@ window.core = {
   renderList,
   uniformTypes,
   inPlaceChanges,
+  float32Changes,
   stateCache,
   brokenShader,
   failedRecompile,
