@@ -1,6 +1,7 @@
 // Math benchmark, in Node: gyrogl against gl-matrix, OGL and three.js.
 //
-// Each operation of each library is a loop of LOOP operations over pre-built inputs, compiled
+// Each operation of each library is a loop of LOOP operations over pre-built inputs (one gc()
+// after they are built moves them out of the young generation, as long-lived data is), compiled
 // with `new Function` so that every (library, operation) pair has call sites of its own (a
 // shared harness loop would turn polymorphic and slow every library down alike). A sample is
 // one run of that loop; a round takes the median of its samples for every library, the
@@ -597,6 +598,11 @@ export function runMath({ quick = false, mixed = false, ops, log = () => {} } = 
     for (const lib of libs) {
       const spec = op.libs[lib];
       const ctx = spec.setup(data);
+      // A real program's inputs are long-lived: one collection moves them out of the young
+      // generation, as it would, so that no library is timed on the layout its constructors
+      // happened to leave (gyrogl's Mat4 multiply measured 19 ns before it and 16 after;
+      // gl-matrix 16.3 both).
+      if (typeof globalThis.gc === 'function') globalThis.gc();
       runs[lib] = compile(ctx, spec.body);
       // Warm up until optimised: `warmup` loops, or 150 ms for the slow ones.
       const until = performance.now() + 150;
