@@ -145,7 +145,8 @@ export class Mesh extends Transform {
     const previous = options ? options.previous : undefined;
     const sameProgram = !!camera && usesProgramOf(this, previous);
     // With the program of the draw just before, only the matrices of its uniforms differ.
-    if (sameProgram) program.useAgain(USE.flipFaces);
+    if (sameProgram)
+      program.useAgain(USE.flipFaces, this.worldMatrix, this.modelViewMatrix, this.normalMatrix);
     else program.use(USE);
     if (sameProgram && previous.geometry === this.geometry) {
       this.geometry.drawAgain(this.mode);

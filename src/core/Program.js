@@ -37,9 +37,6 @@ const SETTERS = {
   0x8b6a: 'uniformMatrix4x3fv',
 };
 
-// The uniforms Mesh.draw sets to values of its own; the others it sets are the camera's.
-const PER_MESH = ['modelMatrix', 'modelViewMatrix', 'normalMatrix'];
-
 /**
  * A uniform value as a Program accepts it: a number or boolean, an array-like of numbers
  * (Vec3, Mat4, Color, typed array...), an array of array-likes (flattened), a
@@ -177,11 +174,19 @@ export class Program {
   // The renderer's contextGeneration when the GL program was made: older ones belong to a lost context.
   #generation = 0;
 
-  // The active uniforms among PER_MESH (for useAgain), and the list they were taken from.
-  /** @type {ActiveUniform[]} */
-  #perMesh = [];
+  // The active uniforms Mesh.draw sets per mesh (null where the shader has none), for
+  // useAgain, and the list they were found in.
+  /** @type {ActiveUniform | null} */
+  #modelMatrix = null;
+  /** @type {ActiveUniform | null} */
+  #modelViewMatrix = null;
+  /** @type {ActiveUniform | null} */
+  #normalMatrix = null;
   /** @type {ActiveUniform[] | null} */
   #perMeshOf = null;
+
+  // Whether the last use() or useAgain() drew with the front face swapped.
+  #flipped = false;
 
   /**
    * Compiles and links new shader sources. On success the old GL objects are deleted and the
@@ -452,31 +457,39 @@ export class Program {
 
     this.applyState();
     if (flipFaces) gl.renderer.setFrontFace(this.frontFaceFor(true));
+    this.#flipped = flipFaces;
   }
 
   /**
    * The second half of {@link Program#use} for the next mesh of a run that shares this program
    * ({@link Mesh#draw}): the program, its textures, its other uniforms and its render state are
    * those of the draw just before, so only the matrices a mesh sets per draw go up, and the
-   * front face.
+   * front face if it changed. The matrices are the values Mesh.draw has just given the
+   * uniforms of these names.
    * @param {boolean} flipFaces as {@link Program#use}'s option
+   * @param {ArrayLike<number>} modelMatrix
+   * @param {ArrayLike<number>} modelViewMatrix
+   * @param {ArrayLike<number>} normalMatrix
    */
-  useAgain(flipFaces) {
-    const uniforms = this.uniforms;
+  useAgain(flipFaces, modelMatrix, modelViewMatrix, normalMatrix) {
     const actives = this.activeUniforms;
     if (this.#perMeshOf !== actives) {
       this.#perMeshOf = actives;
-      this.#perMesh = actives.filter(
-        (a) => a.nameComponents.length === 0 && PER_MESH.includes(a.uniformName),
-      );
+      const find = (name) =>
+        actives.find((a) => a.uniformName === name && a.nameComponents.length === 0) || null;
+      this.#modelMatrix = find('modelMatrix');
+      this.#modelViewMatrix = find('modelViewMatrix');
+      this.#normalMatrix = find('normalMatrix');
     }
-    const perMesh = this.#perMesh;
-    for (let i = 0; i < perMesh.length; i++) {
-      const active = perMesh[i];
-      const uniform = uniforms[active.uniformName];
-      if (uniform && uniform.value) this.uploadArray(active, uniform.value);
+    if (this.#modelMatrix !== null) this.uploadArray(this.#modelMatrix, modelMatrix);
+    if (this.#modelViewMatrix !== null) this.uploadArray(this.#modelViewMatrix, modelViewMatrix);
+    if (this.#normalMatrix !== null) this.uploadArray(this.#normalMatrix, normalMatrix);
+    // The draw before used this program too, so the front face is already right unless the
+    // winding changed.
+    if (flipFaces !== this.#flipped) {
+      this.#flipped = flipFaces;
+      this.gl.renderer.setFrontFace(this.frontFaceFor(flipFaces));
     }
-    this.gl.renderer.setFrontFace(this.frontFaceFor(flipFaces));
   }
 
   /**

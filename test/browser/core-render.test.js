@@ -211,6 +211,34 @@ describe('core: pixels', () => {
     expect(diffRatio(ours, one)).toBeGreaterThan(0.01);
   });
 
+  it('a run that starts with a mirrored cube and goes on with plain ones draws as OGL does', async () => {
+    // The first cube is drawn with the front face swapped; the next two, sharing its program,
+    // must swap it back (two frames: the second starts on what the first left).
+    const opts = {
+      count: 3,
+      frames: 2,
+      scales: [
+        [-1, 1, 1],
+        [1, 1, 1],
+        [1, 1, 1],
+      ],
+    };
+    const ours = await draw('gyrogl', 'cubes', opts);
+    const theirs = await draw('ogl', 'cubes', opts);
+    noGlErrors(ours);
+    expect(diffRatio(ours, theirs)).toBeLessThanOrEqual(0.005);
+    // the mirrored cube differs from a plain one (so a wrong winding would show)
+    const plain = await draw('ogl', 'cubes', {
+      ...opts,
+      scales: [
+        [1, 1, 1],
+        [1, 1, 1],
+        [1, 1, 1],
+      ],
+    });
+    expect(diffRatio(ours, plain)).toBeGreaterThan(0.002);
+  });
+
   it('a non-power-of-two texture draws like OGL (WebGL 2 mipmaps NPOT)', async () => {
     const ours = await draw('gyrogl', 'cube', { euler: [0.5, 0.5, 0], texW: 100, texH: 60 });
     const theirs = await draw('ogl', 'cube', { euler: [0.5, 0.5, 0], texW: 100, texH: 60 });

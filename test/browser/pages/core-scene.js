@@ -257,7 +257,8 @@ function draw(libName, name, opts = {}) {
       });
     const shared = makeProgram();
     const other = makeProgram();
-    const scales = [
+    // opts.scales: other scales, from cube 0 on.
+    const scales = opts.scales ?? [
       [1, 1, 1],
       [-1, 1, 1],
       [0.6, 1.3, 0.8],
