@@ -144,19 +144,26 @@ export class Transform {
   /**
    * Updates the local matrix (if matrixAutoUpdate) and the world matrices of this subtree.
    * @param {boolean} [force] recompute the world matrix even if nothing was flagged
+   * @param {boolean} [parentIsIdentity] whether the parent's world matrix is the identity, as
+   *   the parent passes it to its children (tested here when not given)
    */
-  updateMatrixWorld(force) {
+  updateMatrixWorld(force, parentIsIdentity) {
     if (this.matrixAutoUpdate) this.updateMatrix();
     if (this.worldMatrixNeedsUpdate || force) {
       const parent = this.parent;
       // I · M is M exactly; a scene root is usually the identity, and its children many.
-      if (parent === null || isIdentity(parent.worldMatrix)) this.worldMatrix.copy(this.matrix);
+      if (parent === null || (parentIsIdentity ?? isIdentity(parent.worldMatrix)))
+        this.worldMatrix.copy(this.matrix);
       else this.worldMatrix.multiply(parent.worldMatrix, this.matrix);
       this.worldMatrixNeedsUpdate = false;
       // Children must follow a moved parent.
       force = true;
     }
-    for (let i = 0; i < this.children.length; i++) this.children[i].updateMatrixWorld(force);
+    const children = this.children;
+    if (children.length === 0) return;
+    // Tested once here rather than by each child.
+    const identity = isIdentity(this.worldMatrix);
+    for (let i = 0; i < children.length; i++) children[i].updateMatrixWorld(force, identity);
   }
 
   /**
