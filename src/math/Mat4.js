@@ -1,10 +1,14 @@
 import { quatFromScaledRotation } from './shepperd.js';
-import { SQ_MIN, SQ_MAX, normalizeInto } from './unitVector.js';
+import { SAFE_SQUARES, normalizeInto } from './unitVector.js';
+
+// This module's own copies (see unitVector.js).
+const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
 
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
 const tmpScale = /* @__PURE__ */ new Float64Array(3);
 const tmpVec = [0, 0, 0];
+const tmpMat = /* @__PURE__ */ new Float64Array(16);
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are exact enough to use directly; the
 // same bounds serve for |det| in `inverse`.
@@ -775,16 +779,9 @@ function invGeneral(out, m) {
   const c0 = a20 * a31 - a30 * a21;
   const det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
   const ad = Math.abs(det);
-  let k = 1 / det;
-  const rare = !(ad >= SQ_MIN && ad <= SQ_MAX);
-  if (rare) {
-    if (ad === 0 || !Number.isFinite(ad)) {
-      for (let i = 0; i < 16; i++) out[i] = 0;
-      return out;
-    }
-    // 1/det would over- or underflow: write the cofactors, then divide them by det below.
-    k = 1;
-  }
+  if (!(ad >= SQ_MIN && ad <= SQ_MAX)) return invRescaled(out, m, ad);
+  // m⁻¹ = adj(m) / det: each entry a cofactor over the determinant.
+  const k = 1 / det;
   out[0] = (a11 * c5 - a12 * c4 + a13 * c3) * k;
   out[1] = (a02 * c4 - a01 * c5 - a03 * c3) * k;
   out[2] = (a31 * s5 - a32 * s4 + a33 * s3) * k;
@@ -801,7 +798,34 @@ function invGeneral(out, m) {
   out[13] = (a00 * c3 - a01 * c1 + a02 * c0) * k;
   out[14] = (a31 * s1 - a30 * s3 - a32 * s0) * k;
   out[15] = (a20 * s3 - a21 * s1 + a22 * s0) * k;
-  if (rare) for (let i = 0; i < 16; i++) out[i] /= det;
+  return out;
+}
+
+/**
+ * The slow branch of {@link invGeneral}, for a determinant whose reciprocal would over- or
+ * underflow: (s·m)⁻¹ = m⁻¹ / s, with s a power of two (exact scaling) that brings det(s·m) =
+ * s⁴·det(m) near 1. A zero or non-finite determinant gives the zero matrix. out may be m.
+ * @template {{ [index: number]: number }} T
+ * @param {T} out
+ * @param {ArrayLike<number>} m
+ * @param {number} ad |det m|
+ * @returns {T}
+ */
+function invRescaled(out, m, ad) {
+  if (ad === 0 || !Number.isFinite(ad)) {
+    for (let i = 0; i < 16; i++) out[i] = 0;
+    return out;
+  }
+  const s = 2 ** -Math.round(Math.log2(ad) / 4);
+  for (let i = 0; i < 16; i++) tmpMat[i] = m[i] * s;
+  const scaledDet = Math.abs(det4(tmpMat));
+  // Scaling that under- or overflowed an entry: no representable inverse to find.
+  if (!(scaledDet >= SQ_MIN && scaledDet <= SQ_MAX)) {
+    for (let i = 0; i < 16; i++) out[i] = 0;
+    return out;
+  }
+  invGeneral(out, tmpMat);
+  for (let i = 0; i < 16; i++) out[i] *= s;
   return out;
 }
 

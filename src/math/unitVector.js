@@ -8,6 +8,10 @@
 // the largest |component| first.
 export const SQ_MIN = 2 ** -1000;
 export const SQ_MAX = 2 ** 1000;
+// The same two bounds, for the modules that keep copies of their own: V8 compiles a module's
+// own constant into its code, but loads and checks an imported binding at every use (1.3 ns
+// of a 20 ns Mat4.inverse).
+export const SAFE_SQUARES = /** @type {const} */ ([SQ_MIN, SQ_MAX]);
 
 /**
  * Writes (x, y, z) / |(x, y, z)| into out[o], out[o + 1], out[o + 2] and returns true, or

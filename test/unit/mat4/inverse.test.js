@@ -129,6 +129,23 @@ describe('Mat4.inverse is finite, and right when the determinant is representabl
     expect(Array.from(new Mat4().inverse(new Array(16).fill(0)))).toEqual(new Array(16).fill(0));
   });
 
+  // det(s·m) = s⁴·det(m): s = 2^k puts the determinant at about 2^-1040 (subnormal, a
+  // reciprocal that overflows) or 2^1010 (a reciprocal near the underflow), outside the range
+  // the plain formula takes; the inverse is still (s·m)⁻¹ = m⁻¹ / s, aliased or not.
+  it("a general matrix scaled so that its determinant is subnormal or huge inverts to gl-matrix's inverse / s", () => {
+    property(
+      fc.property(well, fc.constantFrom(-1040, 1010), (a, target) => {
+        const k = Math.round((target - Math.log2(Math.abs(glm.determinant(a)))) / 4);
+        const s = 2 ** k;
+        const want = glm.invert([], a).map((v) => v / s);
+        const scaled = a.map((v) => v * s);
+        expect(closeTo(new Mat4().inverse(scaled), want, 1e-12)).toBe(true);
+        expect(closeTo(new Mat4().copy(scaled).inverse(), want, 1e-12)).toBe(true);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
   // Entries ≤ 1e75 keep every cofactor finite; the inverse itself may honestly overflow to
   // ±Infinity (a nearly singular matrix), but NaN is never a right answer.
   it('arbitrary matrices with entries ≤ 1e75 never invert to NaN', () => {
