@@ -1,7 +1,11 @@
 // The exponential and logarithm maps between rotation vectors and unit quaternions
 // (docs/rotations.md#rotation-vectors). Internal: Quat#fromRotationVector,
 // Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp and RotationSpline share them.
-import { SQ_MIN, SQ_MAX, checkFinite3, checkQuat } from './rotationInput.js';
+import { checkFinite3, checkQuat } from './rotationInput.js';
+import { SAFE_SQUARES } from './unitVector.js';
+
+// This module's own copies (see unitVector.js).
+const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
 
 /**
  * exp: writes into out[0..3] the unit quaternion of the rotation vector v = (x, y, z), i.e.

@@ -1,4 +1,8 @@
-import { SQ_MIN, checkQuat, notify, unitInto } from './rotationInput.js';
+import { checkQuat, notify, unitInto } from './rotationInput.js';
+import { SAFE_SQUARES } from './unitVector.js';
+
+// This module's own copy (see unitVector.js).
+const [SQ_MIN] = SAFE_SQUARES;
 
 const U = /* @__PURE__ */ new Float64Array(3);
 
