@@ -1,5 +1,6 @@
 import { quatFromEuler, eulerFromQuat, eulerFromMat4 } from './conventions.js';
 import { describe } from './describe.js';
+import { checkEntries } from './rotationInput.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
@@ -30,20 +31,6 @@ function checkOrder(order, where) {
       "(intrinsic Tait-Bryan orders as in OGL and three.js; 'YXZ' means R = Ry·Rx·Rz). " +
       'For other conventions use quatFromEuler/eulerFromQuat from gyrogl/math.',
   );
-}
-
-/**
- * @param {ArrayLike<number>} a
- * @param {number} n
- * @param {string} where
- * @param {string} name
- */
-function checkFinite(a, n, where, name) {
-  for (let i = 0; i < n; i++) {
-    if (!Number.isFinite(a[i])) {
-      throw new RangeError(`${where}: ${name}[${i}] is ${describe(a[i])}; expected a finite number`);
-    }
-  }
 }
 
 /**
@@ -185,7 +172,7 @@ export class Euler extends Array {
   reorder(order) {
     const next = checkOrder(order, 'Euler.reorder');
     if (next !== this.#order) {
-      checkFinite(this, 3, 'Euler.reorder', 'this');
+      checkEntries('Euler.reorder', 'this', this, 3);
       this._toSequence(tmpAngles);
       quatFromEuler(tmpQuat, tmpAngles, this.#order);
       eulerFromQuat(tmpAngles, tmpQuat, next);
@@ -294,7 +281,7 @@ export class Euler extends Array {
    */
   fromQuaternion(q, order = this.#order, isInternal = false) {
     const next = checkOrder(order, 'Euler.fromQuaternion');
-    checkFinite(q, 4, 'Euler.fromQuaternion', 'q');
+    checkEntries('Euler.fromQuaternion', 'q', q, 4);
     eulerFromQuat(tmpAngles, q, next);
     this._fromSequence(tmpAngles, next);
     if (!isInternal) this.onChange();

@@ -1,7 +1,7 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
 import { SQ_MIN, SQ_MAX } from './unitVector.js';
-import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
+import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
@@ -369,7 +369,7 @@ export class Quat extends Array {
    * @throws {RangeError} if an element is not a finite number
    */
   fromMatrix3(m) {
-    checkMatrix3(m);
+    checkEntries('Quat.fromMatrix3', 'm', m, 9);
     // mRC = row R, column C = m[3C + R]
     const m00 = m[0];
     const m10 = m[1];
@@ -1134,18 +1134,6 @@ function badEulerAngle(euler) {
       throw new RangeError(
         `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
       );
-    }
-  }
-}
-
-/**
- * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}, if any.
- * @param {ArrayLike<number>} m
- */
-function checkMatrix3(m) {
-  for (let i = 0; i < 9; i++) {
-    if (!Number.isFinite(m[i])) {
-      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
 }

@@ -9,6 +9,21 @@ import { SQ_MIN, SQ_MAX } from './unitVector.js';
 export { SQ_MIN, SQ_MAX };
 
 /**
+ * Throws for the first of `a[0..n-1]` that is not a finite number: "fn: name[i] is ...".
+ * @param {string} fn the public function, e.g. 'Euler.fromQuaternion'
+ * @param {string} name the argument as the message names it, e.g. 'q' or 'm'
+ * @param {ArrayLike<unknown>} a
+ * @param {number} n how many entries to check
+ */
+export function checkEntries(fn, name, a, n) {
+  for (let i = 0; i < n; i++) {
+    if (!Number.isFinite(a[i])) {
+      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(a[i])}; expected a finite number`);
+    }
+  }
+}
+
+/**
  * Throws unless `v` has three finite components.
  * @param {string} fn the public function, e.g. 'Quat.integrate'
  * @param {string} name the argument as the message names it, e.g. 'omega' or 'a[3]'
@@ -18,11 +33,7 @@ export function checkFinite3(fn, name, v) {
   if (!v || typeof v.length !== 'number' || v.length < 3) {
     throw new RangeError(`${fn}: ${name} is ${describe(v)}; expected an array of 3 finite numbers`);
   }
-  for (let i = 0; i < 3; i++) {
-    if (!Number.isFinite(v[i])) {
-      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(v[i])}; expected a finite number`);
-    }
-  }
+  checkEntries(fn, name, v, 3);
 }
 
 /**
@@ -35,11 +46,7 @@ export function checkQuat(fn, name, q) {
   if (!q || typeof q.length !== 'number' || q.length < 4) {
     throw new RangeError(`${fn}: ${name} is ${describe(q)}; expected a quaternion [x, y, z, w]`);
   }
-  for (let i = 0; i < 4; i++) {
-    if (!Number.isFinite(q[i])) {
-      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(q[i])}; expected a finite number`);
-    }
-  }
+  checkEntries(fn, name, q, 4);
   if (q[0] === 0 && q[1] === 0 && q[2] === 0 && q[3] === 0) {
     throw new RangeError(`${fn}: ${name} is the zero quaternion, which is not a rotation`);
   }
