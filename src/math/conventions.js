@@ -29,6 +29,7 @@ const LOCK_EPSILON = 1e-10;
 const NEXT = [1, 2, 0];
 
 const INTRINSIC = 'XYZ YZX ZXY XZY ZYX YXZ ZXZ XYX YZY ZYZ XZX YXY';
+const EXTRINSIC = INTRINSIC.toLowerCase();
 
 /**
  * All 24 Euler sequences: the 12 intrinsic ones (uppercase: 6 Tait-Bryan, then 6 proper)
@@ -36,12 +37,13 @@ const INTRINSIC = 'XYZ YZX ZXY XZY ZYX YXZ ZXZ XYX YZY ZYZ XZX YXY';
  * @type {ReadonlyArray<string>}
  */
 export const EULER_SEQUENCES = /* @__PURE__ */ Object.freeze(
-  (INTRINSIC + ' ' + INTRINSIC.toLowerCase()).split(' '),
+  // Pure too, so that a bundle which does not use the list drops it whole.
+  /* @__PURE__ */ (INTRINSIC + ' ' + EXTRINSIC).split(' '),
 );
 
 const VALID_FORMS =
   `expected 3 axis letters, all uppercase (intrinsic: ${INTRINSIC.replace(/ /g, ', ')}) ` +
-  `or all lowercase (extrinsic: ${INTRINSIC.toLowerCase().replace(/ /g, ', ')}), no two neighbouring letters equal`;
+  `or all lowercase (extrinsic: ${EXTRINSIC.replace(/ /g, ', ')}), no two neighbouring letters equal`;
 
 /**
  * A parsed Euler sequence.
