@@ -70,35 +70,34 @@ export class Texture {
    * @param {import('./Renderer.js').GLContext} gl the context of a {@link Renderer}
    * @param {TextureOptions} [options]
    */
-  constructor(
-    gl,
-    {
-      image,
-      target = gl && gl.TEXTURE_2D,
-      type = gl && gl.UNSIGNED_BYTE,
-      format = gl && gl.RGBA,
-      internalFormat = format,
-      wrapS = gl && gl.CLAMP_TO_EDGE,
-      wrapT = gl && gl.CLAMP_TO_EDGE,
-      wrapR = gl && gl.CLAMP_TO_EDGE,
-      generateMipmaps = target === (gl && gl.TEXTURE_2D),
-      minFilter = generateMipmaps ? gl && gl.NEAREST_MIPMAP_LINEAR : gl && gl.LINEAR,
-      magFilter = gl && gl.LINEAR,
-      premultiplyAlpha = false,
-      unpackAlignment = 4,
-      flipY = target === (gl && gl.TEXTURE_2D) || target === (gl && /** @type {any} */ (gl).TEXTURE_3D),
-      anisotropy = 0,
-      level = 0,
-      width,
-      height = width,
-      length = 1,
-    } = {},
-  ) {
+  constructor(gl, options = {}) {
     if (!gl || !gl.canvas || !gl.renderer) {
       throw new Error(
         'gyrogl Texture: the first argument must be the WebGL context of a Renderer (renderer.gl)',
       );
     }
+    // Read after the check: the defaults come from gl.
+    const {
+      image,
+      target = gl.TEXTURE_2D,
+      type = gl.UNSIGNED_BYTE,
+      format = gl.RGBA,
+      internalFormat = format,
+      wrapS = gl.CLAMP_TO_EDGE,
+      wrapT = gl.CLAMP_TO_EDGE,
+      wrapR = gl.CLAMP_TO_EDGE,
+      generateMipmaps = target === gl.TEXTURE_2D,
+      minFilter = generateMipmaps ? gl.NEAREST_MIPMAP_LINEAR : gl.LINEAR,
+      magFilter = gl.LINEAR,
+      premultiplyAlpha = false,
+      unpackAlignment = 4,
+      flipY = target === gl.TEXTURE_2D || target === /** @type {any} */ (gl).TEXTURE_3D,
+      anisotropy = 0,
+      level = 0,
+      width,
+      height = width,
+      length = 1,
+    } = options;
     /** @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Unique id. */
@@ -412,8 +411,7 @@ export class Texture {
    */
   restore() {
     const gl = this.gl;
-    this.forgetBindings();
-    if (this.#generation === gl.renderer.contextGeneration && this.texture) gl.deleteTexture(this.texture);
+    this.releaseGLTexture();
     this.texture = gl.createTexture();
     this.#generation = gl.renderer.contextGeneration;
     this.resetParameterState();
@@ -429,15 +427,20 @@ export class Texture {
    */
   remove() {
     const gl = this.gl;
-    this.forgetBindings();
-    if (this.#generation === gl.renderer.contextGeneration && this.texture) gl.deleteTexture(this.texture);
+    this.releaseGLTexture();
     this.texture = null;
     this.store.image = null;
     gl.renderer.removeResource?.(this);
   }
 
-  /** @private */
-  forgetBindings() {
+  /**
+   * Deletes the GL texture (unless it belongs to a lost context, or is already gone) and
+   * forgets the texture units it is bound to.
+   * @private
+   */
+  releaseGLTexture() {
+    const gl = this.gl;
+    if (this.#generation === gl.renderer.contextGeneration && this.texture) gl.deleteTexture(this.texture);
     const units = this.glState.textureUnits;
     for (let i = 0; i < units.length; i++) if (units[i] === this.id) units[i] = undefined;
   }
