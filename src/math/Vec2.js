@@ -137,11 +137,7 @@ export class Vec2 extends Array {
 
   /** @returns {number} the Euclidean length (`length` is the element count), for any finite size */
   len() {
-    const x = this[0];
-    const y = this[1];
-    const l2 = x * x + y * y;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    return hypotScaled(x, y);
+    return length2(this[0], this[1]);
   }
 
   /**
@@ -151,11 +147,7 @@ export class Vec2 extends Array {
    */
   distance(v) {
     if (!v) return this.len();
-    const dx = v[0] - this[0];
-    const dy = v[1] - this[1];
-    const d2 = dx * dx + dy * dy;
-    if (d2 >= SQ_MIN && d2 <= SQ_MAX) return Math.sqrt(d2);
-    return hypotScaled(dx, dy);
+    return length2(v[0] - this[0], v[1] - this[1]);
   }
 
   /** @returns {number} the squared length */
@@ -333,13 +325,15 @@ export class Vec2 extends Array {
 }
 
 /**
- * |(x, y)| when the plain sum of squares would overflow or lose bits to underflow:
- * m·|(x, y)/m| with m the larger |component|.
+ * |(x, y)| for any size: the plain square root of the sum of squares, or, where that would
+ * overflow or lose bits to underflow, m·|(x, y)/m| with m the larger |component|.
  * @param {number} x
  * @param {number} y
  * @returns {number}
  */
-function hypotScaled(x, y) {
+function length2(x, y) {
+  const l2 = x * x + y * y;
+  if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
   const m = Math.max(Math.abs(x), Math.abs(y));
   if (m === 0) return 0;
   if (!Number.isFinite(m)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754

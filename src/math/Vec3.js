@@ -166,12 +166,7 @@ export class Vec3 extends Array {
    * @returns {number}
    */
   len() {
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const l2 = x * x + y * y + z * z;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    return hypotScaled(x, y, z);
+    return length3(this[0], this[1], this[2]);
   }
 
   /**
@@ -181,12 +176,7 @@ export class Vec3 extends Array {
    */
   distance(v) {
     if (!v) return this.len();
-    const dx = v[0] - this[0];
-    const dy = v[1] - this[1];
-    const dz = v[2] - this[2];
-    const d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 >= SQ_MIN && d2 <= SQ_MAX) return Math.sqrt(d2);
-    return hypotScaled(dx, dy, dz);
+    return length3(v[0] - this[0], v[1] - this[1], v[2] - this[2]);
   }
 
   /** @returns {number} the squared length */
@@ -400,10 +390,7 @@ export class Vec3 extends Array {
     // to matter; otherwise the angle is taken between the rescaled vectors.
     const p = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
     if (!(p >= SQ2_MIN && p <= SQ2_MAX)) return angleScaled(ax, ay, az, bx, by, bz);
-    const cx = ay * bz - az * by;
-    const cy = az * bx - ax * bz;
-    const cz = ax * by - ay * bx;
-    return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+    return angleOf(ax, ay, az, bx, by, bz);
   }
 
   /**
@@ -472,14 +459,17 @@ export class Vec3 extends Array {
 }
 
 /**
- * |(x, y, z)| when the plain sum of squares would overflow or lose bits to underflow: the
- * components are divided by the largest |component| m first, so |v| = m·|v/m|.
+ * |(x, y, z)| for any size: the plain square root of the sum of squares, or, where that
+ * would overflow or lose bits to underflow, the components divided by the largest
+ * |component| m first, so |v| = m·|v/m|.
  * @param {number} x
  * @param {number} y
  * @param {number} z
  * @returns {number}
  */
-function hypotScaled(x, y, z) {
+function length3(x, y, z) {
+  const l2 = x * x + y * y + z * z;
+  if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0) return 0;
   if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
@@ -530,6 +520,20 @@ function angleScaled(ax, ay, az, bx, by, bz) {
   bx /= mb;
   by /= mb;
   bz /= mb;
+  return angleOf(ax, ay, az, bx, by, bz);
+}
+
+/**
+ * atan2(|a × b|, a · b), for vectors whose products neither overflow nor underflow.
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @returns {number} the angle between a and b, in [0, π]
+ */
+function angleOf(ax, ay, az, bx, by, bz) {
   const cx = ay * bz - az * by;
   const cy = az * bx - ax * bz;
   const cz = ax * by - ay * bx;
