@@ -73,13 +73,10 @@ export class Vec2 extends Array {
    * @returns {this}
    */
   add(va, vb) {
-    if (vb) {
-      this[0] = va[0] + vb[0];
-      this[1] = va[1] + vb[1];
-    } else {
-      this[0] += va[0];
-      this[1] += va[1];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] + b[0];
+    this[1] = a[1] + b[1];
     return this;
   }
 
@@ -90,13 +87,10 @@ export class Vec2 extends Array {
    * @returns {this}
    */
   sub(va, vb) {
-    if (vb) {
-      this[0] = va[0] - vb[0];
-      this[1] = va[1] - vb[1];
-    } else {
-      this[0] -= va[0];
-      this[1] -= va[1];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] - b[0];
+    this[1] = a[1] - b[1];
     return this;
   }
 

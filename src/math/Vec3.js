@@ -92,15 +92,11 @@ export class Vec3 extends Array {
    * @returns {this}
    */
   add(va, vb) {
-    if (vb) {
-      this[0] = va[0] + vb[0];
-      this[1] = va[1] + vb[1];
-      this[2] = va[2] + vb[2];
-    } else {
-      this[0] += va[0];
-      this[1] += va[1];
-      this[2] += va[2];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] + b[0];
+    this[1] = a[1] + b[1];
+    this[2] = a[2] + b[2];
     return this;
   }
 
@@ -111,15 +107,11 @@ export class Vec3 extends Array {
    * @returns {this}
    */
   sub(va, vb) {
-    if (vb) {
-      this[0] = va[0] - vb[0];
-      this[1] = va[1] - vb[1];
-      this[2] = va[2] - vb[2];
-    } else {
-      this[0] -= va[0];
-      this[1] -= va[1];
-      this[2] -= va[2];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] - b[0];
+    this[1] = a[1] - b[1];
+    this[2] = a[2] - b[2];
     return this;
   }
 
