@@ -608,11 +608,7 @@ export class Quat extends Array {
     const y = (1 - t) * this[1] + k * q[1];
     const z = (1 - t) * this[2] + k * q[2];
     const w = (1 - t) * this[3] + k * q[3];
-    const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
-    this[0] = x / l;
-    this[1] = y / l;
-    this[2] = z / l;
-    this[3] = w / l;
+    setNormalized(this, x, y, z, w);
     this.onChange();
     return this;
   }
@@ -1116,12 +1112,41 @@ function slerpOpposite(out, b, t) {
   const y = s0 * ay + s1 * by;
   const z = s0 * az + s1 * bz;
   const w = s0 * aw + s1 * bw;
+  setNormalized(out, x, y, z, w);
+  out.onChange();
+}
+
+/**
+ * out = (x, y, z, w) · (1 / |(x, y, z, w)|), for a non-zero vector whose squares neither
+ * overflow nor underflow. Does not notify.
+ * @param {{ [index: number]: number }} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function setUnit(out, x, y, z, w) {
+  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
+}
+
+/**
+ * out = (x, y, z, w) / |(x, y, z, w)|; a zero vector stays zero. Does not notify.
+ * @param {Quat} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function setNormalized(out, x, y, z, w) {
   const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
   out[0] = x / l;
   out[1] = y / l;
   out[2] = z / l;
   out[3] = w / l;
-  out.onChange();
 }
 
 /**
@@ -1161,12 +1186,7 @@ function shortestArc(out, from, to) {
       const x = ay * bz - az * by;
       const y = az * bx - ax * bz;
       const z = ax * by - ay * bx;
-      const w = l + c;
-      const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-      out[0] = x * k;
-      out[1] = y * k;
-      out[2] = z * k;
-      out[3] = w * k;
+      setUnit(out, x, y, z, l + c);
       return;
     }
   }
@@ -1207,11 +1227,7 @@ function shortestArcHalfway(out, from, to) {
     nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c);
     return;
   }
-  const k = 1 / Math.sqrt(vv + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
+  setUnit(out, x, y, z, w);
 }
 
 /**
@@ -1283,11 +1299,7 @@ function oppositeArc(out, ax, ay, az) {
     y = -ax;
     z = 0;
   }
-  const k = 1 / Math.sqrt(x * x + y * y + z * z);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = 0;
+  setUnit(out, x, y, z, 0);
 }
 
 /**
@@ -1310,11 +1322,7 @@ function productNormalized(out, a, b) {
   const y = aw * by + ay * bw + az * bx - ax * bz;
   const z = aw * bz + az * bw + ax * by - ay * bx;
   const w = aw * bw - ax * bx - ay * by - az * bz;
-  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
+  setUnit(out, x, y, z, w);
 }
 
 /**
