@@ -101,6 +101,17 @@ export function parseSequence(seq) {
 }
 
 /**
+ * What a value that is not a long enough array-like is, for an error message.
+ * @param {unknown} a
+ * @returns {string} the value described, or the length of a too short one
+ */
+function notArrayLike(a) {
+  return a === null || a === undefined || typeof a !== 'object'
+    ? describe(a)
+    : `length ${/** @type {ArrayLike<unknown>} */ (a).length}`;
+}
+
+/**
  * @param {ArrayLike<number>} a
  * @param {number} n
  * @param {string} fn
@@ -109,8 +120,9 @@ export function parseSequence(seq) {
  */
 function checkFinite(a, n, fn, name, expected) {
   if (a === null || a === undefined || typeof a !== 'object' || !(a.length >= n)) {
-    const got = a === null || a === undefined || typeof a !== 'object' ? describe(a) : `length ${a.length}`;
-    throw new RangeError(`${fn}: ${name} must be an array-like of at least ${n} numbers; got ${got}`);
+    throw new RangeError(
+      `${fn}: ${name} must be an array-like of at least ${n} numbers; got ${notArrayLike(a)}`,
+    );
   }
   for (let i = 0; i < n; i++) {
     const v = a[i];
@@ -415,9 +427,8 @@ export function eulerFromQuat(out, q, seq) {
 export function eulerFromMat4(out, m, seq) {
   const p = sequenceOf(seq, 'eulerFromMat4');
   if (m === null || m === undefined || typeof m !== 'object' || !(m.length >= 16)) {
-    const got = m === null || m === undefined || typeof m !== 'object' ? describe(m) : `length ${m.length}`;
     throw new RangeError(
-      `eulerFromMat4: m must be an array-like of 16 numbers (column-major 4x4); got ${got}`,
+      `eulerFromMat4: m must be an array-like of 16 numbers (column-major 4x4); got ${notArrayLike(m)}`,
     );
   }
   for (let c = 0; c < 3; c++) {
