@@ -104,12 +104,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   identity() {
-    this[0] = 0;
-    this[1] = 0;
-    this[2] = 0;
-    this[3] = 1;
-    this.onChange();
-    return this;
+    return this.set(0, 0, 0, 1);
   }
 
   /**
