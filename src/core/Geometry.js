@@ -126,12 +126,12 @@ export class Geometry {
       );
     }
     a.id = ATTR_ID++;
-    a.size = a.size || 1;
-    a.type = a.type || (a.data ? glType(gl, a.data, key) : gl.FLOAT);
+    a.size ||= 1;
+    a.type ||= a.data ? glType(gl, a.data, key) : gl.FLOAT;
     a.target = key === 'index' ? gl.ELEMENT_ARRAY_BUFFER : gl.ARRAY_BUFFER;
-    a.normalized = a.normalized || false;
-    a.stride = a.stride || 0;
-    a.offset = a.offset || 0;
+    a.normalized ||= false;
+    a.stride ||= 0;
+    a.offset ||= 0;
     if (!a.count) {
       if (!a.data)
         throw new Error(`gyrogl Geometry: attribute '${key}' has a buffer but neither data nor count`);
@@ -144,7 +144,7 @@ export class Geometry {
     }
     a.divisor = a.instanced === true ? 1 : Number(a.instanced) || 0;
     a.needsUpdate = false;
-    a.usage = a.usage || gl.STATIC_DRAW;
+    a.usage ||= gl.STATIC_DRAW;
 
     if (!a.buffer) this.updateAttribute(a);
     // A new attribute changes every layout.
