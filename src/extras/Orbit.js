@@ -319,8 +319,14 @@ export class Orbit {
     else if (object.perspective) object.perspective();
   }
 
-  _wheelFactor() {
-    return Math.pow(0.95, this.zoomSpeed);
+  /**
+   * One wheel step: out for `delta` > 0 (wheel or drag down), in for < 0, none for 0.
+   * @param {number} delta
+   */
+  _dollyStep(delta) {
+    const factor = Math.pow(0.95, this.zoomSpeed);
+    if (delta > 0) this._dolly(factor);
+    else if (delta < 0) this._dolly(1 / factor);
   }
 
   /** The two touch pointers' distance and midpoint, into `this._last` and the return value. */
@@ -405,14 +411,11 @@ export class Orbit {
         if (!this.enablePan) return;
         this._panBy(p.x - last.x, p.y - last.y);
         break;
-      case DOLLY: {
+      case DOLLY:
         if (!this.enableZoom) return;
-        const dy = p.y - last.y;
         // Dragging down zooms out, up zooms in, one wheel step per event (as OGL).
-        if (dy > 0) this._dolly(this._wheelFactor());
-        else if (dy < 0) this._dolly(1 / this._wheelFactor());
+        this._dollyStep(p.y - last.y);
         break;
-      }
       case DOLLY_PAN: {
         const lastX = last.x;
         const lastY = last.y;
@@ -451,8 +454,7 @@ export class Orbit {
     if (this._state !== NONE && this._state !== ROTATE) return;
     e.preventDefault();
     e.stopPropagation();
-    if (e.deltaY < 0) this._dolly(1 / this._wheelFactor());
-    else if (e.deltaY > 0) this._dolly(this._wheelFactor());
+    this._dollyStep(e.deltaY);
   }
 
   /** @param {MouseEvent} e */
