@@ -56,12 +56,7 @@ const FORMS =
  * @param {string} where
  */
 function parseInto(out, color, where) {
-  if (color === undefined) {
-    out[0] = 0;
-    out[1] = 0;
-    out[2] = 0;
-    return;
-  }
+  if (color === undefined) color = 0x000000; // no colour given: black
   if (typeof color === 'number') return hexInto(out, color, where, String(color));
   if (typeof color === 'string') {
     const s = color.trim().toLowerCase();
