@@ -356,7 +356,9 @@ export class Euler extends Array {
   _toSequence(out) {
     const o = this.#order;
     // 'X' is char code 88: code - 88 is the axis index.
-    for (let i = 0; i < 3; i++) out[i] = this[o.charCodeAt(i) - 88];
+    out[0] = this[o.charCodeAt(0) - 88];
+    out[1] = this[o.charCodeAt(1) - 88];
+    out[2] = this[o.charCodeAt(2) - 88];
   }
 
   /**
@@ -366,7 +368,9 @@ export class Euler extends Array {
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} order
    */
   _fromSequence(angles, order) {
-    for (let i = 0; i < 3; i++) this[order.charCodeAt(i) - 88] = angles[i];
+    this[order.charCodeAt(0) - 88] = angles[0];
+    this[order.charCodeAt(1) - 88] = angles[1];
+    this[order.charCodeAt(2) - 88] = angles[2];
     this.#order = order;
   }
 }
