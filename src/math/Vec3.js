@@ -377,31 +377,17 @@ export class Vec3 extends Array {
    * @returns {number}
    */
   angle(v) {
-    let ax = this[0];
-    let ay = this[1];
-    let az = this[2];
-    let bx = v[0];
-    let by = v[1];
-    let bz = v[2];
+    const ax = this[0];
+    const ay = this[1];
+    const az = this[2];
+    const bx = v[0];
+    const by = v[1];
+    const bz = v[2];
     // With |a|·|b| in [2^-300, 2^300] no product below overflows, and none underflows enough
-    // to matter; otherwise each vector is divided by its largest |component| first (the
-    // angle does not depend on the lengths), and a zero vector gives 0.
+    // to matter; otherwise the angle is taken between the rescaled vectors.
     const p = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-    if (!(p >= SQ2_MIN && p <= SQ2_MAX)) {
-      const ma = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-      const mb = Math.max(Math.abs(bx), Math.abs(by), Math.abs(bz));
-      if (ma === 0 || mb === 0) return 0;
-      ax /= ma;
-      ay /= ma;
-      az /= ma;
-      bx /= mb;
-      by /= mb;
-      bz /= mb;
-    }
-    const cx = ay * bz - az * by;
-    const cy = az * bx - ax * bz;
-    const cz = ax * by - ay * bx;
-    return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+    if (!(p >= SQ2_MIN && p <= SQ2_MAX)) return angleScaled(ax, ay, az, bx, by, bz);
+    return angleOf(ax, ay, az, bx, by, bz);
   }
 
   /**
@@ -488,4 +474,45 @@ function length3(x, y, z) {
   y /= m;
   z /= m;
   return m * Math.sqrt(x * x + y * y + z * z);
+}
+
+/**
+ * The slow branch of {@link Vec3#angle}: each vector divided by its largest |component|
+ * (the angle does not depend on the lengths). 0 if either vector is zero.
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @returns {number}
+ */
+function angleScaled(ax, ay, az, bx, by, bz) {
+  const ma = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
+  const mb = Math.max(Math.abs(bx), Math.abs(by), Math.abs(bz));
+  if (ma === 0 || mb === 0) return 0;
+  ax /= ma;
+  ay /= ma;
+  az /= ma;
+  bx /= mb;
+  by /= mb;
+  bz /= mb;
+  return angleOf(ax, ay, az, bx, by, bz);
+}
+
+/**
+ * atan2(|a × b|, a · b), for vectors whose products neither overflow nor underflow.
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @returns {number} the angle between a and b, in [0, π]
+ */
+function angleOf(ax, ay, az, bx, by, bz) {
+  const cx = ay * bz - az * by;
+  const cy = az * bx - ax * bz;
+  const cz = ax * by - ay * bx;
+  return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
 }
