@@ -516,44 +516,23 @@ export class Quat extends Array {
    * @throws {RangeError} if a component is not finite
    */
   toAxisAngle(outAxis) {
-    const out = /** @type {any} */ (outAxis);
-    let x = this[0];
-    let y = this[1];
-    let z = this[2];
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
     const w = this[3];
-    let v2 = x * x + y * y + z * z;
-    // |v| = m·√v2. Outside the safe range (or with a non-finite w) the slow branch checks,
-    // then divides v by its largest |component| m, so that neither a huge nor a subnormal
-    // quaternion loses the direction.
-    let m = 1;
+    const v2 = x * x + y * y + z * z;
+    // Outside this range (or with a non-finite w) the slow branch checks and rescales.
     if (!(v2 >= SQ_MIN && v2 <= SQ_MAX) || !Number.isFinite(w)) {
-      if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z) || !Number.isFinite(w)) {
-        throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
-      }
-      m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (m === 0) {
-        out[0] = 1;
-        out[1] = 0;
-        out[2] = 0;
-        return 0;
-      }
-      x /= m;
-      y /= m;
-      z /= m;
-      v2 = x * x + y * y + z * z; // in [1, 3]
+      return axisAngleScaled(outAxis, x, y, z, w);
     }
+    const out = /** @type {any} */ (outAxis);
     const vl = Math.sqrt(v2);
     // q and -q are the same rotation; use the one with w >= 0 so that the angle is <= π.
     const l = w < 0 ? -vl : vl;
     out[0] = x / l;
     out[1] = y / l;
     out[2] = z / l;
-    const aw = Math.abs(w);
-    if (m === 1) return 2 * Math.atan2(vl, aw);
-    // Rescaled (m is not 1 there, else v2 would have been in range): 2·atan2(m·vl, |w|)
-    // with both divided by the larger of m and |w|.
-    const big = m > aw ? m : aw;
-    return 2 * Math.atan2(vl * (m / big), aw / big);
+    return 2 * Math.atan2(vl, Math.abs(w));
   }
 
   /**
@@ -1021,6 +1000,43 @@ function inverseScaled(out, x, y, z, w) {
   out[1] = -(y / m / d) / m;
   out[2] = -(z / m / d) / m;
   out[3] = w / m / d / m;
+}
+
+/**
+ * The slow branch of {@link Quat#toAxisAngle}: checks that the components are finite, then
+ * axis = (v / mv) / |v / mv| with mv the largest |x|, |y|, |z|, and angle =
+ * 2·atan2(|v| / M, |w| / M) with M the largest of all four, so that neither a huge nor a
+ * subnormal quaternion loses the direction or the angle.
+ * @param {ArrayLike<number>} outAxis
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ * @returns {number} the angle in [0, π]
+ */
+function axisAngleScaled(outAxis, x, y, z, w) {
+  if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z) || !Number.isFinite(w)) {
+    throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
+  }
+  const out = /** @type {any} */ (outAxis);
+  const mv = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (mv === 0) {
+    out[0] = 1;
+    out[1] = 0;
+    out[2] = 0;
+    return 0;
+  }
+  const ux = x / mv;
+  const uy = y / mv;
+  const uz = z / mv;
+  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz); // in [1, √3]
+  const l = w < 0 ? -ul : ul;
+  out[0] = ux / l;
+  out[1] = uy / l;
+  out[2] = uz / l;
+  const aw = Math.abs(w);
+  const big = mv > aw ? mv : aw;
+  return 2 * Math.atan2(ul * (mv / big), aw / big);
 }
 
 /**
