@@ -1298,7 +1298,11 @@ function productNormalized(out, a, b) {
   const y = aw * by + ay * bw + az * bx - ax * bz;
   const z = aw * bz + az * bw + ax * by - ay * bx;
   const w = aw * bw - ax * bx - ay * by - az * bz;
-  setUnit(out, x, y, z, w);
+  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
 }
 
 /**
