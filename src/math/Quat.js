@@ -1,7 +1,7 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
 import { SQ_MIN, SQ_MAX } from './unitVector.js';
-import { unitInto, checkNumber, checkFinite3 } from './rotationInput.js';
+import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
 
 const AXIS_NAMES = 'xyz';
@@ -104,12 +104,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   identity() {
-    this[0] = 0;
-    this[1] = 0;
-    this[2] = 0;
-    this[3] = 1;
-    this.onChange();
-    return this;
+    return this.set(0, 0, 0, 1);
   }
 
   /**
@@ -307,20 +302,26 @@ export class Quat extends Array {
    * @returns {this}
    */
   normalize(q = this) {
-    const x = q[0];
-    const y = q[1];
-    const z = q[2];
-    const w = q[3];
-    const l2 = x * x + y * y + z * z + w * w;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-      const l = Math.sqrt(l2);
-      this[0] = x / l;
-      this[1] = y / l;
-      this[2] = z / l;
-      this[3] = w / l;
-    } else {
-      normalizeScaled(this, x, y, z, w);
+    let x = q[0];
+    let y = q[1];
+    let z = q[2];
+    let w = q[3];
+    let l2 = x * x + y * y + z * z + w * w;
+    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 4]).
+      const m = maxAbs4(x, y, z, w);
+      if (m === 0) return this.identity();
+      x /= m;
+      y /= m;
+      z /= m;
+      w /= m;
+      l2 = x * x + y * y + z * z + w * w;
     }
+    const l = Math.sqrt(l2);
+    this[0] = x / l;
+    this[1] = y / l;
+    this[2] = z / l;
+    this[3] = w / l;
     this.onChange();
     return this;
   }
@@ -369,7 +370,7 @@ export class Quat extends Array {
    * @throws {RangeError} if an element is not a finite number
    */
   fromMatrix3(m) {
-    checkMatrix3(m);
+    checkEntries('Quat.fromMatrix3', 'm', m, 9);
     // mRC = row R, column C = m[3C + R]
     const m00 = m[0];
     const m10 = m[1];
@@ -608,11 +609,7 @@ export class Quat extends Array {
     const y = (1 - t) * this[1] + k * q[1];
     const z = (1 - t) * this[2] + k * q[2];
     const w = (1 - t) * this[3] + k * q[3];
-    const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
-    this[0] = x / l;
-    this[1] = y / l;
-    this[2] = z / l;
-    this[3] = w / l;
+    setNormalized(this, x, y, z, w);
     this.onChange();
     return this;
   }
@@ -980,31 +977,6 @@ function sumSquaresOver(x, y, z, w, m) {
 }
 
 /**
- * The slow branch of {@link Quat#normalize}: u = q / m with m the largest |component|, then
- * u / |u|. Zero gives the identity. Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function normalizeScaled(out, x, y, z, w) {
-  const m = maxAbs4(x, y, z, w);
-  if (m === 0) {
-    out[0] = 0;
-    out[1] = 0;
-    out[2] = 0;
-    out[3] = 1;
-    return;
-  }
-  const l = Math.sqrt(sumSquaresOver(x, y, z, w, m));
-  out[0] = x / m / l;
-  out[1] = y / m / l;
-  out[2] = z / m / l;
-  out[3] = w / m / l;
-}
-
-/**
  * The slow branch of {@link Quat#inverse}: with m the largest |component| and u = q / m,
  * q⁻¹ = conj(u) / (|u|²·m), divided in that order so that nothing overflows before the end.
  * Zero gives (-0, -0, -0, 0). Does not notify.
@@ -1116,12 +1088,41 @@ function slerpOpposite(out, b, t) {
   const y = s0 * ay + s1 * by;
   const z = s0 * az + s1 * bz;
   const w = s0 * aw + s1 * bw;
+  setNormalized(out, x, y, z, w);
+  out.onChange();
+}
+
+/**
+ * out = (x, y, z, w) · (1 / |(x, y, z, w)|), for a non-zero vector whose squares neither
+ * overflow nor underflow. Does not notify.
+ * @param {{ [index: number]: number }} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function setUnit(out, x, y, z, w) {
+  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
+}
+
+/**
+ * out = (x, y, z, w) / |(x, y, z, w)|; a zero vector stays zero. Does not notify.
+ * @param {Quat} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function setNormalized(out, x, y, z, w) {
   const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
   out[0] = x / l;
   out[1] = y / l;
   out[2] = z / l;
   out[3] = w / l;
-  out.onChange();
 }
 
 /**
@@ -1134,18 +1135,6 @@ function badEulerAngle(euler) {
       throw new RangeError(
         `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
       );
-    }
-  }
-}
-
-/**
- * Throws the error for the first non-finite entry of {@link Quat#fromMatrix3}, if any.
- * @param {ArrayLike<number>} m
- */
-function checkMatrix3(m) {
-  for (let i = 0; i < 9; i++) {
-    if (!Number.isFinite(m[i])) {
-      throw new RangeError(`Quat.fromMatrix3: m[${i}] is ${describe(m[i])}; expected a finite number`);
     }
   }
 }
@@ -1173,12 +1162,7 @@ function shortestArc(out, from, to) {
       const x = ay * bz - az * by;
       const y = az * bx - ax * bz;
       const z = ax * by - ay * bx;
-      const w = l + c;
-      const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-      out[0] = x * k;
-      out[1] = y * k;
-      out[2] = z * k;
-      out[3] = w * k;
+      setUnit(out, x, y, z, l + c);
       return;
     }
   }
@@ -1219,11 +1203,7 @@ function shortestArcHalfway(out, from, to) {
     nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c);
     return;
   }
-  const k = 1 / Math.sqrt(vv + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
+  setUnit(out, x, y, z, w);
 }
 
 /**
@@ -1295,11 +1275,7 @@ function oppositeArc(out, ax, ay, az) {
     y = -ax;
     z = 0;
   }
-  const k = 1 / Math.sqrt(x * x + y * y + z * z);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = 0;
+  setUnit(out, x, y, z, 0);
 }
 
 /**

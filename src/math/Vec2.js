@@ -73,13 +73,10 @@ export class Vec2 extends Array {
    * @returns {this}
    */
   add(va, vb) {
-    if (vb) {
-      this[0] = va[0] + vb[0];
-      this[1] = va[1] + vb[1];
-    } else {
-      this[0] += va[0];
-      this[1] += va[1];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] + b[0];
+    this[1] = a[1] + b[1];
     return this;
   }
 
@@ -90,13 +87,10 @@ export class Vec2 extends Array {
    * @returns {this}
    */
   sub(va, vb) {
-    if (vb) {
-      this[0] = va[0] - vb[0];
-      this[1] = va[1] - vb[1];
-    } else {
-      this[0] -= va[0];
-      this[1] -= va[1];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] - b[0];
+    this[1] = a[1] - b[1];
     return this;
   }
 
@@ -137,11 +131,7 @@ export class Vec2 extends Array {
 
   /** @returns {number} the Euclidean length (`length` is the element count), for any finite size */
   len() {
-    const x = this[0];
-    const y = this[1];
-    const l2 = x * x + y * y;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    return hypotScaled(x, y);
+    return length2(this[0], this[1]);
   }
 
   /**
@@ -151,11 +141,7 @@ export class Vec2 extends Array {
    */
   distance(v) {
     if (!v) return this.len();
-    const dx = v[0] - this[0];
-    const dy = v[1] - this[1];
-    const d2 = dx * dx + dy * dy;
-    if (d2 >= SQ_MIN && d2 <= SQ_MAX) return Math.sqrt(d2);
-    return hypotScaled(dx, dy);
+    return length2(v[0] - this[0], v[1] - this[1]);
   }
 
   /** @returns {number} the squared length */
@@ -214,23 +200,20 @@ export class Vec2 extends Array {
    * @returns {this}
    */
   normalize() {
-    const x = this[0];
-    const y = this[1];
-    const l2 = x * x + y * y;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-      const inv = 1 / Math.sqrt(l2);
-      this[0] = x * inv;
-      this[1] = y * inv;
-      return this;
+    let x = this[0];
+    let y = this[1];
+    let l2 = x * x + y * y;
+    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 2]).
+      const m = Math.max(Math.abs(x), Math.abs(y));
+      if (m === 0) return this;
+      x /= m;
+      y /= m;
+      l2 = x * x + y * y;
     }
-    // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 2]).
-    const m = Math.max(Math.abs(x), Math.abs(y));
-    if (m === 0) return this;
-    const u = x / m;
-    const w = y / m;
-    const inv = 1 / Math.sqrt(u * u + w * w);
-    this[0] = u * inv;
-    this[1] = w * inv;
+    const inv = 1 / Math.sqrt(l2);
+    this[0] = x * inv;
+    this[1] = y * inv;
     return this;
   }
 
@@ -333,13 +316,15 @@ export class Vec2 extends Array {
 }
 
 /**
- * |(x, y)| when the plain sum of squares would overflow or lose bits to underflow:
- * m·|(x, y)/m| with m the larger |component|.
+ * |(x, y)| for any size: the plain square root of the sum of squares, or, where that would
+ * overflow or lose bits to underflow, m·|(x, y)/m| with m the larger |component|.
  * @param {number} x
  * @param {number} y
  * @returns {number}
  */
-function hypotScaled(x, y) {
+function length2(x, y) {
+  const l2 = x * x + y * y;
+  if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
   const m = Math.max(Math.abs(x), Math.abs(y));
   if (m === 0) return 0;
   if (!Number.isFinite(m)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754

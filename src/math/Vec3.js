@@ -92,15 +92,11 @@ export class Vec3 extends Array {
    * @returns {this}
    */
   add(va, vb) {
-    if (vb) {
-      this[0] = va[0] + vb[0];
-      this[1] = va[1] + vb[1];
-      this[2] = va[2] + vb[2];
-    } else {
-      this[0] += va[0];
-      this[1] += va[1];
-      this[2] += va[2];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] + b[0];
+    this[1] = a[1] + b[1];
+    this[2] = a[2] + b[2];
     return this;
   }
 
@@ -111,15 +107,11 @@ export class Vec3 extends Array {
    * @returns {this}
    */
   sub(va, vb) {
-    if (vb) {
-      this[0] = va[0] - vb[0];
-      this[1] = va[1] - vb[1];
-      this[2] = va[2] - vb[2];
-    } else {
-      this[0] -= va[0];
-      this[1] -= va[1];
-      this[2] -= va[2];
-    }
+    const a = vb ? va : this;
+    const b = vb || va;
+    this[0] = a[0] - b[0];
+    this[1] = a[1] - b[1];
+    this[2] = a[2] - b[2];
     return this;
   }
 
@@ -166,12 +158,7 @@ export class Vec3 extends Array {
    * @returns {number}
    */
   len() {
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const l2 = x * x + y * y + z * z;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    return hypotScaled(x, y, z);
+    return length3(this[0], this[1], this[2]);
   }
 
   /**
@@ -181,12 +168,7 @@ export class Vec3 extends Array {
    */
   distance(v) {
     if (!v) return this.len();
-    const dx = v[0] - this[0];
-    const dy = v[1] - this[1];
-    const dz = v[2] - this[2];
-    const d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 >= SQ_MIN && d2 <= SQ_MAX) return Math.sqrt(d2);
-    return hypotScaled(dx, dy, dz);
+    return length3(v[0] - this[0], v[1] - this[1], v[2] - this[2]);
   }
 
   /** @returns {number} the squared length */
@@ -263,18 +245,23 @@ export class Vec3 extends Array {
    * @returns {this}
    */
   normalize() {
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const l2 = x * x + y * y + z * z;
-    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-      const inv = 1 / Math.sqrt(l2);
-      this[0] = x * inv;
-      this[1] = y * inv;
-      this[2] = z * inv;
-      return this;
+    let x = this[0];
+    let y = this[1];
+    let z = this[2];
+    let l2 = x * x + y * y + z * z;
+    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
+      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 3]).
+      const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+      if (m === 0) return this;
+      x /= m;
+      y /= m;
+      z /= m;
+      l2 = x * x + y * y + z * z;
     }
-    normalizeScaled(this, x, y, z);
+    const inv = 1 / Math.sqrt(l2);
+    this[0] = x * inv;
+    this[1] = y * inv;
+    this[2] = z * inv;
     return this;
   }
 
@@ -400,10 +387,7 @@ export class Vec3 extends Array {
     // to matter; otherwise the angle is taken between the rescaled vectors.
     const p = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
     if (!(p >= SQ2_MIN && p <= SQ2_MAX)) return angleScaled(ax, ay, az, bx, by, bz);
-    const cx = ay * bz - az * by;
-    const cy = az * bx - ax * bz;
-    const cz = ax * by - ay * bx;
-    return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+    return angleOf(ax, ay, az, bx, by, bz);
   }
 
   /**
@@ -472,14 +456,17 @@ export class Vec3 extends Array {
 }
 
 /**
- * |(x, y, z)| when the plain sum of squares would overflow or lose bits to underflow: the
- * components are divided by the largest |component| m first, so |v| = m·|v/m|.
+ * |(x, y, z)| for any size: the plain square root of the sum of squares, or, where that
+ * would overflow or lose bits to underflow, the components divided by the largest
+ * |component| m first, so |v| = m·|v/m|.
  * @param {number} x
  * @param {number} y
  * @param {number} z
  * @returns {number}
  */
-function hypotScaled(x, y, z) {
+function length3(x, y, z) {
+  const l2 = x * x + y * y + z * z;
+  if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0) return 0;
   if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
@@ -487,26 +474,6 @@ function hypotScaled(x, y, z) {
   y /= m;
   z /= m;
   return m * Math.sqrt(x * x + y * y + z * z);
-}
-
-/**
- * The slow branch of {@link Vec3#normalize}: v = (x, y, z) / m, then normalised, with m the
- * largest |component| (so that the sum of squares is in [1, 3]). Zero stays as it is.
- * @param {Vec3} v
- * @param {number} x
- * @param {number} y
- * @param {number} z
- */
-function normalizeScaled(v, x, y, z) {
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (m === 0) return;
-  x /= m;
-  y /= m;
-  z /= m;
-  const inv = 1 / Math.sqrt(x * x + y * y + z * z);
-  v[0] = x * inv;
-  v[1] = y * inv;
-  v[2] = z * inv;
 }
 
 /**
@@ -530,6 +497,20 @@ function angleScaled(ax, ay, az, bx, by, bz) {
   bx /= mb;
   by /= mb;
   bz /= mb;
+  return angleOf(ax, ay, az, bx, by, bz);
+}
+
+/**
+ * atan2(|a × b|, a · b), for vectors whose products neither overflow nor underflow.
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @returns {number} the angle between a and b, in [0, π]
+ */
+function angleOf(ax, ay, az, bx, by, bz) {
   const cx = ay * bz - az * by;
   const cy = az * bx - ax * bz;
   const cz = ax * by - ay * bx;
