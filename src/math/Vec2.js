@@ -200,20 +200,23 @@ export class Vec2 extends Array {
    * @returns {this}
    */
   normalize() {
-    let x = this[0];
-    let y = this[1];
-    let l2 = x * x + y * y;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 2]).
-      const m = Math.max(Math.abs(x), Math.abs(y));
-      if (m === 0) return this;
-      x /= m;
-      y /= m;
-      l2 = x * x + y * y;
+    const x = this[0];
+    const y = this[1];
+    const l2 = x * x + y * y;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const inv = 1 / Math.sqrt(l2);
+      this[0] = x * inv;
+      this[1] = y * inv;
+      return this;
     }
-    const inv = 1 / Math.sqrt(l2);
-    this[0] = x * inv;
-    this[1] = y * inv;
+    // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 2]).
+    const m = Math.max(Math.abs(x), Math.abs(y));
+    if (m === 0) return this;
+    const u = x / m;
+    const w = y / m;
+    const inv = 1 / Math.sqrt(u * u + w * w);
+    this[0] = u * inv;
+    this[1] = w * inv;
     return this;
   }
 

@@ -245,23 +245,18 @@ export class Vec3 extends Array {
    * @returns {this}
    */
   normalize() {
-    let x = this[0];
-    let y = this[1];
-    let z = this[2];
-    let l2 = x * x + y * y + z * z;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 3]).
-      const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (m === 0) return this;
-      x /= m;
-      y /= m;
-      z /= m;
-      l2 = x * x + y * y + z * z;
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const l2 = x * x + y * y + z * z;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const inv = 1 / Math.sqrt(l2);
+      this[0] = x * inv;
+      this[1] = y * inv;
+      this[2] = z * inv;
+      return this;
     }
-    const inv = 1 / Math.sqrt(l2);
-    this[0] = x * inv;
-    this[1] = y * inv;
-    this[2] = z * inv;
+    normalizeScaled(this, x, y, z);
     return this;
   }
 
@@ -474,6 +469,26 @@ function length3(x, y, z) {
   y /= m;
   z /= m;
   return m * Math.sqrt(x * x + y * y + z * z);
+}
+
+/**
+ * The slow branch of {@link Vec3#normalize}: v = (x, y, z) / m, then normalised, with m the
+ * largest |component| (so that the sum of squares is in [1, 3]). Zero stays as it is.
+ * @param {Vec3} v
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ */
+function normalizeScaled(v, x, y, z) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0) return;
+  x /= m;
+  y /= m;
+  z /= m;
+  const inv = 1 / Math.sqrt(x * x + y * y + z * z);
+  v[0] = x * inv;
+  v[1] = y * inv;
+  v[2] = z * inv;
 }
 
 /**

@@ -146,26 +146,27 @@ export class Vec4 extends Array {
    * @returns {this}
    */
   normalize() {
-    let x = this[0];
-    let y = this[1];
-    let z = this[2];
-    let w = this[3];
-    let l2 = x * x + y * y + z * z + w * w;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 4]).
-      const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
-      if (m === 0) return this;
-      x /= m;
-      y /= m;
-      z /= m;
-      w /= m;
-      l2 = x * x + y * y + z * z + w * w;
+    const x = this[0];
+    const y = this[1];
+    const z = this[2];
+    const w = this[3];
+    const l2 = x * x + y * y + z * z + w * w;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const inv = 1 / Math.sqrt(l2);
+      this[0] = x * inv;
+      this[1] = y * inv;
+      this[2] = z * inv;
+      this[3] = w * inv;
+      return this;
     }
-    const inv = 1 / Math.sqrt(l2);
-    this[0] = x * inv;
-    this[1] = y * inv;
-    this[2] = z * inv;
-    this[3] = w * inv;
+    // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 4]).
+    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+    if (m === 0) return this;
+    const inv = 1 / Math.sqrt(sumSquaresOver(x, y, z, w, m));
+    this[0] = (x / m) * inv;
+    this[1] = (y / m) * inv;
+    this[2] = (z / m) * inv;
+    this[3] = (w / m) * inv;
     return this;
   }
 
