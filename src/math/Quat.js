@@ -302,26 +302,20 @@ export class Quat extends Array {
    * @returns {this}
    */
   normalize(q = this) {
-    let x = q[0];
-    let y = q[1];
-    let z = q[2];
-    let w = q[3];
-    let l2 = x * x + y * y + z * z + w * w;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 4]).
-      const m = maxAbs4(x, y, z, w);
-      if (m === 0) return this.identity();
-      x /= m;
-      y /= m;
-      z /= m;
-      w /= m;
-      l2 = x * x + y * y + z * z + w * w;
+    const x = q[0];
+    const y = q[1];
+    const z = q[2];
+    const w = q[3];
+    const l2 = x * x + y * y + z * z + w * w;
+    if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
+      const l = Math.sqrt(l2);
+      this[0] = x / l;
+      this[1] = y / l;
+      this[2] = z / l;
+      this[3] = w / l;
+    } else {
+      normalizeScaled(this, x, y, z, w);
     }
-    const l = Math.sqrt(l2);
-    this[0] = x / l;
-    this[1] = y / l;
-    this[2] = z / l;
-    this[3] = w / l;
     this.onChange();
     return this;
   }
@@ -974,6 +968,31 @@ function sumSquaresOver(x, y, z, w, m) {
   z /= m;
   w /= m;
   return x * x + y * y + z * z + w * w;
+}
+
+/**
+ * The slow branch of {@link Quat#normalize}: u = q / m with m the largest |component|, then
+ * u / |u|. Zero gives the identity. Does not notify.
+ * @param {Quat} out
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} w
+ */
+function normalizeScaled(out, x, y, z, w) {
+  const m = maxAbs4(x, y, z, w);
+  if (m === 0) {
+    out[0] = 0;
+    out[1] = 0;
+    out[2] = 0;
+    out[3] = 1;
+    return;
+  }
+  const l = Math.sqrt(sumSquaresOver(x, y, z, w, m));
+  out[0] = x / m / l;
+  out[1] = y / m / l;
+  out[2] = z / m / l;
+  out[3] = w / m / l;
 }
 
 /**
