@@ -1,8 +1,11 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
-import { SQ_MIN, SQ_MAX } from './unitVector.js';
+import { SAFE_SQUARES } from './unitVector.js';
 import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
+
+// This module's own copies (see unitVector.js).
+const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
 
 const AXIS_NAMES = 'xyz';
 

@@ -3,10 +3,11 @@
 // so that a RangeError says where bad data came in: "Quat.fromUnitVectors: from[1] is NaN".
 
 import { describe } from './describe.js';
-import { SQ_MIN, SQ_MAX } from './unitVector.js';
+import { SAFE_SQUARES } from './unitVector.js';
 
-// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling (unitVector.js).
-export { SQ_MIN, SQ_MAX };
+// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling; this module's own copies (see
+// unitVector.js).
+const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
 
 /**
  * Throws for the first of `a[0..n-1]` that is not a finite number: "fn: name[i] is ...".
