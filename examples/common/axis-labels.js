@@ -6,6 +6,9 @@ import { el } from './dom.js';
 
 const AXES = ['x', 'y', 'z'];
 const tip = /* @__PURE__ */ new Vec3();
+const origin = /* @__PURE__ */ new Vec3();
+// Room for a letter at the picture's edge, in pixels.
+const MARGIN = 10;
 
 /**
  * @param {HTMLElement} stage the picture's box (position: relative)
@@ -21,17 +24,41 @@ export function createAxisLabels(stage, size) {
   return function place(camera, visible) {
     const w = stage.clientWidth;
     const h = stage.clientHeight;
+    // The box the letters stay in, in normalized device coordinates.
+    const ex = 1 - (2 * MARGIN) / w;
+    const ey = 1 - (2 * MARGIN) / h;
+    origin.set(0, 0, 0);
+    camera.project(origin);
+    const originShown = Math.abs(origin[0]) <= ex && Math.abs(origin[1]) <= ey && origin[2] > -1 && origin[2] < 1;
     labels.forEach((label, i) => {
       // A little beyond the end of the axis, in normalized device coordinates.
       tip.set(0, 0, 0);
       tip[i] = size * 1.08;
       camera.project(tip);
-      const shown = visible && tip[2] > -1 && tip[2] < 1;
+      const shown = visible && originShown && tip[2] > -1 && tip[2] < 1;
       label.hidden = !shown;
       if (!shown) return;
-      const x = ((tip[0] + 1) / 2) * w;
-      const y = ((1 - tip[1]) / 2) * h;
+      // An axis that leaves the picture is labelled where it crosses the edge (a straight line
+      // projects to a straight line), not beyond it, over the panel.
+      const s = Math.min(1, reach(origin[0], tip[0], ex), reach(origin[1], tip[1], ey));
+      const nx = origin[0] + s * (tip[0] - origin[0]);
+      const ny = origin[1] + s * (tip[1] - origin[1]);
+      const x = ((nx + 1) / 2) * w;
+      const y = ((1 - ny) / 2) * h;
       label.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px) translate(-50%, -50%)`;
     });
   };
+}
+
+/**
+ * How far along from a (inside [-e, e]) towards b a coordinate stays inside [-e, e].
+ * @param {number} a
+ * @param {number} b
+ * @param {number} e
+ * @returns {number} the largest s ≤ 1 with |a + s·(b − a)| ≤ e
+ */
+function reach(a, b, e) {
+  if (b > e) return (e - a) / (b - a);
+  if (b < -e) return (-e - a) / (b - a);
+  return 1;
 }

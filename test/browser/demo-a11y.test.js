@@ -211,3 +211,29 @@ describe.runIf(browserName() !== 'firefox')('prefers-reduced-motion (Chromium: e
     await h.close();
   });
 });
+
+describe('the axis letters stay on the picture', () => {
+  // At 1280×860 the Euler page's x axis runs off the picture's right edge under the panel;
+  // its letter goes where the axis crosses the edge.
+  it.each([
+    [1280, 860],
+    [1600, 1000],
+  ])('on the Euler page at %i×%i every shown letter is inside the picture', async (width, height) => {
+    const h = await openPage('/examples/euler/index.html', { width, height, waitFor: ready });
+    try {
+      await h.page.evaluate(() => window.demo.ready);
+      await frames(h.page, 3);
+      const boxes = await h.page.$$eval('.axis-label', (ls) =>
+        ls.map((l) => {
+          const r = l.getBoundingClientRect();
+          const s = l.parentElement.getBoundingClientRect();
+          return { name: l.textContent, hidden: l.hidden, inside: r.left >= s.left && r.right <= s.right && r.top >= s.top && r.bottom <= s.bottom };
+        }),
+      );
+      expect(boxes.filter((b) => !b.hidden).length).toBeGreaterThan(0);
+      for (const b of boxes) if (!b.hidden) expect(b, b.name).toMatchObject({ inside: true });
+    } finally {
+      await h.close();
+    }
+  });
+});
