@@ -812,14 +812,11 @@ function invGeneral(out, m) {
  * @returns {T}
  */
 function invRescaled(out, m, ad) {
-  if (ad === 0 || !Number.isFinite(ad)) {
-    for (let i = 0; i < 16; i++) out[i] = 0;
-    return out;
-  }
-  const s = 2 ** -Math.round(Math.log2(ad) / 4);
+  // s = 0 for a zero or non-finite determinant, whose scaled determinant is then 0 or NaN.
+  const s = ad > 0 && Number.isFinite(ad) ? 2 ** -Math.round(Math.log2(ad) / 4) : 0;
   for (let i = 0; i < 16; i++) tmpMat[i] = m[i] * s;
   const scaledDet = Math.abs(det4(tmpMat));
-  // Scaling that under- or overflowed an entry: no representable inverse to find.
+  // No inverse, or scaling under- or overflowed an entry: the zero matrix.
   if (!(scaledDet >= SQ_MIN && scaledDet <= SQ_MAX)) {
     for (let i = 0; i < 16; i++) out[i] = 0;
     return out;
