@@ -3,12 +3,17 @@
 // product), Mesh decides the face flip from a 3x3 determinant for affine world matrices and
 // from the 4x4 one otherwise (oracle: gl-matrix's determinant), and the renderer's
 // enable/disable cache skips repeated calls and forgets everything on resetState (oracle: the
-// calls a recording stub context receives).
+// calls a recording stub context receives), and a Transform's rotation → quaternion sync reuses
+// the half-angle sines and cosines of the angles that did not change (oracles: three.js's
+// setFromEuler, and gyrogl's Quat.fromEuler bit for bit, the textbook form kept beside it).
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { property } from '../property.js';
 import { glMatrix, mat4 as glm } from 'gl-matrix';
+import * as THREE from 'three';
 import { Transform } from '../../src/core/Transform.js';
+import { Quat } from '../../src/math/Quat.js';
+import { Euler } from '../../src/math/Euler.js';
 import { Mesh } from '../../src/core/Mesh.js';
 import { Renderer } from '../../src/core/Renderer.js';
 import { RenderList } from '../../src/core/RenderList.js';
@@ -341,5 +346,61 @@ describe('RenderList: the draw order without a copy when the scene order is one 
       ),
       { numRuns: 2000 },
     );
+  });
+});
+
+describe('Transform: the rotation → quaternion sync', () => {
+  const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+  // An angle, with the values a cache could confuse: 0 and -0, and repeats of a few.
+  const angleOrSpecial = fc.oneof(
+    fc.double({ min: -20, max: 20, noNaN: true }),
+    fc.constantFrom(0, -0, 0.4, -0.4, Math.PI, 1e-300),
+  );
+  const step = fc.oneof(
+    fc.record({ kind: fc.constantFrom('x', 'y', 'z'), a: angleOrSpecial }),
+    fc.record({ kind: fc.constant('set'), a: fc.tuple(angleOrSpecial, angleOrSpecial, angleOrSpecial) }),
+    fc.record({ kind: fc.constant('order'), a: fc.constantFrom(...ORDERS) }),
+    // The quaternion set directly: rotation follows without a sync back.
+    fc.record({ kind: fc.constant('quat'), a: unitQuat() }),
+    // A new Euler adopted, and the old one (no longer driving) changed.
+    fc.record({ kind: fc.constant('adopt'), a: fc.tuple(angleOrSpecial, angleOrSpecial, angleOrSpecial) }),
+  );
+
+  it('gives the quaternion of the angles after every change, as Quat.fromEuler and three.js make it', () => {
+    property(
+      fc.property(fc.array(step, { minLength: 1, maxLength: 40 }), (steps) => {
+        const node = new Transform();
+        for (const { kind, a } of steps) {
+          if (kind === 'x' || kind === 'y' || kind === 'z') node.rotation[kind] = a;
+          else if (kind === 'set') node.rotation.set(a[0], a[1], a[2]);
+          else if (kind === 'order') node.rotation.order = a;
+          else if (kind === 'quat') node.quaternion.set(a[0], a[1], a[2], a[3]);
+          else {
+            const old = node.rotation;
+            node.rotation = new Euler(a[0], a[1], a[2], old.order);
+            old.y = 1.5;
+          }
+          if (kind === 'quat') continue;
+          const e = node.rotation;
+          const textbook = new Quat().fromEuler(e);
+          for (let i = 0; i < 4; i++) expect(Object.is(node.quaternion[i], textbook[i])).toBe(true);
+          const three = new THREE.Quaternion().setFromEuler(new THREE.Euler(e[0], e[1], e[2], e.order));
+          const q = node.quaternion;
+          expect(
+            Math.max(...[three.x, three.y, three.z, three.w].map((v, i) => Math.abs(v - q[i]))),
+          ).toBeLessThanOrEqual(1e-15);
+        }
+      }),
+      { numRuns: 500 },
+    );
+  });
+
+  it("still throws fromEuler's RangeError for an angle that is not finite, and recovers", () => {
+    const node = new Transform();
+    node.rotation.y = 0.3;
+    expect(() => (node.rotation.x = NaN)).toThrow(/Quat\.fromEuler/);
+    node.rotation.x = 0.2;
+    const want = new Quat().fromEuler(new Euler(0.2, 0.3, 0));
+    expect([...node.quaternion]).toEqual([...want]);
   });
 });
