@@ -22,6 +22,7 @@
 import { fileURLToPath } from 'node:url';
 import v8 from 'node:v8';
 import * as gy from '../src/math/index.js';
+import { Transform } from '../src/core/Transform.js';
 import * as glm from 'gl-matrix';
 import * as ogl from 'ogl';
 import * as THREE from 'three';
@@ -198,6 +199,21 @@ export const OPS = [
       'gl-matrix': { setup: (d) => ({ E: d.eulers.map((e) => e.map((a) => a * DEG)), o: glm.quat.create(), f: glm.quat.fromEuler }), body: 'const e = E[i]; f(o, e[0], e[1], e[2], "yxz");' },
       ogl: { setup: (d) => ({ E: d.eulers.map(M.ogl.euler), o: new ogl.Quat() }), body: 'o.fromEuler(E[i]);' },
       three: { setup: (d) => ({ E: d.eulers.map(M.three.euler), o: new THREE.Quaternion() }), body: 'o.setFromEuler(E[i]);', read: (c) => c.o.toArray() },
+    },
+    check: (d) => eulerYXZToQuat(d.eulers[LOOP - 1]),
+    quatSign: true,
+  },
+  {
+    // A scene graph node's rotation set one angle at a time, as an animation or a slider does:
+    // the quaternion follows the Euler angles. Two turns per operation, so that every set is
+    // a change (x and z stay as they were set up).
+    id: 'transform.rotationY',
+    label: 'node rotation.y set, quaternion follows (×2)',
+    libs: {
+      gyrogl: { setup: (d) => ({ N: nodes(d, () => new Transform()), Y: d.eulers.map((e) => e[1]) }), body: 'const r = N[i].rotation; r.y = Y[i] + 0.5; r.y = Y[i];', read: (c) => c.N[LOOP - 1].quaternion },
+      // gl-matrix has no scene graph.
+      ogl: { setup: (d) => ({ N: nodes(d, () => new ogl.Transform()), Y: d.eulers.map((e) => e[1]) }), body: 'const r = N[i].rotation; r.y = Y[i] + 0.5; r.y = Y[i];', read: (c) => c.N[LOOP - 1].quaternion },
+      three: { setup: (d) => ({ N: nodes(d, () => new THREE.Object3D()), Y: d.eulers.map((e) => e[1]) }), body: 'const r = N[i].rotation; r.y = Y[i] + 0.5; r.y = Y[i];', read: (c) => c.N[LOOP - 1].quaternion.toArray() },
     },
     check: (d) => eulerYXZToQuat(d.eulers[LOOP - 1]),
     quatSign: true,
@@ -490,6 +506,22 @@ function slerp(a, b, t) {
   const k0 = Math.sin((1 - t) * th) / Math.sin(th);
   const k1 = (s * Math.sin(t * th)) / Math.sin(th);
   return a.map((v, i) => k0 * v + k1 * b[i]);
+}
+
+/**
+ * LOOP scene graph nodes, node i turned to the x and z angles of Euler i (order YXZ, every
+ * library's default for its nodes: three.js's is XYZ, so it is set).
+ * @param {{eulers: number[][]}} d
+ * @param {() => any} make
+ */
+function nodes(d, make) {
+  return d.eulers.map((e) => {
+    const n = make();
+    n.rotation.order = 'YXZ';
+    n.rotation.x = e[0];
+    n.rotation.z = e[2];
+    return n;
+  });
 }
 
 /** Compiles the loop of one (library, operation) pair: a function of its own. */
