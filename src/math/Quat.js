@@ -1114,8 +1114,10 @@ function setNormalized(out, x, y, z, w) {
  * cyclic order in the product (e_i × e_j = +e_k for cyclic i, j, k). Transform keeps these
  * values for its rotation and recomputes only those of an angle that changed.
  *
- * Written to stay under V8's inlining limit (460 bytes of bytecode): the error in a function
- * of its own, the four components stored once. Not inlined, fromEuler took 29 ns, not 25.
+ * Written to stay under V8's inlining limit (460 bytes of bytecode): the error made in a
+ * function of its own, the four components stored once. Not inlined, fromEuler took 29 ns,
+ * not 25. The default case throws where it is: had the helper thrown, V8 would count on it
+ * returning with x, y, z, w undefined, and box the numbers it stores (16 bytes a call).
  * @param {any} out 4 numbers [x, y, z, w]
  * @param {string} order
  * @param {ArrayLike<number>} h [x, sin(x/2), cos(x/2), y, sin(y/2), cos(y/2), z, sin(z/2),
@@ -1176,7 +1178,7 @@ export function quatFromHalfAngles(out, order, h) {
       w = cxCyCz + sxSySz;
       break;
     default:
-      badEulerOrder(order);
+      throw badEulerOrder(order);
   }
   out[0] = x;
   out[1] = y;
@@ -1186,10 +1188,10 @@ export function quatFromHalfAngles(out, order, h) {
 
 /**
  * @param {unknown} order
- * @returns {never}
+ * @returns {RangeError} the error quatFromHalfAngles throws for an order that is not valid
  */
 function badEulerOrder(order) {
-  throw new RangeError(
+  return new RangeError(
     `Quat.fromEuler: euler.order ${describe(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
   );
 }
