@@ -81,9 +81,9 @@ export class Transform {
       return;
     }
     const h = this.#halfAngles;
-    halfAngle(h, 0, x);
-    halfAngle(h, 3, y);
-    halfAngle(h, 6, z);
+    halfAngle(h, e, 0);
+    halfAngle(h, e, 1);
+    halfAngle(h, e, 2);
     const order = e.order === undefined ? 'YXZ' : e.order;
     quatFromHalfAngles(this.#quaternion, order, h);
   }
@@ -233,13 +233,17 @@ export class Transform {
 }
 
 /**
- * h[k], h[k + 1], h[k + 2] = a, sin(a/2), cos(a/2), unless h[k] is a already (Object.is: a -0
- * after a 0 is a change, for sin(-0) is -0).
+ * For a = angles[i] and k = 3i: h[k], h[k + 1], h[k + 2] = a, sin(a/2), cos(a/2), unless h[k]
+ * is a already (Object.is: a -0 after a 0 is a change, for sin(-0) is -0). The angle is read
+ * here, not passed: where V8 does not inline this, a number argument would be boxed (16 bytes
+ * a call, measured in the bench's mixed mode).
  * @param {number[]} h
- * @param {number} k
- * @param {number} a
+ * @param {ArrayLike<number>} angles
+ * @param {number} i
  */
-function halfAngle(h, k, a) {
+function halfAngle(h, angles, i) {
+  const a = angles[i];
+  const k = 3 * i;
   if (Object.is(h[k], a)) return;
   h[k] = a;
   h[k + 1] = Math.sin(a / 2);
