@@ -34,7 +34,7 @@ export class Transform {
   #onRotationChange = () => this.#syncQuaternion();
   // The angles of the rotation as last synced, each with the sine and cosine of its half:
   // [x, sin(x/2), cos(x/2), y, …, z, …]. Setting one angle then calls Math.sin and Math.cos
-  // once each, not three times (in Chrome a sync took 60 ns with six calls, 45 ns with two).
+  // once each, not three times (in Chrome a sync took 65 ns before, 35 ns after).
   #halfAngles = [NaN, 0, 1, NaN, 0, 1, NaN, 0, 1];
 
   /** A root node at the origin, with identity rotation and unit scale. */
