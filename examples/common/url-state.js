@@ -27,7 +27,8 @@ export function initialState(schema, beforeSet) {
 export function checkPartial(schema, partial) {
   const clean = {};
   for (const [key, value] of Object.entries(partial || {})) {
-    const spec = schema[key];
+    // Own parameters only: "constructor" or "__proto__" are names of every object, not parameters.
+    const spec = Object.prototype.hasOwnProperty.call(schema, key) ? schema[key] : undefined;
     if (!spec) throw new Error(`demo.set: unknown parameter "${key}"; known: ${Object.keys(schema).join(', ')}`);
     if (spec.readonly) throw new Error(`demo.set: parameter "${key}" is read-only`);
     const v = coerce(spec, value);
