@@ -4,29 +4,34 @@ import { defineConfig } from 'vitest/config';
 // catch a hang, with room for a loaded 2-core machine where one demo page takes ~40 s.
 const BROWSER_TIMEOUT = 240_000;
 
-// The page tests that also run in Firefox: every demo page loaded, driven, its readouts and
-// pictures checked against the math, no console errors, no CSP violations, the lesson's
-// programs, accessibility. Chromium-only: goldens (rasterisers differ), DevTools-based
-// checks (fonts), the library's GL internals (core-*, extras-*, lifetime, context loss).
-const FIREFOX = [
-  'test/browser/demos.test.js',
-  'test/browser/demo-*.test.js',
-  'test/browser/csp.test.js',
-  'test/browser/lesson.test.js',
-  'test/browser/a11y.test.js',
-];
+// What runs in Firefox, and why only this: Firefox is here to catch what differs between
+// browsers on the site a student opens, not to repeat the library's GL internals (one engine
+// per GL call is enough: core-*, extras-*, lifetime, context loss) or Chromium-only tools
+// (goldens: rasterisers differ; DevTools-based font checks). So: every demo page and the
+// gallery open, draw, follow set() and stay silent in the console (smoke.test.js), and the
+// lesson's two programs draw the same pixels as on OGL (lesson.test.js). The full per-page
+// checks, fuzz, CSP and axe run once, in Chromium.
+const FIREFOX = ['test/browser/smoke.test.js', 'test/browser/lesson.test.js'];
 
-const browserProject = (name, include, globalSetup) => ({
+// Chromium's files run two at a time, each in its own worker connected to the one browser;
+// measured on 2 cores (see README, "Tests"), two workers finish sooner than one because much
+// of a page test is waiting on the browser, not computing.
+const CHROMIUM_WORKERS = 2;
+
+const browserProject = (name, include, globalSetup, { exclude = [], workers = 1 } = {}) => ({
   test: {
     name,
     include,
+    exclude,
     environment: 'node',
     globalSetup: [globalSetup],
     setupFiles: ['test/browser/setup/connection.js'],
     testTimeout: BROWSER_TIMEOUT,
     hookTimeout: BROWSER_TIMEOUT,
-    // One browser for the whole run; files share it, so keep them in one worker.
-    fileParallelism: false,
+    // One browser for the whole run, shared by the files; Firefox takes one WebDriver BiDi
+    // session at a time, so its files run one after another.
+    fileParallelism: workers > 1,
+    maxWorkers: workers,
   },
 });
 
@@ -42,8 +47,14 @@ export default defineConfig({
           testTimeout: 60_000,
         },
       },
-      browserProject('browser', ['test/browser/**/*.test.js'], 'test/browser/setup/global.js'),
+      // smoke.test.js is the Firefox project's and `npm run test:quick`'s; in Chromium,
+      // demos.test.js checks every page more closely.
+      browserProject('browser', ['test/browser/**/*.test.js'], 'test/browser/setup/global.js', {
+        exclude: ['test/browser/smoke.test.js'],
+        workers: CHROMIUM_WORKERS,
+      }),
       browserProject('firefox', FIREFOX, 'test/browser/setup/global-firefox.js'),
+      browserProject('smoke', ['test/browser/smoke.test.js'], 'test/browser/setup/global.js'),
     ],
   },
 });

@@ -193,3 +193,61 @@ describe('spinning-top page', () => {
     expect(problems).toEqual([]);
   });
 });
+
+describe('the spinning top for ten simulated minutes', () => {
+  it(
+    'keeps its axis unit length and matches the closed form at every minute',
+    { timeout: 150_000 },
+    async () => {
+      // The ten minutes draw 3,000 frames: a small picture keeps that quick.
+      await page.setViewport({ width: 480, height: 400 });
+      const spin = 1440;
+      const precession = -355;
+      const tilt = 37;
+      await page.evaluate((p) => window.demo.set(p), { spin, precession, tilt, time: 0, playing: false });
+      // 60 frames per simulated second would be 36,000 renders (each frame goes through set()
+      // and draws); the page's tick is frame-rate independent, so the ten minutes run at 5
+      // frames per second: 3,000 frames of dt = 0.2 s, a step that is not exact in binary, so
+      // the time is a sum of 3,000 rounded terms.
+      const dt = 0.2;
+      const perMinute = 300;
+      let worstLength = 0;
+      let worstPose = 0;
+      for (let minute = 1; minute <= 10; minute++) {
+        const r = await page.evaluate(
+          (n, step) => {
+            const s = window.demo.runFrames(n, step);
+            const M = window.demo.mesh.matrix;
+            return { time: s.time, playing: s.playing, axis: window.demo.axis, m: Array.from(M) };
+          },
+          perMinute,
+          dt,
+        );
+        expect(r.playing).toBe(false);
+        // The simulated time is the sum of the frames' dt: no time is lost or gained.
+        expect(Math.abs(r.time - minute * 60)).toBeLessThan(1e-9);
+        const length = Math.hypot(...r.axis);
+        worstLength = Math.max(worstLength, Math.abs(length - 1));
+        // The pose at the summed time, against the closed form M(t) (the oracle above).
+        const err = maxDiff(model({ spin, precession, tilt, time: r.time }), r.m);
+        worstPose = Math.max(worstPose, err);
+        const a = axisOf({ precession, tilt, time: r.time });
+        expect(Math.max(...r.axis.map((v, i) => Math.abs(v - a[i]))), `minute ${minute}`).toBeLessThan(1e-9);
+      }
+      expect(worstLength).toBeLessThan(1e-9);
+      expect(worstPose).toBeLessThan(1e-9);
+      // The same moment reached directly gives the same pose as ten minutes of frames.
+      const direct = await page.evaluate(() => {
+        const t = window.demo.state.time;
+        window.demo.set({ time: 0 });
+        window.demo.set({ time: t });
+        return Array.from(window.demo.mesh.matrix);
+      });
+      const after = await page.evaluate(() => Array.from(window.demo.mesh.matrix));
+      expect(after).toEqual(direct);
+      expect(await page.evaluate(() => window.demo.renderer.gl.getError())).toBe(0);
+      expect(problems).toEqual([]);
+      await page.setViewport({ width: 800, height: 600 });
+    },
+  );
+});
