@@ -4,12 +4,11 @@
 // objects are counted by the page's own wrappers of the context methods (lifetime-counter.js).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import pixelmatch from 'pixelmatch';
-import { PNG } from 'pngjs';
 import { openLesson, poseAndRead as poseAndReadLesson } from './setup/lesson.js';
 import { openPage, frames as animationFrames } from './setup/page.js';
 import { openDemo } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
-import { PAGES } from '../../examples/common/pages.js';
+import { loseAndRestore } from './setup/gl-loss.js';
 
 const CONTEXT_LOST_WEBGL = 0x9242;
 const CLEAR = [51, 77, 102]; // (0.2, 0.3, 0.4) in bytes
@@ -207,24 +206,6 @@ describe('a demo page survives a context loss', () => {
 
 // Loses the page's context and brings it back through WEBGL_lose_context, waiting for both
 // events. `getGL` runs in the page and returns the context.
-async function loseAndRestore(page, getGL) {
-  const handle = await page.evaluateHandle(getGL);
-  return page.evaluate(async (gl) => {
-    const ext = gl.getExtension('WEBGL_lose_context');
-    const lost = new Promise((r) => gl.canvas.addEventListener('webglcontextlost', r, { once: true }));
-    ext.loseContext();
-    await lost;
-    const lostNow = gl.isContextLost();
-    // The browser allows a restore only once the loss event has been dispatched to every
-    // listener (one of which prevents its default): a later task, not this microtask.
-    await new Promise((r) => setTimeout(r, 0));
-    const restored = new Promise((r) => gl.canvas.addEventListener('webglcontextrestored', r, { once: true }));
-    ext.restoreContext();
-    await restored;
-    return { lostNow, lostAfter: gl.isContextLost() };
-  }, handle);
-}
-
 // The lesson's programs set the clear colour once, on the context (gl.clearColor(1, 1, 1, 1)),
 // and have no context-loss handler: the renderer sets it (and the other direct settings)
 // again on restore, so the picture after equals the one before, white background included.
@@ -253,37 +234,6 @@ describe.each(['euler', 'axis'])('the lesson program %s survives a context loss 
     expect(after.error).toBe(0);
     expect(Array.from(after.data.subarray(0, 4))).toEqual([255, 255, 255, 255]);
     expect(differing(before, after)).toBe(0);
-    expect(h.problems).toEqual([]);
-  });
-});
-
-// Every demo page: the canvas looks the same after a loss and restore as before (the pose
-// set by URL state; spinning-top paused at a time, so that nothing moves between the shots).
-describe.each(PAGES.map((p) => [p.name, p.thumbState ?? {}]))('demo page %s survives a context loss', (name, state) => {
-  let h;
-  beforeAll(async () => {
-    h = await openDemo(name, { width: 1100 });
-  });
-  afterAll(() => h?.close());
-
-  const frames = (n = 3) => animationFrames(h.page, n);
-  const canvasShot = async () => {
-    const handle = await h.page.evaluateHandle(() => window.demo.renderer.gl.canvas);
-    const png = PNG.sync.read(Buffer.from(await handle.asElement().screenshot()));
-    await handle.dispose();
-    return png;
-  };
-
-  it('draws the same canvas after a restore as before the loss', async () => {
-    await h.page.evaluate((s) => window.demo.set(s), state);
-    await frames();
-    const before = await canvasShot();
-    const r = await loseAndRestore(h.page, () => window.demo.renderer.gl);
-    expect(r).toEqual({ lostNow: true, lostAfter: false });
-    await frames();
-    const after = await canvasShot();
-    expect(diffRatio(before, after)).toBeLessThanOrEqual(0.001);
-    expect(await h.page.evaluate(() => window.demo.renderer.gl.getError())).toBe(0);
     expect(h.problems).toEqual([]);
   });
 });

@@ -3,6 +3,7 @@
 // order matters exactly when the matrices differ. The oracle is written here from the
 // lesson's closed forms, in plain row-major arrays.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openPage } from './setup/page.js';
 import { openDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
@@ -209,3 +210,6 @@ describe('affine page', () => {
     expect(problems).toEqual([]);
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('affine', () => ({ page, problems }));

@@ -2,6 +2,7 @@
 // the lesson's formula computed here, ±180° drawing the same picture, the red axis found in
 // the pixels where the camera matrices put it, and the all-zero axis.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { selectAll } from './setup/page.js';
 import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
@@ -208,3 +209,6 @@ describe('axis-angle page', () => {
     await p.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('axis-angle', () => h);

@@ -6,6 +6,7 @@
 // the angle between them as 2·atan2(|v|, |w|) of p⁻¹·q), progress across a reload and with broken storage,
 // hostile teacher's links (the default set, a notice, no console error), and the hash round trip.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openPage, selectAll, frames, until } from './setup/page.js';
 import { shot, coverage, diffRatio } from './setup/pixels.js';
 import { hamilton, axisAngleQuat, normalized, quatMatrix } from '../oracles.js';
@@ -489,3 +490,6 @@ describe('challenges progress in localStorage', () => {
     });
   }
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('challenges', () => h);

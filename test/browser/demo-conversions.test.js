@@ -7,6 +7,7 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import * as THREE from 'three';
 import * as glMatrix from 'gl-matrix';
 import * as gyrogl from '../../src/index.js';
+import { everyDemoPage } from './setup/every-page.js';
 import { openPage, baseURL, selectAll, browserName } from './setup/page.js';
 import { seededRandom } from './setup/demo.js';
 import { shot, coverage } from './setup/pixels.js';
@@ -245,3 +246,6 @@ describe('conversions page', () => {
     await other.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('conversions', () => h);

@@ -4,6 +4,7 @@
 // (as turned, or relaxed to the shortest arc, which for 720° is no twist at all); the inset's
 // point is the stereographic projection u·tan(α/4). Oracles are the closed forms, written here.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, normalized as unit, rodrigues } from '../oracles.js';
@@ -171,3 +172,6 @@ describe('double-cover page', () => {
     await p.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('double-cover', () => h);

@@ -1,6 +1,7 @@
 // The Euler-angle page (docs/lesson.md#euler-angles to #gimbal-lock): matrices against the lesson's closed form, the
 // symbolic matrix against the lesson's, and gimbal lock seen in pixels.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { useDemo, seededRandom } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { YXZ_TEXT, eulerMatrix, yxzMatrix } from '../oracles.js';
@@ -79,3 +80,6 @@ describe('euler page', () => {
     expect(h.problems).toEqual([]);
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('euler', () => h);

@@ -3,6 +3,7 @@
 // closed form exp(ωt/2)·q0 at its end, stays in the ball of radius π, and jumps across it as
 // often as the turned angle passes π + 2πk. Oracles: closed forms and the Hamilton product here.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo } from './setup/demo.js';
 import { hamilton as mul } from '../oracles.js';
 
@@ -77,3 +78,6 @@ describe('exp-map page', () => {
     await p.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('exp-map', () => h);

@@ -2,6 +2,7 @@
 // R(α + δ, 90°, γ + δ) = R(α, 90°, γ) seen in matrices and pixels, the degrees of freedom,
 // the lock indicator, and the two animations.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { until } from './setup/page.js';
 import { openDemo, useDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
@@ -264,3 +265,6 @@ describe('gimbal-lock page', () => {
     expect(h.problems).toEqual([]);
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('gimbal-lock', () => h);

@@ -5,6 +5,7 @@
 // finite differences of the drawn quaternions, slerp's jump and the spline's continuity at
 // the keys measured on those quaternions, and hostile links.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openPage, frames, until } from './setup/page.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, hamilton, yxzMatrix } from '../oracles.js';
@@ -385,3 +386,6 @@ describe('interpolation page, four keys', () => {
     await other.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('interpolation', () => h);

@@ -4,6 +4,7 @@
 // above stay finite; the target is dragged with the mouse without moving the orbit camera.
 // Oracles: the quaternion's rotation matrix written here and plain vector algebra.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
 import { quatMatrix as matrix, normalized as unit } from '../oracles.js';
 
@@ -165,3 +166,6 @@ describe('look-at page', () => {
     await p.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('look-at', () => h);

@@ -2,6 +2,7 @@
 // a pure function of the simulated time, so 30 and 60 frames per second draw the same
 // picture at the same time. The oracle is the lesson's elementary rotations (§2), here.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openPage, frames, until, selectAll } from './setup/page.js';
 import { openDemo } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
@@ -251,3 +252,6 @@ describe('the spinning top for ten simulated minutes', () => {
     },
   );
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('spinning-top', () => ({ page, problems }));

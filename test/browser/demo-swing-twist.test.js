@@ -4,6 +4,7 @@
 // mesh.quaternion = swing · twist; the ±45° joint limit clamps the twist and keeps the swing.
 // Oracles: the product of elementary quaternions and the Hamilton product, written here.
 import { describe, it, expect } from 'vitest';
+import { everyDemoPage } from './setup/every-page.js';
 import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { hamilton as mul } from '../oracles.js';
@@ -103,3 +104,6 @@ describe('swing-twist page', () => {
     await p.close();
   });
 });
+
+// What every demo page does, on this file's page.
+everyDemoPage('swing-twist', () => h);
