@@ -25,6 +25,8 @@ export { InstancedMesh } from './extras/InstancedMesh.js';
 export {
   loadModel,
   loadTexture,
+  GLTFLoader,
+  parseGLTF,
   parseModel,
   ModelError,
   TextureError,

@@ -66,10 +66,16 @@ export async function fetchChecked(fetchImpl, url, signal, ErrorClass) {
 }
 
 /**
- * Reads a body as UTF-8 text (the JSON of a model file), stopping as soon as it exceeds
- * `maxBytes` or the signal aborts; failures are `ErrorClass` errors that name the URL.
+ * Reads a body as bytes, stopping as soon as it exceeds `maxBytes` or the signal aborts;
+ * failures are `ErrorClass` errors that name the URL.
+ * @param {Response} response
+ * @param {string} url
+ * @param {number} maxBytes
+ * @param {AbortSignal | undefined} signal
+ * @param {any} ErrorClass
+ * @returns {Promise<Uint8Array>}
  */
-export async function readTextLimited(response, url, maxBytes, signal, ErrorClass) {
+export async function readBytesLimited(response, url, maxBytes, signal, ErrorClass) {
   const tooBig = (bytes, how) =>
     new ErrorClass(
       `${url}: the file is ${how} ${bytes} bytes, over the limit of ${maxBytes} bytes (option maxBytes)`,
@@ -81,11 +87,9 @@ export async function readTextLimited(response, url, maxBytes, signal, ErrorClas
     throw tooBig(Number(declared), 'declared (Content-Length) as');
   }
   const body = response.body;
-  if (!body) return '';
+  if (!body) return new Uint8Array(0);
 
   const reader = body.getReader();
-  // fatal: invalid UTF-8 is an error rather than silent U+FFFD; the BOM is stripped.
-  const decoder = new TextDecoder('utf-8', { fatal: true });
   const parts = [];
   let total = 0;
   const onAbort = () => {
@@ -102,19 +106,11 @@ export async function readTextLimited(response, url, maxBytes, signal, ErrorClas
         reader.cancel().catch(() => {});
         throw tooBig(total, 'at least');
       }
-      parts.push(decoder.decode(value, { stream: true }));
+      parts.push(value);
     }
-    parts.push(decoder.decode());
   } catch (err) {
     if (signal?.aborted) throw abortReason(signal);
     if (err instanceof ErrorClass) throw err;
-    if (err instanceof TypeError && /decode|encoded|utf/i.test(err.message)) {
-      throw new ErrorClass(`${url}: the file is not valid UTF-8 text (expected JSON)`, {
-        url,
-        expected: 'UTF-8 JSON text',
-        cause: err,
-      });
-    }
     const reason = err instanceof Error ? err.message : String(err);
     throw new ErrorClass(`${url}: reading the response failed: ${reason}`, { url, cause: err });
   } finally {
@@ -125,5 +121,30 @@ export async function readTextLimited(response, url, maxBytes, signal, ErrorClas
       // Already released after cancel.
     }
   }
-  return parts.join('');
+  if (parts.length === 1) return parts[0];
+  const bytes = new Uint8Array(total);
+  let offset = 0;
+  for (const part of parts) {
+    bytes.set(part, offset);
+    offset += part.byteLength;
+  }
+  return bytes;
+}
+
+/**
+ * Reads a body as UTF-8 text (the JSON of a model file), stopping as soon as it exceeds
+ * `maxBytes` or the signal aborts; failures are `ErrorClass` errors that name the URL.
+ */
+export async function readTextLimited(response, url, maxBytes, signal, ErrorClass) {
+  const bytes = await readBytesLimited(response, url, maxBytes, signal, ErrorClass);
+  try {
+    // fatal: invalid UTF-8 is an error rather than silent U+FFFD; the BOM is stripped.
+    return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
+  } catch (err) {
+    throw new ErrorClass(`${url}: the file is not valid UTF-8 text (expected JSON)`, {
+      url,
+      expected: 'UTF-8 JSON text',
+      cause: err,
+    });
+  }
 }

@@ -16,7 +16,7 @@ async function sniff(blob) {
 }
 
 /** Decodes a blob into an HTMLImageElement (or, without a DOM, an ImageBitmap). */
-async function decodeImage(blob, flipY, premultiplyAlpha) {
+export async function decodeImage(blob, flipY, premultiplyAlpha) {
   if (typeof Image === 'function' && typeof URL.createObjectURL === 'function') {
     const src = URL.createObjectURL(blob);
     try {
