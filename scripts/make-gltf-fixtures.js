@@ -7,7 +7,8 @@
 //   scene.gltf + scene.bin + checker.png  a node tree of three levels (translation, rotation
 //                                         and scale on some nodes, a matrix on one), a
 //                                         textured box, a red pyramid, a green box
-//   scene.glb                             the same, in one binary file
+//   scene.glb                             the same, in one binary file (glTF-Transform
+//                                         writes the matrix as translation, rotation, scale)
 //   scene-embedded.gltf                   the same, buffers and image as data: URIs
 //   rocket.glb                            a model "of a student's own": blue body, red nose
 //                                         cone towards +z, yellow fins, 4 units long
@@ -34,6 +35,12 @@ export function checkerPNG() {
   }
   return PNG.sync.write(png);
 }
+
+// A rotation of 45° about z, uniform scale 0.8, then a move by (1, 0.2, 0), as one matrix
+// (column-major, as glTF stores it).
+const C = 0.8 * Math.cos(Math.PI / 4);
+const S = 0.8 * Math.sin(Math.PI / 4);
+const ARM_MATRIX = [C, S, 0, 0, -S, C, 0, 0, 0, 0, 0.8, 0, 1, 0.2, 0, 1];
 
 /** A unit quaternion [x, y, z, w] for `angle` radians about the unit `axis`. */
 const axisAngle = (axis, angle) => [...axis.map((a) => a * Math.sin(angle / 2)), Math.cos(angle / 2)];
@@ -62,11 +69,7 @@ function sceneDocument(imageURI) {
 
   const box = doc.createNode('box').setMesh(meshOf(doc, buffer, 'box', Box.build({ width: 1, height: 1, depth: 1 }), textured));
   box.setScale([1, 0.5, 0.75]).setRotation(axisAngle([1, 0, 0], 0.35)).setTranslation([0.2, 0, 0]);
-  // A rotation of 45° about z, uniform scale 0.8, then a move by (1, 0.2, 0), as one matrix
-  // (column-major, as glTF stores it).
-  const c = 0.8 * Math.cos(Math.PI / 4);
-  const s = 0.8 * Math.sin(Math.PI / 4);
-  const arm = doc.createNode('arm').setMatrix([c, s, 0, 0, -s, c, 0, 0, 0, 0, 0.8, 0, 1, 0.2, 0, 1]).addChild(box);
+  const arm = doc.createNode('arm').setMatrix(ARM_MATRIX).addChild(box);
   const pyramid = doc
     .createNode('pyramid')
     .setMesh(meshOf(doc, buffer, 'pyramid', Cone.build({ radius: 0.5, height: 0.9, radialSegments: 4 }), red))
@@ -127,6 +130,12 @@ export async function writeFixtures() {
   mkdirSync(OUT, { recursive: true });
   const io = new NodeIO();
   const scene = await io.writeJSON(sceneDocument('checker.png'));
+  // glTF-Transform stores every node as translation, rotation and scale: give "arm" its matrix.
+  const arm = scene.json.nodes.find((n) => n.name === 'arm');
+  delete arm.translation;
+  delete arm.rotation;
+  delete arm.scale;
+  arm.matrix = ARM_MATRIX;
   writeFileSync(new URL('scene.gltf', OUT), JSON.stringify(scene.json, null, 1) + '\n');
   for (const [uri, bytes] of Object.entries(scene.resources)) writeFileSync(new URL(uri, OUT), bytes);
   writeFileSync(new URL('scene-embedded.gltf', OUT), JSON.stringify(embedded(scene.json, scene.resources)) + '\n');

@@ -109,7 +109,9 @@ export function reference(path, value, target, length) {
  * @returns {number[]}
  */
 export function numbers(path, value, length, { min = -Infinity, max = Infinity } = {}) {
-  const bounds = min === -Infinity && max === Infinity ? 'finite numbers' : `numbers from ${min} to ${max}`;
+  const open = min === -Infinity && max === Infinity;
+  const bounds = open ? 'finite numbers' : `numbers from ${min} to ${max}`;
+  const one = open ? 'a finite number' : `a number from ${min} to ${max}`;
   const expected = `an array of ${length} ${bounds}`;
   if (!Array.isArray(value)) path.fail(`expected ${expected}, got ${describe(value, true)}`, expected);
   const list = /** @type {unknown[]} */ (value);
@@ -118,7 +120,7 @@ export function numbers(path, value, length, { min = -Infinity, max = Infinity }
     const v = list[i];
     // `!(a <= b)` is also true for NaN.
     if (typeof v !== 'number' || !Number.isFinite(v) || !(v >= min && v <= max)) {
-      path.at(i).fail(`expected a ${bounds.slice(0, -1)}, got ${describe(v, true)}`, expected);
+      path.at(i).fail(`expected ${one}, got ${describe(v, true)}`, expected);
     }
   }
   return /** @type {number[]} */ (list);
