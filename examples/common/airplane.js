@@ -5,6 +5,7 @@
 import { Mesh, Program, Texture, loadModel, loadTexture, TextureError } from '../../src/index.js';
 import { showNotice } from './demo.js';
 import { LIT_TEXTURED_VERTEX, LIT_TEXTURED_FRAGMENT } from './shaders.js';
+import { offerOwnModel } from './own-model.js';
 
 const MODEL_URL = new URL('../../assets/airplane.json', import.meta.url).href;
 const TEXTURE_URL = new URL('../../assets/airplane.png', import.meta.url).href;
@@ -70,7 +71,8 @@ export function textureFallbackNote(err) {
  * Loads the airplane and returns a Mesh (not yet parented). A texture that fails with a
  * TextureError is replaced by {@link checkerTexture}; the error is then kept as
  * `mesh.textureError` and a note saying why is shown through `options.notice` (default: the
- * demo frame's showNotice). A model error, or an abort, rejects as before.
+ * demo frame's showNotice). A model error, or an abort, rejects as before. On a demo page, the
+ * panel then offers "Use my own model" (own-model.js), which can replace the airplane.
  * @param {WebGLRenderingContext | WebGL2RenderingContext} gl
  * @param {{ signal?: AbortSignal, modelUrl?: string, textureUrl?: string,
  *   notice?: (text: { en: string, zh: string }) => void }} [options]
@@ -98,5 +100,7 @@ export async function loadAirplane(gl, options = {}) {
     mesh.textureError = textureError;
     (options.notice ?? showNotice)(textureFallbackNote(textureError));
   }
+  // "Use my own model" in the page's panel (own-model.js).
+  offerOwnModel(gl, mesh);
   return mesh;
 }
