@@ -20,9 +20,10 @@ const TEXT = {
     zh: '一个 .glb 文件、一个 .gltf 文件连同它的 .bin 和图片文件，或讲义的 .json 格式。也可以把文件拖到画面上。文件只在本机读取，不会上传。',
   },
   loading: { en: 'Reading', zh: '正在读取' },
-  loaded: { en: 'Showing', zh: '正在显示' },
-  triangles: { en: 'triangles', zh: '个三角形' },
-  skipped: { en: 'points or lines not drawn', zh: '个点或线图元未绘制' },
+  loaded: {
+    en: (name, n, skipped) => `Showing ${name}: ${n} triangles${skipped ? `; ${skipped} primitives of points or lines are not drawn` : ''}.`,
+    zh: (name, n, skipped) => `正在显示 ${name}：${n} 个三角形${skipped ? `；${skipped} 个点或线图元未绘制` : ''}。`,
+  },
   failed: { en: 'The model could not be used; the airplane stays:', zh: '无法使用该模型，仍显示飞机：' },
   none: { en: 'none of the files is a .glb, .gltf or .json:', zh: '这些文件中没有 .glb、.gltf 或 .json：' },
 };
@@ -79,7 +80,8 @@ export function offerOwnModel(gl, airplane) {
   /** @type {{ name: string, model: import('./own-model-bake.js').BakedModel } | null} */
   let loaded = null;
 
-  const hook = { state: 'airplane', name: null, message: '', nose: '+z', triangles: 0, radius };
+  /** @type {any} */
+  const hook = { state: 'airplane', name: null, message: '', nose: '+z', triangles: 0, radius, error: null };
   const box = el('section', { className: 'own-model' });
   box.dataset.state = 'airplane';
   const heading = box.appendChild(el('h2'));
@@ -105,8 +107,8 @@ export function offerOwnModel(gl, airplane) {
     status.textContent = text;
     hook.message = text;
   };
-  const describeLoaded = () =>
-    loaded ? `${t(TEXT.loaded)} ${loaded.name}: ${loaded.model.triangles} ${t(TEXT.triangles)}${loaded.model.skipped ? `, ${loaded.model.skipped} ${t(TEXT.skipped)}` : ''}.` : '';
+  const describeError = () => `${t(TEXT.failed)} ${hook.error instanceof Error ? hook.error.message : String(hook.error)}`;
+  const describeLoaded = () => (loaded ? t(TEXT.loaded)(loaded.name, loaded.model.triangles, loaded.model.skipped) : '');
   const relabel = () => {
     heading.textContent = t(TEXT.title);
     pick.textContent = t(TEXT.choose);
@@ -114,6 +116,7 @@ export function offerOwnModel(gl, airplane) {
     reset.textContent = t(TEXT.reset);
     hint.textContent = t(TEXT.hint);
     if (hook.state === 'model') say('ok', describeLoaded());
+    if (hook.state === 'error') say('error', describeError());
   };
   relabel();
   new MutationObserver(relabel).observe(document.documentElement, { attributes: true, attributeFilter: ['lang'] });
@@ -162,7 +165,7 @@ export function offerOwnModel(gl, airplane) {
     } catch (err) {
       // The airplane (or the model shown before) stays.
       Object.assign(hook, { state: 'error', error: err });
-      say('error', `${t(TEXT.failed)} ${err instanceof Error ? err.message : String(err)}`);
+      say('error', describeError());
       console.info(err);
     }
     box.dataset.state = hook.state;
