@@ -59,8 +59,13 @@ async function readFiles(gl, files) {
   const gltf = await GLTFLoader.load(gl, main.name, { fetch: localFetch(files) });
   const model = bakeGLTF(gltf);
   // Only the baked copy is drawn: the loader's own GL objects go.
-  for (const m of gltf.meshes) for (const p of m.primitives) p.geometry.remove();
-  for (const texture of gltf.textures) texture.remove?.();
+  for (const m of gltf.meshes) {
+    for (const p of m.primitives) {
+      p.geometry.remove();
+      p.program.uniforms.tMap.value.remove();
+      p.program.remove();
+    }
+  }
   if (model.triangles === 0) throw new ModelError(`${main.name}: the model has no triangles to draw`, { url: main.name });
   return { name: main.name, model };
 }
@@ -132,7 +137,7 @@ export function offerOwnModel(gl, airplane) {
     });
     if (current !== original) {
       current.geometry.remove();
-      current.texture.remove?.();
+      current.texture.remove();
     }
     current = to;
     window.demo?.set?.({}); // draws the next frame
