@@ -14,6 +14,7 @@ const FIREFOX = [
   'test/browser/csp.test.js',
   'test/browser/lesson.test.js',
   'test/browser/a11y.test.js',
+  'test/browser/own-model.test.js',
 ];
 
 const browserProject = (name, include, globalSetup) => ({

@@ -25,6 +25,7 @@ const TEXT = {
     zh: (name, n, skipped) => `正在显示 ${name}：${n} 个三角形${skipped ? `；${skipped} 个点或线图元未绘制` : ''}。`,
   },
   failed: { en: 'The model could not be used; the airplane stays:', zh: '无法使用该模型，仍显示飞机：' },
+  failedKept: { en: 'The model could not be used; the model shown stays:', zh: '无法使用该模型，仍显示当前的模型：' },
   none: { en: 'none of the files is a .glb, .gltf or .json:', zh: '这些文件中没有 .glb、.gltf 或 .json：' },
 };
 const ACCEPT = '.glb,.gltf,.json,.bin,.png,.jpg,.jpeg,.webp,.gif';
@@ -112,7 +113,7 @@ export function offerOwnModel(gl, airplane) {
     status.textContent = text;
     hook.message = text;
   };
-  const describeError = () => `${t(TEXT.failed)} ${hook.error instanceof Error ? hook.error.message : String(hook.error)}`;
+  const describeError = () => `${t(current === original ? TEXT.failed : TEXT.failedKept)} ${hook.error instanceof Error ? hook.error.message : String(hook.error)}`;
   const describeLoaded = () => (loaded ? t(TEXT.loaded)(loaded.name, loaded.model.triangles, loaded.model.skipped) : '');
   const relabel = () => {
     heading.textContent = t(TEXT.title);

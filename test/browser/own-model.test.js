@@ -170,6 +170,14 @@ describe('euler: Use my own model', () => {
     await h.page.select('.own-model select', '+z');
   });
 
+  it('a bad file while a model is shown keeps that model, and says so', async () => {
+    const shown = await drawn(h.page);
+    const r = await upload(h.page, join(TMP, 'truncated.glb'));
+    expect(r.hook.state).toBe('error');
+    expect(r.id).toBe(shown.id);
+    expect(r.hook.message).toMatch(/^The model could not be used; the model shown stays: truncated\.glb: length: /);
+  });
+
   it('a .gltf with its .bin and image, then the lesson’s JSON, then back to the airplane', async () => {
     const scene = await upload(h.page, fixture('gltf/scene.gltf'), fixture('gltf/scene.bin'), fixture('gltf/checker.png'));
     expect(scene.hook).toMatchObject({ state: 'model', name: 'scene.gltf', triangles: 12 + 12 + 12 });
