@@ -188,8 +188,9 @@ function fetchingLoader(fetchImpl, signal, budget, maxBytes) {
  * default lit program per primitive showing the base colour factor × base colour texture
  * (see createGLTFProgram in gltfProgram.js; replace `mesh.program` to draw otherwise).
  *
- * Not supported: **skins, morph targets, animations, cameras and lights** (skins, cameras and
- * lights are ignored; morph targets are rejected), sparse accessors, and every extension a
+ * Not supported: **skins, morph targets, animations, cameras and lights** (skins, animations,
+ * cameras and lights are ignored, so a skinned mesh is drawn in its bind pose, still; morph
+ * targets are rejected), sparse accessors, and every extension a
  * file lists in `extensionsRequired` (Draco, KTX2, meshopt ...), which is rejected with an
  * error naming the file and the extension. Differences from OGL: docs/differences-from-ogl.md.
  *

@@ -46,7 +46,7 @@ export function resolveURI(uri, base) {
 /**
  * The bytes of a data: URI (base64 or percent-encoded).
  * @param {string} uri
- * @param {import('./gltfCheck.js').GLTFPath} path where the URI is, for the error
+ * @param {import('./GLTFPath.js').GLTFPath} path where the URI is, for the error
  * @returns {Uint8Array}
  */
 export function decodeDataURI(uri, path) {
