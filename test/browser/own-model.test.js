@@ -4,7 +4,8 @@
 // the chosen nose direction — checked against the model's vertices as glTF-Transform reads
 // them and places them with its own world matrices, and the closed-form turn of each nose
 // choice written here. Bad files show the loader's message and the airplane stays;
-// axe-core finds nothing on the control in English and Chinese. Each page is opened once.
+// axe-core finds nothing on the control in English and Chinese, and the site's Content-Security-
+// Policy is not violated. Each page is opened once.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -206,8 +207,12 @@ describe('euler: Use my own model', () => {
   });
 });
 
+// The built site's policy (test/browser/csp.test.js): the model's files and its embedded image
+// must be read without fetching anything that the policy forbids.
+const CSP = "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'";
+
 describe('interpolation: every copy of the airplane becomes the model', () => {
-  const h = useDemo('interpolation', { width: 900, height: 600, lang: 'zh' });
+  const h = useDemo('interpolation', { width: 900, height: 600, lang: 'zh', csp: CSP });
 
   it('the three airplanes share the new geometry; the status is in Chinese', async () => {
     const before = await drawn(h.page);
@@ -227,6 +232,7 @@ describe('interpolation: every copy of the airplane becomes the model', () => {
     }, before.id);
     expect(left).toBe(0);
     expect(await axeOnControl(h.page)).toEqual([]);
+    expect(await h.violations()).toEqual([]);
     expect(h.problems).toEqual([]);
   });
 });
