@@ -52,10 +52,15 @@ import { createGLTFProgram } from './gltfProgram.js';
  * An image's bytes decoded; an error names the image.
  * @param {string} url
  * @param {number} index
- * @param {{ bytes: Uint8Array, mimeType: string, name?: string }} image
+ * @param {{ bytes: Uint8Array, mimeType: string, size: { width: number, height: number } | null, name?: string }} image
  * @param {any} gl
  */
-async function decode(url, index, { bytes, mimeType, name }, gl) {
+async function decode(url, index, { bytes, mimeType, size, name }, gl) {
+  const limit = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+  const tooBig = (width, height, how) =>
+    pathOf(url, 'images', index).fail(`the image is ${width}×${height} pixels${how}, larger than this GPU's MAX_TEXTURE_SIZE of ${limit}`, `at most ${limit} pixels a side`);
+  // Before decoding: a small file may declare a picture far too large to decode.
+  if (size && (size.width > limit || size.height > limit)) tooBig(size.width, size.height, ' (as its header says)');
   let image;
   try {
     image = await decodeImage(new Blob([/** @type {BlobPart} */ (bytes)], { type: mimeType }), false, false);
@@ -64,10 +69,7 @@ async function decode(url, index, { bytes, mimeType, name }, gl) {
   }
   const width = 'naturalWidth' in image ? image.naturalWidth : image.width;
   const height = 'naturalHeight' in image ? image.naturalHeight : image.height;
-  const limit = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  if (width > limit || height > limit) {
-    pathOf(url, 'images', index).fail(`the image is ${width}×${height} pixels, larger than this GPU's MAX_TEXTURE_SIZE of ${limit}`, `at most ${limit} pixels a side`);
-  }
+  if (width > limit || height > limit) tooBig(width, height, '');
   if (name !== undefined) /** @type {any} */ (image).name = name;
   return image;
 }

@@ -206,13 +206,51 @@ export function sniffImage(bytes) {
 }
 
 /**
- * Each image's bytes and type (PNG, JPEG, WebP or GIF, recognised by its first bytes), from
- * its buffer view or its uri.
+ * The width and height an image's header declares (PNG, JPEG, GIF, WebP), read before it is
+ * decoded, so that a small file declaring a huge picture is refused before the decoder
+ * allocates it; null when the header does not say.
+ * @param {Uint8Array} bytes
+ * @param {string} mimeType as sniffImage gives it
+ * @returns {{ width: number, height: number } | null}
+ */
+export function imageSize(bytes, mimeType) {
+  const dv = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const has = (n) => bytes.length >= n;
+  if (mimeType === 'image/png' && has(24)) return { width: dv.getUint32(16), height: dv.getUint32(20) };
+  if (mimeType === 'image/gif' && has(10)) return { width: dv.getUint16(6, true), height: dv.getUint16(8, true) };
+  if (mimeType === 'image/webp' && has(31)) {
+    const chunk = String.fromCharCode(...bytes.subarray(12, 16));
+    if (chunk === 'VP8X') return { width: 1 + (dv.getUint32(24, true) & 0xffffff), height: 1 + (dv.getUint32(27, true) & 0xffffff) };
+    if (chunk === 'VP8L') {
+      const bits = dv.getUint32(21, true);
+      return { width: 1 + (bits & 0x3fff), height: 1 + ((bits >>> 14) & 0x3fff) };
+    }
+    if (chunk === 'VP8 ') return { width: dv.getUint16(26, true) & 0x3fff, height: dv.getUint16(28, true) & 0x3fff };
+    return null;
+  }
+  if (mimeType === 'image/jpeg') {
+    // Segments from byte 2: FF, marker, 2-byte length; a start-of-frame (C0–CF but C4, C8,
+    // CC) holds precision, height and width.
+    for (let i = 2; i + 9 <= bytes.length; ) {
+      if (bytes[i] !== 0xff) return null;
+      const marker = bytes[i + 1];
+      if (marker >= 0xc0 && marker <= 0xcf && marker !== 0xc4 && marker !== 0xc8 && marker !== 0xcc) {
+        return { width: dv.getUint16(i + 7), height: dv.getUint16(i + 5) };
+      }
+      i += 2 + dv.getUint16(i + 2);
+    }
+  }
+  return null;
+}
+
+/**
+ * Each image's bytes, type (PNG, JPEG, WebP or GIF, recognised by its first bytes) and the size
+ * its header declares, from its buffer view or its uri.
  * @param {string} url
  * @param {import('./gltfDocument.js').GLTFDocument} doc
  * @param {Uint8Array[]} buffers
  * @param {ResourceLoader} load
- * @returns {Promise<{ bytes: Uint8Array, mimeType: string, name?: string }[]>}
+ * @returns {Promise<{ bytes: Uint8Array, mimeType: string, size: { width: number, height: number } | null, name?: string }[]>}
  */
 export async function loadImages(url, doc, buffers, load) {
   const images = [];
@@ -232,7 +270,7 @@ export async function loadImages(url, doc, buffers, load) {
       for (const b of bytes.subarray(0, 8)) start += b >= 32 && b < 127 ? String.fromCharCode(b) : '.';
       path.fail(`not a PNG, JPEG, WebP or GIF image (${bytes.length} bytes starting with ${JSON.stringify(start)})`, 'a PNG or JPEG image');
     }
-    images.push({ bytes, mimeType: /** @type {string} */ (mimeType), name: img.name });
+    images.push({ bytes, mimeType: /** @type {string} */ (mimeType), size: imageSize(bytes, /** @type {string} */ (mimeType)), name: img.name });
   }
   return images;
 }

@@ -13,7 +13,8 @@ import { ModelError } from './ModelError.js';
  * @property {import('./gltfDocument.js').GLTFDocument} document the checked document, defaults filled in
  * @property {Uint8Array[]} buffers each buffer's bytes
  * @property {ReturnType<typeof readMeshes>} meshes each mesh's primitives with their attribute data
- * @property {{ bytes: Uint8Array, mimeType: string, name?: string }[]} images each image's encoded bytes
+ * @property {{ bytes: Uint8Array, mimeType: string, size: { width: number, height: number } | null, name?: string }[]} images
+ *   each image's encoded bytes, and the size its header declares
  */
 
 /**

@@ -114,6 +114,17 @@ describe('what the default program draws', () => {
   });
 });
 
+describe('image headers', () => {
+  it('imageSize reads the size of the PNG, JPEG and WebP images Chrome writes', async () => {
+    const r = await call('sizes', 37, 23);
+    expect(Object.keys(r).length).toBe(4);
+    for (const [type, { sniffed, size }] of Object.entries(r)) {
+      expect(sniffed, type).toBe(type.split(' ')[0]);
+      expect(size, type).toEqual({ width: 37, height: 23 });
+    }
+  });
+});
+
 describe('bad files in a browser', () => {
   it('an image the browser cannot decode, and a required extension, name the file, field and index', async () => {
     // A PNG signature followed by garbage: recognised as PNG, refused by the decoder.

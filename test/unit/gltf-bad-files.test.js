@@ -249,6 +249,28 @@ describe('GLTFLoader.load: limits, hangs and missing files', () => {
     expect(pulled).toBeLessThan((1 << 20) + 4 * 65536);
   });
 
+  it('an image whose header declares more pixels than the GPU takes is refused before decoding', async () => {
+    // checker.png with its IHDR saying 100000 × 64: 366 bytes that would decode to 25 MB.
+    const png = PNG.slice();
+    new DataView(png.buffer).setUint32(16, 100000);
+    const files = { 'scene.gltf': bytesOf('scene.gltf'), 'scene.bin': GOOD_BIN, 'checker.png': png };
+    let decoded = 0;
+    const stubGL = { MAX_TEXTURE_SIZE: 0x0d33, getParameter: (p) => (p === 0x0d33 ? 4096 : null) };
+    const before = globalThis.createImageBitmap;
+    globalThis.createImageBitmap = async () => {
+      decoded++;
+      throw new Error('not reached');
+    };
+    try {
+      const err = await GLTFLoader.load(stubGL, 'https://h.test/scene.gltf', serving(files)).catch((e) => e);
+      expect(err).toBeInstanceOf(ModelError);
+      expect(err.message).toBe("https://h.test/scene.gltf: images[0]: the image is 100000×64 pixels (as its header says), larger than this GPU's MAX_TEXTURE_SIZE of 4096");
+      expect(decoded).toBe(0);
+    } finally {
+      globalThis.createImageBitmap = before;
+    }
+  });
+
   it('a buffer that never arrives is ended by the signal, with its reason', async () => {
     const stalled = () => new ReadableStream({ start() {} });
     const signal = AbortSignal.timeout(100);

@@ -6,11 +6,12 @@ import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { Document, NodeIO } from '@gltf-transform/core';
 import { parseGLTF } from '../../src/extras/parseGLTF.js';
-import { resolveURI } from '../../src/extras/gltfData.js';
+import { imageSize, resolveURI, sniffImage } from '../../src/extras/gltfData.js';
 import { ModelError } from '../../src/extras/ModelError.js';
 
 const DIR = new URL('../fixtures/gltf/', import.meta.url);
 const bytesOf = (name) => new Uint8Array(readFileSync(new URL(name, DIR)));
+const encoder = (text) => new TextEncoder().encode(text);
 /** A loader that serves the fixture folder, recording what it was asked for. */
 function folder() {
   const asked = [];
@@ -182,5 +183,29 @@ describe('resolveURI', () => {
     expect(err.message).toMatch(/^scene\.gltf: buffers\[0\]\.uri: "scene\.bin" could not be loaded: scene\.bin: no loader/);
     expect(err.field).toBe('buffers');
     expect(err.index).toBe(0);
+  });
+});
+
+describe('image types and sizes from their headers', () => {
+  it('PNG (written by pngjs) and GIF, JPEG, WebP headers as their specifications lay them out', () => {
+    const png = bytesOf('checker.png');
+    expect(sniffImage(png)).toBe('image/png');
+    expect(imageSize(png, 'image/png')).toEqual({ width: 64, height: 64 });
+    // GIF89a, logical screen 300 × 7 (little-endian).
+    const gif = new Uint8Array([0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 0x2c, 0x01, 0x07, 0x00, 0, 0, 0]);
+    expect(sniffImage(gif)).toBe('image/gif');
+    expect(imageSize(gif, 'image/gif')).toEqual({ width: 300, height: 7 });
+    // JPEG: SOI, an APP0 segment of 16 bytes, then SOF0 with height 480 and width 640 (big-endian).
+    const jpeg = new Uint8Array([0xff, 0xd8, 0xff, 0xe0, 0, 16, ...new Array(14).fill(0), 0xff, 0xc0, 0, 17, 8, 0x01, 0xe0, 0x02, 0x80, 3]);
+    expect(sniffImage(jpeg)).toBe('image/jpeg');
+    expect(imageSize(jpeg, 'image/jpeg')).toEqual({ width: 640, height: 480 });
+    // WebP lossless (VP8L): width − 1 and height − 1 in 14 bits each after the 0x2f signature.
+    const bits = (100 - 1) | ((50 - 1) << 14);
+    const webp = new Uint8Array(32);
+    webp.set([0x52, 0x49, 0x46, 0x46, 24, 0, 0, 0, 0x57, 0x45, 0x42, 0x50, 0x56, 0x50, 0x38, 0x4c, 10, 0, 0, 0, 0x2f]);
+    new DataView(webp.buffer).setUint32(21, bits, true);
+    expect(sniffImage(webp)).toBe('image/webp');
+    expect(imageSize(webp, 'image/webp')).toEqual({ width: 100, height: 50 });
+    expect(sniffImage(encoder('<svg/>'))).toBe(null);
   });
 });

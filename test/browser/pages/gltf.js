@@ -4,6 +4,7 @@
 import { Renderer, Camera, Transform, GLTFLoader, ModelError } from '/src/index.js';
 import * as OGL from '/node_modules/ogl/src/index.js';
 import { glErrors } from './gl-read.js';
+import { imageSize, sniffImage } from '/src/extras/gltfData.js';
 
 const SIZE = 96;
 const ours = new Renderer({ canvas: document.getElementById('ours'), width: SIZE, height: SIZE });
@@ -101,5 +102,20 @@ window.gltf = {
       return { name: err.name, message: err.message, field: err.field, index: err.index, isModelError: err instanceof ModelError };
     }
   },
+};
+/** imageSize and sniffImage on images this browser encodes (canvas.toBlob), of a given size. */
+window.gltf.sizes = async (width, height) => {
+  const canvas = document.createElement('canvas');
+  canvas.width = width;
+  canvas.height = height;
+  canvas.getContext('2d').fillRect(0, 0, 3, 3);
+  const out = {};
+  for (const [type, quality] of [['image/png'], ['image/jpeg', 0.9], ['image/webp', 0.9], ['image/webp', 1]]) {
+    const blob = await new Promise((r) => canvas.toBlob(r, type, quality));
+    const bytes = new Uint8Array(await blob.arrayBuffer());
+    const sniffed = sniffImage(bytes);
+    out[`${blob.type} ${quality ?? ''}`.trim()] = { sniffed, size: imageSize(bytes, sniffed) };
+  }
+  return out;
 };
 window.gltfReady = true;
