@@ -9,9 +9,10 @@ const BROWSER_TIMEOUT = 240_000;
 // per GL call is enough: core-*, extras-*, lifetime, context loss) or Chromium-only tools
 // (goldens: rasterisers differ; DevTools-based font checks). So: every demo page and the
 // gallery open, draw, follow set() and stay silent in the console (smoke.test.js), and the
-// lesson's two programs draw the same pixels as on OGL (lesson.test.js). The full per-page
-// checks, fuzz, CSP and axe run once, in Chromium.
-const FIREFOX = ['test/browser/smoke.test.js', 'test/browser/lesson.test.js'];
+// lesson's two programs draw the same pixels as on OGL (lesson.test.js). Besides, what reads
+// files the student gives the page (own-model.test.js: the file chooser and drop differ most
+// between browsers). The full per-page checks, fuzz, CSP and axe run once, in Chromium.
+const FIREFOX = ['test/browser/smoke.test.js', 'test/browser/lesson.test.js', 'test/browser/own-model.test.js'];
 
 // Chromium's files run two at a time, each in its own worker connected to the one browser;
 // measured on 2 cores (see README, "Tests"), two workers finish sooner than one because much
