@@ -7,7 +7,7 @@
 // demos.test.js checks that every listed page's file calls everyDemoPage.
 import { describe, it, expect } from 'vitest';
 import { PAGES } from '../../../examples/common/pages.js';
-import { baseURL, openPage, frames } from './page.js';
+import { openPage, frames } from './page.js';
 import { shot, diffRatio, coverage } from './pixels.js';
 import { fuzzStates, fuzzDrags } from './fuzz.js';
 import { loseAndRestore } from './gl-loss.js';
@@ -124,17 +124,20 @@ export function everyDemoPage(name, handle) {
       return { hash: location.hash, expected };
     });
     expect(hash).toMatch(/^#.+=/);
-    // The link opened anew: a new document from the URL alone.
-    await page.goto('about:blank');
-    await page.goto(baseURL() + url(name, hash), { waitUntil: 'load' });
-    await page.waitForFunction(ready);
-    expect(await waitReady(page)).toEqual({ ok: true });
-    const restored = await page.evaluate((keys) => Object.fromEntries(keys.map((k) => [k, window.demo.state[k]])), Object.keys(expected));
-    for (const [k, v] of Object.entries(expected)) {
-      if (typeof v === 'number') expect(restored[k], k).toBeCloseTo(v, 6);
-      else expect(restored[k], k).toBe(v);
+    // The link opened anew, as a student who was sent it would: a fresh page from the URL alone.
+    const second = await openPage(url(name, hash), { width: 900, height: 600, waitFor: ready });
+    try {
+      expect(await waitReady(second.page)).toEqual({ ok: true });
+      const restored = await second.page.evaluate((keys) => Object.fromEntries(keys.map((k) => [k, window.demo.state[k]])), Object.keys(expected));
+      for (const [k, v] of Object.entries(expected)) {
+        if (typeof v === 'number') expect(restored[k], k).toBeCloseTo(v, 6);
+        else expect(restored[k], k).toBe(v);
+      }
+      expect(await second.page.evaluate(() => location.hash)).toBe(hash);
+      expect(second.problems).toEqual([]);
+    } finally {
+      await second.close();
     }
-    expect(await page.evaluate(() => location.hash)).toBe(hash);
     expect(h.problems).toEqual([]);
   });
 
