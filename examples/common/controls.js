@@ -43,6 +43,8 @@ export function buildControls(box, { schema, state, t, commit, reset }) {
       for (const [key, c] of Object.entries(controllers)) {
         const label = schema[key].label ?? { en: key, zh: key };
         c.name(t(typeof label === 'function' ? label(state) : label));
+        // visible(state): a parameter that only some states use is shown only then.
+        if (schema[key].visible) c.show(!!schema[key].visible(state));
       }
       resetButton.name(t(RESET));
     },

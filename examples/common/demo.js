@@ -28,7 +28,7 @@ import { fontsLoaded } from './fonts.js';
  * @property {string} name                      page id, e.g. 'euler'
  * @property {{ en: any, zh: any }} text         { title, lead, try: string[], see: string[] } per language
  * @property {Record<string, any>} params        schema (see state.js) + `label: Text` (or a function of the state),
- *   optional `hint: Text`;
+ *   optional `hint: Text`, optional `visible: (state) => boolean` (the control is shown only when true);
  *   a boolean with `motion: true` (e.g. playing) starts false when the reader asks for reduced motion
  * @property {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number }} [view]
  * @property {(ctx: any) => Promise<{ mesh: any }> | { mesh: any }} init  builds the scene
