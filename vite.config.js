@@ -82,7 +82,7 @@ export default defineConfig({
   publicDir: false,
   // Pre-bundle the demos' dependencies up front, so the dev server never discovers one
   // mid-session and reloads the page (which would also break a running browser test).
-  optimizeDeps: { include: ['lil-gui', 'katex', 'codemirror', '@codemirror/view', '@codemirror/commands', '@codemirror/lang-javascript', '@codemirror/lint'] },
+  optimizeDeps: { include: ['lil-gui', 'katex', 'codemirror', '@codemirror/view', '@codemirror/commands', '@codemirror/lang-javascript', '@codemirror/lint', '@codemirror/language', '@codemirror/autocomplete'] },
   server: {
     host: '127.0.0.1',
     fs: { allow: [here] },

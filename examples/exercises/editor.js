@@ -1,10 +1,13 @@
 // The code editor: CodeMirror 6 with JavaScript highlighting, line numbers, bracket matching,
-// undo (basicSetup), Tab to indent, and CodeMirror's documented way out for a keyboard user:
+// undo, Tab to indent (basicSetup's pieces, without completions popping up while a student
+// types: they would catch Enter and Escape), and CodeMirror's documented way out for a keyboard user:
 // Escape, then Tab (or Shift-Tab) moves the focus on. An error from the worker is marked in
 // the editor at its line and column (a lint diagnostic, with a marker in the gutter).
-import { EditorView, basicSetup } from 'codemirror';
-import { keymap } from '@codemirror/view';
-import { indentWithTab } from '@codemirror/commands';
+import { EditorView } from 'codemirror';
+import { keymap, lineNumbers, highlightActiveLine, highlightActiveLineGutter, highlightSpecialChars, drawSelection } from '@codemirror/view';
+import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
+import { bracketMatching, indentOnInput, syntaxHighlighting, defaultHighlightStyle } from '@codemirror/language';
+import { closeBrackets, closeBracketsKeymap } from '@codemirror/autocomplete';
 import { javascript } from '@codemirror/lang-javascript';
 import { setDiagnostics, lintGutter } from '@codemirror/lint';
 
@@ -16,8 +19,19 @@ export function createEditor(parent, { label, onChange }) {
   const view = new EditorView({
     parent,
     extensions: [
-      basicSetup,
-      keymap.of([indentWithTab]),
+      lineNumbers(),
+      highlightActiveLineGutter(),
+      highlightSpecialChars(),
+      history(),
+      drawSelection(),
+      indentOnInput(),
+      syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
+      bracketMatching(),
+      closeBrackets(),
+      highlightActiveLine(),
+      // Long lines wrap: the editor never scrolls sideways (a scrolling region must be reachable by keyboard).
+      EditorView.lineWrapping,
+      keymap.of([...closeBracketsKeymap, ...defaultKeymap, ...historyKeymap, indentWithTab]),
       javascript(),
       lintGutter(),
       EditorView.updateListener.of((u) => {
