@@ -6,7 +6,7 @@ const BROWSER_TIMEOUT = 240_000;
 
 // The page tests that also run in Firefox: every demo page loaded, driven, its readouts and
 // pictures checked against the math, no console errors, no CSP violations, the lesson's
-// programs, accessibility. Chromium-only: goldens (rasterisers differ), DevTools-based
+// programs, accessibility, the code exercises' worker. Chromium-only: goldens (rasterisers differ), DevTools-based
 // checks (fonts), the library's GL internals (core-*, extras-*, lifetime, context loss).
 const FIREFOX = [
   'test/browser/demos.test.js',
@@ -14,6 +14,7 @@ const FIREFOX = [
   'test/browser/csp.test.js',
   'test/browser/lesson.test.js',
   'test/browser/a11y.test.js',
+  'test/browser/exercises.test.js',
 ];
 
 const browserProject = (name, include, globalSetup) => ({

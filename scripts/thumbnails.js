@@ -20,7 +20,7 @@ const { port } = server.httpServer.address();
 const browser = await launchChrome();
 mkdirSync(resolve(root, 'examples/thumbs'), { recursive: true });
 try {
-  for (const { name, thumbState } of PAGES) {
+  for (const { name, thumbState, thumbSelector = '.stage' } of PAGES) {
     if (only.length && !only.includes(name)) continue;
     const page = await browser.newPage();
     await page.setViewport({ width: 1040, height: 560 });
@@ -30,14 +30,15 @@ try {
     const ready = await page.evaluate(() => window.demo.ready);
     if (!ready.ok) throw new Error(`${name}: the page did not start: ${ready.error}`);
     if (thumbState) await page.evaluate((s) => window.demo.set(s), thumbState);
-    const stage = await page.$('.stage');
+    const stage = await page.$(thumbSelector);
     const box = await stage.boundingBox();
-    // A 16:10 crop from the middle of the stage.
+    // A 16:10 crop from the middle of the stage; of another part of the page, from its top.
     const h = Math.min(box.height, box.width / 1.6);
     const w = h * 1.6;
+    const y = thumbSelector === '.stage' ? box.y + (box.height - h) / 2 : box.y;
     await page.screenshot({
       path: resolve(root, `examples/thumbs/${name}.png`),
-      clip: { x: box.x + (box.width - w) / 2, y: box.y + (box.height - h) / 2, width: w, height: h },
+      clip: { x: box.x + (box.width - w) / 2, y, width: w, height: h },
     });
     console.log(`thumbnail: examples/thumbs/${name}.png`);
     await page.close();

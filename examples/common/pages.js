@@ -107,4 +107,16 @@ export const PAGES = [
       zh: '对准一架虚影飞机：先一个滑块，再三个欧拉角，然后轴角，最后输入四元数；提示告诉你调哪个控件会更近。',
     },
   },
+  {
+    name: 'exercises',
+    // The picture alone says little here: the thumbnail is the top of the panel, with the
+    // list, the statement and the formula (thumbSelector, see scripts/thumbnails.js).
+    thumbState: { exercise: 'axis-angle' },
+    thumbSelector: '.panel',
+    title: { en: 'Write the code', zh: '动手写代码' },
+    line: {
+      en: 'Write the lesson’s functions yourself, from rotation matrices to the spinning top and slerp; the page runs them, draws them and tells you which mistake you made.',
+      zh: '亲手写出本课的函数，从旋转矩阵到陀螺和 slerp；页面会运行并画出结果，还会指出你犯了哪种错误。',
+    },
+  },
 ];

@@ -110,6 +110,8 @@ const ranOn = (exercise, calls) => !!lastRun && lastRun.id === exercise.id && la
 const studentPose = (exercise, calls) => (ranOn(exercise, calls) ? lastRun.rows : null);
 
 function drawPicture(state) {
+  // The exercise came from the URL or demo.set: show it.
+  if (state.exercise !== currentId && currentId !== null) show(state.exercise);
   if (!scene3d) return;
   const exercise = exerciseById(state.exercise);
   const picture = PICTURES[exercise.id];

@@ -1,7 +1,7 @@
 // Accessibility of every page (the gallery and each page of examples/common/pages.js, so a
 // new page is checked as soon as it is listed), in English and in Chinese:
 // 1. axe-core (node_modules/axe-core) finds no violation of the WCAG 2.1 A and AA rules;
-// 2. with the keyboard only, Tab reaches every slider and the arrow keys change its value.
+// 2. with the keyboard only, Tab reaches every shown slider and the arrow keys change its value.
 import { describe, it, expect } from 'vitest';
 import { readFileSync, readdirSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
@@ -53,7 +53,8 @@ async function axe(page) {
 async function keyboardOnly(page) {
   const sliders = await page.$$eval('[role=slider]', (els) =>
     els
-      .filter((e) => !e.closest('.lil-disabled'))
+      // Disabled and hidden controls (a parameter the page's current state does not use) are not expected.
+      .filter((e) => !e.closest('.lil-disabled') && e.getClientRects().length > 0)
       .map((e, i) => {
         e.dataset.keyboardTest = String(i);
         return document.getElementById(e.getAttribute('aria-labelledby'))?.textContent ?? `slider ${i}`;
@@ -65,6 +66,8 @@ async function keyboardOnly(page) {
   const moved = new Map();
   await page.evaluate(() => document.activeElement instanceof HTMLElement && document.activeElement.blur());
   for (let i = 0; i < focusable + 2 && moved.size < sliders.length; i++) {
+    // A code editor (CodeMirror) takes Tab to indent; Escape, then Tab leaves it, as it documents.
+    if (await page.evaluate(() => document.activeElement?.classList.contains('cm-content'))) await page.keyboard.press('Escape');
     await page.keyboard.press('Tab');
     const at = await page.evaluate(() => {
       const e = document.activeElement;

@@ -2,9 +2,11 @@
 // vite.config.js, outDir overridden to a temp folder) is served twice:
 // 1. by `vite preview` (preview() API, 127.0.0.1, a free port) with the header
 //    Content-Security-Policy: default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'
+//    (examples/common/csp.js; the exercises page adds worker-src blob: for its worker)
 //    — every page (the gallery and every page of examples/common/pages.js) loads with zero
 //    'securitypolicyviolation' events, no console errors, and demo.ready resolving ok; a
 //    deliberate inline script and eval prove that the policy is enforced and the listener hears;
+//    the exercises page checks a solution in its worker (the built, minified harness);
 // 2. by a tiny node:http static server under /some/base/ (same header), which proves that the
 //    relative base ('./') works when the site is not at the root of its host.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
@@ -15,11 +17,12 @@ import { tmpdir } from 'node:os';
 import { join, resolve, extname, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PAGES } from '../../examples/common/pages.js';
+import { SITE_POLICY, policyFor } from '../../examples/common/csp.js';
 import { openPage } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-const CSP = "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'";
+const CSP = SITE_POLICY;
 const BASE = '/some/base/';
 
 let outDir;
@@ -60,7 +63,7 @@ function serveUnder(dir, base) {
     }
     res.writeHead(200, {
       'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
-      'content-security-policy': CSP,
+      'content-security-policy': policyFor(path.slice(base.length - 1)),
     });
     res.end(readFileSync(file));
   });
@@ -77,13 +80,18 @@ beforeAll(async () => {
     configFile: resolve(ROOT, 'vite.config.js'),
     logLevel: 'error',
     build: { outDir },
-    preview: {
-      host: '127.0.0.1',
-      port: 0,
-      strictPort: false,
-      open: false,
-      headers: { 'Content-Security-Policy': CSP },
-    },
+    // Each document's policy by its path (vite's preview.headers would give all the same one).
+    plugins: [
+      {
+        name: 'csp-header',
+        configurePreviewServer: (server) =>
+          void server.middlewares.use((req, res, next) => {
+            res.setHeader('Content-Security-Policy', policyFor(new URL(req.url, 'http://x').pathname));
+            next();
+          }),
+      },
+    ],
+    preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false },
   });
   previewURL = `http://127.0.0.1:${previewServer.httpServer.address().port}/`;
   staticServer = serveUnder(outDir, BASE);
@@ -104,7 +112,7 @@ const open = (url, { width = 1100, height = 800 } = {}) => openPage(url, { width
 async function checkDemo(base, name) {
   const { page, problems, response, violations, close } = await open(`${base}${name}/index.html`);
   expect(response.status()).toBe(200);
-  expect(response.headers()['content-security-policy']).toBe(CSP);
+  expect(response.headers()['content-security-policy']).toBe(policyFor(`/${name}/index.html`));
   await page.waitForFunction(() => window.demo && window.demo.ready);
   expect(await page.evaluate(() => window.demo.ready), name).toEqual({ ok: true });
   // KaTeX (fonts, inline styles) and lil-gui (an injected <style>) have run by now.
@@ -139,6 +147,26 @@ describe('the built site under vite preview with a strict CSP', () => {
       expect(back).toBe(`${previewURL}index.html`);
     });
   }
+
+  it('exercises: the worker runs the student’s code under the page’s policy, with no violation', async () => {
+    const { page, problems, response, violations, close } = await open(`${previewURL}exercises/index.html`);
+    expect(response.headers()['content-security-policy']).toMatch(/; worker-src blob:$/);
+    await page.waitForFunction(() => window.exercises && window.exercises.ready);
+    await page.evaluate(() => window.exercises.ready);
+    await page.evaluate(() => window.exercises.open('slerp'));
+    await page.evaluate(() => window.exercises.setCode('function slerp(a, b, t) {\n  return b;\n}\n'));
+    const v = await page.evaluate(() => window.exercises.check());
+    expect(v.passed).toBe(false);
+    expect(v.failure.input).toEqual([[0, 0, 0, 1], [0, Math.SQRT1_2, 0, Math.SQRT1_2], 0.25]);
+    // The student's code cannot eval in its worker either: the worker inherits the policy.
+    await page.evaluate(() => window.exercises.setCode("function slerp(a, b, t) {\n  return new Function('return [0, 0, 0, 1]')();\n}\n"));
+    const blocked = await page.evaluate(() => window.exercises.check());
+    expect(blocked.error.message).toMatch(/EvalError|unsafe-eval|Content Security Policy|call to Function\(\) blocked/i);
+    expect(problems).toEqual([]);
+    const seen = await violations();
+    expect(seen.every((line) => /^script-src|eval/.test(line)), seen.join('\n')).toBe(true);
+    await close();
+  });
 
   it('the policy is enforced and heard: an inline script and eval are blocked and reported', async () => {
     const { page, violations, close } = await open(`${previewURL}euler/index.html`);
