@@ -6,6 +6,7 @@
 // classic wrong solutions per exercise fail, with the hint naming their mistake.
 import { describe, it, expect } from 'vitest';
 import vm from 'node:vm';
+import { readFileSync } from 'node:fs';
 import { EXERCISES, exerciseById } from '../../examples/exercises/catalog.js';
 import { judge, casesOf, shapeProblem, seededRandom } from '../../examples/exercises/verdict.js';
 import { workerSource } from '../../examples/exercises/harness.js';
@@ -358,6 +359,15 @@ describe('the exercises', () => {
     const locks = casesOf(exerciseById('matrix-to-euler')).map((c) => c[0]).filter((m) => Math.abs(m[1][2]) === 1);
     expect(new Set(locks.map((m) => m[1][2]))).toEqual(new Set([1, -1]));
     for (const m of locks) for (const [i, j] of [[0, 2], [2, 2], [1, 0], [1, 1]]) expect(Math.abs(m[i][j])).toBe(0);
+  });
+
+  it('each links a section of the notes that exists (docs/lesson.md anchors)', () => {
+    const lesson = readFileSync(new URL('../../docs/lesson.md', import.meta.url), 'utf8');
+    const zh = readFileSync(new URL('../../docs/lesson.zh.md', import.meta.url), 'utf8');
+    for (const e of EXERCISES) {
+      expect(lesson, e.id).toContain(`<a id="${e.notes}"></a>`);
+      expect(zh, e.id).toContain(`<a id="${e.notes}"></a>`);
+    }
   });
 
   it('the seeded random sequence is Park-Miller from the seed', () => {
