@@ -99,7 +99,7 @@ describe('the Notes page', () => {
     expect(english.documents.map((d) => d.id)).toEqual(HAS_ROTATIONS ? ['notes-lesson', 'notes-rotations'] : ['notes-lesson']);
   });
 
-  it('speaks Chinese after the language button, with the same anchors and the lesson fully translated', async () => {
+  it('speaks Chinese after the language button, with the same anchors and the lesson and the toolkit fully translated', async () => {
     const { page, problems, close } = await openNotes();
     try {
       await page.click('button.lang');
@@ -112,6 +112,14 @@ describe('the Notes page', () => {
       const lessonHeadings = zh.headings.filter((h) => LESSON_ANCHORS.includes(h.id));
       expect(lessonHeadings).toHaveLength(LESSON_ANCHORS.length);
       for (const h of lessonHeadings) expect(h.text, h.id).toMatch(/[\u4e00-\u9fff]/);
+      // The rotation toolkit too (docs/rotations.zh.md): Chinese headings, no "untranslated" note.
+      if (HAS_ROTATIONS) {
+        expect(zh.documents[1]).toEqual({ id: 'notes-rotations', lang: 'zh-CN' });
+        const toolkit = zh.headings.filter((h) => ROTATIONS_ANCHORS.includes(h.id));
+        expect(toolkit).toHaveLength(ROTATIONS_ANCHORS.length);
+        for (const h of toolkit) expect(h.text, h.id).toMatch(/[\u4e00-\u9fff]/);
+        expect(await page.$$('.untranslated')).toHaveLength(0);
+      }
       expect(zh.katexErrors).toBe(0);
       expect(zh.typeset).toBe(zh.formulas);
       expect(zh.csp).toEqual([]);
