@@ -59,7 +59,7 @@ const demo = startDemo({
   async init(ctx) {
     const airplane = await loadAirplane(ctx.gl);
     const ghost = ghostAirplane(ctx.gl, airplane);
-    const top = buildTop(ctx.gl, { color: '#d9822b', alpha: 1 });
+    const top = buildTop(ctx.gl, { color: '#f5a623', alpha: 1 });
     const topGhost = buildTop(ctx.gl, { color: '#2557d6', alpha: 0.35 });
     for (const m of [airplane, ghost, top, topGhost]) {
       m.matrixAutoUpdate = false;
@@ -78,12 +78,12 @@ const demo = startDemo({
 function buildTop(gl, { color, alpha }) {
   const program = solidProgram(gl, { color: new Color(color), alpha, twoSided: alpha < 1, transparent: alpha < 1, depthWrite: alpha === 1, cullFace: alpha === 1 ? gl.BACK : false });
   const root = new Transform();
-  const cone = new Mesh(gl, { geometry: new Cone(gl, { radius: 0.9, height: 1.6, radialSegments: 7 }), program });
+  const cone = new Mesh(gl, { geometry: new Cone(gl, { radius: 0.6, height: 1.1, radialSegments: 9 }), program });
   cone.rotation.x = Math.PI;
-  cone.position.y = 0.8;
+  cone.position.y = 0.55;
   cone.setParent(root);
-  const stem = new Mesh(gl, { geometry: new Cylinder(gl, { radiusTop: 0.1, radiusBottom: 0.14, height: 0.7, radialSegments: 12 }), program });
-  stem.position.y = 1.95;
+  const stem = new Mesh(gl, { geometry: new Cylinder(gl, { radiusTop: 0.06, radiusBottom: 0.09, height: 0.6, radialSegments: 12 }), program });
+  stem.position.y = 1.4;
   stem.setParent(root);
   return root;
 }
