@@ -16,6 +16,7 @@ import { runInWorker, LIMIT_MS } from './runner.js';
 import { createEditor } from './editor.js';
 import { createStore, validCode, MAX_CODE } from './storage.js';
 import { TEXT, failureText } from './texts.js';
+import { firstSyntaxError } from './syntax.js';
 import './exercises.css';
 
 const only = (...ids) => (s) => ids.includes(s.exercise);
@@ -247,9 +248,14 @@ new MutationObserver(relabel).observe(document.documentElement, { attributes: tr
 let running = null;
 
 /** The RunResult of the worker as the hook's verdict (in the current language). */
-function verdictOf(e, cases, r) {
+function verdictOf(e, cases, r, code) {
   const msg = (text) => t(text);
   if (r.kind === 'timeout') return { passed: false, cases: 0, timedOut: true, error: { message: msg(TEXT.timeout(r.seconds)) } };
+  if (r.kind === 'error' && r.uncaught && r.error.line === undefined) {
+    // The browser gave no position (Firefox, for a worker's syntax error): the editor's parser finds it.
+    const at = firstSyntaxError(code);
+    if (at) return { passed: false, cases: 0, error: { message: /syntax/i.test(r.error.message) ? r.error.message : `SyntaxError: ${r.error.message}`, ...at } };
+  }
   if (r.kind === 'error') return { passed: false, cases: 0, error: r.error };
   if (r.foreign) return { passed: false, cases: 0, error: { message: msg(TEXT.foreign(e.fn)) } };
   if (r.kind === 'missing') return { passed: false, cases: 0, error: { message: msg(TEXT.missing(e)) } };
@@ -272,9 +278,10 @@ async function check() {
   const cases = casesOf(e);
   busy(true);
   result.textContent = t(TEXT.checking);
-  const r = await runInWorker({ name: e.fn, code: editor.text, cases });
+  const code = editor.text;
+  const r = await runInWorker({ name: e.fn, code, cases });
   busy(false);
-  const v = verdictOf(e, cases, r);
+  const v = verdictOf(e, cases, r, code);
   if (v.passed) {
     store.solve(e.id);
   }
@@ -296,7 +303,7 @@ async function run({ quiet = false } = {}) {
   const r = await running;
   running = null;
   busy(false);
-  const v = verdictOf(e, calls, r);
+  const v = verdictOf(e, calls, r, code);
   /** @type {{ ok: boolean, error?: string }} */
   let answer;
   if (v.error) {

@@ -12,7 +12,8 @@ const MAX_MESSAGE = 500;
 /**
  * @typedef {{ message: string, line?: number, column?: number }} CodeError
  * @typedef {{ kind: 'done', outcomes: any[], foreign: boolean } | { kind: 'missing', foreign: boolean }
- *   | { kind: 'error', error: CodeError } | { kind: 'timeout', seconds: number }} RunResult
+ *   | { kind: 'error', error: CodeError, uncaught?: boolean } | { kind: 'timeout', seconds: number }} RunResult
+ *   `uncaught`: the worker's own error event (a syntax error, or an error outside the harness)
  */
 
 const position = (n) => (Number.isInteger(n) && n > 0 && n < 1e6 ? n : undefined);
@@ -81,6 +82,7 @@ export function runInWorker({ name, code, cases, limitMs = LIMIT_MS }) {
       const line = position(e.lineno - offset);
       finish({
         kind: 'error',
+        uncaught: true,
         error: cleanError({ message: e.message || 'the code could not run (a syntax error?)', line, column: line === undefined ? undefined : e.colno }),
       });
     });

@@ -114,6 +114,18 @@ describe('the exercises page', () => {
     const marked = await h.page.$eval('.cm-lintRange-error', (n) => n.closest('.cm-line').textContent);
     expect(marked).toBe('  return [0, 0, 0 h];');
     expect(await h.page.$eval('.result', (n) => n.textContent)).toMatch(/Line 3/);
+    // A browser that gives the worker's error event no position (as Firefox does for a syntax
+    // error) is simulated: the line then comes from the editor's parser.
+    await h.page.evaluate(() => {
+      window.__lineno = Object.getOwnPropertyDescriptor(ErrorEvent.prototype, 'lineno');
+      Object.defineProperty(ErrorEvent.prototype, 'lineno', { configurable: true, get: () => 0 });
+    });
+    const fallback = await check();
+    await h.page.evaluate(() => {
+      Object.defineProperty(ErrorEvent.prototype, 'lineno', window.__lineno);
+    });
+    expect(fallback.error).toMatchObject({ line: 3, column: 19 });
+    expect(fallback.error.message).toMatch(/SyntaxError/);
   });
 
   it('a runtime error names its line; the page’s DOM and storage are out of the code’s reach', async () => {

@@ -10,6 +10,7 @@ import { readFileSync } from 'node:fs';
 import { EXERCISES, exerciseById } from '../../examples/exercises/catalog.js';
 import { judge, casesOf, shapeProblem, seededRandom } from '../../examples/exercises/verdict.js';
 import { workerSource } from '../../examples/exercises/harness.js';
+import { firstSyntaxError } from '../../examples/exercises/syntax.js';
 
 /** Runs `code` as the page's worker would, on the exercise's cases; returns the posted message. */
 function runInWorkerScript(exercise, code, cases = casesOf(exercise)) {
@@ -454,6 +455,11 @@ describe('values of the wrong kind, and errors', () => {
     }
     expect(err).toBeInstanceOf(SyntaxError);
     expect(Number(/w\.js:(\d+)/.exec(err.stack)[1]) - offset).toBe(2);
+  });
+  it('where the browser gives a syntax error no line, the editor’s parser finds it', () => {
+    expect(firstSyntaxError('function f(a) {\n  const h = a / 2;\n  return [0, 0, 0 h];\n}\n')).toEqual({ line: 3, column: 19 });
+    expect(firstSyntaxError('function f() {\n  if (x {\n  }\n}')?.line).toBe(2);
+    expect(firstSyntaxError('function f(a) {\n  return [a, 1];\n}\n')).toBeNull();
   });
   it('a thrown non-Error is described, not crashed on', () => {
     const { posted } = runInWorkerScript(ex, "function quatFromAxisAngle() { throw { toString() { throw 1; } }; }");
