@@ -41,8 +41,9 @@ const params = {
   turnB: angleParam(deg('b: turn about x', 'b：绕 x 转'), -40, forPair),
   t: { type: 'number', min: 0, max: 1, step: 0.01, default: 0.5, label: { en: 't (slerp)', zh: 't（插值参数）' }, visible: only('slerp') },
   time: { type: 'number', min: 0, max: 8, step: 0.01, default: 0.3, label: { en: 'time t (s)', zh: '时间 t（秒）' }, visible: only('spinning-top') },
-  // A shared link's code (see share()); read once at load, never written back to the hash.
-  code: { type: 'text', default: '', maxLength: MAX_CODE, gui: false },
+  // A shared link's code (see share()); read once at load and checked by validCode (at most
+  // MAX_CODE characters, no control characters), then cleared from the hash.
+  code: { type: 'text', default: '', gui: false },
 };
 
 let scene3d = null; // { airplane, ghost, top, topGhost } once WebGL is up
@@ -436,9 +437,11 @@ function poseWords(state) {
 
 const initialCode = validCode(demo.state.code);
 const linked = initialCode !== null;
+const badLink = !linked && demo.state.code !== '';
 if (demo.state.code) demo.set({ code: '' });
 show(demo.state.exercise, initialCode);
 if (linked) demo.ready.then(() => showNotice(TEXT.fromLink));
+else if (badLink) demo.ready.then(() => showNotice(TEXT.badLink(MAX_CODE)));
 
 /** The test hook. */
 // @ts-ignore

@@ -46,6 +46,8 @@ export const TEXT = {
   poseSame: both('Your result and the reference are the same pose.', '你的结果与参考答案的姿态相同。'),
   poseDiffers: both('Your result differs from the reference.', '你的结果与参考答案不同。'),
   storage: both('Your code cannot be saved in this browser (storage is off or full): it lasts for this visit only.', '此浏览器无法保存你的代码（存储被禁用或已满）：代码只在本次访问中保留。'),
+  /** @param {number} n */
+  badLink: (n) => both(`The code in this link was not used: it is longer than ${n} characters or holds control characters.`, `没有使用此链接中的代码：它超过 ${n} 个字符或含有控制字符。`),
   fromLink: both('This code came with the link. It is saved here only once you edit it.', '这段代码来自链接。只有在你编辑之后才会保存在这里。'),
   /** @param {number} s */
   timeout: (s) => both(`stopped after ${s} s: an endless loop? Look for a loop whose condition never becomes false.`, `${s} 秒后被终止：是死循环吗？找一找条件永远不会变为假的循环。`),

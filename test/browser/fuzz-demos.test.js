@@ -175,8 +175,11 @@ describe.each(PAGES.map((p, i) => [p.name, i]))('demo page %s under fuzz', (name
     expect(r.samples).toHaveLength(STATES / 100);
     for (const s of r.samples) expect(s.coverage, JSON.stringify(s.partial)).toBeGreaterThan(0.002);
 
-    // Real mouse drags on the sliders (lil-gui's .lil-slider; disabled ones are skipped).
-    const sliders = await page.$$('.lil-controller:not(.lil-disabled) .lil-slider');
+    // Real mouse drags on the sliders (lil-gui's .lil-slider; disabled ones are skipped, and
+    // hidden ones: a parameter the page's current state does not use).
+    const all = await page.$$('.lil-controller:not(.lil-disabled) .lil-slider');
+    const sliders = [];
+    for (const s of all) if (await s.evaluate((el) => el.getClientRects().length > 0)) sliders.push(s);
     expect(sliders.length).toBeGreaterThan(0);
     // Slider boxes, refreshed when a slider out of view is picked (the panel scrolls then).
     const boxes = new Map();
