@@ -11,6 +11,7 @@ import { EXERCISES, exerciseById } from '../../examples/exercises/catalog.js';
 import { judge, casesOf, shapeProblem, seededRandom } from '../../examples/exercises/verdict.js';
 import { workerSource } from '../../examples/exercises/harness.js';
 import { firstSyntaxError } from '../../examples/exercises/syntax.js';
+import { validCode, MAX_CODE } from '../../examples/exercises/storage.js';
 
 /** Runs `code` as the page's worker would, on the exercise's cases; returns the posted message. */
 function runInWorkerScript(exercise, code, cases = casesOf(exercise)) {
@@ -470,6 +471,11 @@ describe('values of the wrong kind, and errors', () => {
     const { posted } = runInWorkerScript(ex, code);
     expect(posted[0].outcomes).toHaveLength(casesOf(ex).length);
     expect(posted[0].outcomes[1]).toEqual({ value: [0, 0, 0, 1] });
+  });
+  it('a shared link’s code is used only if it is text of at most MAX_CODE characters without control characters', () => {
+    expect(validCode('function f() {\n\treturn 1; // 代码\r\n}')).toBe('function f() {\n\treturn 1; // 代码\r\n}');
+    expect(validCode('x'.repeat(MAX_CODE))).toHaveLength(MAX_CODE);
+    for (const bad of ['', 'x'.repeat(MAX_CODE + 1), 'a\u0000b', 'a\u001bb', 'a\u007fb', null, 42, ['x']]) expect(validCode(bad)).toBeNull();
   });
   it('the function name must be an identifier', () => {
     expect(() => workerSource({ name: 'a b', code: '', cases: [], nonce: '' })).toThrow(/not an identifier/);
