@@ -129,9 +129,9 @@ function drawPicture(state) {
 
 // ---- the panel: list, statement, editor, buttons, result ----
 
-const texts = { t: (text) => (typeof text === 'string' ? text : text[lang()] ?? text.en) };
+// The page's language is the frame's (it sets <html lang> on every switch).
 const lang = () => (document.documentElement.lang === 'zh-CN' ? 'zh' : 'en');
-const t = texts.t;
+const t = (text) => (typeof text === 'string' ? text : text[lang()] ?? text.en);
 
 const panel = /** @type {HTMLElement} */ (document.querySelector('.panel'));
 const lead = /** @type {HTMLElement} */ (panel.querySelector('.lead'));
