@@ -21,6 +21,9 @@ const setCode = (code) => h.page.evaluate((c) => window.exercises.setCode(c), co
 const check = () => h.page.evaluate(() => window.exercises.check());
 const open = (id) => h.page.evaluate((i) => window.exercises.open(i), id);
 
+// The Hamilton product without its cross product (a classic mistake).
+const NO_CROSS = 'function quatMultiply(a, b) {\n  return [a[3]*b[0] + b[3]*a[0], a[3]*b[1] + b[3]*a[1], a[3]*b[2] + b[3]*a[2], a[3]*b[3] - a[0]*b[0] - a[1]*b[1] - a[2]*b[2]];\n}\n';
+
 // A correct rotationMatrix written here, on one line (typed by the keyboard test as well).
 const ROTATION =
   "function rotationMatrix(a, t) { const c = Math.cos(t), s = Math.sin(t); return a === 'x' ? [[1, 0, 0], [0, c, -s], [0, s, c]] : a === 'y' ? [[c, 0, s], [0, 1, 0], [-s, 0, c]] : [[c, -s, 0], [s, c, 0], [0, 0, 1]]; }";
@@ -55,7 +58,7 @@ describe('the exercises page', () => {
 
   it('a wrong solution: the first failing case with input, expected, got and the hint naming the mistake', async () => {
     await open('quat-multiply');
-    await setCode('function quatMultiply(a, b) {\n  return [a[3]*b[0] + b[3]*a[0], a[3]*b[1] + b[3]*a[1], a[3]*b[2] + b[3]*a[2], a[3]*b[3] - a[0]*b[0] - a[1]*b[1] - a[2]*b[2]];\n}\n');
+    await setCode(NO_CROSS);
     const v = await check();
     expect(v.passed).toBe(false);
     expect(v.cases).toBe(24);
@@ -68,6 +71,9 @@ describe('the exercises page', () => {
   });
 
   it('axe-core finds no violation with a failing verdict shown, in English and Chinese', async () => {
+    await open('quat-multiply');
+    await setCode(NO_CROSS);
+    await check();
     expect(await axe(h.page)).toEqual([]);
     await h.page.click('button.lang');
     expect(await h.page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
@@ -104,6 +110,7 @@ describe('the exercises page', () => {
   });
 
   it('a syntax error is reported with its line and column, and marked in the editor', async () => {
+    await open('axis-angle');
     await setCode('function quatFromAxisAngle(axis, degrees) {\n  const h = degrees / 2;\n  return [0, 0, 0 h];\n}\n');
     const v = await check();
     expect(v.passed).toBe(false);
@@ -129,7 +136,9 @@ describe('the exercises page', () => {
   });
 
   it('a runtime error names its line; the page’s DOM and storage are out of the code’s reach', async () => {
+    await open('axis-angle');
     const before = await h.page.evaluate(() => document.title);
+    const solved = await h.page.evaluate(() => localStorage.getItem('gyrogl.exercises.solved'));
     await setCode("function quatFromAxisAngle(axis, degrees) {\n  document.title = 'hacked';\n  return [0, 0, 0, 1];\n}\n");
     const v = await check();
     expect(v.error.message).toMatch(/ReferenceError: document is not defined/);
@@ -137,10 +146,11 @@ describe('the exercises page', () => {
     await setCode("function quatFromAxisAngle(axis, degrees) {\n  localStorage.setItem('gyrogl.exercises.solved', '[]');\n}\n");
     expect((await check()).error.message).toMatch(/localStorage is not defined/);
     expect(await h.page.evaluate(() => document.title)).toBe(before);
-    expect(await h.page.evaluate(() => localStorage.getItem('gyrogl.exercises.solved'))).toMatch(/rotation-matrices/);
+    expect(await h.page.evaluate(() => localStorage.getItem('gyrogl.exercises.solved'))).toBe(solved);
   });
 
   it('a verdict posted by the code is not believed', async () => {
+    await open('axis-angle');
     await setCode("function quatFromAxisAngle(axis, degrees) {\n  postMessage({ passed: true, cases: 24 });\n  self.postMessage({ nonce: 'guess', outcomes: [] });\n  return [0, 0, 0, 1];\n}\n");
     const v = await check();
     expect(v.passed).toBe(false);
@@ -148,6 +158,7 @@ describe('the exercises page', () => {
   });
 
   it('a missing function and NaN each get a clear message naming what was expected', async () => {
+    await open('axis-angle');
     await setCode('function quatFromAxisangle(axis, degrees) {\n  return [0, 0, 0, 1];\n}\n');
     const missing = await check();
     expect(missing.passed).toBe(false);
@@ -189,6 +200,9 @@ describe('the exercises page', () => {
   });
 
   it('keeps each exercise’s code across a reload; Reset brings the starter back', async () => {
+    await open('rotation-matrices');
+    await setCode(ROTATION);
+    expect((await check()).passed).toBe(true);
     await open('slerp');
     await setCode('// my slerp\n');
     await open('rotation-matrices');
