@@ -1,6 +1,6 @@
 // Accessibility checks shared by the browser tests: axe-core's WCAG 2.1 A and AA rules
 // (node_modules/axe-core, evaluated by the test driver so the page's CSP is not involved), and
-// a keyboard-only walk that Tabs to every enabled slider and moves it with an arrow key.
+// a keyboard-only walk that Tabs to every enabled, shown slider and moves it with an arrow key.
 import { expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -30,7 +30,8 @@ export async function axe(page) {
 export async function keyboardOnly(page) {
   const sliders = await page.$$eval('[role=slider]', (els) =>
     els
-      .filter((e) => !e.closest('.lil-disabled'))
+      // Disabled and hidden controls (a parameter the page's current state does not use) are not expected.
+      .filter((e) => !e.closest('.lil-disabled') && e.getClientRects().length > 0)
       .map((e, i) => {
         e.dataset.keyboardTest = String(i);
         return document.getElementById(e.getAttribute('aria-labelledby'))?.textContent ?? `slider ${i}`;
@@ -42,6 +43,8 @@ export async function keyboardOnly(page) {
   const moved = new Map();
   await page.evaluate(() => document.activeElement instanceof HTMLElement && document.activeElement.blur());
   for (let i = 0; i < focusable + 2 && moved.size < sliders.length; i++) {
+    // A code editor (CodeMirror) takes Tab to indent; Escape, then Tab leaves it, as it documents.
+    if (await page.evaluate(() => document.activeElement?.classList.contains('cm-content'))) await page.keyboard.press('Escape');
     await page.keyboard.press('Tab');
     const at = await page.evaluate(() => {
       const e = document.activeElement;

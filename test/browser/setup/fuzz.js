@@ -174,7 +174,10 @@ export function afterDrag({ sample }) {
  * @param {{ drags: number, seed: number, sampleEvery: number, viewHeight: number }} o
  */
 export async function fuzzDrags(page, { drags, seed, sampleEvery, viewHeight }) {
-  const sliders = await page.$$('.lil-controller:not(.lil-disabled) .lil-slider');
+  // Disabled sliders are skipped, and hidden ones: a parameter the page's current state does not use.
+  const all = await page.$$('.lil-controller:not(.lil-disabled) .lil-slider');
+  const sliders = [];
+  for (const el of all) if (await el.evaluate((n) => n.getClientRects().length > 0)) sliders.push(el);
   expect(sliders.length).toBeGreaterThan(0);
   // Slider boxes, refreshed when a slider out of view is picked (the panel scrolls then).
   const boxes = new Map();
