@@ -1,5 +1,6 @@
-// The package as another project sees it: the exports map, Node ESM without a bundler, and
-// the generated types in an editor (tsc on a TypeScript file of a sibling project).
+// The package as another project sees it: what a registry page and the tarball show (licence,
+// changelog, repository links, README links), the exports map, Node ESM without a bundler,
+// and the generated types in an editor (tsc on a TypeScript file of a sibling project).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
 import {
@@ -41,6 +42,84 @@ describe('package.json', () => {
     };
     expect(grep('src/math', "from '\\.\\./(core|extras)/")).toBe('');
     expect(grep('src/core', "from '\\.\\./extras/")).toBe('');
+  });
+});
+
+// The repository has no public address yet: every link to it uses this placeholder, which the
+// README names (see its "The repository's address is a placeholder" note).
+const BASE = 'https://example.invalid/gyrogl';
+const readme = readFileSync(join(root, 'README.md'), 'utf8');
+
+describe('publishing', () => {
+  it('has an MIT LICENSE naming the gyrogl authors, as package.json says', () => {
+    expect(pkg.license).toBe('MIT');
+    const license = readFileSync(join(root, 'LICENSE'), 'utf8');
+    expect(license).toMatch(/^MIT License\n\nCopyright \(c\) \d{4} the gyrogl authors\n/);
+    expect(license).toMatch(
+      /The above copyright notice and this permission notice shall be included in all\ncopies or substantial portions of the Software\./,
+    );
+  });
+
+  it('has a CHANGELOG entry for the package version', () => {
+    const changelog = readFileSync(join(root, 'CHANGELOG.md'), 'utf8');
+    expect(changelog).toMatch(new RegExp(`^## ${pkg.version.replace(/\./g, '\\.')} `, 'm'));
+  });
+
+  it('names repository, homepage and bugs under the placeholder the README calls out', () => {
+    expect(pkg.repository).toEqual({ type: 'git', url: `git+${BASE}.git` });
+    expect(pkg.homepage.startsWith(BASE)).toBe(true);
+    expect(pkg.bugs.url.startsWith(`${BASE}/`)).toBe(true);
+    expect(readme).toContain(`placeholder base URL\n> \`${BASE}\``);
+    expect(pkg.keywords.length).toBeGreaterThan(3);
+    expect(pkg.keywords).toEqual(expect.arrayContaining(['webgl', 'quaternion', 'euler-angles']));
+  });
+
+  it("README's links and images work on a registry page: absolute, and to files that exist", () => {
+    const targets = [...readme.matchAll(/!?\[[^\]]*\]\(([^)\s]+)\)/g)].map((m) => m[1]);
+    expect(targets.length).toBeGreaterThan(10);
+    const relative = targets.filter((t) => !/^(https?:|#)/.test(t));
+    expect(relative).toEqual([]);
+    for (const [, kind, path] of readme.matchAll(
+      /!?\[[^\]]*\]\(https:\/\/example\.invalid\/gyrogl\/(blob|raw)\/main\/([^)#\s]+)/g,
+    )) {
+      expect(existsSync(join(root, path)), `${kind}/main/${path} is a file of the repository`).toBe(true);
+    }
+    // Images come from raw/ (the file itself), never blob/ (an HTML page about it).
+    expect(readme).not.toMatch(/!\[[^\]]*\]\(https:\/\/example\.invalid\/gyrogl\/blob\//);
+  });
+
+  it('runs no script when installed; the tarball is made by prepack', () => {
+    for (const hook of ['preinstall', 'install', 'postinstall', 'prepare'])
+      expect(pkg.scripts[hook], hook).toBeUndefined();
+    expect(pkg.scripts.prepack).toMatch(/npm run types/);
+  });
+
+  it('packs the licence, changelog, README, sources and builds, and no tests', () => {
+    expect(pkg.files).toEqual(
+      expect.arrayContaining(['src', 'types', 'build', 'README.md', 'LICENSE', 'CHANGELOG.md']),
+    );
+    // --ignore-scripts: the listing only, without building types and bundles first.
+    const [packed] = JSON.parse(
+      execFileSync('npm', ['pack', '--dry-run', '--json', '--ignore-scripts'], {
+        cwd: root,
+        encoding: 'utf8',
+        stdio: ['ignore', 'pipe', 'ignore'],
+      }),
+    );
+    const paths = packed.files.map((f) => f.path);
+    expect(paths).toEqual(
+      expect.arrayContaining([
+        'LICENSE',
+        'CHANGELOG.md',
+        'README.md',
+        'package.json',
+        'src/index.js',
+        'src/math/index.js',
+      ]),
+    );
+    expect(
+      paths.filter((p) => !/^(src|types|build)\/|^(LICENSE|CHANGELOG\.md|README\.md|package\.json)$/.test(p)),
+    ).toEqual([]);
   });
 });
 
