@@ -5,6 +5,7 @@
 import { GLState } from './GLState.js';
 import { ResourceRegistry } from './ResourceRegistry.js';
 import { RenderList } from './RenderList.js';
+import { describe } from '../math/describe.js';
 
 /**
  * The WebGL context as gyrogl uses it: a WebGL 2 or WebGL 1 context with a back-reference
@@ -20,7 +21,8 @@ import { RenderList } from './RenderList.js';
 /**
  * Options of {@link Renderer}. The context attributes are passed to `getContext`.
  * @typedef {object} RendererOptions
- * @property {HTMLCanvasElement} [canvas] default: a new canvas element
+ * @property {HTMLCanvasElement} [canvas] default: a new canvas element (in a browser; elsewhere, such as
+ *   in Node, there is no document to make one, so pass a canvas)
  * @property {number} [width=300] CSS pixels
  * @property {number} [height=150] CSS pixels
  * @property {number} [dpr=1] device pixel ratio: the drawing buffer is width·dpr × height·dpr
@@ -36,6 +38,17 @@ import { RenderList } from './RenderList.js';
  */
 
 let ID = 1;
+
+/** A new canvas element, or an Error saying why there can be none. */
+function newCanvas() {
+  if (typeof document === 'undefined' || typeof document.createElement !== 'function') {
+    throw new Error(
+      'gyrogl Renderer: needs a canvas or a WebGL context, and there is no document here to create a canvas in ' +
+        '(not a browser page?); pass options.canvas, a canvas element or an OffscreenCanvas',
+    );
+  }
+  return document.createElement('canvas');
+}
 // render() binds the canvas with these.
 const CANVAS = { buffer: null };
 
@@ -56,10 +69,12 @@ const CANVAS = { buffer: null };
 export class Renderer {
   /**
    * @param {RendererOptions} [options]
-   * @throws {Error} when neither WebGL 2 nor WebGL 1 can be created.
+   * @throws {Error} when no canvas is given and there is no document to create one in (outside a
+   *   browser), or when neither WebGL 2 nor WebGL 1 can be created.
+   * @throws {TypeError} when `options.canvas` has no `getContext` method.
    */
   constructor({
-    canvas = document.createElement('canvas'),
+    canvas = newCanvas(),
     width = 300,
     height = 150,
     dpr = 1,
@@ -73,6 +88,11 @@ export class Renderer {
     autoClear = true,
     webgl = 2,
   } = {}) {
+    if (!canvas || typeof canvas.getContext !== 'function') {
+      throw new TypeError(
+        `gyrogl Renderer: options.canvas is ${describe(canvas)}; expected a canvas element or an OffscreenCanvas (with getContext)`,
+      );
+    }
     /** Device pixel ratio. */
     this.dpr = dpr;
     /** Whether the context has an alpha channel. */
