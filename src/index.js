@@ -9,6 +9,13 @@ export { Mesh } from './core/Mesh.js';
 export { Program } from './core/Program.js';
 export { Geometry } from './core/Geometry.js';
 export { Texture } from './core/Texture.js';
+export { RenderTarget } from './core/RenderTarget.js';
+
+// The option and context types, for TypeScript and JSDoc users: `import type { MeshOptions } from 'gyrogl'`.
+/** @typedef {import('./core/Renderer.js').GLContext} GLContext */
+/** @typedef {import('./core/Renderer.js').RendererOptions} RendererOptions */
+/** @typedef {import('./core/Mesh.js').MeshOptions} MeshOptions */
+/** @typedef {import('./core/Program.js').ProgramOptions} ProgramOptions */
 
 // extras: built on core
 export { Plane } from './extras/Plane.js';

@@ -55,9 +55,8 @@ const SETTERS = {
  * @property {'f' | 'i' | 'u' | 's'} kind float, int/bool, unsigned or sampler
  * @property {string} setter name of the context's uniform*v method for the type
  * @property {boolean} matrix whether the setter takes the transpose argument
- * @property {Float32Array | Int32Array | Uint32Array | null} data the values last sent, in the typed
- *   array WebGL takes (null before the first upload): a plain Array (Mat4, Vec3 ...) would be
- *   converted element by element on every call
+ * @property {Float32Array | Int32Array | Uint32Array | null} data the values last sent, as a typed
+ *   array (null before the first upload): a value equal to them is not sent again
  * @property {Float32Array | Int32Array | Uint32Array | null} scratch reused buffer for flattened arrays of vectors
  */
 

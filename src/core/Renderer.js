@@ -9,9 +9,9 @@ import { describe } from '../math/describe.js';
 
 /**
  * The WebGL context as gyrogl uses it: a WebGL 2 or WebGL 1 context with a back-reference
- * to its {@link Renderer} (as OGL has). Besides `renderer`, gyrogl wraps the few methods of
- * this context object that are listed in DIRECT_SETTERS (GLState.js), to set them again after a
- * context loss.
+ * to its {@link Renderer} (as OGL has). Besides adding `renderer`, gyrogl wraps seven of this
+ * context's methods (gl.clearColor, clearDepth, clearStencil, colorMask, depthMask, blendColor
+ * and lineWidth) to remember their values and set them again after a context loss.
  * @typedef {(WebGL2RenderingContext | WebGLRenderingContext) & {renderer: Renderer, canvas: HTMLCanvasElement}} GLContext
  */
 
@@ -58,8 +58,8 @@ const CANVAS = { buffer: null };
  * Keeps one explicit state cache, {@link Renderer#state}; {@link Program} and {@link Texture}
  * change GL state only through the methods here, which skip calls that change nothing.
  * After a context loss it rebuilds every buffer, texture, program and render target, and sets
- * again what the program set on the context directly (gl.clearColor and the others of
- * DIRECT_SETTERS (GLState.js)), so a program needs no handler of its own.
+ * again what the program set on the context directly (gl.clearColor, clearDepth, clearStencil,
+ * colorMask, depthMask, blendColor and lineWidth), so a program needs no handler of its own.
  * @example
  * const renderer = new Renderer({ canvas, width: 600, height: 400 });
  * const gl = renderer.gl;
@@ -156,7 +156,7 @@ export class Renderer {
     this.onContextLost = null;
     /**
      * Called on 'webglcontextrestored', after every registered resource was re-created and the
-     * direct settings (DIRECT_SETTERS (GLState.js)) were set again. GL state set on the context in
+     * direct settings (gl.clearColor and the like) were set again. GL state set on the context in
      * other ways (gl.enable called directly, say) is back at its defaults: set it again here.
      * @type {(() => void) | null}
      */
@@ -244,9 +244,10 @@ export class Renderer {
 
   /**
    * Rebuilds everything after the context was restored: resets the state cache, enables the
-   * extensions again, sets the direct settings again (DIRECT_SETTERS (GLState.js): gl.clearColor
-   * and the like) and calls `restore()` on every registered resource, so that buffers,
-   * textures, programs and framebuffers are made again from their CPU copies. Runs by itself on
+   * extensions again, sets the direct settings again (gl.clearColor, clearDepth, clearStencil,
+   * colorMask, depthMask, blendColor and lineWidth) and calls `restore()` on every registered
+   * resource, so that buffers, textures, programs and framebuffers are made again from their
+   * CPU copies. Runs by itself on
    * 'webglcontextrestored'; call it only if you handle that event yourself. Contents that exist
    * only on the GPU (what was drawn into a RenderTarget) are not kept: draw them again.
    * A resource that fails to restore is reported with console.error; the others still restore.

@@ -158,6 +158,16 @@ describe('a sibling project', () => {
     expect(Math.hypot(...q)).toBeCloseTo(1, 14);
   });
 
+  it('ships declaration maps that lead go-to-definition to the JavaScript source', () => {
+    for (const file of ['index', 'math/index', 'core/Mesh', 'math/Quat']) {
+      const map = JSON.parse(readFileSync(join(root, `types/${file}.d.ts.map`), 'utf8'));
+      expect(map.sources).toHaveLength(1);
+      const source = join(dirname(join(root, `types/${file}.d.ts`)), map.sourceRoot ?? '', map.sources[0]);
+      expect(source).toBe(join(root, `src/${file}.js`));
+      expect(pkg.files.some((f) => source.startsWith(join(root, f) + '/'))).toBe(true);
+    }
+  });
+
   it('gets types for gyrogl/math and gyrogl in TypeScript', { timeout: 120_000 }, () => {
     expect(existsSync(join(root, 'types/math/index.d.ts'))).toBe(true);
     writeFileSync(

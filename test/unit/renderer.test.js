@@ -1,7 +1,9 @@
 // Renderer outside a browser: Node has no document to make a canvas in, so the constructor
 // says what it needs instead of failing on a missing global.
 import { describe, it, expect } from 'vitest';
+import { readFileSync } from 'node:fs';
 import { Renderer } from '../../src/index.js';
+import { DIRECT_SETTERS } from '../../src/core/GLState.js';
 
 describe('Renderer outside a browser', () => {
   it('has no document here (the premise of these tests)', () => {
@@ -34,5 +36,16 @@ describe('Renderer outside a browser', () => {
   it('with a canvas that has no WebGL says so', () => {
     const canvas = /** @type {any} */ ({ getContext: () => null });
     expect(() => new Renderer({ canvas })).toThrow(/WebGL is not available .*tried webgl2, webgl/);
+  });
+});
+
+describe("Renderer's docs", () => {
+  it('name every context method that gyrogl wraps to set again after a context loss', () => {
+    const source = readFileSync(new URL('../../src/core/Renderer.js', import.meta.url), 'utf8');
+    const lists = [...source.matchAll(/\(gl\.clearColor, ([\w,\s*]+?)\)/g)].map((m) =>
+      ['clearColor', ...m[1].replace(/\s*\*\s*/g, ' ').split(/,\s*|\s+and\s+/).map((w) => w.trim())].sort(),
+    );
+    expect(lists.length).toBeGreaterThanOrEqual(3);
+    for (const list of lists) expect(list).toEqual([...DIRECT_SETTERS].sort());
   });
 });
