@@ -26,6 +26,7 @@ export { Cone } from './extras/Cone.js';
 export { Torus } from './extras/Torus.js';
 export { Polyline } from './extras/Polyline.js';
 export { Orbit } from './extras/Orbit.js';
+export { Raycast } from './extras/Raycast.js';
 export { AxesHelper } from './extras/AxesHelper.js';
 export { GridHelper } from './extras/GridHelper.js';
 export { InstancedMesh } from './extras/InstancedMesh.js';
