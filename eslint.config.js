@@ -37,7 +37,7 @@ const noCodeFromData = {
 };
 
 export default [
-  { ignores: ['node_modules/', 'dist/', 'types/', 'coverage/', 'test/.results/'] },
+  { ignores: ['node_modules/', 'dist/', 'types/', 'build/', 'coverage/', 'test/.results/'] },
   js.configs.recommended,
   {
     languageOptions: {

@@ -91,7 +91,8 @@ describe('publishing', () => {
   it('runs no script when installed; the tarball is made by prepack', () => {
     for (const hook of ['preinstall', 'install', 'postinstall', 'prepare'])
       expect(pkg.scripts[hook], hook).toBeUndefined();
-    expect(pkg.scripts.prepack).toMatch(/npm run types/);
+    expect(pkg.scripts.prepack).toBe('npm run types && npm run build:lib');
+    expect(pkg.scripts['build:lib']).toBe('node scripts/build-lib.js');
   });
 
   it('packs the licence, changelog, README, sources and builds, and no tests', () => {
