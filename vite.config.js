@@ -1,6 +1,6 @@
 import { defineConfig } from 'vite';
 import { readdirSync, existsSync, readFileSync } from 'node:fs';
-import { resolve, dirname } from 'node:path';
+import { resolve, dirname, extname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { renderNotes } from './scripts/notes-markdown.js';
 
@@ -54,6 +54,33 @@ function notesPlugin() {
   };
 }
 
+// The API reference (TypeDoc, `npm run api`) is written into dist/api/ after the site's build;
+// the dev server serves what was last built there under /api/, so the pages' API links work.
+const API = resolve(here, 'dist/api');
+const API_TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.json': 'application/json' };
+
+function apiPlugin() {
+  return {
+    name: 'gyrogl-api',
+    configureServer(server) {
+      server.middlewares.use('/api', (req, res, next) => {
+        const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+        const file = resolve(API, `.${path.endsWith('/') ? `${path}index.html` : path}`);
+        if (!file.startsWith(API + '/') || !existsSync(file)) {
+          if (existsSync(API)) return next();
+          res.statusCode = 404;
+          res.setHeader('content-type', 'text/plain; charset=utf-8');
+          res.end('The API reference is not built yet: run `npm run api` (or `npm run build`).\n');
+          return undefined;
+        }
+        res.setHeader('content-type', API_TYPES[extname(file)] ?? 'application/octet-stream');
+        res.end(readFileSync(file));
+        return undefined;
+      });
+    },
+  };
+}
+
 // What every page's <head> starts with, written once here; each index.html holds only its own
 // title and script. A page that already declares one of these keeps its own.
 const HEAD_TAGS = [
@@ -76,7 +103,7 @@ function headPlugin() {
 
 export default defineConfig({
   root: examples,
-  plugins: [headPlugin(), notesPlugin()],
+  plugins: [headPlugin(), notesPlugin(), apiPlugin()],
   // Relative base: the built site works under any path it is served from.
   base: './',
   publicDir: false,

@@ -12,6 +12,7 @@ const TEXT = {
   },
   switch: { en: '中文', zh: 'English' },
   notes: { en: 'Notes: the lesson’s formulas and derivations', zh: '讲义：本课的公式与推导' },
+  api: { en: 'API reference: every class, method and parameter', zh: 'API：gyrogl 的全部类、方法与参数' },
 };
 
 let lang = readLang();
@@ -19,6 +20,7 @@ const app = appRoot();
 const header = app.appendChild(el('header', { className: 'gallery-header' }));
 const h1 = header.appendChild(el('h1'));
 const notesLink = header.appendChild(el('a', { href: './notes/index.html', className: 'notes' }));
+const apiLink = header.appendChild(el('a', { href: './api/index.html', className: 'api' }));
 const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
 const lead = app.appendChild(el('p', { className: 'gallery-lead' }));
 const grid = app.appendChild(el('ul', { className: 'cards' }));
@@ -40,6 +42,7 @@ function render() {
   h1.textContent = TEXT.title[lang];
   lead.textContent = TEXT.lead[lang];
   notesLink.textContent = TEXT.notes[lang];
+  apiLink.textContent = TEXT.api[lang];
   langButton.textContent = TEXT.switch[lang];
   for (const { page, img, h2, p } of cards) {
     h2.textContent = page.title[lang];

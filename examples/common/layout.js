@@ -1,5 +1,5 @@
 // The demo frame's page skeleton, built with nodes (never innerHTML): a header (back link,
-// title, language button), the stage (canvas, messages, notices, hint) on the left and the
+// title, links to the Notes and the API reference, language button), the stage (canvas, messages, notices, hint) on the left and the
 // panel (lead, controls, actions, readouts, formula, explanation) on the right. Styles are
 // in demo.css; texts are bound through the page's texts (see lang.js).
 import { appRoot, el } from './dom.js';
@@ -21,6 +21,7 @@ function buildHeader(app, def, texts) {
   texts.bind(header.appendChild(el('a', { href: '../index.html', className: 'back' })), { en: '← all demos', zh: '← 全部演示' });
   texts.bind(header.appendChild(el('h1')), { en: def.text.en.title, zh: def.text.zh.title });
   texts.bind(header.appendChild(el('a', { href: '../notes/index.html', className: 'notes' })), { en: 'Notes', zh: '讲义' });
+  texts.bind(header.appendChild(el('a', { href: '../api/index.html', className: 'api' })), { en: 'API', zh: 'API' });
   const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
   return { header, langButton };
 }

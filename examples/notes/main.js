@@ -13,6 +13,7 @@ import { readLang, saveLang } from '../common/lang.js';
 const TEXT = {
   title: { en: 'Notes', zh: '讲义' },
   back: { en: '← all demos', zh: '← 全部演示' },
+  api: { en: 'API reference', zh: 'API：全部类、方法与参数' },
   switch: { en: '中文', zh: 'English' },
   contents: { en: 'Contents', zh: '目录' },
   // For a document without a '# title' line.
@@ -32,6 +33,7 @@ app.classList.add('notes-page');
 const header = app.appendChild(el('header', { className: 'gallery-header' }));
 const back = header.appendChild(el('a', { href: '../index.html', className: 'back' }));
 const h1 = header.appendChild(el('h1'));
+const apiLink = header.appendChild(el('a', { href: '../api/index.html', className: 'api' }));
 const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
 const layout = app.appendChild(el('div', { className: 'notes-layout' }));
 const nav = layout.appendChild(el('nav', { className: 'notes-toc' }));
@@ -47,6 +49,7 @@ function render() {
   document.title = `${TEXT.title[lang]} — gyrogl`;
   h1.textContent = TEXT.title[lang];
   back.textContent = TEXT.back[lang];
+  apiLink.textContent = TEXT.api[lang];
   langButton.textContent = TEXT.switch[lang];
   langButton.setAttribute('aria-label', lang === 'en' ? '切换到中文' : 'Switch to English');
   nav.setAttribute('aria-label', TEXT.contents[lang]);

@@ -83,6 +83,8 @@ export class Camera extends Transform {
    * Makes this a perspective camera. Unset options keep their current values.
    * @param {{near?: number, far?: number, fov?: number, aspect?: number}} [options] fov in degrees
    * @returns {this}
+   * @example
+   * camera.perspective({ fov: 50, aspect: canvas.width / canvas.height }); // 50° vertically
    */
   perspective({ near = this.near, far = this.far, fov = this.fov, aspect = this.aspect } = {}) {
     this.near = near;

@@ -278,6 +278,11 @@ export class Renderer {
    * Sets the size in CSS pixels; the drawing buffer becomes width·dpr × height·dpr.
    * @param {number} width
    * @param {number} height
+   * @example
+   * addEventListener('resize', () => {
+   *   renderer.setSize(innerWidth, innerHeight);
+   *   camera.perspective({ aspect: innerWidth / innerHeight });
+   * });
    */
   setSize(width, height) {
     this.width = width;
@@ -499,6 +504,12 @@ export class Renderer {
    * @param {boolean} [options.frustumCull=true] skip meshes outside the camera's frustum
    * @param {boolean} [options.clear] clear first; default: {@link Renderer#autoClear}
    * While the context is lost, render() returns at once and draws nothing.
+   * @example
+   * requestAnimationFrame(function frame(t) {
+   *   mesh.rotation.y = t / 1000;
+   *   renderer.render({ scene, camera });
+   *   requestAnimationFrame(frame);
+   * });
    */
   render({ scene, camera, target = null, update = true, sort = true, frustumCull = true, clear }) {
     const gl = this.gl;

@@ -223,6 +223,8 @@ export class Transform {
    * a camera looks), with `up` as the up direction. Position is unchanged.
    * @param {ArrayLike<number>} target a point in the parent's coordinates
    * @param {boolean} [invert=false]
+   * @example
+   * airplane.lookAt([0, 0, -10]); // the nose (+z) towards the point
    */
   lookAt(target, invert = false) {
     if (invert) this.matrix.lookAt(this.position, target, this.up);

@@ -34,6 +34,9 @@ void main() {
  * each axis (from -size when `symmetric`). OGL-compatible (OGL's extras/helpers/AxesHelper),
  * with the same default colours. It is a Mesh: add it to a scene or parent it to an object
  * to show that object's local frame.
+ * @example
+ * const axes = new AxesHelper(gl, { size: 1.5 });
+ * axes.setParent(airplane); // the airplane's own x, y, z
  */
 export class AxesHelper extends Mesh {
   /**

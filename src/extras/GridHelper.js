@@ -30,6 +30,9 @@ void main() {
  * centred on the origin, drawn as gl.LINES in one colour (uniform `color`).
  * OGL-compatible (OGL's extras/helpers/GridHelper); the vertex count follows `divisions`
  * (docs/differences-from-ogl.md).
+ * @example
+ * const grid = new GridHelper(gl, { size: 10, divisions: 20 }); // squares of 0.5
+ * grid.setParent(scene);
  */
 export class GridHelper extends Mesh {
   /**

@@ -65,7 +65,11 @@ export class InstancedMesh extends Mesh {
     // hold only the visible instances).
     /** @type {Record<string, Float32Array> | null} */
     this._source = null;
-    /** @type {((info: {mesh: any, camera?: any}) => void) | null} */
+    /**
+     * The before-render callback that culls the instances, while per-instance frustum culling
+     * is on (OGL's name); null otherwise.
+     * @type {((info: {mesh: any, camera?: any}) => void) | null}
+     */
     this.frustumCullFunction = null;
     /** Instances in total (the visible ones are `geometry.instancedCount` while culling). */
     this.totalInstanceCount = 0;

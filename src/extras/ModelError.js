@@ -2,6 +2,9 @@
  * A model file that could not be loaded or is malformed. The message always starts with
  * the URL; `field` and `index` say where in the data the problem is (null when it is not
  * about one field or one element) and `expected` says what was expected there.
+ * @example
+ * parseModel('{"position": [0, 0, "x"]}', { url: 'broken.json' });
+ * // throws ModelError: field 'position', index 2, expected a finite number
  */
 export class ModelError extends Error {
   /**

@@ -37,6 +37,13 @@ const scratch = /* @__PURE__ */ new Vec3();
  *
  * Angles are in radians; distances in world units. Drag amounts are scaled by the element's
  * client height, so a drag of the element's height with rotateSpeed 1 is a full turn.
+ * @example
+ * const orbit = new Orbit(camera, { element: renderer.gl.canvas, target: new Vec3(0, 1, 0) });
+ * requestAnimationFrame(function frame() {
+ *   orbit.update();
+ *   renderer.render({ scene, camera });
+ *   requestAnimationFrame(frame);
+ * });
  */
 export class Orbit {
   /**

@@ -90,6 +90,12 @@ void main() {
  * line width in CSS pixels, default 1), `uColor` (`color`, default black), `uMiter`
  * (`miter`, 1 = mitred joints, 0 = plain; default 1). Attributes given to the shaders:
  * position, prev, next (vec3), side (float, -1 or +1), uv (vec2: u across, v along the line).
+ * @example
+ * const points = [new Vec3(0, 0, 0), new Vec3(1, 1, 0), new Vec3(2, 0, 0)];
+ * const line = new Polyline(gl, { points, uniforms: { uColor: { value: new Color('#d33') }, uThickness: { value: 3 } } });
+ * line.mesh.setParent(scene);
+ * points[1].y = 2; // later: move a point in place, then
+ * line.updateGeometry();
  */
 export class Polyline {
   /**

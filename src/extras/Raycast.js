@@ -173,14 +173,19 @@ export class Raycast {
    * @example
    * const [nearest] = raycast.intersectMeshes(scene.children, { cullFace: false });
    */
-  intersectMeshes(meshes, { cullFace = true, maxDistance, includeUV = true, includeNormal = true, output = [] } = {}) {
+  intersectMeshes(
+    meshes,
+    { cullFace = true, maxDistance, includeUV = true, includeNormal = true, output = [] } = {},
+  ) {
     const hits = this.intersectBounds(meshes, { maxDistance, output });
     for (let i = hits.length - 1; i >= 0; i--) {
       const mesh = hits[i];
       const limit = this.#toLocal(mesh, maxDistance);
       const { attributes, drawRange } = mesh.geometry;
       const { index, position } = attributes;
-      const count = index ? index.count ?? index.data.length : position.count ?? position.data.length / position.size;
+      const count = index
+        ? (index.count ?? index.data.length)
+        : (position.count ?? position.data.length / position.size);
       const start = Math.max(0, drawRange ? drawRange.start : 0);
       const end = Math.min(count, drawRange && drawRange.count ? start + drawRange.count : count);
 
@@ -335,7 +340,15 @@ export class Raycast {
    * @param {Vec3} [normal] receives (b − a) × (c − a), the front normal (not normalised)
    * @returns {number} the distance in units of |direction|, or 0 when the ray misses
    */
-  intersectTriangle(a, b, c, backfaceCulling = true, origin = this.origin, direction = this.direction, normal = faceNormal) {
+  intersectTriangle(
+    a,
+    b,
+    c,
+    backfaceCulling = true,
+    origin = this.origin,
+    direction = this.direction,
+    normal = faceNormal,
+  ) {
     edge1.sub(b, a);
     edge2.sub(c, a);
     normal.cross(edge1, edge2);

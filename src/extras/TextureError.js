@@ -1,6 +1,11 @@
 /**
  * A texture that could not be loaded: HTTP failure, an undecodable image, an image larger
  * than the GPU's MAX_TEXTURE_SIZE, or a lost WebGL context. The message starts with the URL.
+ * @example
+ * const texture = await loadTexture(gl, url).catch((err) => {
+ *   if (err instanceof TextureError && err.reason === 'http') return fallbackTexture;
+ *   throw err;
+ * });
  */
 export class TextureError extends Error {
   /**

@@ -23,6 +23,14 @@ export const DEFAULT_MAX_MODEL_BYTES = 64 * 1024 * 1024;
  * @param {typeof fetch} [options.fetch=globalThis.fetch] the fetch implementation (for tests)
  * @returns {Promise<Geometry>}
  * @throws {ModelError} for HTTP, network, size, encoding, syntax and data errors (see parseModel)
+ * @example
+ * try {
+ *   const geometry = await loadModel(gl, 'airplane.json');
+ *   new Mesh(gl, { geometry, program }).setParent(scene);
+ * } catch (err) {
+ *   if (err instanceof ModelError) console.error(err.message, err.field, err.index);
+ *   else throw err;
+ * }
  */
 export async function loadModel(gl, url, options = {}) {
   const { maxBytes = DEFAULT_MAX_MODEL_BYTES, signal, fetch: fetchImpl = globalThis.fetch } = options;

@@ -51,6 +51,9 @@ async function decodeImage(blob, flipY, premultiplyAlpha) {
  * @returns {Promise<Texture>}
  * @throws {TextureError} on HTTP or network failure, an image that cannot be decoded, an
  *   image wider or taller than gl.MAX_TEXTURE_SIZE, or a WebGL context that is lost
+ * @example
+ * const texture = await loadTexture(gl, 'airplane.png', { wrapS: gl.REPEAT, wrapT: gl.REPEAT });
+ * const program = new Program(gl, { vertex, fragment, uniforms: { tMap: { value: texture } } });
  */
 export async function loadTexture(gl, url, options = {}) {
   const { signal, fetch: fetchImpl = globalThis.fetch, ...rest } = options;

@@ -171,6 +171,10 @@ function toIndex(value, vertexCount, url) {
  * @param {string} [options.url='model'] the name used in error messages
  * @returns {ModelAttributes} new typed arrays; `data` is not modified
  * @throws {ModelError}
+ * @example
+ * // In Node or a build script: check a model file without WebGL.
+ * const { position, index } = parseModel(readFileSync('airplane.json', 'utf8'), { url: 'airplane.json' });
+ * console.log(position.length / 3, 'vertices');
  */
 export function parseModel(data, { url = 'model' } = {}) {
   url = String(url);

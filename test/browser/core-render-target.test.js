@@ -8,7 +8,11 @@ import { openPage } from './setup/page.js';
 let handle;
 let result;
 beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/render-target.html', { width: 200, height: 200, waitFor: () => window.ready });
+  handle = await openPage('/test/browser/pages/render-target.html', {
+    width: 200,
+    height: 200,
+    waitFor: () => window.ready,
+  });
   result = await handle.page.evaluate(() => window.failure ?? window.result);
 });
 afterAll(async () => {

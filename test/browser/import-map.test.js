@@ -34,7 +34,9 @@ beforeAll(async () => {
       res.writeHead(404).end();
       return;
     }
-    res.writeHead(200, { 'content-type': TYPES[file.slice(file.lastIndexOf('.'))] ?? 'application/octet-stream' });
+    res.writeHead(200, {
+      'content-type': TYPES[file.slice(file.lastIndexOf('.'))] ?? 'application/octet-stream',
+    });
     res.end(readFileSync(file));
   });
   await new Promise((done) => server.listen(0, '127.0.0.1', done));
@@ -69,7 +71,19 @@ describe('the one-file builds through an import map', () => {
     // The unit box 5 units away, 35° field of view (tan 17.5° = 0.315): whatever its rotation
     // it covers its inscribed sphere (radius 0.5: 0.5 / 5 / 0.315 · n/2 ≈ 10 px about the
     // centre) and stays inside its circumscribed one (radius 0.87: at most ≈ 21 px).
-    for (const [x, y] of [[n / 2, n / 2], [n / 2 - 4, n / 2 + 4], [n / 2 + 4, n / 2 - 4]]) expect(at(x, y)).toEqual([255, 0, 0, 255]);
-    for (const [x, y] of [[1, 1], [n - 2, 1], [1, n - 2], [n - 2, n - 2], [n / 2, 2]]) expect(at(x, y)).toEqual([255, 255, 255, 255]);
+    for (const [x, y] of [
+      [n / 2, n / 2],
+      [n / 2 - 4, n / 2 + 4],
+      [n / 2 + 4, n / 2 - 4],
+    ])
+      expect(at(x, y)).toEqual([255, 0, 0, 255]);
+    for (const [x, y] of [
+      [1, 1],
+      [n - 2, 1],
+      [1, n - 2],
+      [n - 2, n - 2],
+      [n / 2, 2],
+    ])
+      expect(at(x, y)).toEqual([255, 255, 255, 255]);
   });
 });

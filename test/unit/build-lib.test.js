@@ -44,7 +44,9 @@ describe.each(BUNDLES)('$file', ({ file, entry }) => {
       expect(map.sourcesContent[i]).toBe(readFileSync(path, 'utf8'));
     }
     const top = entry.replace(/index\.js$/, '');
-    expect(map.sources.map((s) => resolve(dir, s))).toContain(join(root, top, top === 'src/' ? 'core/Renderer.js' : 'Quat.js'));
+    expect(map.sources.map((s) => resolve(dir, s))).toContain(
+      join(root, top, top === 'src/' ? 'core/Renderer.js' : 'Quat.js'),
+    );
   });
 
   it(`exports exactly what ${entry} exports`, () => {
@@ -64,5 +66,7 @@ describe.each(BUNDLES)('$file', ({ file, entry }) => {
 });
 
 it('the full build says what Renderer needs outside a browser, as the source does', () => {
-  expect(() => new bundles['gyrogl.module.js'].Renderer()).toThrow(/^gyrogl Renderer: needs a canvas or a WebGL context/);
+  expect(() => new bundles['gyrogl.module.js'].Renderer()).toThrow(
+    /^gyrogl Renderer: needs a canvas or a WebGL context/,
+  );
 });

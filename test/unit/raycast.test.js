@@ -86,7 +86,15 @@ function cameras(lib, gl) {
   perspective.position.set(1, 2, 9);
   perspective.lookAt([0, 0, 0]);
   perspective.updateMatrixWorld();
-  const orthographic = new lib.Camera(gl, { left: -4, right: 4, bottom: -3, top: 3, zoom: 1.25, near: 0.1, far: 100 });
+  const orthographic = new lib.Camera(gl, {
+    left: -4,
+    right: 4,
+    bottom: -3,
+    top: 3,
+    zoom: 1.25,
+    near: 0.1,
+    far: 100,
+  });
   orthographic.position.set(-2, 1, 8);
   orthographic.lookAt([0, 0, 0]);
   orthographic.updateMatrixWorld();
@@ -96,7 +104,10 @@ function cameras(lib, gl) {
 const near = (a, b, tol) => Math.abs(a - b) <= tol * Math.max(1, Math.abs(a), Math.abs(b));
 function expectVec(got, want, tol, what) {
   for (let k = 0; k < want.length; k++)
-    expect(near(got[k], want[k], tol), `${what}[${k}]: ${Array.from(got)} vs OGL ${Array.from(want)}\n${RERUN}`).toBe(true);
+    expect(
+      near(got[k], want[k], tol),
+      `${what}[${k}]: ${Array.from(got)} vs OGL ${Array.from(want)}\n${RERUN}`,
+    ).toBe(true);
 }
 const unit = (v) => {
   const l = Math.hypot(...v);
@@ -105,12 +116,18 @@ const unit = (v) => {
 
 /** The hits of gyrogl's and OGL's tests, field by field. */
 function expectSameHits(ours, theirs, { triangles }, what) {
-  expect(ours.map((m) => m.name), `${what}\n${RERUN}`).toEqual(theirs.map((m) => m.name));
+  expect(
+    ours.map((m) => m.name),
+    `${what}\n${RERUN}`,
+  ).toEqual(theirs.map((m) => m.name));
   for (let i = 0; i < ours.length; i++) {
     const a = ours[i].hit;
     const b = theirs[i].hit;
     const at = `${what}, ${ours[i].name}`;
-    expect(near(a.distance, b.distance, 1e-9), `${at} distance ${a.distance} vs ${b.distance}\n${RERUN}`).toBe(true);
+    expect(
+      near(a.distance, b.distance, 1e-9),
+      `${at} distance ${a.distance} vs ${b.distance}\n${RERUN}`,
+    ).toBe(true);
     expectVec(a.point, b.point, 1e-9, `${at} point`);
     expectVec(a.localPoint, b.localPoint, 1e-9, `${at} localPoint`);
     if (!triangles) continue;
@@ -158,7 +175,12 @@ describe('Raycast against OGL 1.0.11 on the same scene', () => {
         meshHits += hits.length;
 
         const options = { cullFace: false, maxDistance: 10 };
-        expectSameHits(a.intersectMeshes(ours.meshes, options), b.intersectMeshes(theirs.meshes, options), { triangles: true }, `${what}, ${JSON.stringify(options)}`);
+        expectSameHits(
+          a.intersectMeshes(ours.meshes, options),
+          b.intersectMeshes(theirs.meshes, options),
+          { triangles: true },
+          `${what}, ${JSON.stringify(options)}`,
+        );
       }
       // The comparison means something only if many rays hit something.
       expect(boundsHits, RERUN).toBeGreaterThan(RAYS * 0.3);
@@ -263,7 +285,9 @@ describe('Raycast by closed forms', () => {
     expect(ray.intersectPlane({ origin: [0, 9, 0], normal: [0, 1, 0] })).toBe(0); // behind
     expect(ray.intersectPlane({ origin: [9, 0, 0], normal: [1, 0, 0] })).toBe(0); // parallel
     const out = new Vec3();
-    expect(ray.intersectPlane({ origin: [0, 1, 0], normal: [0, 1, 0] }, ray.origin, ray.direction, out)).toBe(out);
+    expect(ray.intersectPlane({ origin: [0, 1, 0], normal: [0, 1, 0] }, ray.origin, ray.direction, out)).toBe(
+      out,
+    );
   });
 
   it('getBarycoord gives weights that rebuild the point; a flat triangle gives OGL’s (−2, −1, −1)', () => {
@@ -275,7 +299,12 @@ describe('Raycast by closed forms', () => {
       const w = [random(), random(), random()];
       const sum = w[0] + w[1] + w[2];
       const p = new Vec3(...[0, 1, 2].map((i) => (w[0] * a[i] + w[1] * b[i] + w[2] * c[i]) / sum));
-      expectVec(ray.getBarycoord(p, a, b, c), w.map((x) => x / sum), 1e-9, `barycoord ${k}\n${RERUN}`);
+      expectVec(
+        ray.getBarycoord(p, a, b, c),
+        w.map((x) => x / sum),
+        1e-9,
+        `barycoord ${k}\n${RERUN}`,
+      );
     }
     const a = new Vec3(0, 0, 0);
     expect(Array.from(ray.getBarycoord(a, a, new Vec3(1, 1, 1), new Vec3(2, 2, 2)))).toEqual([-2, -1, -1]);
@@ -286,7 +315,9 @@ describe('Raycast by closed forms', () => {
     camera.updateMatrixWorld();
     const ray = new Raycast();
     expect(() => ray.castMouse(camera, [NaN, 0])).toThrow(TypeError);
-    expect(() => ray.castMouse(camera, /** @type {any} */ ({}))).toThrow(/Raycast\.castMouse: mouse is an object; expected \[x, y\]/);
+    expect(() => ray.castMouse(camera, /** @type {any} */ ({}))).toThrow(
+      /Raycast\.castMouse: mouse is an object; expected \[x, y\]/,
+    );
     expect(() => ray.castMouse(camera, [0, Infinity])).toThrow(/mouse is an array of length 2/);
     // The centre of a camera at the origin looks down −z.
     ray.castMouse(camera);

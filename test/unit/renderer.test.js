@@ -43,7 +43,13 @@ describe("Renderer's docs", () => {
   it('name every context method that gyrogl wraps to set again after a context loss', () => {
     const source = readFileSync(new URL('../../src/core/Renderer.js', import.meta.url), 'utf8');
     const lists = [...source.matchAll(/\(gl\.clearColor, ([\w,\s*]+?)\)/g)].map((m) =>
-      ['clearColor', ...m[1].replace(/\s*\*\s*/g, ' ').split(/,\s*|\s+and\s+/).map((w) => w.trim())].sort(),
+      [
+        'clearColor',
+        ...m[1]
+          .replace(/\s*\*\s*/g, ' ')
+          .split(/,\s*|\s+and\s+/)
+          .map((w) => w.trim()),
+      ].sort(),
     );
     expect(lists.length).toBeGreaterThanOrEqual(3);
     for (const list of lists) expect(list).toEqual([...DIRECT_SETTERS].sort());

@@ -26,7 +26,11 @@ try {
   const camera = new Camera(gl, { fov: 35 });
   camera.position.set(0, 0, 5);
   const scene = new Transform();
-  const program = new Program(gl, { vertex, fragment, uniforms: { uColor: { value: new Color('#ff0000') } } });
+  const program = new Program(gl, {
+    vertex,
+    fragment,
+    uniforms: { uColor: { value: new Color('#ff0000') } },
+  });
   const box = new Mesh(gl, { geometry: new Box(gl), program });
   box.quaternion.copy(new Quat().fromEuler(new Euler(0.4, 0.6, 0)));
   box.setParent(scene);

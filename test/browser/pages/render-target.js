@@ -59,10 +59,18 @@ try {
     color: { size: 3, data: new Float32Array([...left.color, ...triangle.color]) },
   });
   const scene = new Transform();
-  new Mesh(gl, { geometry, program: new Program(gl, { vertex: FLAT_VERTEX, fragment: FLAT_FRAGMENT, cullFace: false }) }).setParent(scene);
+  new Mesh(gl, {
+    geometry,
+    program: new Program(gl, { vertex: FLAT_VERTEX, fragment: FLAT_FRAGMENT, cullFace: false }),
+  }).setParent(scene);
   const camera = new Camera(gl);
 
-  const target = new RenderTarget(gl, { width: SIZE, height: SIZE, minFilter: gl.NEAREST, magFilter: gl.NEAREST });
+  const target = new RenderTarget(gl, {
+    width: SIZE,
+    height: SIZE,
+    minFilter: gl.NEAREST,
+    magFilter: gl.NEAREST,
+  });
   renderer.render({ scene, camera, target });
   renderer.bindFramebuffer(target);
   const targetPixels = read(gl, SIZE, SIZE);
