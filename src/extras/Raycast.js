@@ -328,7 +328,7 @@ export class Raycast {
   }
 
   /**
-   * The distance along the ray to the triangle a, b, c (Möller and Trumbore, "Fast,
+   * The distance along the ray to the triangle a, b, c (Moeller and Trumbore, "Fast,
    * minimum storage ray/triangle intersection", 1997: solve o + t·d = a + u·(b − a) + v·(c − a)
    * by Cramer's rule). The front side is the one from which a, b, c run counter-clockwise.
    * @param {Vec3} a
