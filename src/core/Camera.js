@@ -73,7 +73,7 @@ export class Camera extends Transform {
     this.worldPosition = new Vec3();
     /** The six frustum planes (−x, +x, +y, −y, far, near), set by updateFrustum. @type {FrustumPlane[] | undefined} */
     this.frustum = undefined;
-    /** @type {'perspective' | 'orthographic'} */
+    /** 'perspective' or 'orthographic', set by perspective() / orthographic(). @type {'perspective' | 'orthographic'} */
     this.type = left || right ? 'orthographic' : 'perspective';
     if (this.type === 'orthographic') this.orthographic();
     else this.perspective();

@@ -61,7 +61,7 @@ export class Geometry {
         'gyrogl Geometry: the first argument must be the WebGL context of a Renderer (renderer.gl)',
       );
     }
-    /** @type {import('./Renderer.js').GLContext} */
+    /** The context of the Renderer this geometry belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Attributes by name (the object passed in, completed with defaults). @type {Record<string, Attribute>} */
     this.attributes = /** @type {Record<string, Attribute>} */ (attributes);

@@ -16,8 +16,8 @@ let ID = 0;
 /**
  * Options of {@link Mesh}.
  * @typedef {object} MeshOptions
- * @property {import('./Geometry.js').Geometry} geometry
- * @property {import('./Program.js').Program} program
+ * @property {import('./Geometry.js').Geometry} geometry the vertex data to draw (required)
+ * @property {import('./Program.js').Program} program the shader program to draw it with (required)
  * @property {number} [mode=gl.TRIANGLES] primitive type
  * @property {boolean} [frustumCulled=true] skip drawing when outside the camera's frustum
  * @property {number} [renderOrder=0] draw order within its group (opaque, transparent, UI); 0 = sort by depth
@@ -61,13 +61,13 @@ export class Mesh extends Transform {
       throw new Error("gyrogl Mesh: option 'geometry' must be a Geometry");
     if (!program || typeof program.use !== 'function')
       throw new Error("gyrogl Mesh: option 'program' must be a Program");
-    /** @type {import('./Renderer.js').GLContext} */
+    /** The context of the Renderer this mesh belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Unique id. */
     this.id = ID++;
-    /** @type {import('./Geometry.js').Geometry} */
+    /** The vertex data drawn. @type {import('./Geometry.js').Geometry} */
     this.geometry = geometry;
-    /** @type {import('./Program.js').Program} */
+    /** The shader program it is drawn with. @type {import('./Program.js').Program} */
     this.program = program;
     /** Primitive type, e.g. gl.TRIANGLES or gl.LINES. */
     this.mode = mode;
@@ -81,9 +81,9 @@ export class Mesh extends Transform {
     this.modelViewMatrix = new Mat4();
     /** Normal matrix of modelViewMatrix, updated by draw. */
     this.normalMatrix = new Mat3();
-    /** @type {MeshRenderCallback[]} */
+    /** Callbacks run before each draw, in the order added (see onBeforeRender). @type {MeshRenderCallback[]} */
     this.beforeRenderCallbacks = [];
-    /** @type {MeshRenderCallback[]} */
+    /** Callbacks run after each draw, in the order added (see onAfterRender). @type {MeshRenderCallback[]} */
     this.afterRenderCallbacks = [];
   }
 

@@ -68,10 +68,10 @@ const SETTERS = {
  * @property {Record<string, {value: UniformValue} | any>} [uniforms={}] `{name: {value}}`; arrays of structs as `{name: [{field: {value}}, ...]}`
  * @property {boolean} [transparent=false] draw after opaque meshes, with blending
  * @property {number | false | null} [cullFace=gl.BACK] face to cull, or false for none
- * @property {number} [frontFace=gl.CCW]
- * @property {boolean} [depthTest=true]
- * @property {boolean} [depthWrite=true]
- * @property {number} [depthFunc=gl.LEQUAL]
+ * @property {number} [frontFace=gl.CCW] winding of front faces, gl.CCW or gl.CW
+ * @property {boolean} [depthTest=true] test depth while drawing
+ * @property {boolean} [depthWrite=true] write depth while drawing
+ * @property {number} [depthFunc=gl.LEQUAL] depth comparison
  */
 
 /**
@@ -110,7 +110,7 @@ export class Program {
         'gyrogl Program: the first argument must be the WebGL context of a Renderer (renderer.gl)',
       );
     }
-    /** @type {import('./Renderer.js').GLContext} */
+    /** The context of the Renderer this program belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Uniform values by name: `{name: {value}}`. The object is used as given (not copied). */
     this.uniforms = uniforms;
@@ -143,11 +143,11 @@ export class Program {
       else this.setBlendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
     }
 
-    /** @type {WebGLShader | null} */
+    /** The compiled vertex shader (null once removed). @type {WebGLShader | null} */
     this.vertexShader = null;
-    /** @type {WebGLShader | null} */
+    /** The compiled fragment shader (null once removed). @type {WebGLShader | null} */
     this.fragmentShader = null;
-    /** @type {WebGLProgram | null} */
+    /** The linked GL program (null once removed). @type {WebGLProgram | null} */
     this.program = null;
     /** Locations of the active uniforms, keyed by their info (OGL's shape). @type {Map<WebGLActiveInfo, WebGLUniformLocation>} */
     this.uniformLocations = new Map();
@@ -157,7 +157,7 @@ export class Program {
     this.attributeOrder = '';
     /** Names of the active attributes (those with a location), for the draw loop. @type {string[]} */
     this.attributeNames = [];
-    /** @type {ActiveUniform[]} */
+    /** What is known of each active uniform, in the order GL lists them. @type {ActiveUniform[]} */
     this.activeUniforms = [];
     /** GLSL sources, kept so that {@link Program#restore} can rebuild the program. */
     this.sources = { vertex, fragment };

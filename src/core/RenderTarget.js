@@ -66,7 +66,7 @@ export class RenderTarget {
     }
     const r = gl.renderer;
     const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
-    /** @type {import('./Renderer.js').GLContext} */
+    /** The context of the Renderer this target belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Width in pixels. */
     this.width = width;
@@ -82,13 +82,13 @@ export class RenderTarget {
     this.target = target;
     /** The colour textures. @type {Texture[]} */
     this.textures = [];
-    /** @type {WebGLRenderbuffer | undefined} */
+    /** The depth renderbuffer, when `depth` without `stencil` or a depth texture. @type {WebGLRenderbuffer | undefined} */
     this.depthBuffer = undefined;
-    /** @type {WebGLRenderbuffer | undefined} */
+    /** The stencil renderbuffer, when `stencil` without `depth`. @type {WebGLRenderbuffer | undefined} */
     this.stencilBuffer = undefined;
-    /** @type {WebGLRenderbuffer | undefined} */
+    /** The combined depth-stencil renderbuffer, when both `depth` and `stencil`. @type {WebGLRenderbuffer | undefined} */
     this.depthStencilBuffer = undefined;
-    /** @type {Texture | undefined} */
+    /** The depth texture, with the `depthTexture` option (WebGL 2 or WEBGL_depth_texture). @type {Texture | undefined} */
     this.depthTexture = undefined;
 
     for (let i = 0; i < color; i++) {

@@ -26,13 +26,13 @@ import { describe } from '../math/describe.js';
  * @property {number} [width=300] CSS pixels
  * @property {number} [height=150] CSS pixels
  * @property {number} [dpr=1] device pixel ratio: the drawing buffer is width·dpr × height·dpr
- * @property {boolean} [alpha=false]
- * @property {boolean} [depth=true]
- * @property {boolean} [stencil=false]
- * @property {boolean} [antialias=false]
- * @property {boolean} [premultipliedAlpha=false]
- * @property {boolean} [preserveDrawingBuffer=false]
- * @property {WebGLPowerPreference} [powerPreference='default']
+ * @property {boolean} [alpha=false] the canvas has an alpha channel
+ * @property {boolean} [depth=true] a depth buffer
+ * @property {boolean} [stencil=false] a stencil buffer
+ * @property {boolean} [antialias=false] multisampled drawing buffer
+ * @property {boolean} [premultipliedAlpha=false] the canvas is composited as premultiplied alpha
+ * @property {boolean} [preserveDrawingBuffer=false] keep the picture after it is shown (for readPixels and toDataURL)
+ * @property {WebGLPowerPreference} [powerPreference='default'] which GPU the browser should pick
  * @property {boolean} [autoClear=true] clear colour/depth/stencil at the start of every render
  * @property {1 | 2} [webgl=2] 2 tries WebGL 2 first and falls back to WebGL 1; 1 uses WebGL 1 only
  */
@@ -195,17 +195,17 @@ export class Renderer {
     this.extensions = g.extensions;
     /** Native (WebGL 2) or ANGLE_instanced_arrays version, or null. @type {Function | null} */
     this.vertexAttribDivisor = g.vertexAttribDivisor;
-    /** @type {Function | null} */
+    /** gl.drawArraysInstanced (WebGL 2) or ANGLE_instanced_arrays' version, or null. @type {Function | null} */
     this.drawArraysInstanced = g.drawArraysInstanced;
-    /** @type {Function | null} */
+    /** gl.drawElementsInstanced (WebGL 2) or ANGLE_instanced_arrays' version, or null. @type {Function | null} */
     this.drawElementsInstanced = g.drawElementsInstanced;
     /** Native (WebGL 2) or OES_vertex_array_object version, or null (then attributes are bound on every draw). @type {Function | null} */
     this.createVertexArray = g.createVertexArray;
-    /** @type {Function | null} */
+    /** gl.bindVertexArray (WebGL 2) or OES_vertex_array_object's version, or null. @type {Function | null} */
     this.bindVertexArray = g.bindVertexArray;
-    /** @type {Function | null} */
+    /** gl.deleteVertexArray (WebGL 2) or OES_vertex_array_object's version, or null. @type {Function | null} */
     this.deleteVertexArray = g.deleteVertexArray;
-    /** @type {Function | null} */
+    /** gl.drawBuffers (WebGL 2) or WEBGL_draw_buffers' version, or null. @type {Function | null} */
     this.drawBuffers = g.drawBuffers;
   }
 

@@ -98,7 +98,7 @@ export class Texture {
       height = width,
       length = 1,
     } = options;
-    /** @type {import('./Renderer.js').GLContext} */
+    /** The context of the Renderer this texture belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Unique id. */
     this.id = ID++;

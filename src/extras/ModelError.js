@@ -18,14 +18,15 @@ export class ModelError extends Error {
    */
   constructor(message, { url = '', field = null, index = null, expected = null, cause = undefined } = {}) {
     super(message, cause === undefined ? undefined : { cause });
+    /** Always 'ModelError'. */
     this.name = 'ModelError';
-    /** @type {string} */
+    /** The model's URL (or the name given to parseModel). @type {string} */
     this.url = url;
-    /** @type {string|null} */
+    /** The attribute with the problem ('position', 'normal', 'uv', 'index'), or null. @type {string|null} */
     this.field = field;
-    /** @type {number|null} */
+    /** The first bad element's index in that attribute's array, or null. @type {number|null} */
     this.index = index;
-    /** @type {string|null} */
+    /** What was expected there, in words, or null. @type {string|null} */
     this.expected = expected;
   }
 }

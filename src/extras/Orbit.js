@@ -95,48 +95,48 @@ export class Orbit {
       maxDistance = Infinity,
     } = {},
   ) {
-    /** @type {OrbitCamera} */
+    /** The camera (or Transform) the controls move. @type {OrbitCamera} */
     this.object = object;
-    /** @type {HTMLElement|Document} */
+    /** Where input is listened for. @type {HTMLElement|Document} */
     this.element = element;
-    /** @type {boolean} */
+    /** When false, input is ignored (update() still eases). @type {boolean} */
     this.enabled = enabled;
-    /** @type {Vec3} */
+    /** The point orbited and looked at. @type {Vec3} */
     this.target = target;
     // As in OGL, 0 would freeze the camera: it means "no easing" / "no inertia" instead.
-    /** @type {number} */
+    /** Fraction of the remaining way covered per update (1: no easing). @type {number} */
     this.ease = ease || 1;
-    /** @type {number} */
+    /** Fraction of the motion kept for the next update (0..1). @type {number} */
     this.inertia = inertia || 0;
-    /** @type {boolean} */
+    /** Whether dragging rotates. @type {boolean} */
     this.enableRotate = enableRotate;
-    /** @type {number} */
+    /** Rotation per drag of the element's height, in turns. @type {number} */
     this.rotateSpeed = rotateSpeed;
-    /** @type {boolean} */
+    /** Whether the camera turns about the target by itself. @type {boolean} */
     this.autoRotate = autoRotate;
-    /** @type {number} */
+    /** Turns per minute at 60 updates per second, when autoRotate. @type {number} */
     this.autoRotateSpeed = autoRotateSpeed;
-    /** @type {boolean} */
+    /** Whether the wheel and pinch zoom. @type {boolean} */
     this.enableZoom = enableZoom;
-    /** @type {number} */
+    /** One wheel step scales the distance by 0.95^zoomSpeed. @type {number} */
     this.zoomSpeed = zoomSpeed;
-    /** @type {'dolly'|'fov'} */
+    /** 'dolly' moves the camera, 'fov' changes its field of view. @type {'dolly'|'fov'} */
     this.zoomStyle = zoomStyle;
-    /** @type {boolean} */
+    /** Whether right-button or modified drags pan. @type {boolean} */
     this.enablePan = enablePan;
-    /** @type {number} */
+    /** Pan speed. @type {number} */
     this.panSpeed = panSpeed;
-    /** @type {number} */
+    /** Smallest angle from +y, radians. @type {number} */
     this.minPolarAngle = minPolarAngle;
-    /** @type {number} */
+    /** Largest angle from +y, radians. @type {number} */
     this.maxPolarAngle = maxPolarAngle;
-    /** @type {number} */
+    /** Smallest azimuth, radians. @type {number} */
     this.minAzimuthAngle = minAzimuthAngle;
-    /** @type {number} */
+    /** Largest azimuth, radians. @type {number} */
     this.maxAzimuthAngle = maxAzimuthAngle;
-    /** @type {number} */
+    /** Smallest distance to the target. @type {number} */
     this.minDistance = minDistance;
-    /** @type {number} */
+    /** Largest distance to the target. @type {number} */
     this.maxDistance = maxDistance;
     /** Which mouse button does what (MouseEvent.button values). */
     this.mouseButtons = { ORBIT: 0, ZOOM: 1, PAN: 2 };

@@ -123,7 +123,7 @@ export class Polyline {
       const got = Array.isArray(points) ? `${points.length} point(s)` : String(points);
       throw new Error(`Polyline: options.points must be an array of at least 2 points, got ${got}`);
     }
-    /** @type {import('../core/Renderer.js').GLContext} */
+    /** The context of the Renderer this line belongs to. @type {import('../core/Renderer.js').GLContext} */
     this.gl = gl;
     /** The points the line goes through (the caller's array). @type {PointLike[]} */
     this.points = points;
@@ -158,7 +158,7 @@ export class Polyline {
       index.set([a, a + 1, a + 2, a + 2, a + 1, a + 3], 6 * i);
     }
 
-    /** @type {Geometry} */
+    /** The line's vertex data (two vertices per point). @type {Geometry} */
     this.geometry = new Geometry(gl, {
       ...attributes,
       position: { size: 3, data: this.position },
@@ -172,13 +172,13 @@ export class Polyline {
 
     /** Set when the uniform was created here. @type {{value: Vec2}|undefined} */
     this.resolution = undefined;
-    /** @type {{value: number}|undefined} */
+    /** The `uDPR` uniform, when this Polyline created it. @type {{value: number}|undefined} */
     this.dpr = undefined;
-    /** @type {{value: number}|undefined} */
+    /** The `uThickness` uniform (CSS pixels), when this Polyline created it. @type {{value: number}|undefined} */
     this.thickness = undefined;
-    /** @type {{value: Color}|undefined} */
+    /** The `uColor` uniform, when this Polyline created it. @type {{value: Color}|undefined} */
     this.color = undefined;
-    /** @type {{value: number}|undefined} */
+    /** The `uMiter` uniform (1 mitred, 0 plain), when this Polyline created it. @type {{value: number}|undefined} */
     this.miter = undefined;
     if (!uniforms.uResolution) this.resolution = uniforms.uResolution = { value: new Vec2() };
     if (!uniforms.uDPR) this.dpr = uniforms.uDPR = { value: 1 };
@@ -187,7 +187,7 @@ export class Polyline {
     if (!uniforms.uMiter) this.miter = uniforms.uMiter = { value: 1 };
     this.resize();
 
-    /** @type {Program} */
+    /** The line's shader program. @type {Program} */
     this.program = new Program(gl, { vertex, fragment, uniforms });
     /** Add this to the scene. @type {Mesh} */
     this.mesh = new Mesh(gl, { geometry: this.geometry, program: this.program });

@@ -17,10 +17,11 @@ export class TextureError extends Error {
    */
   constructor(message, { url = '', reason = undefined, cause = undefined } = {}) {
     super(message, cause === undefined ? undefined : { cause });
+    /** Always 'TextureError'. */
     this.name = 'TextureError';
-    /** @type {string} */
+    /** The texture's URL. @type {string} */
     this.url = url;
-    /** @type {string|undefined} */
+    /** Which check failed: 'http', 'network', 'decode', 'size' or 'context'. @type {string|undefined} */
     this.reason = reason;
   }
 }

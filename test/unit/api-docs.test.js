@@ -58,6 +58,20 @@ describe('the API reference', () => {
     }
   });
 
+  it('describes every property of the classes and option types of src/core and src/extras', () => {
+    const kinds = ReflectionKind.Property | ReflectionKind.Accessor;
+    const bare = api.project
+      .getReflectionsByKind(kinds)
+      .filter((r) => /^src\/(core|extras)\//.test(r.sources?.[0]?.fileName ?? ''))
+      .filter((r) => !r.parent?.kindOf(ReflectionKind.TypeLiteral))
+      .filter((r) => {
+        const comment = r.comment ?? r.getSignature?.comment ?? r.setSignature?.comment;
+        return !comment?.summary.some((p) => p.kind !== 'text' || p.text.trim());
+      })
+      .map((r) => `${r.parent.name}.${r.name} (${r.sources[0].fileName}:${r.sources[0].line})`);
+    expect([...new Set(bare)]).toEqual([]);
+  });
+
   it('gives every class of src/core and src/extras an example', () => {
     const ours = api.project
       .getReflectionsByKind(ReflectionKind.Class)
