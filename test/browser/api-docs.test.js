@@ -1,8 +1,8 @@
 // The API reference as a reader meets it: built here by TypeDoc (typedoc.json, into a folder
 // of this test's own) and served as the static files it is, under /api/ as in the built site.
 // axe-core finds no WCAG 2.1 A/AA violation on its index page nor on a class page; its links
-// to the rest of the site and to the Notes page's sections resolve where those pages are; and
-// the gallery, the Notes page and the demo pages link to it.
+// to the rest of the site and to the Notes page's sections resolve where those pages are.
+// (That the gallery, the Notes page and every demo page link to it: test/browser/notes.test.js.)
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { createServer } from 'node:http';
 import { mkdtempSync, readFileSync, rmSync, existsSync, statSync } from 'node:fs';
@@ -11,7 +11,6 @@ import { join, normalize, extname } from 'node:path';
 import { createRequire } from 'node:module';
 import { buildApi } from '../../scripts/typedoc/api.js';
 import { openPage } from './setup/page.js';
-import { openDemo } from './setup/demo.js';
 
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
@@ -94,39 +93,6 @@ describe('the API reference (dist/api/)', () => {
       expect(cited).toContain(`${origin}/notes/index.html#quaternions`);
       for (const href of cited) expect(href).toMatch(new RegExp(`^${origin}/notes/index\\.html#[\\w-]+$`));
       expect(await linksTo(h.page, /^Demos$/)).toContain(`${origin}/index.html`);
-      expect(h.problems).toEqual([]);
-    } finally {
-      await h.close();
-    }
-  });
-});
-
-describe('links to the API reference', () => {
-  it('from the gallery and the Notes page', async () => {
-    for (const [path, ready] of [
-      ['/examples/index.html', () => document.querySelector('a.api')?.textContent],
-      ['/examples/notes/index.html', () => document.querySelector('a.api')?.textContent],
-    ]) {
-      const h = await openPage(path, { width: 800, height: 600, waitFor: ready });
-      try {
-        const href = await h.page.$eval('a.api', (a) => a.href);
-        expect(new URL(href).pathname, path).toBe('/examples/api/index.html');
-        expect(h.problems).toEqual([]);
-      } finally {
-        await h.close();
-      }
-    }
-  });
-
-  it("from a demo page's header, in English and Chinese", async () => {
-    const h = await openDemo('affine', { width: 700, height: 500 });
-    try {
-      const link = () => h.page.$eval('header a.api', (a) => ({ href: a.href, text: a.textContent }));
-      expect(new URL((await link()).href).pathname).toBe('/examples/api/index.html');
-      expect((await link()).text).toBe('API');
-      await h.page.click('header button.lang');
-      expect(await h.page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
-      expect((await link()).text).toBe('API');
       expect(h.problems).toEqual([]);
     } finally {
       await h.close();

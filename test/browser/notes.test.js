@@ -62,6 +62,7 @@ function survey(page) {
       documents: [...document.querySelectorAll('.notes-document')].map((s) => ({ id: s.id, lang: s.lang })),
       headings: [...document.querySelectorAll('.notes-document h2, .notes-document h3')].map((h) => ({ id: h.id, text: h.textContent })),
       tocTargets: [...document.querySelectorAll('.notes-toc a')].map((a) => a.getAttribute('href')),
+      apiLink: document.querySelector('header a.api')?.getAttribute('href'),
     };
   });
 }
@@ -97,6 +98,10 @@ describe('the Notes page', () => {
   it(`has every anchor of docs/lesson.md${HAS_ROTATIONS ? ' and docs/rotations.md' : ''} once, and a table of contents that points at them`, () => {
     expectAnchors(english);
     expect(english.documents.map((d) => d.id)).toEqual(HAS_ROTATIONS ? ['notes-lesson', 'notes-rotations'] : ['notes-lesson']);
+  });
+
+  it('links to the API reference from its header', () => {
+    expect(english.apiLink).toBe('../api/index.html');
   });
 
   it('speaks Chinese after the language button, with the same anchors and the lesson fully translated', async () => {
@@ -160,11 +165,12 @@ describe('links to the Notes page', () => {
     for (const { path, anchor } of cited) expect(english.count[anchor], `${path} cites notes/#${anchor}`).toBe(1);
   });
 
-  it('the gallery and every demo page link to it, and their section links point at existing anchors', async () => {
+  it('the gallery and every demo page link to it (and to the API reference), and their section links point at existing anchors', async () => {
     const gallery = await openPage('/examples/index.html');
     try {
       const hrefs = await gallery.page.$$eval('a', (as) => as.map((a) => a.getAttribute('href')));
       expect(hrefs).toContain('./notes/index.html');
+      expect(hrefs).toContain('./api/index.html'); // and the API reference
     } finally {
       await gallery.close();
     }
@@ -173,6 +179,8 @@ describe('links to the Notes page', () => {
       try {
         const links = await page.$$eval('a', (as) => as.map((a) => a.href).filter((h) => h.includes('/notes/')));
         expect(links, name).toContain(`${baseURL()}/examples/notes/index.html`);
+        // The header also links to the API reference.
+        expect(await page.$eval('header a.api', (a) => a.href), name).toBe(`${baseURL()}/examples/api/index.html`);
         for (const href of links) {
           const hash = new URL(href).hash.slice(1);
           if (hash) expect(english.count[hash], `${name} links to notes/#${hash}`).toBe(1);
