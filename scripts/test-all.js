@@ -1,4 +1,4 @@
-// `npm test`: the parts one after another (lint, types, unit, Chromium, Firefox), stopping at
+// `npm test`: the parts one after another (lint, typecheck, the published types, unit, Chromium, Firefox), stopping at
 // the first that fails, as `a && b && c` would, and a line per part with its wall time, so a
 // part that grew slow is seen. Each vitest part writes its JSON report to test/.results/
 // (scripts/ci-count.js reads them: the count line and the slowest files).
@@ -7,6 +7,7 @@ import { spawnSync } from 'node:child_process';
 const PARTS = [
   ['lint', 'npm run lint'],
   ['typecheck', 'npm run typecheck'],
+  ['types for users', 'npm run test:types'],
   ['unit', 'npm run test:unit'],
   ['browser (Chromium)', 'npm run test:browser'],
   ['firefox', 'npm run test:firefox'],

@@ -14,6 +14,7 @@ const TEXT = {
   title: { en: 'Notes', zh: '讲义' },
   back: { en: '← all demos', zh: '← 全部演示' },
   exercises: { en: 'Write the code →', zh: '动手写代码 →' },
+  api: { en: 'API reference', zh: 'API：全部类、方法与参数' },
   switch: { en: '中文', zh: 'English' },
   contents: { en: 'Contents', zh: '目录' },
   // For a document without a '# title' line.
@@ -35,6 +36,7 @@ const back = header.appendChild(el('a', { href: '../index.html', className: 'bac
 const h1 = header.appendChild(el('h1'));
 // The exercises page: the notes' formulas, written by the student and checked.
 const exercisesLink = header.appendChild(el('a', { href: '../exercises/index.html', className: 'exercises-link' }));
+const apiLink = header.appendChild(el('a', { href: '../api/index.html', className: 'api' }));
 const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
 const layout = app.appendChild(el('div', { className: 'notes-layout' }));
 const nav = layout.appendChild(el('nav', { className: 'notes-toc' }));
@@ -51,6 +53,7 @@ function render() {
   h1.textContent = TEXT.title[lang];
   back.textContent = TEXT.back[lang];
   exercisesLink.textContent = TEXT.exercises[lang];
+  apiLink.textContent = TEXT.api[lang];
   langButton.textContent = TEXT.switch[lang];
   langButton.setAttribute('aria-label', lang === 'en' ? '切换到中文' : 'Switch to English');
   nav.setAttribute('aria-label', TEXT.contents[lang]);

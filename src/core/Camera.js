@@ -73,7 +73,7 @@ export class Camera extends Transform {
     this.worldPosition = new Vec3();
     /** The six frustum planes (−x, +x, +y, −y, far, near), set by updateFrustum. @type {FrustumPlane[] | undefined} */
     this.frustum = undefined;
-    /** @type {'perspective' | 'orthographic'} */
+    /** 'perspective' or 'orthographic', set by perspective() / orthographic(). @type {'perspective' | 'orthographic'} */
     this.type = left || right ? 'orthographic' : 'perspective';
     if (this.type === 'orthographic') this.orthographic();
     else this.perspective();
@@ -83,6 +83,8 @@ export class Camera extends Transform {
    * Makes this a perspective camera. Unset options keep their current values.
    * @param {{near?: number, far?: number, fov?: number, aspect?: number}} [options] fov in degrees
    * @returns {this}
+   * @example
+   * camera.perspective({ fov: 50, aspect: canvas.width / canvas.height }); // 50° vertically
    */
   perspective({ near = this.near, far = this.far, fov = this.fov, aspect = this.aspect } = {}) {
     this.near = near;

@@ -5,12 +5,13 @@
 import { GLState } from './GLState.js';
 import { ResourceRegistry } from './ResourceRegistry.js';
 import { RenderList } from './RenderList.js';
+import { describe } from '../math/describe.js';
 
 /**
  * The WebGL context as gyrogl uses it: a WebGL 2 or WebGL 1 context with a back-reference
- * to its {@link Renderer} (as OGL has). Besides `renderer`, gyrogl wraps the few methods of
- * this context object that are listed in DIRECT_SETTERS (GLState.js), to set them again after a
- * context loss.
+ * to its {@link Renderer} (as OGL has). Besides adding `renderer`, gyrogl wraps seven of this
+ * context's methods (gl.clearColor, clearDepth, clearStencil, colorMask, depthMask, blendColor
+ * and lineWidth) to remember their values and set them again after a context loss.
  * @typedef {(WebGL2RenderingContext | WebGLRenderingContext) & {renderer: Renderer, canvas: HTMLCanvasElement}} GLContext
  */
 
@@ -20,22 +21,34 @@ import { RenderList } from './RenderList.js';
 /**
  * Options of {@link Renderer}. The context attributes are passed to `getContext`.
  * @typedef {object} RendererOptions
- * @property {HTMLCanvasElement} [canvas] default: a new canvas element
+ * @property {HTMLCanvasElement} [canvas] default: a new canvas element (in a browser; elsewhere, such as
+ *   in Node, there is no document to make one, so pass a canvas)
  * @property {number} [width=300] CSS pixels
  * @property {number} [height=150] CSS pixels
  * @property {number} [dpr=1] device pixel ratio: the drawing buffer is width·dpr × height·dpr
- * @property {boolean} [alpha=false]
- * @property {boolean} [depth=true]
- * @property {boolean} [stencil=false]
- * @property {boolean} [antialias=false]
- * @property {boolean} [premultipliedAlpha=false]
- * @property {boolean} [preserveDrawingBuffer=false]
- * @property {WebGLPowerPreference} [powerPreference='default']
+ * @property {boolean} [alpha=false] the canvas has an alpha channel
+ * @property {boolean} [depth=true] a depth buffer
+ * @property {boolean} [stencil=false] a stencil buffer
+ * @property {boolean} [antialias=false] multisampled drawing buffer
+ * @property {boolean} [premultipliedAlpha=false] the canvas is composited as premultiplied alpha
+ * @property {boolean} [preserveDrawingBuffer=false] keep the picture after it is shown (for readPixels and toDataURL)
+ * @property {WebGLPowerPreference} [powerPreference='default'] which GPU the browser should pick
  * @property {boolean} [autoClear=true] clear colour/depth/stencil at the start of every render
  * @property {1 | 2} [webgl=2] 2 tries WebGL 2 first and falls back to WebGL 1; 1 uses WebGL 1 only
  */
 
 let ID = 1;
+
+/** A new canvas element, or an Error saying why there can be none. */
+function newCanvas() {
+  if (typeof document === 'undefined' || typeof document.createElement !== 'function') {
+    throw new Error(
+      'gyrogl Renderer: needs a canvas or a WebGL context, and there is no document here to create a canvas in ' +
+        '(not a browser page?); pass options.canvas, a canvas element or an OffscreenCanvas',
+    );
+  }
+  return document.createElement('canvas');
+}
 // render() binds the canvas with these.
 const CANVAS = { buffer: null };
 
@@ -45,8 +58,8 @@ const CANVAS = { buffer: null };
  * Keeps one explicit state cache, {@link Renderer#state}; {@link Program} and {@link Texture}
  * change GL state only through the methods here, which skip calls that change nothing.
  * After a context loss it rebuilds every buffer, texture, program and render target, and sets
- * again what the program set on the context directly (gl.clearColor and the others of
- * DIRECT_SETTERS (GLState.js)), so a program needs no handler of its own.
+ * again what the program set on the context directly (gl.clearColor, clearDepth, clearStencil,
+ * colorMask, depthMask, blendColor and lineWidth), so a program needs no handler of its own.
  * @example
  * const renderer = new Renderer({ canvas, width: 600, height: 400 });
  * const gl = renderer.gl;
@@ -56,10 +69,12 @@ const CANVAS = { buffer: null };
 export class Renderer {
   /**
    * @param {RendererOptions} [options]
-   * @throws {Error} when neither WebGL 2 nor WebGL 1 can be created.
+   * @throws {Error} when no canvas is given and there is no document to create one in (outside a
+   *   browser), or when neither WebGL 2 nor WebGL 1 can be created.
+   * @throws {TypeError} when `options.canvas` has no `getContext` method.
    */
   constructor({
-    canvas = document.createElement('canvas'),
+    canvas = newCanvas(),
     width = 300,
     height = 150,
     dpr = 1,
@@ -73,6 +88,11 @@ export class Renderer {
     autoClear = true,
     webgl = 2,
   } = {}) {
+    if (!canvas || typeof canvas.getContext !== 'function') {
+      throw new TypeError(
+        `gyrogl Renderer: options.canvas is ${describe(canvas)}; expected a canvas element or an OffscreenCanvas (with getContext)`,
+      );
+    }
     /** Device pixel ratio. */
     this.dpr = dpr;
     /** Whether the context has an alpha channel. */
@@ -136,7 +156,7 @@ export class Renderer {
     this.onContextLost = null;
     /**
      * Called on 'webglcontextrestored', after every registered resource was re-created and the
-     * direct settings (DIRECT_SETTERS (GLState.js)) were set again. GL state set on the context in
+     * direct settings (gl.clearColor and the like) were set again. GL state set on the context in
      * other ways (gl.enable called directly, say) is back at its defaults: set it again here.
      * @type {(() => void) | null}
      */
@@ -175,17 +195,17 @@ export class Renderer {
     this.extensions = g.extensions;
     /** Native (WebGL 2) or ANGLE_instanced_arrays version, or null. @type {Function | null} */
     this.vertexAttribDivisor = g.vertexAttribDivisor;
-    /** @type {Function | null} */
+    /** gl.drawArraysInstanced (WebGL 2) or ANGLE_instanced_arrays' version, or null. @type {Function | null} */
     this.drawArraysInstanced = g.drawArraysInstanced;
-    /** @type {Function | null} */
+    /** gl.drawElementsInstanced (WebGL 2) or ANGLE_instanced_arrays' version, or null. @type {Function | null} */
     this.drawElementsInstanced = g.drawElementsInstanced;
     /** Native (WebGL 2) or OES_vertex_array_object version, or null (then attributes are bound on every draw). @type {Function | null} */
     this.createVertexArray = g.createVertexArray;
-    /** @type {Function | null} */
+    /** gl.bindVertexArray (WebGL 2) or OES_vertex_array_object's version, or null. @type {Function | null} */
     this.bindVertexArray = g.bindVertexArray;
-    /** @type {Function | null} */
+    /** gl.deleteVertexArray (WebGL 2) or OES_vertex_array_object's version, or null. @type {Function | null} */
     this.deleteVertexArray = g.deleteVertexArray;
-    /** @type {Function | null} */
+    /** gl.drawBuffers (WebGL 2) or WEBGL_draw_buffers' version, or null. @type {Function | null} */
     this.drawBuffers = g.drawBuffers;
   }
 
@@ -224,9 +244,10 @@ export class Renderer {
 
   /**
    * Rebuilds everything after the context was restored: resets the state cache, enables the
-   * extensions again, sets the direct settings again (DIRECT_SETTERS (GLState.js): gl.clearColor
-   * and the like) and calls `restore()` on every registered resource, so that buffers,
-   * textures, programs and framebuffers are made again from their CPU copies. Runs by itself on
+   * extensions again, sets the direct settings again (gl.clearColor, clearDepth, clearStencil,
+   * colorMask, depthMask, blendColor and lineWidth) and calls `restore()` on every registered
+   * resource, so that buffers, textures, programs and framebuffers are made again from their
+   * CPU copies. Runs by itself on
    * 'webglcontextrestored'; call it only if you handle that event yourself. Contents that exist
    * only on the GPU (what was drawn into a RenderTarget) are not kept: draw them again.
    * A resource that fails to restore is reported with console.error; the others still restore.
@@ -257,6 +278,11 @@ export class Renderer {
    * Sets the size in CSS pixels; the drawing buffer becomes width·dpr × height·dpr.
    * @param {number} width
    * @param {number} height
+   * @example
+   * addEventListener('resize', () => {
+   *   renderer.setSize(innerWidth, innerHeight);
+   *   camera.perspective({ aspect: innerWidth / innerHeight });
+   * });
    */
   setSize(width, height) {
     this.width = width;
@@ -478,6 +504,12 @@ export class Renderer {
    * @param {boolean} [options.frustumCull=true] skip meshes outside the camera's frustum
    * @param {boolean} [options.clear] clear first; default: {@link Renderer#autoClear}
    * While the context is lost, render() returns at once and draws nothing.
+   * @example
+   * requestAnimationFrame(function frame(t) {
+   *   mesh.rotation.y = t / 1000;
+   *   renderer.render({ scene, camera });
+   *   requestAnimationFrame(frame);
+   * });
    */
   render({ scene, camera, target = null, update = true, sort = true, frustumCull = true, clear }) {
     const gl = this.gl;

@@ -202,6 +202,16 @@ function fetchingLoader(fetchImpl, signal, budget, maxBytes) {
  * counts, references out of range, cycles in the node tree, buffers or images that are
  * missing or too short. The checks run before any GL object is made; nothing is allocated
  * in proportion to a count the file declares.
+ *
+ * @example
+ * import { GLTFLoader, Transform } from 'gyrogl';
+ *
+ * const scene = new Transform();
+ * const gltf = await GLTFLoader.load(gl, 'models/rocket.glb');
+ * for (const root of gltf.scene) root.setParent(scene);
+ * // Every primitive is a Mesh with a lit program of its material:
+ * const first = gltf.meshes[0].primitives[0];
+ * console.log(first.geometry.attributes.position.count, gltf.materials[0]?.baseColorFactor);
  */
 export class GLTFLoader {
   /**
