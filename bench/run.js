@@ -239,6 +239,8 @@ if (fromJson) {
 const md = [];
 md.push('# gyrogl benchmarks');
 md.push('');
+md.push('Why the few fast paths in src/ exist, what each measured and what was tried and removed: [docs/performance.md](../docs/performance.md).');
+md.push('');
 md.push(`Written by \`npm run bench${results.quick ? ' -- --quick' : ''}\` on ${results.date}${results.quick ? ' (QUICK run: few samples, numbers are rough)' : ''}, in ${results.seconds.toFixed(0)} s.`);
 md.push('');
 if (results.merged) {

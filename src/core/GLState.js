@@ -46,7 +46,15 @@
  * restored context. depthMask is also in the state cache: its wrapper keeps the cache in step.
  * @type {readonly string[]}
  */
-export const DIRECT_SETTERS = ['clearColor', 'clearDepth', 'clearStencil', 'colorMask', 'depthMask', 'blendColor', 'lineWidth'];
+export const DIRECT_SETTERS = [
+  'clearColor',
+  'clearDepth',
+  'clearStencil',
+  'colorMask',
+  'depthMask',
+  'blendColor',
+  'lineWidth',
+];
 
 /**
  * Creates the WebGL context and keeps the explicit cache of its state ({@link GLState#state}).
@@ -90,8 +98,8 @@ export class GLState {
     this.#recordDirectSetters();
   }
 
-  // The enable/disable cache. GL enums are sparse integer keys, which put a plain object into
-  // V8's dictionary mode (about 17 ns a lookup, and every draw makes four); a Map takes ~2 ns.
+  // The enable/disable cache, keyed by GL enum. A Map rather than a plain object, because
+  // sparse integer keys make object lookups slow (measured: docs/performance.md#glstate-map).
   /** @type {Map<number, boolean>} */
   #capabilities = new Map();
 

@@ -2,7 +2,7 @@
 // OGL 1.0.11-compatible API.
 import { Transform } from './Transform.js';
 import { Mat3 } from '../math/Mat3.js';
-import { Mat4, mirrors } from '../math/Mat4.js';
+import { Mat4 } from '../math/Mat4.js';
 
 let ID = 0;
 
@@ -141,21 +141,14 @@ export class Mesh extends Transform {
     for (let i = 0; i < before.length; i++) if (before[i]) before[i]({ mesh: this, camera });
 
     // A mirroring world matrix turns the winding around: swap the front face to keep culling right.
-    USE.flipFaces = !!program.cullFace && mirrors(this.worldMatrix);
+    const flipFaces = !!program.cullFace && this.worldMatrix.determinant() < 0;
     const previous = options ? options.previous : undefined;
     const sameProgram = !!camera && usesProgramOf(this, previous);
     // With the program of the draw just before, only the matrices of its uniforms differ.
-    if (sameProgram)
-      program.useAgain(USE.flipFaces, this.worldMatrix, this.modelViewMatrix, this.normalMatrix);
-    else program.use(USE);
-    if (sameProgram && previous.geometry === this.geometry) {
-      this.geometry.drawAgain(this.mode);
-    } else {
-      DRAW.mode = this.mode;
-      DRAW.program = program;
-      this.geometry.draw(DRAW);
-      DRAW.program = null;
-    }
+    if (sameProgram) program.useAgain(flipFaces, this.worldMatrix, this.modelViewMatrix, this.normalMatrix);
+    else program.use({ flipFaces });
+    if (sameProgram && previous.geometry === this.geometry) this.geometry.drawAgain(this.mode);
+    else this.geometry.draw({ mode: this.mode, program });
 
     const after = this.afterRenderCallbacks;
     for (let i = 0; i < after.length; i++) if (after[i]) after[i]({ mesh: this, camera });
@@ -172,14 +165,6 @@ export class Mesh extends Transform {
     if (program) this.program.remove();
   }
 }
-
-// Read once: looking up Mesh.prototype.draw twice per mesh cost 9 ns of a draw in Chrome.
-const MESH_DRAW = Mesh.prototype.draw;
-
-// Option objects reused by every draw: a draw without callbacks makes no objects.
-const USE = { flipFaces: false };
-/** @type {{mode: number, program: any}} */
-const DRAW = { mode: 0, program: null };
 
 const MATRIX_UNIFORMS = [
   'modelMatrix',
@@ -203,8 +188,8 @@ function usesProgramOf(mesh, previous) {
   return (
     !!previous &&
     previous.program === mesh.program &&
-    previous.draw === MESH_DRAW &&
-    mesh.draw === MESH_DRAW &&
+    previous.draw === Mesh.prototype.draw &&
+    mesh.draw === Mesh.prototype.draw &&
     previous.afterRenderCallbacks.length === 0 &&
     mesh.beforeRenderCallbacks.length === 0
   );

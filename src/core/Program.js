@@ -575,13 +575,10 @@ export class Program {
     for (; i < n; i++) data[i] = value[i];
 
     // Looked up at each call, so that wrappers installed on the context later (tools, tests) see
-    // it. The two matrix types every mesh sends get call sites of their own: a site that calls
-    // one known method is much cheaper than one whose method varies.
+    // it.
     const gl = /** @type {any} */ (this.gl);
     const setter = active.setter;
-    if (setter === 'uniformMatrix4fv') gl.uniformMatrix4fv(active.location, false, data);
-    else if (setter === 'uniformMatrix3fv') gl.uniformMatrix3fv(active.location, false, data);
-    else if (active.matrix) gl[setter](active.location, false, data);
+    if (active.matrix) gl[setter](active.location, false, data);
     else gl[setter](active.location, data);
   }
 

@@ -53,8 +53,7 @@ export class RenderList {
     if (cull) camera.updateFrustum();
     const list = reuse ? this.#list : [];
     const count = collectVisible(scene, cull ? camera : null, list, 0);
-    // Shorter only: setting the length of an array V8 then trims its storage.
-    if (list.length !== count) list.length = count;
+    list.length = count;
     if (!sort) return list;
     const pv = camera ? camera.projectionViewMatrix : null;
     for (let i = 0; i < count; i++) {

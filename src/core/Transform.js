@@ -33,8 +33,10 @@ export class Transform {
   #onQuaternionChange = () => this.#rotation.fromQuaternion(this.#quaternion, undefined, true);
   #onRotationChange = () => this.#syncQuaternion();
   // The angles of the rotation as last synced, each with the sine and cosine of its half:
-  // [x, sin(x/2), cos(x/2), y, …, z, …]. Setting one angle then calls Math.sin and Math.cos
-  // once each, not three times (in Chrome a sync took 65 ns before, 35 ns after).
+  // [x, sin(x/2), cos(x/2), y, …, z, …], so that a slider that moves one angle recomputes one
+  // pair, not three. A fast path that earned its place on the render frame
+  // (docs/performance.md#half-angle-cache); the textbook form is Quat#fromEuler, and
+  // test/unit/core-fastpaths.test.js checks that the two agree bit for bit.
   #halfAngles = [NaN, 0, 1, NaN, 0, 1, NaN, 0, 1];
 
   /** A root node at the origin, with identity rotation and unit scale. */
@@ -81,9 +83,9 @@ export class Transform {
       return;
     }
     const h = this.#halfAngles;
-    halfAngle(h, e, 0);
-    halfAngle(h, e, 1);
-    halfAngle(h, e, 2);
+    halfAngle(h, 0, x);
+    halfAngle(h, 1, y);
+    halfAngle(h, 2, z);
     const order = e.order === undefined ? 'YXZ' : e.order;
     quatFromHalfAngles(this.#quaternion, order, h);
   }
@@ -233,16 +235,13 @@ export class Transform {
 }
 
 /**
- * For a = angles[i] and k = 3i: h[k], h[k + 1], h[k + 2] = a, sin(a/2), cos(a/2), unless h[k]
- * is a already (Object.is: a -0 after a 0 is a change, for sin(-0) is -0). The angle is read
- * here, not passed: where V8 does not inline this, a number argument would be boxed (16 bytes
- * a call, measured in the bench's mixed mode).
+ * With k = 3i: h[k], h[k + 1], h[k + 2] = a, sin(a/2), cos(a/2), unless h[k] is a already
+ * (Object.is: a -0 after a 0 is a change, for sin(-0) is -0).
  * @param {number[]} h
- * @param {ArrayLike<number>} angles
- * @param {number} i
+ * @param {number} i the axis, 0 = x, 1 = y, 2 = z
+ * @param {number} a its angle, radians
  */
-function halfAngle(h, angles, i) {
-  const a = angles[i];
+function halfAngle(h, i, a) {
   const k = 3 * i;
   if (Object.is(h[k], a)) return;
   h[k] = a;

@@ -1,8 +1,5 @@
 import { quatFromScaledRotation } from './shepperd.js';
-import { SAFE_SQUARES, normalizeInto } from './unitVector.js';
-
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
+import { SQ_MIN, SQ_MAX, normalizeInto } from './rangeSafe.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
@@ -10,7 +7,7 @@ const tmpScale = /* @__PURE__ */ new Float64Array(3);
 const tmpVec = [0, 0, 0];
 const tmpMat = /* @__PURE__ */ new Float64Array(16);
 
-// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are exact enough to use directly; the
+// Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are exact enough to use directly; the
 // same bounds serve for |det| in `inverse`.
 // Narrower bounds for the squared column lengths on decompose's fast path, where products
 // of three lengths must stay normal numbers.
@@ -471,8 +468,7 @@ export class Mat4 extends Array {
     s[0] = s0;
     s[1] = s1;
     s[2] = s2;
-    // A property test, not `instanceof Quat`: that costs more than the rest of the
-    // arithmetic here (measured), and Mat4 then needs no import of Quat.
+    // Anything with an onChange is notified, so that Mat4 needs no import of Quat.
     if (o.onChange) o.onChange();
     return this;
   }
@@ -524,11 +520,9 @@ export class Mat4 extends Array {
     const x = this[0] * this[0] + this[1] * this[1] + this[2] * this[2];
     const y = this[4] * this[4] + this[5] * this[5] + this[6] * this[6];
     const z = this[8] * this[8] + this[9] * this[9] + this[10] * this[10];
-    // A sum in the safe range means a largest square within a factor of 3 of it, safe too;
-    // the sum is also NaN when one square is, which the comparisons below (cheaper than
-    // Math.max) would let through.
+    // A sum in the safe range means a largest square within a factor of 3 of it, safe too.
     const sum = x + y + z;
-    if (sum >= SQ_MIN && sum <= SQ_MAX) return Math.sqrt(x > y ? (x > z ? x : z) : y > z ? y : z);
+    if (sum >= SQ_MIN && sum <= SQ_MAX) return Math.sqrt(Math.max(x, y, z));
     return maxColumnLength(this);
   }
 
@@ -879,9 +873,10 @@ function invAffine(out, m) {
 }
 
 /**
- * out = a · b for column-major 4x4 arrays, the 64 products of the textbook (one body for
- * every matrix: an affine shortcut measured no faster once both kinds are multiplied);
- * out may alias a or b.
+ * out = a · b for column-major 4x4 arrays (docs/lesson.md#affine-transforms):
+ * (a·b)[r][c] = Σ over k of a[r][k]·b[k][c], so column c of the product is a applied to
+ * column c of b. a is read whole first and each column of b before that column of out is
+ * written, so out may alias a or b.
  * @template {ArrayLike<number>} T
  * @param {T} out
  * @param {ArrayLike<number>} a
@@ -890,40 +885,17 @@ function invAffine(out, m) {
  */
 function mul4(out, a, b) {
   const o = /** @type {any} */ (out);
-  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3]; // prettier-ignore
-  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7]; // prettier-ignore
-  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11]; // prettier-ignore
-  const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15]; // prettier-ignore
-  // (a·b)[r][c] = Σ over k of a[r][k]·b[k][c] (docs/lesson.md#affine-transforms): column c
-  // of the product is a applied to column c of b, read before that column of out is written
-  // (out may be b). Written out column by column: the loop over c measured 9% slower.
-  {
-    const b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3]; // prettier-ignore
-    o[0] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    o[1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    o[2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    o[3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
-  }
-  {
-    const b0 = b[4], b1 = b[5], b2 = b[6], b3 = b[7]; // prettier-ignore
-    o[4] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    o[5] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    o[6] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    o[7] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
-  }
-  {
-    const b0 = b[8], b1 = b[9], b2 = b[10], b3 = b[11]; // prettier-ignore
-    o[8] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    o[9] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    o[10] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    o[11] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
-  }
-  {
-    const b0 = b[12], b1 = b[13], b2 = b[14], b3 = b[15]; // prettier-ignore
-    o[12] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    o[13] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    o[14] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    o[15] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+  // aRC = row R, column C = a[4C + R]
+  const a00 = a[0], a10 = a[1], a20 = a[2], a30 = a[3]; // prettier-ignore
+  const a01 = a[4], a11 = a[5], a21 = a[6], a31 = a[7]; // prettier-ignore
+  const a02 = a[8], a12 = a[9], a22 = a[10], a32 = a[11]; // prettier-ignore
+  const a03 = a[12], a13 = a[13], a23 = a[14], a33 = a[15]; // prettier-ignore
+  for (let c = 0; c < 16; c += 4) {
+    const b0c = b[c], b1c = b[c + 1], b2c = b[c + 2], b3c = b[c + 3]; // prettier-ignore
+    o[c] = a00 * b0c + a01 * b1c + a02 * b2c + a03 * b3c;
+    o[c + 1] = a10 * b0c + a11 * b1c + a12 * b2c + a13 * b3c;
+    o[c + 2] = a20 * b0c + a21 * b1c + a22 * b2c + a23 * b3c;
+    o[c + 3] = a30 * b0c + a31 * b1c + a32 * b2c + a33 * b3c;
   }
   return out;
 }
@@ -1023,14 +995,4 @@ function det4(m) {
     (a01 * a13 - a11 * a03) * (a20 * a32 - a30 * a22) +
     (a02 * a13 - a12 * a03) * (a20 * a31 - a30 * a21)
   );
-}
-
-/**
- * Whether a column-major 4x4 mirrors (its determinant is negative). A boolean, where
- * `m.determinant() < 0` would make a number object per call when V8 does not inline it.
- * @param {ArrayLike<number>} m
- * @returns {boolean}
- */
-export function mirrors(m) {
-  return (isAffine(m) ? det3(m) : det4(m)) < 0;
 }

@@ -1,15 +1,12 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
-import { SAFE_SQUARES } from './unitVector.js';
+import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
 import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
 import { expInto, logInto } from './rotationVector.js';
 
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
-
 const AXIS_NAMES = 'xyz';
 
-// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside it (huge,
+// Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside it (huge,
 // tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
 
 // Scratch for the rotation toolkit's methods (no allocation per call).
@@ -17,8 +14,6 @@ const UA = /* @__PURE__ */ new Float64Array(3);
 const UB = /* @__PURE__ */ new Float64Array(3);
 const LOG = /* @__PURE__ */ new Float64Array(3);
 const STEP = /* @__PURE__ */ new Float64Array(4);
-// A number argument handed from an inlined method to its body without boxing.
-const ARG = /* @__PURE__ */ new Float64Array(1);
 // fromEuler's half-angle sines and cosines, laid out as quatFromHalfAngles reads them.
 const HALF_ANGLES = [0, 0, 1, 0, 0, 1, 0, 0, 1];
 const UP = Object.freeze([0, 1, 0]);
@@ -506,8 +501,6 @@ export class Quat extends Array {
    * @returns {this}
    */
   slerp(q, t, shortest = true) {
-    // Kept under V8's inlining limit (460 bytes of bytecode): a slerp that is not inlined
-    // gets `t` as a heap-allocated number from a caller's double array.
     const ax = this[0];
     const ay = this[1];
     const az = this[2];
@@ -675,8 +668,8 @@ export class Quat extends Array {
     const qz = q[2];
     const qw = q[3];
     const d = Math.abs(qw * pw + qx * px + qy * py + qz * pz); // |w r| = cos(θ/2)
-    // Beyond 90° (cos(θ/2) < √½) acos is well conditioned: 2·acos(|w r|) is as accurate as
-    // the atan2 form and about three times faster in V8.
+    // Beyond 90° (cos(θ/2) < √½) acos is well conditioned and as accurate as the atan2 form
+    // below, and cheaper: a fast path the bench keeps (docs/performance.md#angleto).
     if (d < Math.SQRT1_2) return 2 * Math.acos(d);
     // conj(q)·p = (qw pv − pw qv − qv × pv, qw pw + qv · pv)
     const x = qw * px - pw * qx - (qy * pz - qz * py);
@@ -702,19 +695,6 @@ export class Quat extends Array {
    * @throws {RangeError} if maxStep is negative or NaN
    */
   rotateTowards(q, maxStep) {
-    // Inlinable, so that maxStep is not boxed; the work is in _rotateTowardsArg.
-    ARG[0] = maxStep;
-    return this._rotateTowardsArg(q);
-  }
-
-  /**
-   * {@link Quat#rotateTowards} with maxStep in ARG[0].
-   * @private
-   * @param {ArrayLike<number>} q
-   * @returns {this}
-   */
-  _rotateTowardsArg(q) {
-    const maxStep = ARG[0];
     if (!(maxStep >= 0)) {
       throw new RangeError(
         `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`,
@@ -740,14 +720,7 @@ export class Quat extends Array {
     const cosPhi = Math.cos(phi);
     // Within reach when Ω <= φ: φ >= π/2, or sin(φ − Ω) = sin φ cos Ω − cos φ sin Ω >= 0.
     if (phi >= Math.PI / 2 || ac * sinPhi >= s * cosPhi) {
-      // Within reach: this = q, written out (measured: through this.copy, V8 kept
-      // re-compiling this rarely taken branch, 64 B of garbage per call on average).
-      this[0] = qx;
-      this[1] = qy;
-      this[2] = qz;
-      this[3] = qw;
-      this.onChange();
-      return this;
+      return this.copy(q);
     }
     // The slerp weights sin(Ω − φ)/sin Ω = cos φ − cos Ω·sin φ/sin Ω and sin φ/sin Ω; out of
     // reach, sin φ/sin Ω < cos φ/cos Ω, so neither overflows even for a subnormal sin Ω (and
@@ -830,20 +803,6 @@ export class Quat extends Array {
    * @throws {RangeError} if omega or dt is not finite, or frame is not 'world' or 'body'
    */
   integrate(omega, dt, frame = 'world') {
-    // Inlinable, so that dt is not boxed; the work is in _integrateArg.
-    ARG[0] = dt;
-    return this._integrateArg(omega, frame);
-  }
-
-  /**
-   * {@link Quat#integrate} with dt in ARG[0].
-   * @private
-   * @param {ArrayLike<number>} omega
-   * @param {string} frame
-   * @returns {this}
-   */
-  _integrateArg(omega, frame) {
-    const dt = ARG[0];
     if (frame !== 'world' && frame !== 'body') {
       throw new RangeError(`Quat.integrate: frame is ${describe(frame)}; expected 'world' or 'body'`);
     }
@@ -1113,11 +1072,7 @@ function setNormalized(out, x, y, z, w) {
  * order has the same eight products; a cross term's sign is + where its two axes come in
  * cyclic order in the product (e_i × e_j = +e_k for cyclic i, j, k). Transform keeps these
  * values for its rotation and recomputes only those of an angle that changed.
- *
- * Written to stay under V8's inlining limit (460 bytes of bytecode): the error made in a
- * function of its own, the four components stored once. Not inlined, fromEuler took 29 ns,
- * not 25. The default case throws where it is: had the helper thrown, V8 would count on it
- * returning with x, y, z, w undefined, and box the numbers it stores (16 bytes a call).
+
  * @param {any} out 4 numbers [x, y, z, w]
  * @param {string} order
  * @param {ArrayLike<number>} h [x, sin(x/2), cos(x/2), y, sin(y/2), cos(y/2), z, sin(z/2),

@@ -1,8 +1,6 @@
 import { readKeyframes, badTime } from './keyframes.js';
 import { notify } from './rotationInput.js';
 
-const ALPHA = /* @__PURE__ */ new Float64Array(1);
-
 /**
  * Piecewise spherical linear interpolation between keyframe rotations
  * (docs/rotations.md#keyframe-slerp), the same as scipy's
@@ -43,8 +41,6 @@ export class Slerp {
    * @throws {RangeError} if t is outside the key times or not finite
    */
   at(t, out) {
-    // Kept small enough for V8 to inline into the caller (a call that is not inlined boxes
-    // t as a heap number); α reaches the rest through a Float64Array for the same reason.
     const times = this.times;
     const last = times.length - 1;
     if (!(t >= times[0] && t <= times[last])) badTime('Slerp.at', t, times);
@@ -56,22 +52,22 @@ export class Slerp {
       if (times[mid] < t) i = mid;
       else hi = mid;
     }
-    ALPHA[0] = (t - times[i]) / (times[i + 1] - times[i]);
-    return keyTimesStep(out, this._keys, this._steps, i);
+    const alpha = (t - times[i]) / (times[i + 1] - times[i]);
+    return keyTimesStep(out, this._keys, this._steps, i, alpha);
   }
 }
 
 /**
- * out = qᵢ · exp(α rᵢ), α from ALPHA[0]; notifies if out is a Quat.
+ * out = qᵢ · exp(α rᵢ); notifies if out is a Quat.
  * @template {{ [index: number]: number }} T
  * @param {T} out
  * @param {Float64Array} keys
  * @param {Float64Array} steps
- * @param {number} i
+ * @param {number} i the key before t
+ * @param {number} alpha (t − tᵢ)/(tᵢ₊₁ − tᵢ), in [0, 1]
  * @returns {T} out
  */
-function keyTimesStep(out, keys, steps, i) {
-  const alpha = ALPHA[0];
+function keyTimesStep(out, keys, steps, i, alpha) {
   // exp(α rᵢ), as rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
   const vx = steps[3 * i] * alpha;
   const vy = steps[3 * i + 1] * alpha;

@@ -1,9 +1,6 @@
-import { SAFE_SQUARES } from './unitVector.js';
+import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
 
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
-
-// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside that range
+// Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside that range
 // a slow branch divides by the largest |component| first.
 // The same for the product |a|²·|b|² in Vec3#angle: |a|·|b| in [2^-300, 2^300].
 const SQ2_MIN = 2 ** -600;

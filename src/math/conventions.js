@@ -13,7 +13,7 @@
 //   [x, y, z, w] with the matrix of docs/lesson.md#quaternion-matrix; matrices are column-major 4x4.
 
 import { describe } from './describe.js';
-import { normalizeInto } from './unitVector.js';
+import { normalizeInto } from './rangeSafe.js';
 
 const HALF_PI = Math.PI / 2;
 const TWO_PI = 2 * Math.PI;

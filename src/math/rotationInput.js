@@ -3,11 +3,7 @@
 // so that a RangeError says where bad data came in: "Quat.fromUnitVectors: from[1] is NaN".
 
 import { describe } from './describe.js';
-import { SAFE_SQUARES } from './unitVector.js';
-
-// Sums of squares in [SQ_MIN, SQ_MAX] need no rescaling; this module's own copies (see
-// unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
+import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
 
 /**
  * Throws for the first of `a[0..n-1]` that is not a finite number: "fn: name[i] is ...".

@@ -2,18 +2,14 @@
 // (docs/rotations.md#rotation-vectors). Internal: Quat#fromRotationVector,
 // Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp and RotationSpline share them.
 import { checkFinite3, checkQuat } from './rotationInput.js';
-import { SAFE_SQUARES } from './unitVector.js';
-
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
+import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
 
 /**
  * exp: writes into out[0..3] the unit quaternion of the rotation vector v = (x, y, z), i.e.
  * the rotation by θ = |v| radians about v / θ:
  * q = (v · sin(θ/2)/θ, cos(θ/2)). Below θ = 1e-3 the factor sin(θ/2)/θ is its Taylor series
  * 1/2 − θ²/48 + θ⁴/3840 (the next term, θ⁶/645120, is under 2e-24), so θ = 0 needs no
- * division. Takes arrays, not numbers: a double passed to a call that is not inlined is
- * boxed on the heap, and these run in inner loops that must not allocate.
+ * division.
  * @param {{ [index: number]: number }} out receives [x, y, z, w]; may be v
  * @param {ArrayLike<number>} v the rotation vector
  * @param {string} fn the public function, for the error message

@@ -1,8 +1,4 @@
 import { checkQuat, notify, unitInto } from './rotationInput.js';
-import { SAFE_SQUARES } from './unitVector.js';
-
-// This module's own copy (see unitVector.js).
-const [SQ_MIN] = SAFE_SQUARES;
 
 const U = /* @__PURE__ */ new Float64Array(3);
 
@@ -51,10 +47,8 @@ export function swingTwist(q, axis, swingOut, twistOut) {
   let tw = 1;
   if (p !== 0 || w !== 0) {
     // (p, w)/|(p, w)|, divided rather than multiplied by 1/|(p, w)|, which overflows when
-    // both are subnormal. Math.hypot (which boxes its arguments: an allocation per call)
-    // only where the squares underflow.
-    const h2 = p * p + w * w;
-    const h = h2 >= SQ_MIN ? Math.sqrt(h2) : Math.hypot(p, w);
+    // both are subnormal (Math.hypot keeps |(p, w)| exact where the squares underflow).
+    const h = Math.hypot(p, w);
     const n = w < 0 ? -h : h;
     const c = p / n;
     tx = ax * c;

@@ -1,6 +1,7 @@
-// The range of sums of squares that the math classes use without rescaling, and the unit
-// vector of (x, y, z) for any finite size (Mat4#lookAt, the matrix path of conventions.js).
-// Internal: not exported from gyrogl/math.
+// The fallbacks for huge, tiny, zero and non-finite input, in one place (internal: not
+// exported from gyrogl/math). Each textbook method of the math classes computes its formula
+// first, on sums of squares in [SQ_MIN, SQ_MAX]; outside that range it calls one of these,
+// which divide by the largest |component| before squaring.
 
 // Sums of squares in [SQ_MIN, SQ_MAX] are exact enough to use directly: no overflow, their
 // reciprocals are normal numbers, and subnormal rounding of a smaller square costs under
@@ -8,10 +9,6 @@
 // the largest |component| first.
 export const SQ_MIN = 2 ** -1000;
 export const SQ_MAX = 2 ** 1000;
-// The same two bounds, for the modules that keep copies of their own: V8 compiles a module's
-// own constant into its code, but loads and checks an imported binding at every use (1.3 ns
-// of a 20 ns Mat4.inverse).
-export const SAFE_SQUARES = /** @type {const} */ ([SQ_MIN, SQ_MAX]);
 
 /**
  * Writes (x, y, z) / |(x, y, z)| into out[o], out[o + 1], out[o + 2] and returns true, or
