@@ -2,7 +2,8 @@
 // sync both ways) and scale, its local and world matrices, parent and children.
 // OGL 1.0.11-compatible API, without OGL's Proxy: `quaternion` and `rotation` are accessors.
 import { Vec3 } from '../math/Vec3.js';
-import { Quat, quatFromHalfAngles } from '../math/Quat.js';
+import { Quat } from '../math/Quat.js';
+import { quatFromHalfAngles } from '../math/eulerQuat.js';
 import { Mat4 } from '../math/Mat4.js';
 import { Euler } from '../math/Euler.js';
 import { describe } from '../math/describe.js';
@@ -87,7 +88,7 @@ export class Transform {
     halfAngle(h, 1, y);
     halfAngle(h, 2, z);
     const order = e.order === undefined ? 'YXZ' : e.order;
-    quatFromHalfAngles(this.#quaternion, order, h);
+    quatFromHalfAngles(this.#quaternion, order, h[1], h[2], h[4], h[5], h[7], h[8]);
   }
 
   /**

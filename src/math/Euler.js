@@ -1,16 +1,10 @@
 import { quatFromEuler, eulerFromQuat, eulerFromMat4 } from './conventions.js';
-import { describe } from './describe.js';
-import { checkEntries } from './rotationInput.js';
+import { checkEntries, checkUpper3x3 } from './rotationInput.js';
+import { badOrder } from './eulerQuat.js';
+import { taitBryanFromMat4 } from './eulerMatrix.js';
 
 /** The six Tait-Bryan orders OGL and three.js support, all intrinsic. */
 const ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
-// Squared column lengths in this range (lengths 2^-300 to 2^300) are safe to take the
-// square root of and divide by in fromRotationMatrix. Outside it the general path
-// (conventions.js) runs.
-const SQUARE_MIN = 2 ** -600;
-const SQUARE_MAX = 2 ** 600;
-// The largest |sin β| (middle angle β) that fromRotationMatrix reads from the entries.
-const LOCK = 0.99999;
 
 /** Scratch (never escapes this module): angles in sequence order, and a quaternion. */
 const tmpAngles = [0, 0, 0];
@@ -26,11 +20,11 @@ function noop() {}
  */
 function checkOrder(order, where) {
   if (typeof order === 'string' && ORDERS.includes(order)) return /** @type {any} */ (order);
-  throw new Error(
-    `${where}: unknown Euler order ${describe(order)}; expected one of ${ORDERS.map((o) => `'${o}'`).join(', ')} ` +
-      "(intrinsic Tait-Bryan orders as in OGL and three.js; 'YXZ' means R = Ry·Rx·Rz). " +
-      'For other conventions use quatFromEuler/eulerFromQuat from gyrogl/math.',
-  );
+  const error = badOrder(where, 'order', order);
+  error.message +=
+    " (intrinsic Tait-Bryan orders as in OGL and three.js; 'YXZ' means R = Ry·Rx·Rz). " +
+    'For other conventions use quatFromEuler/eulerFromQuat from gyrogl/math.';
+  throw error;
 }
 
 /**
@@ -64,11 +58,12 @@ export class Euler extends Array {
    * @param {number} [y=x] angle about Y; defaults to `x`, as in OGL
    * @param {number} [z=x] angle about Z; defaults to `x`
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} [order='YXZ']
-   * @throws {Error} if `order` is not one of the six; the message lists them
+   * @throws {RangeError} if `order` is not one of the six (TypeError if not a string); the
+   *   message lists them
    */
   constructor(x = 0, y = x, z = x, order = 'YXZ') {
     super(x, y, z);
-    this.#order = checkOrder(order, 'new Euler');
+    this.#order = checkOrder(order, 'Euler.constructor');
     /**
      * Called with no arguments after every change made through this class's API.
      * @type {() => void}
@@ -89,7 +84,7 @@ export class Euler extends Array {
   /**
    * The rotation order. Setting it only relabels the angles (like OGL), which changes the
    * orientation; use {@link Euler#reorder} to keep the orientation. Setting validates
-   * (throws an Error listing the valid orders) and notifies.
+   * (throws a RangeError listing the valid orders) and notifies.
    * @type {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'}
    */
   get order() {
@@ -167,7 +162,7 @@ export class Euler extends Array {
    * semantics; assign `order` to relabel). Notifies once.
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} order
    * @returns {this}
-   * @throws {Error} on an unknown order; {RangeError} if an angle is not finite
+   * @throws {RangeError} on an unknown order (TypeError if not a string); {RangeError} if an angle is not finite
    */
   reorder(order) {
     const next = checkOrder(order, 'Euler.reorder');
@@ -189,65 +184,16 @@ export class Euler extends Array {
    * @param {ArrayLike<number>} m 16 numbers, column-major
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} [order=this.order]
    * @returns {this}
-   * @throws {Error} on an unknown order; {RangeError} on a non-finite entry or a zero column
+   * @throws {RangeError} on an unknown order (TypeError if not a string); {RangeError} on a non-finite entry or a zero column
    */
   fromRotationMatrix(m, order = this.#order) {
     // The current order was checked when it was set.
     const next = order === this.#order ? this.#order : checkOrder(order, 'Euler.fromRotationMatrix');
-    // Column c of m is column c of the rotation R times its length: Rrc = m[4c + r] / lc.
-    // A pure rotation's columns are unit to rounding, and then R is m's 3×3 itself.
-    const s0 = columnSquare(m, 0);
-    const s1 = columnSquare(m, 1);
-    const s2 = columnSquare(m, 2);
-    let k0 = 1;
-    let k1 = 1;
-    let k2 = 1;
-    if (!(isUnitSquare(s0) && isUnitSquare(s1) && isUnitSquare(s2))) {
-      if (!(isSafeSquare(s0) && isSafeSquare(s1) && isSafeSquare(s2))) return this._fromMatrixExact(m, next);
-      k0 = 1 / Math.sqrt(s0);
-      k1 = 1 / Math.sqrt(s1);
-      k2 = 1 / Math.sqrt(s2);
-    }
-    // Each order's product of elementary rotations, multiplied out: the middle angle's
-    // sine is one entry, the outer angles are atan2 of two entries each. For the lesson's
-    // 'YXZ', R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix): R12 = -sin x,
-    // R02 = sin y cos x, R22 = cos y cos x, R10 = cos x sin z, R11 = cos x cos z.
-    // Away from the gimbal lock (|sin| < 0.99999, cos ≥ 0.0045) atan2 of the entries
-    // loses at most ~1e-13 rad to their rounding. Each case reads only its five entries.
-    switch (next) {
-      case 'YXZ': {
-        const r12 = m[9] * k2, r02 = m[8] * k2, r22 = m[10] * k2, r10 = m[1] * k0, r11 = m[5] * k1; // prettier-ignore
-        if (isNearLock(r12)) break;
-        return this._setPlain(Math.asin(-r12), Math.atan2(r02, r22), Math.atan2(r10, r11), next);
-      }
-      case 'XYZ': {
-        const r02 = m[8] * k2, r12 = m[9] * k2, r22 = m[10] * k2, r00 = m[0] * k0, r01 = m[4] * k1; // prettier-ignore
-        if (isNearLock(r02)) break;
-        return this._setPlain(Math.atan2(-r12, r22), Math.asin(r02), Math.atan2(-r01, r00), next);
-      }
-      case 'XZY': {
-        const r01 = m[4] * k1, r21 = m[6] * k1, r11 = m[5] * k1, r02 = m[8] * k2, r00 = m[0] * k0; // prettier-ignore
-        if (isNearLock(r01)) break;
-        return this._setPlain(Math.atan2(r21, r11), Math.atan2(r02, r00), Math.asin(-r01), next);
-      }
-      case 'YZX': {
-        const r10 = m[1] * k0, r12 = m[9] * k2, r11 = m[5] * k1, r20 = m[2] * k0, r00 = m[0] * k0; // prettier-ignore
-        if (isNearLock(r10)) break;
-        return this._setPlain(Math.atan2(-r12, r11), Math.atan2(-r20, r00), Math.asin(r10), next);
-      }
-      case 'ZXY': {
-        const r21 = m[6] * k1, r20 = m[2] * k0, r22 = m[10] * k2, r01 = m[4] * k1, r11 = m[5] * k1; // prettier-ignore
-        if (isNearLock(r21)) break;
-        return this._setPlain(Math.asin(r21), Math.atan2(-r20, r22), Math.atan2(-r01, r11), next);
-      }
-      default: {
-        // 'ZYX'
-        const r20 = m[2] * k0, r21 = m[6] * k1, r22 = m[10] * k2, r10 = m[1] * k0, r00 = m[0] * k0; // prettier-ignore
-        if (isNearLock(r20)) break;
-        return this._setPlain(Math.atan2(r21, r22), Math.asin(-r20), Math.atan2(r10, r00), next);
-      }
-    }
-    return this._fromMatrixExact(m, next);
+    // The closed form of the order (eulerMatrix.js), or near the lock the exact path.
+    if (!taitBryanFromMat4(this, m, next)) return this._fromMatrixExact(m, next);
+    this.#order = next;
+    this.onChange();
+    return this;
   }
 
   /**
@@ -262,7 +208,7 @@ export class Euler extends Array {
    * @returns {this}
    */
   _fromMatrixExact(m, order) {
-    badMatrix(m);
+    checkUpper3x3('Euler.fromRotationMatrix', 'm', m);
     eulerFromMat4(tmpAngles, m, order);
     this._fromSequence(tmpAngles, order);
     this.onChange();
@@ -277,7 +223,7 @@ export class Euler extends Array {
    * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} [order=this.order]
    * @param {boolean} [isInternal=false]
    * @returns {this}
-   * @throws {Error} on an unknown order; {RangeError} on a non-finite or zero quaternion
+   * @throws {RangeError} on an unknown order (TypeError if not a string); {RangeError} on a non-finite or zero quaternion
    */
   fromQuaternion(q, order = this.#order, isInternal = false) {
     const next = checkOrder(order, 'Euler.fromQuaternion');
@@ -331,24 +277,6 @@ export class Euler extends Array {
   }
 
   /**
-   * Store angles x, y, z (-0 becomes 0), take `order`, notify.
-   * @private
-   * @param {number} x
-   * @param {number} y
-   * @param {number} z
-   * @param {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'} order
-   * @returns {this}
-   */
-  _setPlain(x, y, z, order) {
-    this[0] = x + 0;
-    this[1] = y + 0;
-    this[2] = z + 0;
-    this.#order = order;
-    this.onChange();
-    return this;
-  }
-
-  /**
    * Write this Euler's angles in the letter order of its sequence into `out`.
    * @private
    * @param {number[]} out
@@ -372,57 +300,5 @@ export class Euler extends Array {
     this[order.charCodeAt(1) - 88] = angles[1];
     this[order.charCodeAt(2) - 88] = angles[2];
     this.#order = order;
-  }
-}
-
-/**
- * @param {number} sine the middle angle's sine, an entry of a rotation matrix
- * @returns {boolean} whether |sine| ≥ 0.99999, too close to the gimbal lock for
- *   {@link Euler#fromRotationMatrix} to read the angles from the entries
- */
-function isNearLock(sine) {
-  return !(Math.abs(sine) < LOCK);
-}
-
-/**
- * @param {ArrayLike<number>} m a column-major 4x4 matrix
- * @param {number} c 0, 1 or 2
- * @returns {number} the squared length of column c of the upper 3x3
- */
-function columnSquare(m, c) {
-  const x = m[4 * c];
-  const y = m[4 * c + 1];
-  const z = m[4 * c + 2];
-  return x * x + y * y + z * z;
-}
-
-/**
- * @param {number} s a squared length
- * @returns {boolean} whether it is in [SQUARE_MIN, SQUARE_MAX] (false for NaN and ±Infinity)
- */
-function isSafeSquare(s) {
-  return s >= SQUARE_MIN && s <= SQUARE_MAX;
-}
-
-/**
- * @param {number} s a squared length
- * @returns {boolean} whether it is 1 to rounding (a unit column of a rotation matrix)
- */
-function isUnitSquare(s) {
-  return s > 1 - 1e-14 && s < 1 + 1e-14;
-}
-
-/**
- * Throws the error for the first non-finite entry of the upper 3x3 of `m`, if there is one
- * (out of line: only reached off the fast path of {@link Euler#fromRotationMatrix}).
- * @param {ArrayLike<number>} m
- */
-function badMatrix(m) {
-  for (let i = 0; i < 11; i++) {
-    if ((i & 3) !== 3 && !Number.isFinite(m[i])) {
-      throw new RangeError(
-        `Euler.fromRotationMatrix: m[${i}] is ${describe(m[i])}; expected a finite number`,
-      );
-    }
   }
 }

@@ -1,4 +1,5 @@
 import { quatFromScaledRotation } from './shepperd.js';
+import { mat4FromTaitBryan } from './eulerMatrix.js';
 import { SQ_MIN, SQ_MAX, normalizeInto } from './rangeSafe.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
@@ -380,6 +381,27 @@ export class Mat4 extends Array {
     this[12] = 0;
     this[13] = 0;
     this[14] = 0;
+    return this;
+  }
+
+  /**
+   * The rotation matrix of Euler angles, translation zero (docs/lesson.md#yxz-matrix): an
+   * Euler (x, y, z by axis, radians, and an `order`; a plain array is read in order 'YXZ') is
+   * the product of the elementary rotations in the order of its letters. For the lesson's
+   * 'YXZ', α = y, β = x, γ = z, with c1 = cos α, s1 = sin α, c2 = cos β, … :
+   *
+   *     R = Ry(α)·Rx(β)·Rz(γ) = | c1 c3 + s1 s2 s3   s1 s2 c3 − c1 s3   s1 c2 |
+   *                             | c2 s3              c2 c3              −s2   |
+   *                             | c1 s2 s3 − s1 c3   s1 s3 + c1 s2 c3   c1 c2 |
+   *
+   * (the six orders: src/math/eulerMatrix.js). Angles are not validated.
+   * @param {ArrayLike<number> & {order?: string}} euler
+   * @returns {this}
+   * @throws {RangeError} if the order is not one of the six (TypeError if not a string)
+   */
+  fromEuler(euler) {
+    const order = euler.order === undefined ? 'YXZ' : euler.order;
+    mat4FromTaitBryan(this, order, euler[0], euler[1], euler[2], 'Mat4.fromEuler');
     return this;
   }
 

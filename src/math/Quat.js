@@ -2,9 +2,8 @@ import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
 import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
 import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
+import { quatFromHalfAngles, badEulerAngle } from './eulerQuat.js';
 import { expInto, logInto } from './rotationVector.js';
-
-const AXIS_NAMES = 'xyz';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside it (huge,
 // tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
@@ -14,8 +13,6 @@ const UA = /* @__PURE__ */ new Float64Array(3);
 const UB = /* @__PURE__ */ new Float64Array(3);
 const LOG = /* @__PURE__ */ new Float64Array(3);
 const STEP = /* @__PURE__ */ new Float64Array(4);
-// fromEuler's half-angle sines and cosines, laid out as quatFromHalfAngles reads them.
-const HALF_ANGLES = [0, 0, 1, 0, 0, 1, 0, 0, 1];
 const UP = Object.freeze([0, 1, 0]);
 const PLUS_Z = Object.freeze([0, 0, 1]);
 
@@ -381,76 +378,58 @@ export class Quat extends Array {
   }
 
   /**
-   * The rotation of Euler angles: an Euler (x, y, z, order) is the intrinsic sequence
-   * `order` with angles taken in the order of its letters, e.g. 'YXZ' gives
-   * R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix), so q = qy·qx·qz. A plain array is read as [x, y, z]
-   * in order 'YXZ'. The six orders are closed forms of that product (other conventions:
-   * `quatFromEuler` of conventions.js). Notifies unless `isInternal`.
+   * The rotation of Euler angles (docs/lesson.md#conversions): an Euler (x, y, z, order) is
+   * the intrinsic sequence `order` with angles taken in the order of its letters. A plain
+   * array is read as [x, y, z] in order 'YXZ'. Notifies unless `isInternal`.
+   *
+   * The quaternion is the product of the elementary quaternions (sin(t/2)·axis, cos(t/2)) in
+   * that order. For the lesson's 'YXZ', R = Ry(α)·Rx(β)·Rz(γ) with α = y (about y), β = x
+   * (about x) and γ = z (about z), so q = qy(α)·qx(β)·qz(γ) and, with s_α = sin(α/2) = sy,
+   * c_α = cos(α/2) = cy and so on:
+   *
+   *   x = c_α s_β c_γ + s_α c_β s_γ,   y = s_α c_β c_γ − c_α s_β s_γ,
+   *   z = c_α c_β s_γ − s_α s_β c_γ,   w = c_α c_β c_γ + s_α s_β s_γ.
+   *
+   * The other five orders have the same eight products with other signs (all six are in
+   * src/math/eulerQuat.js; other conventions: `quatFromEuler` of conventions.js).
    * @param {ArrayLike<number> & {order?: string}} euler angles by axis, radians
    * @param {boolean} [isInternal=false] true skips `onChange` (used by an Euler's own sync)
    * @returns {this}
    * @throws {RangeError} if an angle is not a finite number, or the order is not valid
+   * @throws {TypeError} if the order is not a string
    */
   fromEuler(euler, isInternal = false) {
     const order = euler.order === undefined ? 'YXZ' : euler.order;
-    const ex = euler[0];
-    const ey = euler[1];
-    const ez = euler[2];
-    if (!Number.isFinite(ex) || !Number.isFinite(ey) || !Number.isFinite(ez)) badEulerAngle(euler);
-    // The elementary quaternions (sin(a/2)·axis, cos(a/2)) (docs/lesson.md#conversions).
-    const h = HALF_ANGLES;
-    h[1] = Math.sin(ex / 2);
-    h[2] = Math.cos(ex / 2);
-    h[4] = Math.sin(ey / 2);
-    h[5] = Math.cos(ey / 2);
-    h[7] = Math.sin(ez / 2);
-    h[8] = Math.cos(ez / 2);
-    quatFromHalfAngles(this, order, h);
+    const x = euler[0];
+    const y = euler[1];
+    const z = euler[2];
+    if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) badEulerAngle(euler);
+    const sx = Math.sin(x / 2);
+    const cx = Math.cos(x / 2);
+    const sy = Math.sin(y / 2);
+    const cy = Math.cos(y / 2);
+    const sz = Math.sin(z / 2);
+    const cz = Math.cos(z / 2);
+    quatFromHalfAngles(this, order, sx, cx, sy, cy, sz, cz);
     if (!isInternal) this.onChange();
     return this;
   }
 
   /**
-   * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle): q = (u sin(t/2), cos(t/2)) with
-   * u = axis / |axis|. The axis is normalised here. Notifies.
-   * @param {ArrayLike<number>} axis any non-zero finite length
+   * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle):
+   * q = (u·sin(θ/2), cos(θ/2)) with u = axis / |axis|. Notifies.
+   * @param {ArrayLike<number>} axis any non-zero finite length (normalised here)
    * @param {number} angle radians, right-handed (counter-clockwise looking against the axis)
    * @returns {this}
    * @throws {RangeError} if the axis is zero-length or not finite, or the angle is not finite
    */
   fromAxisAngle(axis, angle) {
-    let ax = axis[0];
-    let ay = axis[1];
-    let az = axis[2];
-    let l2 = ax * ax + ay * ay + az * az;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
-      // by the largest |component| so that l2 is in [1, 3].
-      const m = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-      if (!Number.isFinite(m)) {
-        throw new RangeError(
-          `Quat.fromAxisAngle: axis (${describe(ax)}, ${describe(ay)}, ${describe(az)}) is not finite; expected three finite numbers`,
-        );
-      }
-      if (m === 0) {
-        throw new RangeError(
-          'Quat.fromAxisAngle: axis (0, 0, 0) has zero length, so it has no direction; expected a non-zero vector',
-        );
-      }
-      ax /= m;
-      ay /= m;
-      az /= m;
-      l2 = ax * ax + ay * ay + az * az;
-    }
-    if (!Number.isFinite(angle)) {
-      throw new RangeError(
-        `Quat.fromAxisAngle: angle is ${describe(angle)}; expected a finite number of radians`,
-      );
-    }
-    const s = Math.sin(angle / 2) / Math.sqrt(l2);
-    this[0] = ax * s;
-    this[1] = ay * s;
-    this[2] = az * s;
+    const u = unitInto(UA, axis, 'Quat.fromAxisAngle', 'axis');
+    checkNumber('Quat.fromAxisAngle', 'angle', angle);
+    const s = Math.sin(angle / 2);
+    this[0] = u[0] * s;
+    this[1] = u[1] * s;
+    this[2] = u[2] * s;
     this[3] = Math.cos(angle / 2);
     this.onChange();
     return this;
@@ -1063,106 +1042,6 @@ function setNormalized(out, x, y, z, w) {
   out[1] = y / l;
   out[2] = z / l;
   out[3] = w / l;
-}
-
-/**
- * out = the rotation of Euler angles in the sequence `order` (see {@link Quat#fromEuler}), from
- * the sines and cosines of their halves. It is the product of the three elementary
- * quaternions (sin(a/2)·axis, cos(a/2)) (docs/lesson.md#conversions), multiplied out. Every
- * order has the same eight products; a cross term's sign is + where its two axes come in
- * cyclic order in the product (e_i × e_j = +e_k for cyclic i, j, k). Transform keeps these
- * values for its rotation and recomputes only those of an angle that changed.
-
- * @param {any} out 4 numbers [x, y, z, w]
- * @param {string} order
- * @param {ArrayLike<number>} h [x, sin(x/2), cos(x/2), y, sin(y/2), cos(y/2), z, sin(z/2),
- *   cos(z/2)]; the angles themselves (h[0], h[3], h[6]) are not read
- * @throws {RangeError} if the order is not valid
- */
-export function quatFromHalfAngles(out, order, h) {
-  const sx = h[1];
-  const cx = h[2];
-  const sy = h[4];
-  const cy = h[5];
-  const sz = h[7];
-  const cz = h[8];
-  const sxCyCz = sx * cy * cz;
-  const cxSySz = cx * sy * sz;
-  const cxSyCz = cx * sy * cz;
-  const sxCySz = sx * cy * sz;
-  const cxCySz = cx * cy * sz;
-  const sxSyCz = sx * sy * cz;
-  const cxCyCz = cx * cy * cz;
-  const sxSySz = sx * sy * sz;
-  let x, y, z, w;
-  switch (order) {
-    case 'YXZ': // qy·qx·qz
-      x = sxCyCz + cxSySz;
-      y = cxSyCz - sxCySz;
-      z = cxCySz - sxSyCz;
-      w = cxCyCz + sxSySz;
-      break;
-    case 'XYZ': // qx·qy·qz
-      x = sxCyCz + cxSySz;
-      y = cxSyCz - sxCySz;
-      z = cxCySz + sxSyCz;
-      w = cxCyCz - sxSySz;
-      break;
-    case 'XZY': // qx·qz·qy
-      x = sxCyCz - cxSySz;
-      y = cxSyCz - sxCySz;
-      z = cxCySz + sxSyCz;
-      w = cxCyCz + sxSySz;
-      break;
-    case 'YZX': // qy·qz·qx
-      x = sxCyCz + cxSySz;
-      y = cxSyCz + sxCySz;
-      z = cxCySz - sxSyCz;
-      w = cxCyCz - sxSySz;
-      break;
-    case 'ZXY': // qz·qx·qy
-      x = sxCyCz - cxSySz;
-      y = cxSyCz + sxCySz;
-      z = cxCySz + sxSyCz;
-      w = cxCyCz - sxSySz;
-      break;
-    case 'ZYX': // qz·qy·qx
-      x = sxCyCz - cxSySz;
-      y = cxSyCz + sxCySz;
-      z = cxCySz - sxSyCz;
-      w = cxCyCz + sxSySz;
-      break;
-    default:
-      throw badEulerOrder(order);
-  }
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = w;
-}
-
-/**
- * @param {unknown} order
- * @returns {RangeError} the error quatFromHalfAngles throws for an order that is not valid
- */
-function badEulerOrder(order) {
-  return new RangeError(
-    `Quat.fromEuler: euler.order ${describe(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
-  );
-}
-
-/**
- * Throws the error for the first non-finite angle of {@link Quat#fromEuler}.
- * @param {ArrayLike<number>} euler
- */
-function badEulerAngle(euler) {
-  for (let i = 0; i < 3; i++) {
-    if (!Number.isFinite(euler[i])) {
-      throw new RangeError(
-        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
-      );
-    }
-  }
 }
 
 /**

@@ -1,5 +1,8 @@
 // Euler-angle conventions: the 24 axis sequences and the conversions between Euler angles,
-// quaternions and rotation matrices. Pure functions; the only import describes bad values.
+// quaternions and rotation matrices. Pure functions. The 12 Tait-Bryan sequences are the six
+// closed forms of eulerQuat.js and eulerMatrix.js (an extrinsic one is an intrinsic one
+// reversed); the 12 proper ones (first axis repeated) are the product of their elementary
+// rotations, computed here.
 //
 // Conventions (the same as scipy's Rotation.from_euler / as_euler):
 // - Angles are radians, given in the order of the sequence letters: angles[0] belongs to
@@ -14,6 +17,10 @@
 
 import { describe } from './describe.js';
 import { normalizeInto } from './rangeSafe.js';
+import { checkArray, checkLength, checkUpper3x3 } from './rotationInput.js';
+import { quatFromScaledRotation } from './shepperd.js';
+import { quatFromHalfAngles } from './eulerQuat.js';
+import { mat4FromTaitBryan } from './eulerMatrix.js';
 
 const HALF_PI = Math.PI / 2;
 const TWO_PI = 2 * Math.PI;
@@ -32,13 +39,20 @@ const INTRINSIC = 'XYZ YZX ZXY XZY ZYX YXZ ZXZ XYX YZY ZYZ XZX YXY';
 const EXTRINSIC = INTRINSIC.toLowerCase();
 
 /**
+ * One of the 24 Euler sequences: uppercase intrinsic (moving axes), lowercase extrinsic
+ * (fixed axes); Tait-Bryan (three different axes) or proper (first axis repeated last).
+ * @typedef {'XYZ' | 'YZX' | 'ZXY' | 'XZY' | 'ZYX' | 'YXZ' | 'ZXZ' | 'XYX' | 'YZY' | 'ZYZ' | 'XZX' | 'YXY'
+ *   | 'xyz' | 'yzx' | 'zxy' | 'xzy' | 'zyx' | 'yxz' | 'zxz' | 'xyx' | 'yzy' | 'zyz' | 'xzx' | 'yxy'} EulerSequence
+ */
+
+/**
  * All 24 Euler sequences: the 12 intrinsic ones (uppercase: 6 Tait-Bryan, then 6 proper)
  * followed by the same 12 in lowercase (extrinsic).
- * @type {ReadonlyArray<string>}
+ * @type {ReadonlyArray<EulerSequence>}
  */
 export const EULER_SEQUENCES = /* @__PURE__ */ Object.freeze(
   // Pure too, so that a bundle which does not use the list drops it whole.
-  /* @__PURE__ */ (INTRINSIC + ' ' + EXTRINSIC).split(' '),
+  /* @__PURE__ */ /** @type {EulerSequence[]} */ ((INTRINSIC + ' ' + EXTRINSIC).split(' ')),
 );
 
 const VALID_FORMS =
@@ -47,24 +61,27 @@ const VALID_FORMS =
 
 /**
  * A parsed Euler sequence.
- * @typedef {object} EulerSequence
+ * @typedef {object} ParsedSequence
  * @property {ReadonlyArray<number>} axes  the three axes in letter order, 0 = x, 1 = y, 2 = z
  * @property {boolean} intrinsic  true for uppercase (moving axes), false for lowercase (fixed axes)
  * @property {boolean} proper  true when the first axis is repeated last (e.g. 'ZXZ'), false for Tait-Bryan
- * @property {string} seq  the sequence string itself
+ * @property {EulerSequence} seq  the sequence string itself
+ * @property {'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX' | null} order  for a Tait-Bryan
+ *   sequence, the intrinsic order of the same rotation ('zxy' is 'YXZ' reversed), whose
+ *   angles by axis are this sequence's angles; null for a proper sequence
  */
 
-/** @type {Map<string, EulerSequence>} valid sequences only, so at most 24 entries */
+/** @type {Map<string, ParsedSequence>} valid sequences only, so at most 24 entries */
 const _cache = new Map();
 
 /**
  * Parses and caches a sequence; errors name `fn`.
- * @param {string} seq
+ * @param {unknown} seq
  * @param {string} fn
- * @returns {EulerSequence}
+ * @returns {ParsedSequence}
  */
 function sequenceOf(seq, fn) {
-  const hit = _cache.get(seq);
+  const hit = _cache.get(/** @type {string} */ (seq));
   if (hit !== undefined) return hit;
   let problem = '';
   if (typeof seq !== 'string') problem = 'not a string';
@@ -77,66 +94,58 @@ function sequenceOf(seq, fn) {
     else if (upper[0] === upper[1] || upper[1] === upper[2]) problem = 'two neighbouring letters are equal';
     else {
       const axes = Object.freeze([0, 1, 2].map((n) => upper.charCodeAt(n) - 88)); // 'X' = 88
-      const parsed = Object.freeze({ axes, intrinsic: seq === upper, proper: axes[0] === axes[2], seq });
+      const proper = axes[0] === axes[2];
+      const intrinsic = seq === upper;
+      const order = proper ? null : intrinsic ? upper : upper[2] + upper[1] + upper[0];
+      const parsed = Object.freeze({
+        axes,
+        intrinsic,
+        proper,
+        seq: /** @type {EulerSequence} */ (seq),
+        order: /** @type {ParsedSequence['order']} */ (order),
+      });
       _cache.set(seq, parsed);
       return parsed;
     }
   }
-  throw new RangeError(
-    `${fn}: seq ${describe(seq)} is not a valid Euler sequence (${problem}); ${VALID_FORMS}`,
-  );
+  const message = `${fn}: seq is ${describe(seq)}, not a valid Euler sequence (${problem}); ${VALID_FORMS}`;
+  throw typeof seq === 'string' ? new RangeError(message) : new TypeError(message);
 }
 
 /**
  * Parses an Euler axis sequence. Results are cached, so repeated calls with the same
  * string return the same frozen object and do not allocate.
- * @param {string} seq  3 letters of x/y/z, all uppercase (intrinsic) or all lowercase
+ * @param {EulerSequence} seq  3 letters of x/y/z, all uppercase (intrinsic) or all lowercase
  *   (extrinsic), no two neighbours equal; see {@link EULER_SEQUENCES}
- * @returns {EulerSequence} a frozen object; do not try to modify it
- * @throws {RangeError} when `seq` is not one of the 24 sequences (the message names it and
- *   lists the valid forms)
+ * @returns {ParsedSequence} a frozen object; do not try to modify it
+ * @throws {RangeError} when `seq` is a string but not one of the 24 sequences (the message
+ *   names it and lists the valid forms); {TypeError} when it is not a string
  */
 export function parseSequence(seq) {
   return sequenceOf(seq, 'parseSequence');
 }
 
-/**
- * What a value that is not a long enough array-like is, for an error message.
- * @param {unknown} a
- * @returns {string} the value described, or the length of a too short one
- */
-function notArrayLike(a) {
-  return a === null || a === undefined || typeof a !== 'object'
-    ? describe(a)
-    : `length ${/** @type {ArrayLike<unknown>} */ (a).length}`;
-}
-
-/**
- * @param {ArrayLike<number>} a
- * @param {number} n
- * @param {string} fn
- * @param {string} name
- * @param {string} expected
- */
-function checkFinite(a, n, fn, name, expected) {
-  if (a === null || a === undefined || typeof a !== 'object' || !(a.length >= n)) {
-    throw new RangeError(
-      `${fn}: ${name} must be an array-like of at least ${n} numbers; got ${notArrayLike(a)}`,
-    );
-  }
-  for (let i = 0; i < n; i++) {
-    const v = a[i];
-    if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(v)}; expected ${expected}`);
-    }
-  }
-}
-
 const RADIANS = 'a finite number of radians';
 
-// Scratch for the quaternion and matrix products (module level: no allocation per call).
+// Scratch (module level: no allocation per call): a quaternion, a 3x3 matrix, and angles by
+// axis.
 const _v = /* @__PURE__ */ new Float64Array(4);
 const _m = /* @__PURE__ */ new Float64Array(9);
+const _byAxis = /* @__PURE__ */ new Float64Array(3);
+
+/**
+ * A Tait-Bryan sequence's angles (in letter order) by axis, into _byAxis: the angles of its
+ * intrinsic order `p.order` (an extrinsic 'abc' with [p, q, r] is the intrinsic 'CBA' with
+ * [r, q, p], the same angle about each axis).
+ * @param {ParsedSequence} p
+ * @param {ArrayLike<number>} angles
+ */
+function anglesByAxis(p, angles) {
+  const ax = p.axes;
+  _byAxis[ax[0]] = angles[0];
+  _byAxis[ax[1]] = angles[1];
+  _byAxis[ax[2]] = angles[2];
+}
 
 /**
  * _v := _v ⊗ (sin(t/2)·e_k, cos(t/2)), the Hamilton product with an elementary rotation.
@@ -175,13 +184,15 @@ function matRotateAxis(k, t) {
 }
 
 /**
- * Quaternion of an Euler-angle rotation.
+ * Quaternion of an Euler-angle rotation: for a Tait-Bryan sequence the closed form of its
+ * intrinsic order (src/math/eulerQuat.js), for a proper one the product of its three
+ * elementary half-angle quaternions.
  * @template {{ [index: number]: number }} T
  * @param {T} out  receives [x, y, z, w] by index assignment (any array-like of length ≥ 4;
  *   the caller does any change notification). May be the same array as `angles`.
  * @param {ArrayLike<number>} angles  [first, second, third] in radians, in the order of the
  *   letters of `seq`; any finite values (no range restriction)
- * @param {string} seq  one of {@link EULER_SEQUENCES}: uppercase = intrinsic
+ * @param {EulerSequence} seq  one of {@link EULER_SEQUENCES}: uppercase = intrinsic
  *   (R = R1·R2·R3), lowercase = extrinsic (R = R3·R2·R1)
  * @returns {T} out. The quaternion is the plain product of the three half-angle
  *   quaternions (w is not forced to be ≥ 0).
@@ -189,7 +200,24 @@ function matRotateAxis(k, t) {
  */
 export function quatFromEuler(out, angles, seq) {
   const p = sequenceOf(seq, 'quatFromEuler');
-  checkFinite(angles, 3, 'quatFromEuler', 'angles', RADIANS);
+  checkArray('quatFromEuler', 'angles', angles, 3, RADIANS);
+  if (p.order !== null) {
+    anglesByAxis(p, angles);
+    const x = _byAxis[0] / 2;
+    const y = _byAxis[1] / 2;
+    const z = _byAxis[2] / 2;
+    quatFromHalfAngles(
+      out,
+      p.order,
+      Math.sin(x),
+      Math.cos(x),
+      Math.sin(y),
+      Math.cos(y),
+      Math.sin(z),
+      Math.cos(z),
+    );
+    return out;
+  }
   const a0 = angles[0];
   const a1 = angles[1];
   const a2 = angles[2];
@@ -215,19 +243,25 @@ export function quatFromEuler(out, angles, seq) {
 }
 
 /**
- * Rotation matrix (4x4, column-major) of an Euler-angle rotation, built as the product of
- * the three elementary rotation matrices.
+ * Rotation matrix (4x4, column-major) of an Euler-angle rotation, the product of the three
+ * elementary rotation matrices: for a Tait-Bryan sequence the closed form of its intrinsic
+ * order (src/math/eulerMatrix.js), for a proper one multiplied here.
  * @template {{ [index: number]: number }} T
  * @param {T} out  receives 16 numbers by index assignment: the rotation in the upper 3x3,
  *   zero translation and zero bottom row, out[15] = 1. May be the same array as `angles`.
  * @param {ArrayLike<number>} angles  [first, second, third] in radians, in letter order
- * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @param {EulerSequence} seq  one of {@link EULER_SEQUENCES}
  * @returns {T} out
  * @throws {RangeError} on a bad sequence, fewer than 3 angles, or a non-finite angle
  */
 export function mat4FromEuler(out, angles, seq) {
   const p = sequenceOf(seq, 'mat4FromEuler');
-  checkFinite(angles, 3, 'mat4FromEuler', 'angles', RADIANS);
+  checkArray('mat4FromEuler', 'angles', angles, 3, RADIANS);
+  if (p.order !== null) {
+    anglesByAxis(p, angles);
+    mat4FromTaitBryan(out, p.order, _byAxis[0], _byAxis[1], _byAxis[2], 'mat4FromEuler');
+    return out;
+  }
   const a0 = angles[0];
   const a1 = angles[1];
   const a2 = angles[2];
@@ -293,7 +327,7 @@ function wrap(a) {
  * @param {number} y
  * @param {number} z
  * @param {number} w
- * @param {EulerSequence} p
+ * @param {ParsedSequence} p
  */
 function eulerFromQuatParts(out, x, y, z, w, p) {
   // Scale by the largest component: atan2/hypot are scale-free, and this keeps the sums
@@ -382,7 +416,7 @@ function eulerFromQuatParts(out, x, y, z, w, p) {
  *   index assignment. May be the same array as `q`.
  * @param {ArrayLike<number>} q  [x, y, z, w]; need not be unit length (only its direction
  *   matters); q and -q give the same angles
- * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @param {EulerSequence} seq  one of {@link EULER_SEQUENCES}
  * @returns {T} out, with first and third in [-π, π] and second in [-π/2, π/2] (Tait-Bryan)
  *   or [0, π] (proper). At gimbal lock (second within ~1e-10 rad of ±π/2, resp. 0 or π) the
  *   third angle is 0 and the first carries the whole turn, as in scipy.
@@ -390,7 +424,7 @@ function eulerFromQuatParts(out, x, y, z, w, p) {
  */
 export function eulerFromQuat(out, q, seq) {
   const p = sequenceOf(seq, 'eulerFromQuat');
-  checkFinite(q, 4, 'eulerFromQuat', 'q', 'a finite number');
+  checkArray('eulerFromQuat', 'q', q, 4);
   const x = q[0];
   const y = q[1];
   const z = q[2];
@@ -411,82 +445,33 @@ export function eulerFromQuat(out, q, seq) {
  * The three columns are normalised first, so a matrix with (non-uniform) scale still gives
  * the angles of its rotation. Shear or a reflection (negative determinant) has no exact
  * answer; the result is then finite but unspecified. The rotation becomes a quaternion by
- * Shepperd's method (S. W. Shepperd, "Quaternion from rotation matrix", J. Guidance and
- * Control 1(3), 1978): of the symmetric 4x4 matrix 4·q·qᵀ, whose entries are sums and
- * differences of entries of R, the row with the largest diagonal entry is used (that entry
- * is at least 1), so no component comes from a cancelling difference of nearly equal numbers.
+ * Shepperd's method (src/math/shepperd.js), then angles as {@link eulerFromQuat} reads them.
  * @template {{ [index: number]: number }} T
  * @param {T} out  receives [first, second, third] in radians. May be the same array as `m`
  *   (only its upper 3x3 is read, before anything is written).
  * @param {ArrayLike<number>} m  16 numbers, column-major; translation and last row ignored
- * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @param {EulerSequence} seq  one of {@link EULER_SEQUENCES}
  * @returns {T} out
  * @throws {RangeError} on a bad sequence, fewer than 16 entries, a non-finite entry in the
  *   upper 3x3, or a zero column
  */
 export function eulerFromMat4(out, m, seq) {
   const p = sequenceOf(seq, 'eulerFromMat4');
-  if (m === null || m === undefined || typeof m !== 'object' || !(m.length >= 16)) {
-    throw new RangeError(
-      `eulerFromMat4: m must be an array-like of 16 numbers (column-major 4x4); got ${notArrayLike(m)}`,
-    );
-  }
-  for (let c = 0; c < 3; c++) {
-    for (let r = 0; r < 3; r++) {
-      const v = m[4 * c + r];
-      if (typeof v !== 'number' || !Number.isFinite(v)) {
-        throw new RangeError(`eulerFromMat4: m[${4 * c + r}] is ${describe(v)}; expected a finite number`);
-      }
-    }
-  }
-  // normalised columns into _m (column-major 3x3); Rrc = row r, column c
+  checkLength('eulerFromMat4', 'm', m, 16, 'an array of 16 numbers (a column-major 4x4)');
+  checkUpper3x3('eulerFromMat4', 'm', m);
+  // normalised columns into _m (column-major 3x3: mRC = row R, column C at _m[3C + R])
   for (let c = 0; c < 3; c++) {
     // normalizeInto keeps the direction of a subnormal column too.
     if (!normalizeInto(_m, 3 * c, m[4 * c], m[4 * c + 1], m[4 * c + 2])) {
       throw new RangeError(
-        `eulerFromMat4: column ${c} of m (m[${4 * c}..${4 * c + 2}]) has zero length; expected a rotation`,
+        `eulerFromMat4: column ${c} of m (m[${4 * c}..${4 * c + 2}]) is (0, 0, 0); expected a rotation, whose columns are unit vectors`,
       );
     }
   }
-  const R00 = _m[0];
-  const R10 = _m[1];
-  const R20 = _m[2];
-  const R01 = _m[3];
-  const R11 = _m[4];
-  const R21 = _m[5];
-  const R02 = _m[6];
-  const R12 = _m[7];
-  const R22 = _m[8];
-
-  // From docs/lesson.md#quaternion-matrix: 4w² = 1 + tr, 4x² = 1 + R00 - R11 - R22 (and cyclic),
-  // R21 - R12 = 4xw, R02 - R20 = 4yw, R10 - R01 = 4zw, R01 + R10 = 4xy, R02 + R20 = 4xz,
-  // R12 + R21 = 4yz. Each branch takes one row of 4·q·qᵀ, i.e. 4·q_n·q: q up to a positive
-  // or negative factor, which eulerFromQuatParts ignores, so no square root is needed. The
-  // four diagonal entries add up to 4, so the largest is ≥ 1 for any matrix.
-  const tr = R00 + R11 + R22;
-  let x, y, z, w;
-  if (tr >= R00 && tr >= R11 && tr >= R22) {
-    w = 1 + tr;
-    x = R21 - R12;
-    y = R02 - R20;
-    z = R10 - R01;
-  } else if (R00 >= R11 && R00 >= R22) {
-    x = 1 + R00 - R11 - R22;
-    w = R21 - R12;
-    y = R01 + R10;
-    z = R02 + R20;
-  } else if (R11 >= R22) {
-    y = 1 - R00 + R11 - R22;
-    w = R02 - R20;
-    x = R01 + R10;
-    z = R12 + R21;
-  } else {
-    z = 1 - R00 - R11 + R22;
-    w = R10 - R01;
-    x = R02 + R20;
-    y = R12 + R21;
-  }
-  eulerFromQuatParts(out, x, y, z, w, p);
+  // The rotation as a quaternion by Shepperd's method (shepperd.js): no component comes
+  // from a cancelling difference of nearly equal entries.
+  quatFromScaledRotation(_v, _m[0], _m[1], _m[2], _m[3], _m[4], _m[5], _m[6], _m[7], _m[8], 1);
+  eulerFromQuatParts(out, _v[0], _v[1], _v[2], _v[3], p);
   return out;
 }
 
@@ -495,20 +480,19 @@ export function eulerFromMat4(out, m, seq) {
  * about the same axis and one degree of freedom is lost (docs/lesson.md#gimbal-lock).
  * @param {ArrayLike<number>} angles  [first, second, third] in radians, letter order of `seq`;
  *   only the second angle decides, taken modulo 2π (so 3π/2 counts as -π/2)
- * @param {string} seq  one of {@link EULER_SEQUENCES}
+ * @param {EulerSequence} seq  one of {@link EULER_SEQUENCES}
  * @param {number} [toleranceRad=1e-6]  how close (radians, ≥ 0) the second angle must be to
  *   the singular value: ±π/2 for Tait-Bryan, 0 or π for proper sequences
  * @returns {boolean}
  * @throws {RangeError} on a bad sequence, fewer than 3 or non-finite angles, or a negative or
- *   non-finite tolerance
+ *   non-finite tolerance; {TypeError} for a value of the wrong type
  */
 export function isGimbalLocked(angles, seq, toleranceRad = 1e-6) {
   const p = sequenceOf(seq, 'isGimbalLocked');
-  checkFinite(angles, 3, 'isGimbalLocked', 'angles', RADIANS);
-  if (typeof toleranceRad !== 'number' || !(toleranceRad >= 0) || toleranceRad === Infinity) {
-    throw new RangeError(
-      `isGimbalLocked: toleranceRad is ${describe(toleranceRad)}; expected a finite number of radians ≥ 0`,
-    );
+  checkArray('isGimbalLocked', 'angles', angles, 3, RADIANS);
+  if (typeof toleranceRad !== 'number' || !(toleranceRad >= 0 && toleranceRad < Infinity)) {
+    const message = `isGimbalLocked: toleranceRad is ${describe(toleranceRad)}; expected a finite number of radians ≥ 0`;
+    throw typeof toleranceRad === 'number' ? new RangeError(message) : new TypeError(message);
   }
   // The singular values repeat every π: kπ (proper) or π/2 + kπ (Tait-Bryan).
   const t = p.proper ? angles[1] : angles[1] - HALF_PI;

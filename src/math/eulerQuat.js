@@ -84,3 +84,18 @@ export function badOrder(fn, arg, order) {
   const message = `${fn}: ${arg} is ${describe(order)}; expected one of ${ORDERS}`;
   return typeof order === 'string' ? new RangeError(message) : new TypeError(message);
 }
+
+/**
+ * Throws the error for the first non-finite angle of an Euler-like `euler` (by axis).
+ * @param {ArrayLike<number>} euler
+ * @param {string} [fn='Quat.fromEuler']
+ */
+export function badEulerAngle(euler, fn = 'Quat.fromEuler') {
+  for (let i = 0; i < 3; i++) {
+    if (!Number.isFinite(euler[i])) {
+      throw new RangeError(
+        `${fn}: euler.${'xyz'[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
+      );
+    }
+  }
+}

@@ -26,7 +26,9 @@ const SIGN_ORDER = [3, 0, 1, 2];
 export function quatMean(out, quats, weights) {
   const n = quats && typeof quats.length === 'number' ? quats.length : 0;
   if (n < 1) {
-    throw new RangeError(`quatMean: quats is ${describe(quats)}; expected an array of at least one quaternion`);
+    throw new RangeError(
+      `quatMean: quats is ${describe(quats)}; expected an array of at least one quaternion`,
+    );
   }
   const sum = checkWeights('quatMean', weights, n);
   if (!(sum > 0)) throw new RangeError('quatMean: the weights are all 0; expected at least one > 0');

@@ -1,6 +1,8 @@
-// Checks and unit vectors for the rotation toolkit (internal: not exported from gyrogl/math).
-// Every function takes the name of the public function (`fn`) and of its argument (`name`),
-// so that a RangeError says where bad data came in: "Quat.fromUnitVectors: from[1] is NaN".
+// The input checks of gyrogl/math (internal: not exported). Every function takes the name of
+// the public function (`fn`) and of its argument (`name`), so that the error says where bad
+// data came in, in one form: "Quat.fromUnitVectors: from[1] is NaN; expected a finite
+// number". A value of the wrong type throws a TypeError, a value outside its domain
+// (NaN, ±Infinity, zero where a direction is needed, too few entries) a RangeError.
 
 import { describe } from './describe.js';
 import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
@@ -10,14 +12,62 @@ import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
  * @param {string} fn the public function, e.g. 'Euler.fromQuaternion'
  * @param {string} name the argument as the message names it, e.g. 'q' or 'm'
  * @param {ArrayLike<unknown>} a
- * @param {number} n how many entries to check
+ * @param {number} n the end of the entries to check (exclusive)
+ * @param {string} [expected='a finite number'] what each entry should be
+ * @param {number} [from=0] the first entry to check
+ * @throws {TypeError} for an entry that is not a number; {RangeError} for NaN or ±Infinity
  */
-export function checkEntries(fn, name, a, n) {
-  for (let i = 0; i < n; i++) {
-    if (!Number.isFinite(a[i])) {
-      throw new RangeError(`${fn}: ${name}[${i}] is ${describe(a[i])}; expected a finite number`);
+export function checkEntries(fn, name, a, n, expected = 'a finite number', from = 0) {
+  for (let i = from; i < n; i++) {
+    const v = a[i];
+    if (!Number.isFinite(v)) {
+      const message = `${fn}: ${name}[${i}] is ${describe(v)}; expected ${expected}`;
+      throw typeof v === 'number' ? new RangeError(message) : new TypeError(message);
     }
   }
+}
+
+/**
+ * Throws unless `a` is an array-like of at least `n` finite numbers.
+ * @param {string} fn the public function, e.g. 'quatFromEuler'
+ * @param {string} name the argument as the message names it, e.g. 'angles'
+ * @param {unknown} a
+ * @param {number} n
+ * @param {string} [expected='a finite number'] what each entry should be
+ * @throws {TypeError} if `a` is not an array-like, or an entry is not a number
+ * @throws {RangeError} if `a` is too short, or an entry is NaN or ±Infinity
+ */
+export function checkArray(fn, name, a, n, expected = 'a finite number') {
+  checkLength(fn, name, a, n);
+  checkEntries(fn, name, /** @type {ArrayLike<unknown>} */ (a), n, expected);
+}
+
+/**
+ * Throws unless `a` is an array-like of at least `n` entries (which are not checked).
+ * @param {string} fn
+ * @param {string} name
+ * @param {unknown} a
+ * @param {number} n
+ * @param {string} [what] the array expected, e.g. 'a column-major 4x4'
+ * @throws {TypeError} if `a` is not an array-like; {RangeError} if it is too short
+ */
+export function checkLength(fn, name, a, n, what = `an array of at least ${n} numbers`) {
+  const length = a !== null && typeof a === 'object' ? /** @type {any} */ (a).length : undefined;
+  if (!(length >= n)) {
+    const message = `${fn}: ${name} is ${describe(a)}; expected ${what}`;
+    throw typeof length === 'number' ? new RangeError(message) : new TypeError(message);
+  }
+}
+
+/**
+ * Throws for the first entry of the upper 3x3 of a column-major 4x4 that is not a finite
+ * number (the translation and the last row are not read): "fn: m[9] is NaN; ...".
+ * @param {string} fn
+ * @param {string} name
+ * @param {ArrayLike<unknown>} m
+ */
+export function checkUpper3x3(fn, name, m) {
+  for (let c = 0; c < 3; c++) checkEntries(fn, name, m, 4 * c + 3, 'a finite number', 4 * c);
 }
 
 /**
@@ -27,10 +77,7 @@ export function checkEntries(fn, name, a, n) {
  * @param {ArrayLike<number>} v
  */
 export function checkFinite3(fn, name, v) {
-  if (!v || typeof v.length !== 'number' || v.length < 3) {
-    throw new RangeError(`${fn}: ${name} is ${describe(v)}; expected an array of 3 finite numbers`);
-  }
-  checkEntries(fn, name, v, 3);
+  checkArray(fn, name, v, 3);
 }
 
 /**
@@ -40,12 +87,11 @@ export function checkFinite3(fn, name, v) {
  * @param {ArrayLike<number>} q
  */
 export function checkQuat(fn, name, q) {
-  if (!q || typeof q.length !== 'number' || q.length < 4) {
-    throw new RangeError(`${fn}: ${name} is ${describe(q)}; expected a quaternion [x, y, z, w]`);
-  }
-  checkEntries(fn, name, q, 4);
+  checkArray(fn, name, q, 4);
   if (q[0] === 0 && q[1] === 0 && q[2] === 0 && q[3] === 0) {
-    throw new RangeError(`${fn}: ${name} is the zero quaternion, which is not a rotation`);
+    throw new RangeError(
+      `${fn}: ${name} is the zero quaternion, which is not a rotation; expected a non-zero quaternion`,
+    );
   }
 }
 
@@ -56,8 +102,9 @@ export function checkQuat(fn, name, q) {
  * @param {unknown} t
  */
 export function checkNumber(fn, name, t) {
-  if (typeof t !== 'number' || !Number.isFinite(t)) {
-    throw new RangeError(`${fn}: ${name} is ${describe(t)}; expected a finite number`);
+  if (!Number.isFinite(t)) {
+    const message = `${fn}: ${name} is ${describe(t)}; expected a finite number`;
+    throw typeof t === 'number' ? new RangeError(message) : new TypeError(message);
   }
 }
 
@@ -67,6 +114,7 @@ export function checkNumber(fn, name, t) {
  * @param {ArrayLike<number>} v
  * @param {string} fn
  * @param {string} name
+ * @returns {{ [index: number]: number }} out
  * @throws {RangeError} if a component is not finite, or v is zero
  */
 export function unitInto(out, v, fn, name) {
@@ -91,6 +139,7 @@ export function unitInto(out, v, fn, name) {
   out[0] = x * k;
   out[1] = y * k;
   out[2] = z * k;
+  return out;
 }
 
 /**
@@ -104,7 +153,7 @@ export function unitInto(out, v, fn, name) {
 export function checkWeights(fn, weights, n) {
   if (weights === undefined || weights === null) return n;
   if (typeof weights.length !== 'number') {
-    throw new RangeError(`${fn}: weights is ${describe(weights)}; expected an array of ${n} numbers`);
+    throw new TypeError(`${fn}: weights is ${describe(weights)}; expected an array of ${n} numbers`);
   }
   if (weights.length !== n) {
     throw new RangeError(`${fn}: weights has ${weights.length} entries; expected ${n}, one per item`);

@@ -58,7 +58,7 @@ describe('EULER_SEQUENCES and parseSequence', () => {
 
   const BAD = ['xyzz', 'xxy', 'XyZ', '', 'abc', null, undefined, 3, 'xy', 'yxx', 'XZZ', ' xyz'];
   it.each(BAD.map((b) => [b]))(
-    'parseSequence(%j) throws a RangeError naming the value and the valid forms',
+    'parseSequence(%j) throws a RangeError (TypeError for a non-string) naming the value and the valid forms',
     (bad) => {
       let err;
       try {
@@ -66,8 +66,10 @@ describe('EULER_SEQUENCES and parseSequence', () => {
       } catch (e) {
         err = e;
       }
-      expect(err).toBeInstanceOf(RangeError);
-      expect(err.message).toMatch(/^parseSequence: seq /);
+      expect(err).toBeInstanceOf(typeof bad === 'string' ? RangeError : TypeError);
+      expect(err.message).toMatch(
+        /^parseSequence: seq is .*, not a valid Euler sequence .*; expected 3 axis letters/,
+      );
       expect(err.message).toContain(typeof bad === 'string' ? `'${bad}'` : String(bad));
       expect(err.message).toContain('XYZ');
       expect(err.message).toContain('zxz');
@@ -95,8 +97,8 @@ describe('bad input to the conversions', () => {
     ['isGimbalLocked', (s) => isGimbalLocked([0, 0, 0], s)],
   ])('%s names itself for a bad sequence', (name, call) => {
     for (const bad of ['xyzz', 'xxy', 'XyZ', '', 'abc', null]) {
-      expect(() => call(bad)).toThrow(RangeError);
-      expect(() => call(bad)).toThrow(new RegExp(`^${name}: seq .*expected 3 axis letters`));
+      expect(() => call(bad)).toThrow(bad === null ? TypeError : RangeError);
+      expect(() => call(bad)).toThrow(new RegExp(`^${name}: seq is .*; expected 3 axis letters`));
     }
   });
 
@@ -121,16 +123,20 @@ describe('bad input to the conversions', () => {
           );
         }
       }
-      expect(() => call([0, '1', 0])).toThrow(`${name}: angles[1] is '1'`);
+      expect(() => call([0, '1', 0])).toThrow(TypeError);
+      expect(() => call([0, '1', 0])).toThrow(
+        `${name}: angles[1] is '1'; expected a finite number of radians`,
+      );
     });
 
     it(`${name}: fewer than 3 angles or no array is a clear error`, () => {
+      expect(() => call([0, 0])).toThrow(RangeError);
       expect(() => call([0, 0])).toThrow(
-        `${name}: angles must be an array-like of at least 3 numbers; got length 2`,
+        `${name}: angles is an array of length 2; expected an array of at least 3 numbers`,
       );
-      expect(() => call(undefined)).toThrow(RangeError);
-      expect(() => call(null)).toThrow(`${name}: angles must be`);
-      expect(() => call(5)).toThrow(`${name}: angles must be`);
+      expect(() => call(undefined)).toThrow(TypeError);
+      expect(() => call(null)).toThrow(`${name}: angles is null; expected an array of at least 3 numbers`);
+      expect(() => call(5)).toThrow(`${name}: angles is 5; expected an array of at least 3 numbers`);
     });
   }
 
@@ -145,7 +151,7 @@ describe('bad input to the conversions', () => {
       }
     }
     expect(() => eulerFromQuat(e, [0, 0, 1], 'XYZ')).toThrow(
-      'eulerFromQuat: q must be an array-like of at least 4 numbers',
+      'eulerFromQuat: q is an array of length 3; expected an array of at least 4 numbers',
     );
     expect(() => eulerFromQuat(e, [0, 0, 0, 0], 'XYZ')).toThrow(RangeError);
     expect(() => eulerFromQuat(e, [0, -0, 0, 0], 'zyz')).toThrow('eulerFromQuat: q is the zero quaternion');
@@ -166,18 +172,26 @@ describe('bad input to the conversions', () => {
     junk[15] = Infinity;
     expect(eulerFromMat4(e, junk, 'XYZ')).toEqual([0, 0, 0]);
     expect(() => eulerFromMat4(e, [1, 0, 0, 0, 1, 0, 0, 0, 1], 'XYZ')).toThrow(
-      'eulerFromMat4: m must be an array-like of 16 numbers',
+      'eulerFromMat4: m is an array of length 9; expected an array of 16 numbers (a column-major 4x4)',
     );
     for (const col of [0, 1, 2]) {
       const z = I.slice();
       z[5 * col] = 0;
-      expect(() => eulerFromMat4(e, z, 'XYZ')).toThrow(`eulerFromMat4: column ${col} of m`);
+      expect(() => eulerFromMat4(e, z, 'XYZ')).toThrow(
+        `eulerFromMat4: column ${col} of m (m[${4 * col}..${4 * col + 2}]) is (0, 0, 0); expected a rotation`,
+      );
     }
   });
 
   it('isGimbalLocked: a bad tolerance is an error', () => {
     for (const t of [-1, NaN, Infinity, '1'])
-      expect(() => isGimbalLocked([0, 0, 0], 'XYZ', t)).toThrow('isGimbalLocked: toleranceRad is');
+      expect(() => isGimbalLocked([0, 0, 0], 'XYZ', t)).toThrow(
+        new RegExp(
+          `^isGimbalLocked: toleranceRad is ${typeof t === 'string' ? `'${t}'` : t}; expected a finite number of radians ≥ 0$`,
+        ),
+      );
+    expect(() => isGimbalLocked([0, 0, 0], 'XYZ', '1')).toThrow(TypeError);
+    expect(() => isGimbalLocked([0, 0, 0], 'XYZ', -1)).toThrow(RangeError);
   });
 });
 

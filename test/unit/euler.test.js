@@ -56,22 +56,30 @@ describe('Euler construction and order', () => {
     expect(Euler.ORDERS).toEqual(ORDERS);
   });
 
-  it('an unknown order throws an Error that lists the valid ones', () => {
+  it('an unknown order throws a RangeError (a TypeError for a non-string) that lists the valid ones', () => {
     for (const bad of ['xyz', 'XYX', 'ABC', '', 'YXZ ', 42, null]) {
-      expect(() => new Euler(0, 0, 0, bad)).toThrow(Error);
+      expect(() => new Euler(0, 0, 0, bad)).toThrow(typeof bad === 'string' ? RangeError : TypeError);
       try {
         new Euler(0, 0, 0, bad);
       } catch (err) {
+        expect(err.message).toMatch(/^Euler\.constructor: order is .*; expected one of /);
         for (const o of ORDERS) expect(err.message).toContain(`'${o}'`);
       }
     }
     const e = new Euler(1, 2, 3);
-    expect(() => (e.order = 'XXX')).toThrow(/'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'/);
+    expect(() => (e.order = 'XXX')).toThrow(
+      /^Euler\.order: order is 'XXX'; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'/,
+    );
     expect(e.order).toBe('YXZ');
-    expect(() => e.reorder('zyx')).toThrow(/unknown Euler order 'zyx'/);
-    expect(() => e.fromQuaternion([0, 0, 0, 1], 'Q')).toThrow(/unknown Euler order/);
-    expect(() => e.fromRotationMatrix(new Mat4(), 'Q')).toThrow(/unknown Euler order/);
-    expect(() => e.set(0, 0, 0, 'nope')).toThrow(/unknown Euler order/);
+    expect(() => e.reorder('zyx')).toThrow(/^Euler\.reorder: order is 'zyx'; expected one of/);
+    expect(() => e.fromQuaternion([0, 0, 0, 1], 'Q')).toThrow(
+      /^Euler\.fromQuaternion: order is 'Q'; expected/,
+    );
+    expect(() => e.fromRotationMatrix(new Mat4(), 'Q')).toThrow(
+      /^Euler\.fromRotationMatrix: order is 'Q'; expected/,
+    );
+    expect(() => e.set(0, 0, 0, 'nope')).toThrow(/^Euler\.set: order is 'nope'; expected/);
+    expect(() => e.set(0, 0, 0, 'nope')).toThrow(RangeError);
   });
 
   it('assigning order relabels (angles unchanged); reorder keeps the orientation', () => {

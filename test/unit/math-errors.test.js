@@ -83,7 +83,9 @@ describe('the documented errors for non-finite input', () => {
         expect(() => r.fromEuler(new Euler(e.a[0], e.a[1], e.a[2], o))).toThrow(
           new RegExp(`euler\\[${e.i}\\]`),
         );
-        expect(() => r.fromAxisAngle(e.a, 1)).toThrow(/Quat\.fromAxisAngle: axis .* is not finite/);
+        expect(() => r.fromAxisAngle(e.a, 1)).toThrow(
+          new RegExp(`^Quat\\.fromAxisAngle: axis\\[${e.i}\\] is .*; expected a finite number`),
+        );
         expect(() => r.fromAxisAngle([1, 0, 0], e.v)).toThrow(/Quat\.fromAxisAngle: angle is/);
         expect(() => r.fromMatrix3(m.a)).toThrow(new RegExp(`^Quat\\.fromMatrix3: m\\[${m.i}\\] is`));
         expect(() => new Quat(...q.a).toAxisAngle([0, 0, 0])).toThrow(
@@ -94,7 +96,9 @@ describe('the documented errors for non-finite input', () => {
       }),
       QUICK,
     );
-    expect(() => new Quat().fromAxisAngle([0, 0, 0], 1)).toThrow(/zero length/);
+    expect(() => new Quat().fromAxisAngle([0, 0, 0], 1)).toThrow(
+      /Quat\.fromAxisAngle: axis is \(0, 0, 0\), which has no direction; expected a non-zero vector/,
+    );
     expect(() => new Quat().fromEuler({ 0: 0, 1: 0, 2: 0, order: 'XXY' })).toThrow(/euler\.order/);
   });
 
@@ -115,7 +119,9 @@ describe('the documented errors for non-finite input', () => {
       }),
       QUICK,
     );
-    expect(() => new Euler(0, 0, 0, /** @type {any} */ ('XXY'))).toThrow(/unknown Euler order/);
+    expect(() => new Euler(0, 0, 0, /** @type {any} */ ('XXY'))).toThrow(
+      /^Euler\.constructor: order is 'XXY'; expected one of 'XYZ'/,
+    );
   });
 
   it('Color: non-finite or out-of-range numbers throw RangeError; bad strings throw', () => {
@@ -128,7 +134,12 @@ describe('the documented errors for non-finite input', () => {
 
   it('sequences: parseSequence names the bad sequence', () => {
     for (const s of ['', 'XX', 'XXY', 'xYz', 'ABC', null, 42]) {
-      expect(() => parseSequence(/** @type {any} */ (s))).toThrow(RangeError);
+      expect(() => parseSequence(/** @type {any} */ (s))).toThrow(
+        typeof s === 'string' ? RangeError : TypeError,
+      );
+      expect(() => parseSequence(/** @type {any} */ (s))).toThrow(
+        /^parseSequence: seq is .*, not a valid Euler sequence/,
+      );
     }
   });
 });

@@ -254,9 +254,9 @@ describe('Quat conversions', () => {
   it('fromAxisAngle: zero axis, non-finite axis, non-finite angle throw RangeErrors that say so', () => {
     const q = new Quat(1, 2, 3, 4);
     expect(() => q.fromAxisAngle([0, 0, 0], 1)).toThrow(RangeError);
-    expect(() => q.fromAxisAngle([0, 0, 0], 1)).toThrow(/zero length/);
-    expect(() => q.fromAxisAngle([NaN, 1, 0], 1)).toThrow(/not finite/);
-    expect(() => q.fromAxisAngle([Infinity, 1, 0], 1)).toThrow(/not finite/);
+    expect(() => q.fromAxisAngle([0, 0, 0], 1)).toThrow(/axis is \(0, 0, 0\), which has no direction/);
+    expect(() => q.fromAxisAngle([NaN, 1, 0], 1)).toThrow(/axis\[0\] is NaN; expected a finite number/);
+    expect(() => q.fromAxisAngle([Infinity, 1, 0], 1)).toThrow(/axis\[0\] is Infinity; expected a finite number/);
     expect(() => q.fromAxisAngle([0, 1, 0], NaN)).toThrow(/angle/);
     expect([...q]).toEqual([1, 2, 3, 4]); // untouched
   });

@@ -328,3 +328,55 @@ describe('Mat4.getRotation, decompose and getScaling over the whole finite range
     );
   });
 });
+
+describe('Mat4.fromEuler (docs/lesson.md#yxz-matrix)', () => {
+  const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+  const angle = fc.double({ min: -7, max: 7, noNaN: true });
+
+  it("'YXZ' is the lesson's written-out R = Ry(α)·Rx(β)·Rz(γ), α = y, β = x, γ = z", () => {
+    property(
+      fc.property(angle, angle, angle, (x, y, z) => {
+        const [c1, s1, c2, s2, c3, s3] = [
+          Math.cos(y),
+          Math.sin(y),
+          Math.cos(x),
+          Math.sin(x),
+          Math.cos(z),
+          Math.sin(z),
+        ];
+        // rows of the lesson's matrix
+        const R = [
+          [c1 * c3 + s1 * s2 * s3, s1 * s2 * c3 - c1 * s3, s1 * c2],
+          [c2 * s3, c2 * c3, -s2],
+          [c1 * s2 * s3 - s1 * c3, s1 * s3 + c1 * s2 * c3, c1 * c2],
+        ];
+        const m = new Mat4().fromEuler(Object.assign([x, y, z], { order: 'YXZ' }));
+        for (let r = 0; r < 3; r++)
+          for (let c = 0; c < 3; c++) expect(Math.abs(m[4 * c + r] - R[r][c])).toBeLessThan(1e-15);
+        expect([m[3], m[7], m[11], m[12], m[13], m[14], m[15]]).toEqual([0, 0, 0, 0, 0, 0, 1]);
+        // a plain array is read in order 'YXZ'
+        expect(Array.from(new Mat4().fromEuler([x, y, z]))).toEqual(Array.from(m));
+      }),
+      RUNS,
+    );
+  });
+
+  it('every order equals three.js makeRotationFromEuler', () => {
+    property(
+      fc.property(angle, angle, angle, fc.constantFrom(...ORDERS), (x, y, z, order) => {
+        const want = new THREE.Matrix4().makeRotationFromEuler(new THREE.Euler(x, y, z, order)).elements;
+        const m = new Mat4().fromEuler(Object.assign([x, y, z], { order }));
+        for (let i = 0; i < 16; i++) expect(Math.abs(m[i] - want[i])).toBeLessThan(1e-14);
+      }),
+      RUNS,
+    );
+  });
+
+  it('an order that is not one of the six is a RangeError naming it; a non-string a TypeError', () => {
+    expect(() => new Mat4().fromEuler(Object.assign([0, 0, 0], { order: 'XXY' }))).toThrow(RangeError);
+    expect(() => new Mat4().fromEuler(Object.assign([0, 0, 0], { order: 'XXY' }))).toThrow(
+      "Mat4.fromEuler: order is 'XXY'; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'",
+    );
+    expect(() => new Mat4().fromEuler(Object.assign([0, 0, 0], { order: 5 }))).toThrow(TypeError);
+  });
+});
