@@ -1,6 +1,6 @@
 import { quatFromScaledRotation } from './shepperd.js';
 import { mat4FromTaitBryan } from './eulerMatrix.js';
-import { SQ_MIN, SQ_MAX, normalizeInto } from './rangeSafe.js';
+import { SQ_MIN, SQ_MAX, normalizeInto, norm3Scaled, unitColumnsScaled } from './rangeSafe.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
 const tmpRot = /* @__PURE__ */ new Float64Array(9);
@@ -466,7 +466,7 @@ export class Mat4 extends Array {
     } else {
       // Subnormal, huge, zero or non-finite columns: unit columns (and lengths) computed
       // with a rescaling first, out of line.
-      unitColumns(this);
+      unitColumnsScaled(tmpRot, tmpScale, this);
       m00 = tmpRot[0], m10 = tmpRot[1], m20 = tmpRot[2]; // prettier-ignore
       m01 = tmpRot[3], m11 = tmpRot[4], m21 = tmpRot[5]; // prettier-ignore
       m02 = tmpRot[6], m12 = tmpRot[7], m22 = tmpRot[8]; // prettier-ignore
@@ -933,13 +933,7 @@ function mul4(out, a, b) {
 function len3(x, y, z) {
   const l2 = x * x + y * y + z * z;
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (m === 0) return 0;
-  if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN
-  x /= m;
-  y /= m;
-  z /= m;
-  return m * Math.sqrt(x * x + y * y + z * z);
+  return norm3Scaled(x, y, z);
 }
 
 /**
@@ -950,40 +944,6 @@ function len3(x, y, z) {
  */
 function maxColumnLength(m) {
   return Math.max(len3(m[0], m[1], m[2]), len3(m[4], m[5], m[6]), len3(m[8], m[9], m[10]));
-}
-
-/**
- * The slow branch of {@link Mat4#decompose}: unit columns of the upper 3x3 of m into tmpRot
- * (column-major 3x3) and the column lengths into tmpScale, for columns of any finite size
- * (each is divided by its largest |component| first: 1/length itself overflows for a
- * subnormal column). A zero column stays zero with length 0.
- * @param {ArrayLike<number>} m
- * @throws {RangeError} if an entry is not a finite number
- */
-function unitColumns(m) {
-  for (let c = 0; c < 3; c++) {
-    const x = m[4 * c];
-    const y = m[4 * c + 1];
-    const z = m[4 * c + 2];
-    const big = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (!Number.isFinite(big)) {
-      const i = 4 * c + (!Number.isFinite(x) ? 0 : !Number.isFinite(y) ? 1 : 2);
-      throw new RangeError(`Mat4.decompose: m[${i}] is ${m[i]}; expected a finite number`);
-    }
-    let l = 0;
-    if (big > 0) {
-      const ux = x / big;
-      const uy = y / big;
-      const uz = z / big;
-      l = Math.sqrt(ux * ux + uy * uy + uz * uz); // in [1, √3]
-      tmpRot[3 * c] = ux / l;
-      tmpRot[3 * c + 1] = uy / l;
-      tmpRot[3 * c + 2] = uz / l;
-    } else {
-      tmpRot[3 * c] = tmpRot[3 * c + 1] = tmpRot[3 * c + 2] = 0;
-    }
-    tmpScale[c] = big * l;
-  }
 }
 
 /**

@@ -1,9 +1,19 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
-import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
-import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
+import {
+  SQ_MIN,
+  SQ_MAX,
+  unitInto,
+  norm4Scaled,
+  normalize4Scaled,
+  inverse4Scaled,
+  axisAngleScaled,
+} from './rangeSafe.js';
+import { checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
 import { quatFromHalfAngles, badEulerAngle } from './eulerQuat.js';
-import { expInto, logInto } from './rotationVector.js';
+import { expInto, logInto, productNormalized } from './rotationVector.js';
+import { slerpInto, setNormalized, angleBetween, turnTowards } from './quatInterpolation.js';
+import { shortestArc } from './shortestArc.js';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside it (huge,
 // tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
@@ -263,7 +273,7 @@ export class Quat extends Array {
       this[2] = -z * k;
       this[3] = w * k;
     } else {
-      inverseScaled(this, x, y, z, w);
+      inverse4Scaled(this, x, y, z, w);
     }
     this.onChange();
     return this;
@@ -310,8 +320,12 @@ export class Quat extends Array {
       this[1] = y / l;
       this[2] = z / l;
       this[3] = w / l;
-    } else {
-      normalizeScaled(this, x, y, z, w);
+    } else if (!normalize4Scaled(this, x, y, z, w)) {
+      // The zero quaternion has no direction: the identity.
+      this[0] = 0;
+      this[1] = 0;
+      this[2] = 0;
+      this[3] = 1;
     }
     this.onChange();
     return this;
@@ -337,10 +351,7 @@ export class Quat extends Array {
     const w = this[3];
     const l2 = x * x + y * y + z * z + w * w;
     if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    const m = maxAbs4(x, y, z, w);
-    if (m === 0) return 0;
-    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
-    return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
+    return norm4Scaled(x, y, z, w);
   }
 
   /**
@@ -453,7 +464,7 @@ export class Quat extends Array {
     const v2 = x * x + y * y + z * z;
     // Outside this range (or with a non-finite w) the slow branch checks and rescales.
     if (!(v2 >= SQ_MIN && v2 <= SQ_MAX) || !Number.isFinite(w)) {
-      return axisAngleScaled(outAxis, x, y, z, w);
+      return axisAngleScaled(/** @type {any} */ (outAxis), this);
     }
     const out = /** @type {any} */ (outAxis);
     const vl = Math.sqrt(v2);
@@ -480,45 +491,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   slerp(q, t, shortest = true) {
-    const ax = this[0];
-    const ay = this[1];
-    const az = this[2];
-    const aw = this[3];
-    let cos = ax * q[0] + ay * q[1] + az * q[2] + aw * q[3];
-    let sign = 1; // -1: interpolate towards -q, the shorter arc
-    if (shortest && cos < 0) {
-      cos = -cos;
-      sign = -1;
-    }
-    if (cos < -1 + 1e-6) {
-      // Nearly or exactly opposite: only without `shortest` (or for non-unit input).
-      slerpOpposite(this, q, t);
-      return this;
-    }
-    // Nearly parallel (cos > 1 - 1e-6): sin θ → 0 and the slerp weights lose precision;
-    // lerp is exact enough.
-    let s0 = 1 - t;
-    let s1 = t;
-    if (cos <= 1 - 1e-6) {
-      // The slerp weights are sin((1 - t)θ) / sin θ and sin(tθ) / sin θ; the common factor
-      // 1 / sin θ is left out, since the result is normalised below anyway.
-      const theta = Math.acos(cos);
-      s0 = Math.sin(s0 * theta);
-      s1 = Math.sin(t * theta);
-    }
-    s1 *= sign;
-    const x = s0 * ax + s1 * q[0];
-    const y = s0 * ay + s1 * q[1];
-    const z = s0 * az + s1 * q[2];
-    const w = s0 * aw + s1 * q[3];
-    // For unit inputs the length is about sin θ (1 on the lerp branch), at least ~0.0014;
-    // only a zero input gives 0 (and then 0 · Infinity is NaN, as it should be for an
-    // undefined interpolation).
-    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-    this[0] = x * k;
-    this[1] = y * k;
-    this[2] = z * k;
-    this[3] = w * k;
+    slerpInto(this, q, t, shortest);
     this.onChange();
     return this;
   }
@@ -638,27 +611,7 @@ export class Quat extends Array {
    * @returns {number}
    */
   angleTo(q) {
-    const px = this[0];
-    const py = this[1];
-    const pz = this[2];
-    const pw = this[3];
-    const qx = q[0];
-    const qy = q[1];
-    const qz = q[2];
-    const qw = q[3];
-    const d = Math.abs(qw * pw + qx * px + qy * py + qz * pz); // |w r| = cos(θ/2)
-    // Beyond 90° (cos(θ/2) < √½) acos is well conditioned and as accurate as the atan2 form
-    // below, and cheaper: a fast path the bench keeps (docs/performance.md#angleto).
-    if (d < Math.SQRT1_2) return 2 * Math.acos(d);
-    // conj(q)·p = (qw pv − pw qv − qv × pv, qw pw + qv · pv)
-    const x = qw * px - pw * qx - (qy * pz - qz * py);
-    const y = qw * py - pw * qy - (qz * px - qx * pz);
-    const z = qw * pz - pw * qz - (qx * py - qy * px);
-    const s2 = x * x + y * y + z * z;
-    // Below 2^-1000 the squares lose digits (angles under ~1e-150 rad): rescale first.
-    if (!(s2 >= SQ_MIN)) return 2 * Math.atan2(norm3Scaled(x, y, z), d);
-    // Up to 90°: 2·atan2(s, |w|) = 2·asin(s/|r|), well conditioned there.
-    return 2 * Math.asin(Math.sqrt(s2 / (s2 + d * d)));
+    return angleBetween(this, q);
   }
 
   /**
@@ -675,46 +628,10 @@ export class Quat extends Array {
    */
   rotateTowards(q, maxStep) {
     if (!(maxStep >= 0)) {
-      throw new RangeError(
-        `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`,
-      );
+      const message = `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`;
+      throw typeof maxStep === 'number' ? new RangeError(message) : new TypeError(message);
     }
-    const px = this[0];
-    const py = this[1];
-    const pz = this[2];
-    const pw = this[3];
-    const qx = q[0];
-    const qy = q[1];
-    const qz = q[2];
-    const qw = q[3];
-    const x = qw * px - pw * qx - (qy * pz - qz * py);
-    const y = qw * py - pw * qy - (qz * px - qx * pz);
-    const z = qw * pz - pw * qz - (qx * py - qy * px);
-    const c = qw * pw + qx * px + qy * py + qz * pz;
-    const s2 = x * x + y * y + z * z;
-    const s = s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z); // sin Ω
-    const ac = Math.abs(c); // cos Ω
-    const phi = maxStep / 2;
-    const sinPhi = Math.sin(phi);
-    const cosPhi = Math.cos(phi);
-    // Within reach when Ω <= φ: φ >= π/2, or sin(φ − Ω) = sin φ cos Ω − cos φ sin Ω >= 0.
-    if (phi >= Math.PI / 2 || ac * sinPhi >= s * cosPhi) {
-      return this.copy(q);
-    }
-    // The slerp weights sin(Ω − φ)/sin Ω = cos φ − cos Ω·sin φ/sin Ω and sin φ/sin Ω; out of
-    // reach, sin φ/sin Ω < cos φ/cos Ω, so neither overflows even for a subnormal sin Ω (and
-    // φ = 0 gives 0, where cos Ω/sin Ω alone would be Infinity).
-    const s0 = cosPhi - (ac * sinPhi) / s;
-    const s1 = (c < 0 ? -sinPhi : sinPhi) / s;
-    const rx = s0 * px + s1 * qx;
-    const ry = s0 * py + s1 * qy;
-    const rz = s0 * pz + s1 * qz;
-    const rw = s0 * pw + s1 * qw;
-    const k = 1 / Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
-    this[0] = rx * k;
-    this[1] = ry * k;
-    this[2] = rz * k;
-    this[3] = rw * k;
+    if (!turnTowards(this, q, maxStep)) return this.copy(q);
     this.onChange();
     return this;
   }
@@ -841,388 +758,4 @@ export class Quat extends Array {
     this.onChange();
     return this;
   }
-}
-
-/**
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @returns {number} the largest absolute value of the four (NaN if one is NaN)
- */
-function maxAbs4(x, y, z, w) {
-  return Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
-}
-
-/**
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @param {number} m the largest |component|, not 0
- * @returns {number} |(x, y, z, w) / m|², in [1, 4]
- */
-function sumSquaresOver(x, y, z, w, m) {
-  x /= m;
-  y /= m;
-  z /= m;
-  w /= m;
-  return x * x + y * y + z * z + w * w;
-}
-
-/**
- * The slow branch of {@link Quat#normalize}: u = q / m with m the largest |component|, then
- * u / |u|. Zero gives the identity. Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function normalizeScaled(out, x, y, z, w) {
-  const m = maxAbs4(x, y, z, w);
-  if (m === 0) {
-    out[0] = 0;
-    out[1] = 0;
-    out[2] = 0;
-    out[3] = 1;
-    return;
-  }
-  const l = Math.sqrt(sumSquaresOver(x, y, z, w, m));
-  out[0] = x / m / l;
-  out[1] = y / m / l;
-  out[2] = z / m / l;
-  out[3] = w / m / l;
-}
-
-/**
- * The slow branch of {@link Quat#inverse}: with m the largest |component| and u = q / m,
- * q⁻¹ = conj(u) / (|u|²·m), divided in that order so that nothing overflows before the end.
- * Zero gives (-0, -0, -0, 0). Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function inverseScaled(out, x, y, z, w) {
-  const m = maxAbs4(x, y, z, w);
-  if (m === 0) {
-    out[0] = -x;
-    out[1] = -y;
-    out[2] = -z;
-    out[3] = w;
-    return;
-  }
-  const d = sumSquaresOver(x, y, z, w, m);
-  out[0] = -(x / m / d) / m;
-  out[1] = -(y / m / d) / m;
-  out[2] = -(z / m / d) / m;
-  out[3] = w / m / d / m;
-}
-
-/**
- * The slow branch of {@link Quat#toAxisAngle}: checks that the components are finite, then
- * axis = (v / mv) / |v / mv| with mv the largest |x|, |y|, |z|, and angle =
- * 2·atan2(|v| / M, |w| / M) with M the largest of all four, so that neither a huge nor a
- * subnormal quaternion loses the direction or the angle.
- * @param {ArrayLike<number>} outAxis
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @returns {number} the angle in [0, π]
- */
-function axisAngleScaled(outAxis, x, y, z, w) {
-  if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z) || !Number.isFinite(w)) {
-    throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
-  }
-  const out = /** @type {any} */ (outAxis);
-  const mv = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (mv === 0) {
-    out[0] = 1;
-    out[1] = 0;
-    out[2] = 0;
-    return 0;
-  }
-  const ux = x / mv;
-  const uy = y / mv;
-  const uz = z / mv;
-  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz); // in [1, √3]
-  const l = w < 0 ? -ul : ul;
-  out[0] = ux / l;
-  out[1] = uy / l;
-  out[2] = uz / l;
-  const aw = Math.abs(w);
-  const big = mv > aw ? mv : aw;
-  return 2 * Math.atan2(ul * (mv / big), aw / big);
-}
-
-/**
- * The nearly-opposite branch of {@link Quat#slerp} (a · b < -1 + 1e-6, reached only without
- * `shortest`): out = slerp(out, b, t), normalised, then notifies.
- * The angle θ between a and b is 2·atan2(|a - b|, |a + b|), accurate next to π (acos of a
- * cosine near -1 loses half the digits). The result is then as good as the input allows:
- * near π the arc itself moves by ε/|a + b| when a or b moves by one rounding error ε.
- * For a + b = 0 exactly the great circle is not unique: the path goes through
- * p = (-ay, ax, -aw, az) ⟂ a, along a → p → -a (K. Shoemake's construction).
- * @param {Quat} out holds a
- * @param {ArrayLike<number>} b
- * @param {number} t
- */
-function slerpOpposite(out, b, t) {
-  let bx = b[0];
-  let by = b[1];
-  let bz = b[2];
-  let bw = b[3];
-  const ax = out[0];
-  const ay = out[1];
-  const az = out[2];
-  const aw = out[3];
-  const px = ax + bx;
-  const py = ay + by;
-  const pz = az + bz;
-  const pw = aw + bw;
-  const sum = Math.sqrt(px * px + py * py + pz * pz + pw * pw);
-  let s0;
-  let s1;
-  if (sum === 0) {
-    s0 = Math.cos(Math.PI * t);
-    s1 = Math.sin(Math.PI * t);
-    bx = -ay;
-    by = ax;
-    bz = -aw;
-    bw = az;
-  } else {
-    const mx = ax - bx;
-    const my = ay - by;
-    const mz = az - bz;
-    const mw = aw - bw;
-    const theta = 2 * Math.atan2(Math.sqrt(mx * mx + my * my + mz * mz + mw * mw), sum);
-    const sin = Math.sin(theta);
-    s0 = Math.sin((1 - t) * theta) / sin;
-    s1 = Math.sin(t * theta) / sin;
-  }
-  const x = s0 * ax + s1 * bx;
-  const y = s0 * ay + s1 * by;
-  const z = s0 * az + s1 * bz;
-  const w = s0 * aw + s1 * bw;
-  setNormalized(out, x, y, z, w);
-  out.onChange();
-}
-
-/**
- * out = (x, y, z, w) · (1 / |(x, y, z, w)|), for a non-zero vector whose squares neither
- * overflow nor underflow. Does not notify.
- * @param {{ [index: number]: number }} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function setUnit(out, x, y, z, w) {
-  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
-}
-
-/**
- * out = (x, y, z, w) / |(x, y, z, w)|; a zero vector stays zero. Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function setNormalized(out, x, y, z, w) {
-  const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
-  out[0] = x / l;
-  out[1] = y / l;
-  out[2] = z / l;
-  out[3] = w / l;
-}
-
-/**
- * {@link Quat#fromUnitVectors} for inputs of any length: q = (a × b, |a||b| + a · b)
- * normalised up to 172°, where it loses at most a few ulps to cancellation; beyond, and for
- * lengths whose squares over- or underflow, the half-way form. Does not notify.
- * @param {Quat} out
- * @param {ArrayLike<number>} from
- * @param {ArrayLike<number>} to
- */
-function shortestArc(out, from, to) {
-  const ax = from[0];
-  const ay = from[1];
-  const az = from[2];
-  const bx = to[0];
-  const by = to[1];
-  const bz = to[2];
-  const l2 = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-  if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-    const l = Math.sqrt(l2); // |a||b|
-    const c = ax * bx + ay * by + az * bz;
-    if (c > -0.99 * l) {
-      const x = ay * bz - az * by;
-      const y = az * bx - ax * bz;
-      const z = ax * by - ay * bx;
-      setUnit(out, x, y, z, l + c);
-      return;
-    }
-  }
-  shortestArcHalfway(out, from, to);
-}
-
-/**
- * {@link Quat#fromUnitVectors} beyond 172°, or for lengths whose squares over- or underflow
- * (and the checks): the half-way form. Does not notify.
- * @param {Quat} out
- * @param {ArrayLike<number>} from
- * @param {ArrayLike<number>} to
- */
-function shortestArcHalfway(out, from, to) {
-  unitInto(UA, from, 'Quat.fromUnitVectors', 'from');
-  unitInto(UB, to, 'Quat.fromUnitVectors', 'to');
-  const ax = UA[0];
-  const ay = UA[1];
-  const az = UA[2];
-  const hx = ax + UB[0];
-  const hy = ay + UB[1];
-  const hz = az + UB[2];
-  const x = ay * hz - az * hy;
-  const y = az * hx - ax * hz;
-  const z = ax * hy - ay * hx;
-  const vv = x * x + y * y + z * z;
-  const hh = hx * hx + hy * hy + hz * hz;
-  const c = ax * UB[0] + ay * UB[1] + az * UB[2];
-  // w = 1 + cos θ in whichever exact form has no cancellation: |h|²/2 up to 90°, and
-  // |â × h|² / (1 − cos θ) beyond, where h is small and 1 + â · b̂ would cancel.
-  let w;
-  if (c >= 0) {
-    w = hh / 2;
-  } else if (vv >= SQ_MIN && vv > 1e-30 * hh) {
-    w = vv / (1 - c);
-  } else {
-    // â × h is rounding noise, 0, or so small that its square underflows.
-    nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c);
-    return;
-  }
-  setUnit(out, x, y, z, w);
-}
-
-/**
- * The nearly-opposite branch of {@link Quat#fromUnitVectors} where |v|² = |â × h|² would
- * underflow or v is rounding noise (|v| <= 1e-15·|h|): measured with rescaling, a v that is
- * not noise gives q = (v/|v|, |v|/(1 − cos θ)) (the fast branch's q, whose length is 1 to
- * rounding here); noise means opposite to within 1e-15, see {@link oppositeArc}.
- * Does not notify.
- * @param {Quat} out
- * @param {number} ax unit from
- * @param {number} ay
- * @param {number} az
- * @param {number} x â × h
- * @param {number} y
- * @param {number} z
- * @param {number} hx h = â + b̂
- * @param {number} hy
- * @param {number} hz
- * @param {number} c cos θ = â · b̂ (< 0)
- */
-function nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c) {
-  const vn = norm3Scaled(x, y, z);
-  if (!(vn > 1e-15 * norm3Scaled(hx, hy, hz))) {
-    oppositeArc(out, ax, ay, az);
-    return;
-  }
-  // The direction from v divided by its largest component: vn itself may be subnormal, and
-  // dividing by it would carry its rounding (up to ~1e-4 relative) into the axis.
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  const ux = x / m;
-  const uy = y / m;
-  const uz = z / m;
-  const k = 1 / Math.sqrt(ux * ux + uy * uy + uz * uz);
-  out[0] = ux * k;
-  out[1] = uy * k;
-  out[2] = uz * k;
-  out[3] = vn / (1 - c);
-}
-
-/**
- * The opposite branch of {@link Quat#fromUnitVectors} (â × (â + b̂) is rounding noise, so
- * b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the coordinate axis of
- * â's smallest |component| (x first on ties). Does not notify.
- * @param {Quat} out
- * @param {number} ax unit from
- * @param {number} ay
- * @param {number} az
- */
-function oppositeArc(out, ax, ay, az) {
-  const bx = Math.abs(ax);
-  const by = Math.abs(ay);
-  const bz = Math.abs(az);
-  let x;
-  let y;
-  let z;
-  if (bx <= by && bx <= bz) {
-    // â × (1, 0, 0)
-    x = 0;
-    y = az;
-    z = -ay;
-  } else if (by <= bz) {
-    // â × (0, 1, 0)
-    x = -az;
-    y = 0;
-    z = ax;
-  } else {
-    // â × (0, 0, 1)
-    x = ay;
-    y = -ax;
-    z = 0;
-  }
-  setUnit(out, x, y, z, 0);
-}
-
-/**
- * out = normalize(a · b) (Hamilton product), read before written so that out may be a or b.
- * Does not notify.
- * @param {{ [index: number]: number }} out
- * @param {ArrayLike<number>} a
- * @param {ArrayLike<number>} b
- */
-function productNormalized(out, a, b) {
-  const ax = a[0];
-  const ay = a[1];
-  const az = a[2];
-  const aw = a[3];
-  const bx = b[0];
-  const by = b[1];
-  const bz = b[2];
-  const bw = b[3];
-  const x = aw * bx + ax * bw + ay * bz - az * by;
-  const y = aw * by + ay * bw + az * bx - ax * bz;
-  const z = aw * bz + az * bw + ax * by - ay * bx;
-  const w = aw * bw - ax * bx - ay * by - az * bz;
-  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
-}
-
-/**
- * |(x, y, z)| without underflow or overflow: the largest |component| times the length of
- * the vector divided by it.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @returns {number}
- */
-function norm3Scaled(x, y, z) {
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (m === 0 || !(m < Infinity)) return m;
-  const a = x / m;
-  const b = y / m;
-  const c = z / m;
-  return m * Math.sqrt(a * a + b * b + c * c);
 }

@@ -1,4 +1,4 @@
-import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
+import { SQ_MIN, SQ_MAX, norm2Scaled } from './rangeSafe.js';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside that range
 // a slow branch divides by the largest |component| first.
@@ -328,10 +328,5 @@ export class Vec2 extends Array {
 function length2(x, y) {
   const l2 = x * x + y * y;
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-  const m = Math.max(Math.abs(x), Math.abs(y));
-  if (m === 0) return 0;
-  if (!Number.isFinite(m)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
-  x /= m;
-  y /= m;
-  return m * Math.sqrt(x * x + y * y);
+  return norm2Scaled(x, y);
 }

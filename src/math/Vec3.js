@@ -1,4 +1,4 @@
-import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
+import { SQ_MIN, SQ_MAX, norm3Scaled, normalize3Scaled, angle3Scaled } from './rangeSafe.js';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside that range
 // a slow branch divides by the largest |component| first.
@@ -256,7 +256,7 @@ export class Vec3 extends Array {
       this[2] = z * inv;
       return this;
     }
-    normalizeScaled(this, x, y, z);
+    normalize3Scaled(this, x, y, z);
     return this;
   }
 
@@ -381,8 +381,12 @@ export class Vec3 extends Array {
     // With |a|·|b| in [2^-300, 2^300] no product below overflows, and none underflows enough
     // to matter; otherwise the angle is taken between the rescaled vectors.
     const p = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-    if (!(p >= SQ2_MIN && p <= SQ2_MAX)) return angleScaled(ax, ay, az, bx, by, bz);
-    return angleOf(ax, ay, az, bx, by, bz);
+    if (!(p >= SQ2_MIN && p <= SQ2_MAX)) return angle3Scaled(ax, ay, az, bx, by, bz);
+    // atan2(|a × b|, a · b): accurate at 0 and π alike, where acos of the cosine is not.
+    const cx = ay * bz - az * by;
+    const cy = az * bx - ax * bz;
+    const cz = ax * by - ay * bx;
+    return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
   }
 
   /**
@@ -462,72 +466,5 @@ export class Vec3 extends Array {
 function length3(x, y, z) {
   const l2 = x * x + y * y + z * z;
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (m === 0) return 0;
-  if (!Number.isFinite(m)) return Math.hypot(x, y, z); // Infinity wins over NaN, as in IEEE 754
-  x /= m;
-  y /= m;
-  z /= m;
-  return m * Math.sqrt(x * x + y * y + z * z);
-}
-
-/**
- * The slow branch of {@link Vec3#normalize}: v = (x, y, z) / m, then normalised, with m the
- * largest |component| (so that the sum of squares is in [1, 3]). Zero stays as it is.
- * @param {Vec3} v
- * @param {number} x
- * @param {number} y
- * @param {number} z
- */
-function normalizeScaled(v, x, y, z) {
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (m === 0) return;
-  x /= m;
-  y /= m;
-  z /= m;
-  const inv = 1 / Math.sqrt(x * x + y * y + z * z);
-  v[0] = x * inv;
-  v[1] = y * inv;
-  v[2] = z * inv;
-}
-
-/**
- * The slow branch of {@link Vec3#angle}: each vector divided by its largest |component|
- * (the angle does not depend on the lengths). 0 if either vector is zero.
- * @param {number} ax
- * @param {number} ay
- * @param {number} az
- * @param {number} bx
- * @param {number} by
- * @param {number} bz
- * @returns {number}
- */
-function angleScaled(ax, ay, az, bx, by, bz) {
-  const ma = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-  const mb = Math.max(Math.abs(bx), Math.abs(by), Math.abs(bz));
-  if (ma === 0 || mb === 0) return 0;
-  ax /= ma;
-  ay /= ma;
-  az /= ma;
-  bx /= mb;
-  by /= mb;
-  bz /= mb;
-  return angleOf(ax, ay, az, bx, by, bz);
-}
-
-/**
- * atan2(|a × b|, a · b), for vectors whose products neither overflow nor underflow.
- * @param {number} ax
- * @param {number} ay
- * @param {number} az
- * @param {number} bx
- * @param {number} by
- * @param {number} bz
- * @returns {number} the angle between a and b, in [0, π]
- */
-function angleOf(ax, ay, az, bx, by, bz) {
-  const cx = ay * bz - az * by;
-  const cy = az * bx - ax * bz;
-  const cz = ax * by - ay * bx;
-  return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+  return norm3Scaled(x, y, z);
 }

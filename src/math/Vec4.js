@@ -1,4 +1,4 @@
-import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
+import { SQ_MIN, SQ_MAX, norm4Scaled, normalize4Scaled } from './rangeSafe.js';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside that range
 // a slow branch divides by the largest |component| first.
@@ -133,11 +133,7 @@ export class Vec4 extends Array {
     const w = this[3];
     const l2 = x * x + y * y + z * z + w * w;
     if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    // Slow branch: m·|v/m| with m the largest |component|.
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
-    if (m === 0) return 0;
-    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
-    return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
+    return norm4Scaled(x, y, z, w);
   }
 
   /**
@@ -159,14 +155,7 @@ export class Vec4 extends Array {
       this[3] = w * inv;
       return this;
     }
-    // Slow branch: divide by the largest |component| m first (the sum of squares is then in [1, 4]).
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
-    if (m === 0) return this;
-    const inv = 1 / Math.sqrt(sumSquaresOver(x, y, z, w, m));
-    this[0] = (x / m) * inv;
-    this[1] = (y / m) * inv;
-    this[2] = (z / m) * inv;
-    this[3] = (w / m) * inv;
+    normalize4Scaled(this, x, y, z, w);
     return this;
   }
 
@@ -249,21 +238,4 @@ export class Vec4 extends Array {
     a[o + 3] = this[3];
     return a;
   }
-}
-
-/**
- * ((x/m)² + (y/m)² + (z/m)² + (w/m)²), which is in [1, 4] when m is the largest |component|.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @param {number} m
- * @returns {number}
- */
-function sumSquaresOver(x, y, z, w, m) {
-  x /= m;
-  y /= m;
-  z /= m;
-  w /= m;
-  return x * x + y * y + z * z + w * w;
 }

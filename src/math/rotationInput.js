@@ -5,7 +5,6 @@
 // (NaN, ±Infinity, zero where a direction is needed, too few entries) a RangeError.
 
 import { describe } from './describe.js';
-import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
 
 /**
  * Throws for the first of `a[0..n-1]` that is not a finite number: "fn: name[i] is ...".
@@ -106,40 +105,6 @@ export function checkNumber(fn, name, t) {
     const message = `${fn}: ${name} is ${describe(t)}; expected a finite number`;
     throw typeof t === 'number' ? new RangeError(message) : new TypeError(message);
   }
-}
-
-/**
- * Writes v / |v| into out[0..2], for any finite non-zero v (huge or subnormal too).
- * @param {{ [index: number]: number }} out
- * @param {ArrayLike<number>} v
- * @param {string} fn
- * @param {string} name
- * @returns {{ [index: number]: number }} out
- * @throws {RangeError} if a component is not finite, or v is zero
- */
-export function unitInto(out, v, fn, name) {
-  let x = v[0];
-  let y = v[1];
-  let z = v[2];
-  let l2 = x * x + y * y + z * z;
-  if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-    // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
-    // by the largest |component| so that l2 is in [1, 3].
-    checkFinite3(fn, name, v);
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (m === 0) {
-      throw new RangeError(`${fn}: ${name} is (0, 0, 0), which has no direction; expected a non-zero vector`);
-    }
-    x /= m;
-    y /= m;
-    z /= m;
-    l2 = x * x + y * y + z * z;
-  }
-  const k = 1 / Math.sqrt(l2);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  return out;
 }
 
 /**

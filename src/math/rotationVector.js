@@ -1,8 +1,9 @@
 // The exponential and logarithm maps between rotation vectors and unit quaternions
-// (docs/rotations.md#rotation-vectors). Internal: Quat#fromRotationVector,
-// Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp and RotationSpline share them.
-import { checkFinite3, checkQuat } from './rotationInput.js';
-import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
+// (docs/rotations.md#rotation-vectors), and the normalised product of Quat#integrate's step.
+// Internal: Quat#fromRotationVector, Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp
+// and RotationSpline share them.
+import { checkQuat } from './rotationInput.js';
+import { SQ_MIN, SQ_MAX, expScaled } from './rangeSafe.js';
 
 /**
  * exp: writes into out[0..3] the unit quaternion of the rotation vector v = (x, y, z), i.e.
@@ -31,33 +32,6 @@ export function expInto(out, v, fn, name) {
   out[1] = y * k;
   out[2] = z * k;
   out[3] = Math.cos(theta / 2);
-}
-
-/**
- * The slow branch of {@link expInto}, for NaN, ±Infinity or a vector whose squared length
- * overflows: checks, then takes θ/2 = (m/2)·|v/m| with m the largest |component|, which is
- * finite even where θ itself would overflow.
- * @param {{ [index: number]: number }} out
- * @param {ArrayLike<number>} v
- * @param {string} fn
- * @param {string} name
- */
-function expScaled(out, v, fn, name) {
-  checkFinite3(fn, name, v);
-  const x = v[0];
-  const y = v[1];
-  const z = v[2];
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  const ux = x / m;
-  const uy = y / m;
-  const uz = z / m;
-  const l = Math.sqrt(ux * ux + uy * uy + uz * uz);
-  const half = (m / 2) * l;
-  const k = Math.sin(half) / l;
-  out[0] = ux * k;
-  out[1] = uy * k;
-  out[2] = uz * k;
-  out[3] = Math.cos(half);
 }
 
 /**
@@ -105,4 +79,31 @@ export function logInto(out, q, fn, name) {
   out[0] = x * k;
   out[1] = y * k;
   out[2] = z * k;
+}
+
+/**
+ * out = normalize(a · b) (Hamilton product), read before written so that out may be a or b.
+ * Does not notify.
+ * @param {{ [index: number]: number }} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ */
+export function productNormalized(out, a, b) {
+  const ax = a[0];
+  const ay = a[1];
+  const az = a[2];
+  const aw = a[3];
+  const bx = b[0];
+  const by = b[1];
+  const bz = b[2];
+  const bw = b[3];
+  const x = aw * bx + ax * bw + ay * bz - az * by;
+  const y = aw * by + ay * bw + az * bx - ax * bz;
+  const z = aw * bz + az * bw + ax * by - ay * bx;
+  const w = aw * bw - ax * bx - ay * by - az * bz;
+  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * k;
+  out[1] = y * k;
+  out[2] = z * k;
+  out[3] = w * k;
 }

@@ -1,4 +1,5 @@
-import { checkQuat, notify, unitInto } from './rotationInput.js';
+import { checkQuat, notify } from './rotationInput.js';
+import { unitInto } from './rangeSafe.js';
 
 const U = /* @__PURE__ */ new Float64Array(3);
 

@@ -89,7 +89,7 @@ describe('the documented errors for non-finite input', () => {
         expect(() => r.fromAxisAngle([1, 0, 0], e.v)).toThrow(/Quat\.fromAxisAngle: angle is/);
         expect(() => r.fromMatrix3(m.a)).toThrow(new RegExp(`^Quat\\.fromMatrix3: m\\[${m.i}\\] is`));
         expect(() => new Quat(...q.a).toAxisAngle([0, 0, 0])).toThrow(
-          /Quat\.toAxisAngle: quaternion .* is not finite/,
+          /^Quat\.toAxisAngle: this\[\d\] is .*; expected a finite number/,
         );
         expect(Array.from(r)).toEqual([1, 2, 3, 4]);
         expect(notified).toBe(0);
