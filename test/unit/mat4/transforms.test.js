@@ -40,12 +40,14 @@ describe('Mat4 transforms (gl-matrix oracle)', () => {
 
   it('rotate about a zero or non-finite axis throws a RangeError naming the axis', () => {
     expect(() => new Mat4().rotate(1, [0, 0, 0])).toThrow(RangeError);
-    expect(() => new Mat4().rotate(1, [0, 0, 0])).toThrow(/axis/);
+    expect(() => new Mat4().rotate(1, [0, 0, 0])).toThrow(
+      'Mat4.rotate: axis is (0, 0, 0), which has no direction; expected a non-zero vector',
+    );
     expect(() => new Mat4().rotate(1, [NaN, 0, 1])).toThrow(RangeError);
     expect(() => new Mat4().rotate(1, [0, -0, 0])).toThrow(RangeError);
     for (const v of [NaN, Infinity, -Infinity]) {
       expect(() => new Mat4().rotate(1, [v, 0, 0])).toThrow(
-        /Mat4\.rotate: axis must be a finite non-zero vector/,
+        `Mat4.rotate: axis[0] is ${v}; expected a finite number`,
       );
       expect(() => new Mat4().rotate(1, [0, 1, v])).toThrow(RangeError);
     }
