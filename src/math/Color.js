@@ -150,6 +150,7 @@ export class Color extends Array {
   get r() {
     return this[0];
   }
+  /** @param {number} v */
   set r(v) {
     this[0] = v;
   }
@@ -158,6 +159,7 @@ export class Color extends Array {
   get g() {
     return this[1];
   }
+  /** @param {number} v */
   set g(v) {
     this[1] = v;
   }
@@ -166,6 +168,7 @@ export class Color extends Array {
   get b() {
     return this[2];
   }
+  /** @param {number} v */
   set b(v) {
     this[2] = v;
   }

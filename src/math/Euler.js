@@ -99,6 +99,7 @@ export class Euler extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
     this.onChange();
@@ -108,6 +109,7 @@ export class Euler extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
     this.onChange();
@@ -117,6 +119,7 @@ export class Euler extends Array {
   get z() {
     return this[2];
   }
+  /** @param {number} v */
   set z(v) {
     this[2] = v;
     this.onChange();

@@ -71,6 +71,7 @@ export class Mat4 extends Array {
   get x() {
     return this[12];
   }
+  /** @param {number} v */
   set x(v) {
     this[12] = v;
   }
@@ -79,6 +80,7 @@ export class Mat4 extends Array {
   get y() {
     return this[13];
   }
+  /** @param {number} v */
   set y(v) {
     this[13] = v;
   }
@@ -87,6 +89,7 @@ export class Mat4 extends Array {
   get z() {
     return this[14];
   }
+  /** @param {number} v */
   set z(v) {
     this[14] = v;
   }
@@ -95,6 +98,7 @@ export class Mat4 extends Array {
   get w() {
     return this[15];
   }
+  /** @param {number} v */
   set w(v) {
     this[15] = v;
   }

@@ -14,6 +14,7 @@ import { quatFromHalfAngles, badEulerAngle } from './eulerQuat.js';
 import { expInto, logInto, productNormalized } from './rotationVector.js';
 import { slerpInto, setNormalized, angleBetween, turnTowards } from './quatInterpolation.js';
 import { shortestArc } from './shortestArc.js';
+import { multiplyQuat, rotateAboutAxis } from './quatProduct.js';
 
 // Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside it (huge,
 // tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
@@ -74,6 +75,7 @@ export class Quat extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
     this.onChange();
@@ -83,6 +85,7 @@ export class Quat extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
     this.onChange();
@@ -92,6 +95,7 @@ export class Quat extends Array {
   get z() {
     return this[2];
   }
+  /** @param {number} v */
   set z(v) {
     this[2] = v;
     this.onChange();
@@ -101,6 +105,7 @@ export class Quat extends Array {
   get w() {
     return this[3];
   }
+  /** @param {number} v */
   set w(v) {
     this[3] = v;
     this.onChange();
@@ -170,26 +175,14 @@ export class Quat extends Array {
   }
 
   /**
-   * this = a · b and notify.
+   * this = a · b, (v1, w1)(v2, w2) = (w1 v2 + w2 v1 + v1 × v2, w1 w2 − v1 · v2), and notify.
    * @private
    * @param {ArrayLike<number>} a
    * @param {ArrayLike<number>} b
    * @returns {this}
    */
   _mul(a, b) {
-    const ax = a[0];
-    const ay = a[1];
-    const az = a[2];
-    const aw = a[3];
-    const bx = b[0];
-    const by = b[1];
-    const bz = b[2];
-    const bw = b[3];
-    // (v1, w1)(v2, w2) = (w1 v2 + w2 v1 + v1 × v2, w1 w2 - v1 · v2)
-    this[0] = aw * bx + ax * bw + ay * bz - az * by;
-    this[1] = aw * by + ay * bw + az * bx - ax * bz;
-    this[2] = aw * bz + az * bw + ax * by - ay * bx;
-    this[3] = aw * bw - ax * bx - ay * by - az * bz;
+    multiplyQuat(this, a, b);
     this.onChange();
     return this;
   }
@@ -200,16 +193,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   rotateX(a) {
-    const s = Math.sin(a / 2);
-    const c = Math.cos(a / 2);
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const w = this[3];
-    this[0] = x * c + w * s;
-    this[1] = y * c + z * s;
-    this[2] = z * c - y * s;
-    this[3] = w * c - x * s;
+    rotateAboutAxis(this, 0, a);
     this.onChange();
     return this;
   }
@@ -220,16 +204,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   rotateY(a) {
-    const s = Math.sin(a / 2);
-    const c = Math.cos(a / 2);
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const w = this[3];
-    this[0] = x * c - z * s;
-    this[1] = y * c + w * s;
-    this[2] = z * c + x * s;
-    this[3] = w * c - y * s;
+    rotateAboutAxis(this, 1, a);
     this.onChange();
     return this;
   }
@@ -240,16 +215,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   rotateZ(a) {
-    const s = Math.sin(a / 2);
-    const c = Math.cos(a / 2);
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const w = this[3];
-    this[0] = x * c + y * s;
-    this[1] = y * c - x * s;
-    this[2] = z * c + w * s;
-    this[3] = w * c - z * s;
+    rotateAboutAxis(this, 2, a);
     this.onChange();
     return this;
   }
@@ -572,30 +538,7 @@ export class Quat extends Array {
    * @throws {RangeError} if either vector is zero or has a non-finite component
    */
   fromUnitVectors(from, to) {
-    const ax = from[0];
-    const ay = from[1];
-    const az = from[2];
-    const bx = to[0];
-    const by = to[1];
-    const bz = to[2];
-    // Unit vectors up to 172° (cos θ > −0.99): the textbook q = (a × b, 1 + a · b),
-    // normalised. Its squared length is |a|²|b|² − 1 + 2(1 + a · b), which tells whether
-    // the inputs were unit, so other lengths (and zero, NaN) take the general path.
-    const x = ay * bz - az * by;
-    const y = az * bx - ax * bz;
-    const z = ax * by - ay * bx;
-    const w = 1 + (ax * bx + ay * by + az * bz);
-    const n2 = x * x + y * y + z * z + w * w;
-    const lengthError = n2 - 2 * w; // |a|²|b|² − 1
-    if (w > 0.01 && lengthError > -1e-14 && lengthError < 1e-14) {
-      const k = 1 / Math.sqrt(n2);
-      this[0] = x * k;
-      this[1] = y * k;
-      this[2] = z * k;
-      this[3] = w * k;
-    } else {
-      shortestArc(this, from, to);
-    }
+    shortestArc(this, from, to);
     this.onChange();
     return this;
   }

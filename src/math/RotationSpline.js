@@ -1,4 +1,5 @@
-import { readKeyframes, checkTime, keyTimes } from './keyframes.js';
+import { readKeyframes, checkTime } from './keyframes.js';
+import { multiplyQuat } from './quatProduct.js';
 import { expInto } from './rotationVector.js';
 import { notify } from './rotationInput.js';
 
@@ -56,7 +57,7 @@ export class RotationSpline {
     const i = this._interval('RotationSpline.at', t);
     this._rotationVector(i, t - this.times[i], R, null);
     expInto(E, R, 'RotationSpline.at', 'r(t)');
-    keyTimes(out, this._keys, 4 * i, E);
+    multiplyQuat(out, this._keys, E, 4 * i);
     notify(out);
     return out;
   }

@@ -1,5 +1,10 @@
 import { readKeyframes, badTime } from './keyframes.js';
 import { notify } from './rotationInput.js';
+import { expInto } from './rotationVector.js';
+import { multiplyQuat } from './quatProduct.js';
+
+/** exp(α rᵢ), the step from key i (no allocation per call). */
+const STEP = /* @__PURE__ */ new Float64Array(4);
 
 /**
  * Piecewise spherical linear interpolation between keyframe rotations
@@ -68,26 +73,11 @@ export class Slerp {
  * @returns {T} out
  */
 function keyTimesStep(out, keys, steps, i, alpha) {
-  // exp(α rᵢ), as rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
-  const vx = steps[3 * i] * alpha;
-  const vy = steps[3 * i + 1] * alpha;
-  const vz = steps[3 * i + 2] * alpha;
-  const t2 = vx * vx + vy * vy + vz * vz;
-  const theta = Math.sqrt(t2);
-  const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
-  const bx = vx * k;
-  const by = vy * k;
-  const bz = vz * k;
-  const bw = Math.cos(theta / 2);
-  const o = 4 * i;
-  const ax = keys[o];
-  const ay = keys[o + 1];
-  const az = keys[o + 2];
-  const aw = keys[o + 3];
-  out[0] = aw * bx + ax * bw + ay * bz - az * by;
-  out[1] = aw * by + ay * bw + az * bx - ax * bz;
-  out[2] = aw * bz + az * bw + ax * by - ay * bx;
-  out[3] = aw * bw - ax * bx - ay * by - az * bz;
+  STEP[0] = steps[3 * i] * alpha;
+  STEP[1] = steps[3 * i + 1] * alpha;
+  STEP[2] = steps[3 * i + 2] * alpha;
+  expInto(STEP, STEP, 'Slerp.at', 'α·r');
+  multiplyQuat(out, keys, STEP, 4 * i);
   notify(out);
   return out;
 }

@@ -19,7 +19,12 @@ export class Vec2 extends Array {
    * @param {number} [y=x] defaults to `x`, as in OGL
    */
   constructor(x = 0, y = x) {
-    super(x, y);
+    super();
+    // Each component declared a number (for the generated types), then set.
+    /** @type {number} */
+    this[0] = x;
+    /** @type {number} */
+    this[1] = y;
   }
 
   /** Array methods that build new arrays build plain Arrays. */
@@ -31,6 +36,7 @@ export class Vec2 extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
   }
@@ -39,6 +45,7 @@ export class Vec2 extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
   }

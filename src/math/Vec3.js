@@ -26,7 +26,14 @@ export class Vec3 extends Array {
    * @param {number} [z=x] defaults to `x`
    */
   constructor(x = 0, y = x, z = x) {
-    super(x, y, z);
+    super();
+    // Each component declared a number (for the generated types), then set.
+    /** @type {number} */
+    this[0] = x;
+    /** @type {number} */
+    this[1] = y;
+    /** @type {number} */
+    this[2] = z;
   }
 
   /** Array methods that build new arrays (slice, map, filter) build plain Arrays. */
@@ -38,6 +45,7 @@ export class Vec3 extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
   }
@@ -46,6 +54,7 @@ export class Vec3 extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
   }
@@ -54,6 +63,7 @@ export class Vec3 extends Array {
   get z() {
     return this[2];
   }
+  /** @param {number} v */
   set z(v) {
     this[2] = v;
   }

@@ -19,7 +19,16 @@ export class Vec4 extends Array {
    * @param {number} [w=x]
    */
   constructor(x = 0, y = x, z = x, w = x) {
-    super(x, y, z, w);
+    super();
+    // Each component declared a number (for the generated types), then set.
+    /** @type {number} */
+    this[0] = x;
+    /** @type {number} */
+    this[1] = y;
+    /** @type {number} */
+    this[2] = z;
+    /** @type {number} */
+    this[3] = w;
   }
 
   /** Array methods that build new arrays build plain Arrays. */
@@ -31,6 +40,7 @@ export class Vec4 extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
   }
@@ -39,6 +49,7 @@ export class Vec4 extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
   }
@@ -47,6 +58,7 @@ export class Vec4 extends Array {
   get z() {
     return this[2];
   }
+  /** @param {number} v */
   set z(v) {
     this[2] = v;
   }
@@ -55,6 +67,7 @@ export class Vec4 extends Array {
   get w() {
     return this[3];
   }
+  /** @param {number} v */
   set w(v) {
     this[3] = v;
   }

@@ -20,6 +20,7 @@ import { normalizeInto } from './rangeSafe.js';
 import { checkArray, checkLength, checkUpper3x3 } from './rotationInput.js';
 import { quatFromScaledRotation } from './shepperd.js';
 import { quatFromHalfAngles } from './eulerQuat.js';
+import { rotateAboutAxis } from './quatProduct.js';
 import { mat4FromTaitBryan } from './eulerMatrix.js';
 
 const HALF_PI = Math.PI / 2;
@@ -132,6 +133,8 @@ const RADIANS = 'a finite number of radians';
 const _v = /* @__PURE__ */ new Float64Array(4);
 const _m = /* @__PURE__ */ new Float64Array(9);
 const _byAxis = /* @__PURE__ */ new Float64Array(3);
+const IDENTITY_QUAT = [0, 0, 0, 1];
+const IDENTITY_3X3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 /**
  * A Tait-Bryan sequence's angles (in letter order) by axis, into _byAxis: the angles of its
@@ -148,38 +151,39 @@ function anglesByAxis(p, angles) {
 }
 
 /**
- * _v := _v ⊗ (sin(t/2)·e_k, cos(t/2)), the Hamilton product with an elementary rotation.
- * With k1, k2 the next axes in cyclic order, (v × e_k) has v[k2] at k1 and -v[k1] at k2.
- */
-function quatRotateAxis(k, t) {
-  const c = Math.cos(t / 2);
-  const s = Math.sin(t / 2);
-  const k1 = NEXT[k];
-  const k2 = NEXT[k1];
-  const vk = _v[k];
-  const v1 = _v[k1];
-  const v2 = _v[k2];
-  const w = _v[3];
-  _v[k] = c * vk + s * w;
-  _v[k1] = c * v1 + s * v2;
-  _v[k2] = c * v2 - s * v1;
-  _v[3] = c * w - s * vk;
-}
-
-/**
- * _m := _m · R_k(t) (3x3, column-major). R_k turns the plane of the next two axes (k1, k2):
+ * m := m · R_k(t) (3x3, column-major). R_k turns the plane of the next two axes (k1, k2):
  * its column k1 is (c at k1, s at k2), column k2 is (-s at k1, c at k2).
+ * @param {Float64Array} m
+ * @param {number} k the axis, 0 = x, 1 = y, 2 = z
+ * @param {number} t radians
  */
-function matRotateAxis(k, t) {
+function matRotateAxis(m, k, t) {
   const c = Math.cos(t);
   const s = Math.sin(t);
   const a = 3 * NEXT[k];
   const b = 3 * NEXT[NEXT[k]];
   for (let r = 0; r < 3; r++) {
-    const m1 = _m[a + r];
-    const m2 = _m[b + r];
-    _m[a + r] = c * m1 + s * m2;
-    _m[b + r] = c * m2 - s * m1;
+    const m1 = m[a + r];
+    const m2 = m[b + r];
+    m[a + r] = c * m1 + s * m2;
+    m[b + r] = c * m2 - s * m1;
+  }
+}
+
+/**
+ * Multiplies `target` on the right by the three elementary turns of a sequence, in product
+ * order: R = R_seq[0]·R_seq[1]·R_seq[2] for an intrinsic sequence, R_seq[2]·R_seq[1]·R_seq[0]
+ * for an extrinsic one.
+ * @param {ParsedSequence} p
+ * @param {ArrayLike<number>} angles in letter order
+ * @param {(target: Float64Array, axis: number, angle: number) => void} turn target := target · R_axis(angle)
+ * @param {Float64Array} target
+ */
+function multiplyTurns(p, angles, turn, target) {
+  const ax = p.axes;
+  for (let n = 0; n < 3; n++) {
+    const i = p.intrinsic ? n : 2 - n;
+    turn(target, ax[i], angles[i]);
   }
 }
 
@@ -218,23 +222,8 @@ export function quatFromEuler(out, angles, seq) {
     );
     return out;
   }
-  const a0 = angles[0];
-  const a1 = angles[1];
-  const a2 = angles[2];
-  const ax = p.axes;
-  _v[0] = 0;
-  _v[1] = 0;
-  _v[2] = 0;
-  _v[3] = 1;
-  if (p.intrinsic) {
-    quatRotateAxis(ax[0], a0);
-    quatRotateAxis(ax[1], a1);
-    quatRotateAxis(ax[2], a2);
-  } else {
-    quatRotateAxis(ax[2], a2);
-    quatRotateAxis(ax[1], a1);
-    quatRotateAxis(ax[0], a0);
-  }
+  _v.set(IDENTITY_QUAT);
+  multiplyTurns(p, angles, rotateAboutAxis, _v);
   out[0] = _v[0];
   out[1] = _v[1];
   out[2] = _v[2];
@@ -262,23 +251,8 @@ export function mat4FromEuler(out, angles, seq) {
     mat4FromTaitBryan(out, p.order, _byAxis[0], _byAxis[1], _byAxis[2], 'mat4FromEuler');
     return out;
   }
-  const a0 = angles[0];
-  const a1 = angles[1];
-  const a2 = angles[2];
-  const ax = p.axes;
-  _m.fill(0);
-  _m[0] = 1;
-  _m[4] = 1;
-  _m[8] = 1;
-  if (p.intrinsic) {
-    matRotateAxis(ax[0], a0);
-    matRotateAxis(ax[1], a1);
-    matRotateAxis(ax[2], a2);
-  } else {
-    matRotateAxis(ax[2], a2);
-    matRotateAxis(ax[1], a1);
-    matRotateAxis(ax[0], a0);
-  }
+  _m.set(IDENTITY_3X3);
+  multiplyTurns(p, angles, matRotateAxis, _m);
   for (let c = 0; c < 3; c++) {
     out[4 * c] = _m[3 * c];
     out[4 * c + 1] = _m[3 * c + 1];

@@ -2,6 +2,7 @@
 import { checkQuat } from './rotationInput.js';
 import { describe } from './describe.js';
 import { logInto } from './rotationVector.js';
+import { multiplyQuat } from './quatProduct.js';
 
 /**
  * Checks keyframe times and quaternions and copies them: times strictly increasing and
@@ -54,20 +55,8 @@ export function readKeyframes(fn, times, quats) {
     const a = 4 * i;
     const b = 4 * i + 4;
     // conj(qᵢ)·qᵢ₊₁
-    const ax = -keys[a];
-    const ay = -keys[a + 1];
-    const az = -keys[a + 2];
-    const aw = keys[a + 3];
-    const bx = keys[b];
-    const by = keys[b + 1];
-    const bz = keys[b + 2];
-    const bw = keys[b + 3];
-    const relative = [
-      aw * bx + ax * bw + ay * bz - az * by,
-      aw * by + ay * bw + az * bx - ax * bz,
-      aw * bz + az * bw + ax * by - ay * bx,
-      aw * bw - ax * bx - ay * by - az * bz,
-    ];
+    const conj = [-keys[a], -keys[a + 1], -keys[a + 2], keys[a + 3]];
+    const relative = multiplyQuat([0, 0, 0, 1], conj, keys.subarray(b, b + 4));
     logInto(step, relative, fn, `quats[${i}]⁻¹·quats[${i + 1}]`);
     steps.set(step, 3 * i);
   }
@@ -95,26 +84,4 @@ export function badTime(fn, t, times) {
   throw new RangeError(
     `${fn}: t is ${describe(t)}; expected a number in [${times[0]}, ${times[times.length - 1]}], the range of the key times`,
   );
-}
-
-/**
- * out = a · b (Hamilton product) with a read from `keys` at offset o; no notification.
- * @param {{ [index: number]: number }} out
- * @param {Float64Array} keys
- * @param {number} o
- * @param {ArrayLike<number>} b
- */
-export function keyTimes(out, keys, o, b) {
-  const ax = keys[o];
-  const ay = keys[o + 1];
-  const az = keys[o + 2];
-  const aw = keys[o + 3];
-  const bx = b[0];
-  const by = b[1];
-  const bz = b[2];
-  const bw = b[3];
-  out[0] = aw * bx + ax * bw + ay * bz - az * by;
-  out[1] = aw * by + ay * bw + az * bx - ax * bz;
-  out[2] = aw * bz + az * bw + ax * by - ay * bx;
-  out[3] = aw * bw - ax * bx - ay * by - az * bz;
 }

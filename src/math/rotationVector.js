@@ -4,6 +4,7 @@
 // and RotationSpline share them.
 import { checkQuat } from './rotationInput.js';
 import { SQ_MIN, SQ_MAX, expScaled } from './rangeSafe.js';
+import { multiplyQuat } from './quatProduct.js';
 
 /**
  * exp: writes into out[0..3] the unit quaternion of the rotation vector v = (x, y, z), i.e.
@@ -89,21 +90,10 @@ export function logInto(out, q, fn, name) {
  * @param {ArrayLike<number>} b
  */
 export function productNormalized(out, a, b) {
-  const ax = a[0];
-  const ay = a[1];
-  const az = a[2];
-  const aw = a[3];
-  const bx = b[0];
-  const by = b[1];
-  const bz = b[2];
-  const bw = b[3];
-  const x = aw * bx + ax * bw + ay * bz - az * by;
-  const y = aw * by + ay * bw + az * bx - ax * bz;
-  const z = aw * bz + az * bw + ax * by - ay * bx;
-  const w = aw * bw - ax * bx - ay * by - az * bz;
-  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
+  multiplyQuat(out, a, b);
+  const k = 1 / Math.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+  out[0] *= k;
+  out[1] *= k;
+  out[2] *= k;
+  out[3] *= k;
 }

@@ -1,5 +1,5 @@
 // The shortest-arc rotation between two directions for inputs of any length and angle, the
-// general path of Quat#fromUnitVectors (docs/rotations.md#shortest-arc). Writes plain
+// body of Quat#fromUnitVectors (docs/rotations.md#shortest-arc). Writes plain
 // [x, y, z, w] arrays; does not notify.
 import { SQ_MIN, SQ_MAX, unitInto, norm3Scaled } from './rangeSafe.js';
 
@@ -7,12 +7,14 @@ const UA = /* @__PURE__ */ new Float64Array(3);
 const UB = /* @__PURE__ */ new Float64Array(3);
 
 /**
- * {@link Quat#fromUnitVectors} for inputs of any length: q = (a × b, |a||b| + a · b)
- * normalised up to 172°, where it loses at most a few ulps to cancellation; beyond, and for
- * lengths whose squares over- or underflow, the half-way form. Does not notify.
+ * The body of {@link Quat#fromUnitVectors}: the shortest-arc rotation from the direction of
+ * `from` to that of `to`, q = (a × b, |a||b| + a · b) normalised up to 172°, where it loses
+ * at most a few ulps to cancellation; beyond, and for lengths whose squares over- or
+ * underflow, the half-way form. Does not notify.
  * @param {{ [index: number]: number }} out
  * @param {ArrayLike<number>} from
  * @param {ArrayLike<number>} to
+ * @throws {RangeError} if either vector is zero or has a non-finite component
  */
 export function shortestArc(out, from, to) {
   const ax = from[0];
@@ -21,17 +23,21 @@ export function shortestArc(out, from, to) {
   const bx = to[0];
   const by = to[1];
   const bz = to[2];
+  const x = ay * bz - az * by;
+  const y = az * bx - ax * bz;
+  const z = ax * by - ay * bx;
+  const c = ax * bx + ay * by + az * bz;
+  // Unit vectors (the usual input): |a||b| = 1, so q = (a × b, 1 + a · b). Its squared length
+  // is |a|²|b|² − 1 + 2(1 + a · b), which tells whether the inputs were unit.
+  const w = 1 + c;
+  const n2 = x * x + y * y + z * z + w * w;
+  const lengthError = n2 - 2 * w; // |a|²|b|² − 1
+  if (w > 0.01 && lengthError > -1e-14 && lengthError < 1e-14) return setUnit(out, x, y, z, w);
+  // Other lengths: |a||b| itself.
   const l2 = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-    const l = Math.sqrt(l2); // |a||b|
-    const c = ax * bx + ay * by + az * bz;
-    if (c > -0.99 * l) {
-      const x = ay * bz - az * by;
-      const y = az * bx - ax * bz;
-      const z = ax * by - ay * bx;
-      setUnit(out, x, y, z, l + c);
-      return;
-    }
+    const l = Math.sqrt(l2);
+    if (c > -0.99 * l) return setUnit(out, x, y, z, l + c);
   }
   shortestArcHalfway(out, from, to);
 }
