@@ -1,6 +1,6 @@
 import { mat4FromTaitBryan } from './eulerMatrix.js';
 import { invert4, determinant4 } from './mat4Inverse.js';
-import { rotationScale, decomposeInto } from './mat4Compose.js';
+import { rotationScale, decomposeInto, setAffine } from './mat4Compose.js';
 import { SQ_MIN, SQ_MAX, normalizeInto, norm3Scaled, unitInto } from './rangeSafe.js';
 
 /** Scratch storage so that no method allocates; never escapes this module. */
@@ -591,23 +591,12 @@ export class Mat4 extends Array {
     const xx = tmpVec[0];
     const xy = tmpVec[1];
     const xz = tmpVec[2];
-    this[0] = xx;
-    this[1] = xy;
-    this[2] = xz;
-    this[3] = 0;
     // y = z × x (unit, since z ⟂ x)
-    this[4] = zy * xz - zz * xy;
-    this[5] = zz * xx - zx * xz;
-    this[6] = zx * xy - zy * xx;
-    this[7] = 0;
-    this[8] = zx;
-    this[9] = zy;
-    this[10] = zz;
-    this[11] = 0;
-    this[12] = ex;
-    this[13] = ey;
-    this[14] = ez;
-    this[15] = 1;
+    const yx = zy * xz - zz * xy;
+    const yy = zz * xx - zx * xz;
+    const yz = zx * xy - zy * xx;
+    // the columns are the axes x, y, z; the translation is eye
+    setAffine(this, xx, yx, zx, xy, yy, zy, xz, yz, zz, ex, ey, ez);
     return this;
   }
 

@@ -15,6 +15,7 @@
 // second's and c3, s3 of the third's: for the lesson's 'YXZ', R = Ry(α)·Rx(β)·Rz(γ) with
 // α = y, β = x and γ = z.
 import { badOrder } from './eulerQuat.js';
+import { setAffine } from './mat4Compose.js';
 
 /**
  * Writes the rotation R (given by rows) into the upper 3x3 of a column-major 4x4, with zero
@@ -25,22 +26,7 @@ import { badOrder } from './eulerQuat.js';
  * @param {number} m20 @param {number} m21 @param {number} m22 row 2 of R
  */
 function setRotation(out, m00, m01, m02, m10, m11, m12, m20, m21, m22) {
-  out[0] = m00;
-  out[1] = m10;
-  out[2] = m20;
-  out[3] = 0;
-  out[4] = m01;
-  out[5] = m11;
-  out[6] = m21;
-  out[7] = 0;
-  out[8] = m02;
-  out[9] = m12;
-  out[10] = m22;
-  out[11] = 0;
-  out[12] = 0;
-  out[13] = 0;
-  out[14] = 0;
-  out[15] = 1;
+  setAffine(out, m00, m01, m02, m10, m11, m12, m20, m21, m22, 0, 0, 0);
 }
 
 /**

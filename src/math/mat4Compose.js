@@ -124,3 +124,31 @@ export function decomposeInto(m, q, pos, scale) {
   if (o.onChange) o.onChange();
   return this;
 }
+
+/**
+ * out = [R t; 0 0 0 1], a column-major 4x4 from the 3x3 R given by rows (mRC is row R,
+ * column C) and the translation t.
+ * @param {{ [index: number]: number }} out 16 numbers
+ * @param {number} m00 @param {number} m01 @param {number} m02 row 0 of R
+ * @param {number} m10 @param {number} m11 @param {number} m12 row 1 of R
+ * @param {number} m20 @param {number} m21 @param {number} m22 row 2 of R
+ * @param {number} tx @param {number} ty @param {number} tz the translation
+ */
+export function setAffine(out, m00, m01, m02, m10, m11, m12, m20, m21, m22, tx, ty, tz) {
+  out[0] = m00;
+  out[1] = m10;
+  out[2] = m20;
+  out[3] = 0;
+  out[4] = m01;
+  out[5] = m11;
+  out[6] = m21;
+  out[7] = 0;
+  out[8] = m02;
+  out[9] = m12;
+  out[10] = m22;
+  out[11] = 0;
+  out[12] = tx;
+  out[13] = ty;
+  out[14] = tz;
+  out[15] = 1;
+}

@@ -2,6 +2,7 @@
 // Mat4#determinant (internal: not exported from gyrogl/math). Column-major storage: mRC, the
 // entry in row R and column C, is m[4C + R].
 import { SQ_MIN, SQ_MAX } from './rangeSafe.js';
+import { setAffine } from './mat4Compose.js';
 
 const tmpMat = /* @__PURE__ */ new Float64Array(16);
 
@@ -143,22 +144,11 @@ function invAffine(out, m) {
   const n02 = c20 * k;
   const n12 = (m10 * m02 - m00 * m12) * k;
   const n22 = (m00 * m11 - m10 * m01) * k;
-  out[0] = n00;
-  out[1] = n10;
-  out[2] = n20;
-  out[3] = 0;
-  out[4] = n01;
-  out[5] = n11;
-  out[6] = n21;
-  out[7] = 0;
-  out[8] = n02;
-  out[9] = n12;
-  out[10] = n22;
-  out[11] = 0;
-  out[12] = -(n00 * t0 + n01 * t1 + n02 * t2);
-  out[13] = -(n10 * t0 + n11 * t1 + n12 * t2);
-  out[14] = -(n20 * t0 + n21 * t1 + n22 * t2);
-  out[15] = 1;
+  // [A t; 0 1]⁻¹ = [A⁻¹  −A⁻¹·t; 0 1]
+  const tx = -(n00 * t0 + n01 * t1 + n02 * t2);
+  const ty = -(n10 * t0 + n11 * t1 + n12 * t2);
+  const tz = -(n20 * t0 + n21 * t1 + n22 * t2);
+  setAffine(out, n00, n01, n02, n10, n11, n12, n20, n21, n22, tx, ty, tz);
   return true;
 }
 
