@@ -135,20 +135,20 @@ export function decomposeInto(m, q, pos, scale) {
  * @param {number} tx @param {number} ty @param {number} tz the translation
  */
 export function setAffine(out, m00, m01, m02, m10, m11, m12, m20, m21, m22, tx, ty, tz) {
-  out[0] = m00;
-  out[1] = m10;
-  out[2] = m20;
-  out[3] = 0;
-  out[4] = m01;
-  out[5] = m11;
-  out[6] = m21;
-  out[7] = 0;
-  out[8] = m02;
-  out[9] = m12;
-  out[10] = m22;
-  out[11] = 0;
-  out[12] = tx;
-  out[13] = ty;
-  out[14] = tz;
-  out[15] = 1;
+  setColumn(out, 0, m00, m10, m20, 0);
+  setColumn(out, 4, m01, m11, m21, 0);
+  setColumn(out, 8, m02, m12, m22, 0);
+  setColumn(out, 12, tx, ty, tz, 1);
+}
+
+/**
+ * @param {{ [index: number]: number }} out a column-major 4x4
+ * @param {number} o where the column starts: 4 × its index
+ * @param {number} r0 @param {number} r1 @param {number} r2 @param {number} r3 its rows 0 to 3
+ */
+function setColumn(out, o, r0, r1, r2, r3) {
+  out[o] = r0;
+  out[o + 1] = r1;
+  out[o + 2] = r2;
+  out[o + 3] = r3;
 }
