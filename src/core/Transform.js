@@ -33,12 +33,14 @@ export class Transform {
   // Change callbacks installed on the current quaternion / rotation objects.
   #onQuaternionChange = () => this.#rotation.fromQuaternion(this.#quaternion, undefined, true);
   #onRotationChange = () => this.#syncQuaternion();
-  // The angles of the rotation as last synced, each with the sine and cosine of its half:
-  // [x, sin(x/2), cos(x/2), y, …, z, …], so that a slider that moves one angle recomputes one
-  // pair, not three. A fast path that earned its place on the render frame
-  // (docs/performance.md#half-angle-cache); the textbook form is Quat#fromEuler, and
-  // test/unit/core-fastpaths.test.js checks that the two agree bit for bit.
-  #halfAngles = [NaN, 0, 1, NaN, 0, 1, NaN, 0, 1];
+  // The angles of the rotation as last synced, with the sines and cosines of their halves,
+  // so that a slider that moves one angle recomputes one pair, not three. A fast path that
+  // earned its place on the render frame (docs/performance.md#half-angle-cache); the textbook
+  // form is Quat#fromEuler, and test/unit/core-fastpaths.test.js checks that the two agree
+  // bit for bit.
+  #synced = { x: NaN, y: NaN, z: NaN };
+  /** @type {import('../math/eulerQuat.js').HalfAngles} */
+  #half = { sx: 0, cx: 1, sy: 0, cy: 1, sz: 0, cz: 1 };
 
   /** A root node at the origin, with identity rotation and unit scale. */
   constructor() {
@@ -83,12 +85,26 @@ export class Transform {
       this.#quaternion.fromEuler(e, true);
       return;
     }
-    const h = this.#halfAngles;
-    halfAngle(h, 0, x);
-    halfAngle(h, 1, y);
-    halfAngle(h, 2, z);
+    // Object.is: a -0 after a 0 is a change, for sin(-0) is -0.
+    const a = this.#synced;
+    const h = this.#half;
+    if (!Object.is(a.x, x)) {
+      a.x = x;
+      h.sx = Math.sin(x / 2);
+      h.cx = Math.cos(x / 2);
+    }
+    if (!Object.is(a.y, y)) {
+      a.y = y;
+      h.sy = Math.sin(y / 2);
+      h.cy = Math.cos(y / 2);
+    }
+    if (!Object.is(a.z, z)) {
+      a.z = z;
+      h.sz = Math.sin(z / 2);
+      h.cz = Math.cos(z / 2);
+    }
     const order = e.order === undefined ? 'YXZ' : e.order;
-    quatFromHalfAngles(this.#quaternion, order, h[1], h[2], h[4], h[5], h[7], h[8]);
+    quatFromHalfAngles(this.#quaternion, order, h);
   }
 
   /**
@@ -233,21 +249,6 @@ export class Transform {
     this.matrix.getRotation(this.#quaternion);
     this.#onQuaternionChange();
   }
-}
-
-/**
- * With k = 3i: h[k], h[k + 1], h[k + 2] = a, sin(a/2), cos(a/2), unless h[k] is a already
- * (Object.is: a -0 after a 0 is a change, for sin(-0) is -0).
- * @param {number[]} h
- * @param {number} i the axis, 0 = x, 1 = y, 2 = z
- * @param {number} a its angle, radians
- */
-function halfAngle(h, i, a) {
-  const k = 3 * i;
-  if (Object.is(h[k], a)) return;
-  h[k] = a;
-  h[k + 1] = Math.sin(a / 2);
-  h[k + 2] = Math.cos(a / 2);
 }
 
 /**

@@ -10,7 +10,7 @@ import {
   axisAngleScaled,
 } from './rangeSafe.js';
 import { checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
-import { quatFromHalfAngles, badEulerAngle } from './eulerQuat.js';
+import { quatFromHalfAngles, halfAnglesOf, badEulerAngle } from './eulerQuat.js';
 import { expInto, logInto, productNormalized } from './rotationVector.js';
 import { slerpInto, setNormalized, angleBetween, turnTowards } from './quatInterpolation.js';
 import { shortestArc } from './shortestArc.js';
@@ -24,6 +24,8 @@ const UA = /* @__PURE__ */ new Float64Array(3);
 const UB = /* @__PURE__ */ new Float64Array(3);
 const LOG = /* @__PURE__ */ new Float64Array(3);
 const STEP = /* @__PURE__ */ new Float64Array(4);
+/** @type {import('./eulerQuat.js').HalfAngles} fromEuler's half angles */
+const HALF = { sx: 0, cx: 1, sy: 0, cy: 1, sz: 0, cz: 1 };
 const UP = Object.freeze([0, 1, 0]);
 const PLUS_Z = Object.freeze([0, 0, 1]);
 
@@ -381,13 +383,8 @@ export class Quat extends Array {
     const y = euler[1];
     const z = euler[2];
     if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) badEulerAngle(euler);
-    const sx = Math.sin(x / 2);
-    const cx = Math.cos(x / 2);
-    const sy = Math.sin(y / 2);
-    const cy = Math.cos(y / 2);
-    const sz = Math.sin(z / 2);
-    const cz = Math.cos(z / 2);
-    quatFromHalfAngles(this, order, sx, cx, sy, cy, sz, cz);
+    // sx = sin(x/2), cx = cos(x/2), and so on
+    quatFromHalfAngles(this, order, halfAnglesOf(HALF, x, y, z));
     if (!isInternal) this.onChange();
     return this;
   }

@@ -57,27 +57,15 @@ export class Slerp {
       if (times[mid] < t) i = mid;
       else hi = mid;
     }
+    // out = qᵢ · exp(α rᵢ)
     const alpha = (t - times[i]) / (times[i + 1] - times[i]);
-    return keyTimesStep(out, this._keys, this._steps, i, alpha);
+    const steps = this._steps;
+    STEP[0] = steps[3 * i] * alpha;
+    STEP[1] = steps[3 * i + 1] * alpha;
+    STEP[2] = steps[3 * i + 2] * alpha;
+    expInto(STEP, STEP, 'Slerp.at', 'α·r');
+    multiplyQuat(out, this._keys, STEP, 4 * i);
+    notify(out);
+    return out;
   }
-}
-
-/**
- * out = qᵢ · exp(α rᵢ); notifies if out is a Quat.
- * @template {{ [index: number]: number }} T
- * @param {T} out
- * @param {Float64Array} keys
- * @param {Float64Array} steps
- * @param {number} i the key before t
- * @param {number} alpha (t − tᵢ)/(tᵢ₊₁ − tᵢ), in [0, 1]
- * @returns {T} out
- */
-function keyTimesStep(out, keys, steps, i, alpha) {
-  STEP[0] = steps[3 * i] * alpha;
-  STEP[1] = steps[3 * i + 1] * alpha;
-  STEP[2] = steps[3 * i + 2] * alpha;
-  expInto(STEP, STEP, 'Slerp.at', 'α·r');
-  multiplyQuat(out, keys, STEP, 4 * i);
-  notify(out);
-  return out;
 }

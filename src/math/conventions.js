@@ -19,7 +19,7 @@ import { describe } from './describe.js';
 import { normalizeInto } from './rangeSafe.js';
 import { checkArray, checkLength, checkUpper3x3 } from './rotationInput.js';
 import { quatFromScaledRotation } from './shepperd.js';
-import { quatFromHalfAngles } from './eulerQuat.js';
+import { quatFromHalfAngles, halfAnglesOf } from './eulerQuat.js';
 import { rotateAboutAxis } from './quatProduct.js';
 import { mat4FromTaitBryan } from './eulerMatrix.js';
 
@@ -134,6 +134,8 @@ const _v = /* @__PURE__ */ new Float64Array(4);
 const _m = /* @__PURE__ */ new Float64Array(9);
 const _byAxis = /* @__PURE__ */ new Float64Array(3);
 const IDENTITY_QUAT = [0, 0, 0, 1];
+/** @type {import('./eulerQuat.js').HalfAngles} */
+const _half = { sx: 0, cx: 1, sy: 0, cy: 1, sz: 0, cz: 1 };
 const IDENTITY_3X3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 /**
@@ -207,19 +209,7 @@ export function quatFromEuler(out, angles, seq) {
   checkArray('quatFromEuler', 'angles', angles, 3, RADIANS);
   if (p.order !== null) {
     anglesByAxis(p, angles);
-    const x = _byAxis[0] / 2;
-    const y = _byAxis[1] / 2;
-    const z = _byAxis[2] / 2;
-    quatFromHalfAngles(
-      out,
-      p.order,
-      Math.sin(x),
-      Math.cos(x),
-      Math.sin(y),
-      Math.cos(y),
-      Math.sin(z),
-      Math.cos(z),
-    );
+    quatFromHalfAngles(out, p.order, halfAnglesOf(_half, _byAxis[0], _byAxis[1], _byAxis[2]));
     return out;
   }
   _v.set(IDENTITY_QUAT);

@@ -8,6 +8,30 @@ import { describe } from './describe.js';
 const ORDERS = "'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'";
 
 /**
+ * The sines and cosines of the halves of three Euler angles x, y, z (by axis, radians):
+ * sx = sin(x/2), cx = cos(x/2), and so on.
+ * @typedef {{ sx: number, cx: number, sy: number, cy: number, sz: number, cz: number }} HalfAngles
+ */
+
+/**
+ * The half-angle record of the angles x, y, z.
+ * @param {HalfAngles} h receives the sines and cosines
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {HalfAngles} h
+ */
+export function halfAnglesOf(h, x, y, z) {
+  h.sx = Math.sin(x / 2);
+  h.cx = Math.cos(x / 2);
+  h.sy = Math.sin(y / 2);
+  h.cy = Math.cos(y / 2);
+  h.sz = Math.sin(z / 2);
+  h.cz = Math.cos(z / 2);
+  return h;
+}
+
+/**
  * out = the rotation of Euler angles (x, y, z by axis) in the intrinsic order `order`, from
  * the sines and cosines of their halves: sx = sin(x/2), cx = cos(x/2), and so on.
  *
@@ -25,15 +49,11 @@ const ORDERS = "'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'";
  * i, j, k), − otherwise.
  * @param {{ [index: number]: number }} out receives [x, y, z, w] (no notification)
  * @param {string} order one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'
- * @param {number} sx sin(x/2)
- * @param {number} cx cos(x/2)
- * @param {number} sy sin(y/2)
- * @param {number} cy cos(y/2)
- * @param {number} sz sin(z/2)
- * @param {number} cz cos(z/2)
+ * @param {HalfAngles} h the sines and cosines of the half angles
  * @throws {RangeError} if the order is not one of the six (TypeError if not a string)
  */
-export function quatFromHalfAngles(out, order, sx, cx, sy, cy, sz, cz) {
+export function quatFromHalfAngles(out, order, h) {
+  const { sx, cx, sy, cy, sz, cz } = h;
   const sxCyCz = sx * cy * cz;
   const cxSySz = cx * sy * sz;
   const cxSyCz = cx * sy * cz;
