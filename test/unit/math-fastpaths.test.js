@@ -1,5 +1,6 @@
-// The fast paths added for speed and their boundaries: Euler.fromRotationMatrix without the
-// finite pre-test and with atan in place of atan2, Quat.fromEuler from quarter-angle tangents.
+// The fast paths added for speed and their boundaries: Quat.angleTo's acos branch (against the
+// atan2 form), Euler.fromRotationMatrix without the finite pre-test and with atan in place of
+// atan2, Quat.fromEuler from quarter-angle tangents.
 // Oracles: three.js, products written in the test. Mat4's fast paths (affine multiply and
 // inverse, decompose) are tested with the rest of Mat4 in test/unit/mat4/.
 import { describe, it, expect } from 'vitest';
@@ -139,5 +140,37 @@ describe('Euler.fromRotationMatrix on matrices that are not rotations', () => {
     const e = new Euler(0, 0, 0, 'YXZ').fromRotationMatrix(m);
     for (const v of e) expect(Number.isFinite(v)).toBe(true);
     expect(e.z).toBe(0);
+  });
+});
+
+describe('Quat.angleTo: the acos branch beyond 90° (docs/performance.md#angleto)', () => {
+  // The textbook form, written here: θ = 2·atan2(|vec r|, |w r|) with r = q⁻¹·p.
+  const textbook = (p, q) => {
+    const [px, py, pz, pw] = p;
+    const [qx, qy, qz, qw] = q;
+    const x = qw * px - pw * qx - (qy * pz - qz * py);
+    const y = qw * py - pw * qy - (qz * px - qx * pz);
+    const z = qw * pz - pw * qz - (qx * py - qy * px);
+    const w = qw * pw + qx * px + qy * py + qz * pz;
+    return 2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w));
+  };
+  const unitQ = fc
+    .tuple(...[0, 1, 2, 3].map(() => fc.double({ min: -1, max: 1, noNaN: true })))
+    .filter((v) => Math.hypot(...v) > 0.1)
+    .map((v) => v.map((c) => c / Math.hypot(...v)));
+
+  it('agrees with 2·atan2(|vec r|, |w r|) on both sides of 90°, for q and −q', () => {
+    property(
+      fc.property(unitQ, unitQ, (p, q) => {
+        const want = textbook(p, q);
+        const P = new Quat(...p);
+        expect(Math.abs(P.angleTo(q) - want)).toBeLessThanOrEqual(1e-14);
+        expect(Math.abs(P.angleTo(q.map((c) => -c)) - want)).toBeLessThanOrEqual(1e-14);
+      }),
+      { numRuns: 3000 },
+    );
+    // right at the switch: cos(θ/2) = √½, θ = 90°
+    const q = new Quat().fromAxisAngle([0, 1, 0], Math.PI / 2);
+    expect(Math.abs(new Quat().angleTo(q) - Math.PI / 2)).toBeLessThanOrEqual(1e-15);
   });
 });
