@@ -40,7 +40,7 @@ const DIAGNOSIS = {
     "The allocation is V8's Math.random: it returns a new 16-byte heap number on every call (a bare loop of three Math.random() calls and nothing else measured 48.9 B per iteration, Node 20, 2026-12-17), so three.js's random() shows the same 48 B. With a seeded JavaScript generator passed as randomQuat's second argument, the same loop measured 9 B per call.",
   'mat4.invert': 'Affine inputs take the 3×3 adjugate path (about half the products); within the noise of OGL if this row misses.',
   'mat4.invertProjective':
-    'The general inverse is adj(m)/det (the same Laplace expansion as OGL) after the failed affine test; a determinant whose reciprocal is unsafe goes to a helper that rescales m by a power of two. Its range bounds are module-local constants: read through an import, V8 loaded and checked them on every call (20.4 against 19.1 ns).',
+    'The general inverse is adj(m)/det (the same Laplace expansion as OGL) after the failed affine test; a determinant whose reciprocal is unsafe goes to a helper that rescales m by a power of two. Its range bounds are imported from src/math/rangeSafe.js; module-local copies measured 19.1 against 20.4 ns and were removed for readability (docs/performance.md).',
   'mat4.compose':
     'Unchanged since it met the goal (`Mat4.compose` computes the doubled products once, as three.js does); runs spread 0.91–1.21× against three.js with the same code, a tie within the noise.',
   'mat4.decompose':
@@ -50,7 +50,7 @@ const DIAGNOSIS = {
   'euler.fromMat4':
     "The textbook entries: Math.asin of the middle entry and Math.atan2 of two entries per outer angle. A pure rotation's unit columns (squared lengths within 1e-14 of 1) skip the three square roots of the rescale, and each order reads only its five entries; other matrices are normalised column by column (three.js assumes unit columns). Micro-benchmark (min of 60 alternated loops, loaded machine): 0.77 → 0.90–0.94× three.js.",
   'quat.slerp':
-    'The weights drop the common 1/sin θ (the result is normalised anyway: one sine and two divisions fewer), 432 bytes of bytecode so V8 still inlines it (422f217); 1.08–1.14× three.js in full runs.',
+    'The weights drop the common 1/sin θ (the result is normalised anyway: one sine and two divisions fewer); the body is slerpInto in src/math/quatInterpolation.js. 1.08–1.14× three.js in full runs before the clean-up (docs/performance.md).',
   renderVsRaw:
     "Measured on 2026-12-24 (N = 1,000): 1.91× and then 1.93× raw in this session's two full runs, from 2.03× the run before. The change: a Transform keeps the sines and cosines of its rotation's half angles, so the bench's rotation.y = t · rate recomputes one pair instead of three (in Chrome, with a do-nothing WebGL context, the sync took 65 ns before and 35 ns after; the whole frame's JavaScript 221 → 184 ns per mesh), and Mesh.draw reads Mesh.prototype.draw once (9 ns a mesh). In two alternated runs of the old and new code (three pages each) the ratio went 1.93 → 1.77× and 1.80 → 1.64×. The ratio moves with the machine: the same code measured 1.64–2.28× raw in separate runs of one session (the code before it 1.80–2.50×), because gyrogl's per-mesh objects (about 30 cache lines a mesh: the node, its Euler, quaternion, position, scale, four matrices, children and callback arrays) must come back from memory while Chrome's WebGL calls run in between; the raw loop touches almost none. A test of that: the floor's loop given ten small per-mesh objects to read and write took 45 ns more a mesh in Chrome and 4 ns more in Node. What is left over the floor, in Chrome with a do-nothing context: the frustum test 21 ns a mesh (the floor does the same six planes), the sort check 10, the normal matrix 11, the uniform bookkeeping 6. Tried and not kept: uploading from one packed Float32Array in a second pass (slower), unrolled copies into the uniform data and in Mat4.copy (no gain in Chrome), and the earlier ones (skipping the camera's uniform stores in a run, an inlined affine frustum centre).",
   renderVsOgl:
@@ -238,6 +238,8 @@ if (fromJson) {
 
 const md = [];
 md.push('# gyrogl benchmarks');
+md.push('');
+md.push('Why the few fast paths in src/ exist, what each measured and what was tried and removed: [docs/performance.md](../docs/performance.md).');
 md.push('');
 md.push(`Written by \`npm run bench${results.quick ? ' -- --quick' : ''}\` on ${results.date}${results.quick ? ' (QUICK run: few samples, numbers are rough)' : ''}, in ${results.seconds.toFixed(0)} s.`);
 md.push('');

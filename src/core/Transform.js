@@ -2,7 +2,8 @@
 // sync both ways) and scale, its local and world matrices, parent and children.
 // OGL 1.0.11-compatible API, without OGL's Proxy: `quaternion` and `rotation` are accessors.
 import { Vec3 } from '../math/Vec3.js';
-import { Quat, quatFromHalfAngles } from '../math/Quat.js';
+import { Quat } from '../math/Quat.js';
+import { quatFromHalfAngles } from '../math/eulerQuat.js';
 import { Mat4 } from '../math/Mat4.js';
 import { Euler } from '../math/Euler.js';
 import { describe } from '../math/describe.js';
@@ -32,10 +33,14 @@ export class Transform {
   // Change callbacks installed on the current quaternion / rotation objects.
   #onQuaternionChange = () => this.#rotation.fromQuaternion(this.#quaternion, undefined, true);
   #onRotationChange = () => this.#syncQuaternion();
-  // The angles of the rotation as last synced, each with the sine and cosine of its half:
-  // [x, sin(x/2), cos(x/2), y, …, z, …]. Setting one angle then calls Math.sin and Math.cos
-  // once each, not three times (in Chrome a sync took 65 ns before, 35 ns after).
-  #halfAngles = [NaN, 0, 1, NaN, 0, 1, NaN, 0, 1];
+  // The angles of the rotation as last synced, with the sines and cosines of their halves,
+  // so that a slider that moves one angle recomputes one pair, not three. A fast path that
+  // earned its place on the render frame (docs/performance.md#half-angle-cache); the textbook
+  // form is Quat#fromEuler, and test/unit/core-fastpaths.test.js checks that the two agree
+  // bit for bit.
+  #synced = { x: NaN, y: NaN, z: NaN };
+  /** @type {import('../math/eulerQuat.js').HalfAngles} */
+  #half = { sx: 0, cx: 1, sy: 0, cy: 1, sz: 0, cz: 1 };
 
   /** A root node at the origin, with identity rotation and unit scale. */
   constructor() {
@@ -80,10 +85,24 @@ export class Transform {
       this.#quaternion.fromEuler(e, true);
       return;
     }
-    const h = this.#halfAngles;
-    halfAngle(h, e, 0);
-    halfAngle(h, e, 1);
-    halfAngle(h, e, 2);
+    // Object.is: a -0 after a 0 is a change, for sin(-0) is -0.
+    const a = this.#synced;
+    const h = this.#half;
+    if (!Object.is(a.x, x)) {
+      a.x = x;
+      h.sx = Math.sin(x / 2);
+      h.cx = Math.cos(x / 2);
+    }
+    if (!Object.is(a.y, y)) {
+      a.y = y;
+      h.sy = Math.sin(y / 2);
+      h.cy = Math.cos(y / 2);
+    }
+    if (!Object.is(a.z, z)) {
+      a.z = z;
+      h.sz = Math.sin(z / 2);
+      h.cz = Math.cos(z / 2);
+    }
     const order = e.order === undefined ? 'YXZ' : e.order;
     quatFromHalfAngles(this.#quaternion, order, h);
   }
@@ -232,24 +251,6 @@ export class Transform {
     this.matrix.getRotation(this.#quaternion);
     this.#onQuaternionChange();
   }
-}
-
-/**
- * For a = angles[i] and k = 3i: h[k], h[k + 1], h[k + 2] = a, sin(a/2), cos(a/2), unless h[k]
- * is a already (Object.is: a -0 after a 0 is a change, for sin(-0) is -0). The angle is read
- * here, not passed: where V8 does not inline this, a number argument would be boxed (16 bytes
- * a call, measured in the bench's mixed mode).
- * @param {number[]} h
- * @param {ArrayLike<number>} angles
- * @param {number} i
- */
-function halfAngle(h, angles, i) {
-  const a = angles[i];
-  const k = 3 * i;
-  if (Object.is(h[k], a)) return;
-  h[k] = a;
-  h[k + 1] = Math.sin(a / 2);
-  h[k + 2] = Math.cos(a / 2);
 }
 
 /**

@@ -1,15 +1,22 @@
 import { describe } from './describe.js';
 import { quatFromScaledRotation } from './shepperd.js';
-import { SAFE_SQUARES } from './unitVector.js';
-import { unitInto, checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
-import { expInto, logInto } from './rotationVector.js';
+import {
+  SQ_MIN,
+  SQ_MAX,
+  unitInto,
+  norm4Scaled,
+  normalize4Scaled,
+  inverse4Scaled,
+  axisAngleScaled,
+} from './rangeSafe.js';
+import { checkNumber, checkFinite3, checkEntries } from './rotationInput.js';
+import { quatFromHalfAngles, halfAnglesOf, badEulerAngle } from './eulerQuat.js';
+import { expInto, logInto, productNormalized } from './rotationVector.js';
+import { slerpInto, setNormalized, angleBetween, turnTowards } from './quatInterpolation.js';
+import { shortestArc } from './shortestArc.js';
+import { multiplyQuat, rotateAboutAxis } from './quatProduct.js';
 
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
-
-const AXIS_NAMES = 'xyz';
-
-// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside it (huge,
+// Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside it (huge,
 // tiny, zero or non-finite components) a slow branch divides by the largest |component| first.
 
 // Scratch for the rotation toolkit's methods (no allocation per call).
@@ -17,10 +24,8 @@ const UA = /* @__PURE__ */ new Float64Array(3);
 const UB = /* @__PURE__ */ new Float64Array(3);
 const LOG = /* @__PURE__ */ new Float64Array(3);
 const STEP = /* @__PURE__ */ new Float64Array(4);
-// A number argument handed from an inlined method to its body without boxing.
-const ARG = /* @__PURE__ */ new Float64Array(1);
-// fromEuler's half-angle sines and cosines, laid out as quatFromHalfAngles reads them.
-const HALF_ANGLES = [0, 0, 1, 0, 0, 1, 0, 0, 1];
+/** @type {import('./eulerQuat.js').HalfAngles} fromEuler's half angles */
+const HALF = { sx: 0, cx: 1, sy: 0, cy: 1, sz: 0, cz: 1 };
 const UP = Object.freeze([0, 1, 0]);
 const PLUS_Z = Object.freeze([0, 0, 1]);
 
@@ -72,6 +77,7 @@ export class Quat extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
     this.onChange();
@@ -81,6 +87,7 @@ export class Quat extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
     this.onChange();
@@ -90,6 +97,7 @@ export class Quat extends Array {
   get z() {
     return this[2];
   }
+  /** @param {number} v */
   set z(v) {
     this[2] = v;
     this.onChange();
@@ -99,6 +107,7 @@ export class Quat extends Array {
   get w() {
     return this[3];
   }
+  /** @param {number} v */
   set w(v) {
     this[3] = v;
     this.onChange();
@@ -168,26 +177,14 @@ export class Quat extends Array {
   }
 
   /**
-   * this = a · b and notify.
+   * this = a · b, (v1, w1)(v2, w2) = (w1 v2 + w2 v1 + v1 × v2, w1 w2 − v1 · v2), and notify.
    * @private
    * @param {ArrayLike<number>} a
    * @param {ArrayLike<number>} b
    * @returns {this}
    */
   _mul(a, b) {
-    const ax = a[0];
-    const ay = a[1];
-    const az = a[2];
-    const aw = a[3];
-    const bx = b[0];
-    const by = b[1];
-    const bz = b[2];
-    const bw = b[3];
-    // (v1, w1)(v2, w2) = (w1 v2 + w2 v1 + v1 × v2, w1 w2 - v1 · v2)
-    this[0] = aw * bx + ax * bw + ay * bz - az * by;
-    this[1] = aw * by + ay * bw + az * bx - ax * bz;
-    this[2] = aw * bz + az * bw + ax * by - ay * bx;
-    this[3] = aw * bw - ax * bx - ay * by - az * bz;
+    multiplyQuat(this, a, b);
     this.onChange();
     return this;
   }
@@ -198,16 +195,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   rotateX(a) {
-    const s = Math.sin(a / 2);
-    const c = Math.cos(a / 2);
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const w = this[3];
-    this[0] = x * c + w * s;
-    this[1] = y * c + z * s;
-    this[2] = z * c - y * s;
-    this[3] = w * c - x * s;
+    rotateAboutAxis(this, 0, a);
     this.onChange();
     return this;
   }
@@ -218,16 +206,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   rotateY(a) {
-    const s = Math.sin(a / 2);
-    const c = Math.cos(a / 2);
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const w = this[3];
-    this[0] = x * c - z * s;
-    this[1] = y * c + w * s;
-    this[2] = z * c + x * s;
-    this[3] = w * c - y * s;
+    rotateAboutAxis(this, 1, a);
     this.onChange();
     return this;
   }
@@ -238,16 +217,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   rotateZ(a) {
-    const s = Math.sin(a / 2);
-    const c = Math.cos(a / 2);
-    const x = this[0];
-    const y = this[1];
-    const z = this[2];
-    const w = this[3];
-    this[0] = x * c + y * s;
-    this[1] = y * c - x * s;
-    this[2] = z * c + w * s;
-    this[3] = w * c - z * s;
+    rotateAboutAxis(this, 2, a);
     this.onChange();
     return this;
   }
@@ -271,7 +241,7 @@ export class Quat extends Array {
       this[2] = -z * k;
       this[3] = w * k;
     } else {
-      inverseScaled(this, x, y, z, w);
+      inverse4Scaled(this, x, y, z, w);
     }
     this.onChange();
     return this;
@@ -318,8 +288,12 @@ export class Quat extends Array {
       this[1] = y / l;
       this[2] = z / l;
       this[3] = w / l;
-    } else {
-      normalizeScaled(this, x, y, z, w);
+    } else if (!normalize4Scaled(this, x, y, z, w)) {
+      // The zero quaternion has no direction: the identity.
+      this[0] = 0;
+      this[1] = 0;
+      this[2] = 0;
+      this[3] = 1;
     }
     this.onChange();
     return this;
@@ -345,10 +319,7 @@ export class Quat extends Array {
     const w = this[3];
     const l2 = x * x + y * y + z * z + w * w;
     if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-    const m = maxAbs4(x, y, z, w);
-    if (m === 0) return 0;
-    if (!Number.isFinite(m)) return Math.hypot(x, y, z, w); // Infinity wins over NaN
-    return m * Math.sqrt(sumSquaresOver(x, y, z, w, m));
+    return norm4Scaled(x, y, z, w);
   }
 
   /**
@@ -386,76 +357,53 @@ export class Quat extends Array {
   }
 
   /**
-   * The rotation of Euler angles: an Euler (x, y, z, order) is the intrinsic sequence
-   * `order` with angles taken in the order of its letters, e.g. 'YXZ' gives
-   * R = Ry(y)·Rx(x)·Rz(z) (docs/lesson.md#yxz-matrix), so q = qy·qx·qz. A plain array is read as [x, y, z]
-   * in order 'YXZ'. The six orders are closed forms of that product (other conventions:
-   * `quatFromEuler` of conventions.js). Notifies unless `isInternal`.
+   * The rotation of Euler angles (docs/lesson.md#conversions): an Euler (x, y, z, order) is
+   * the intrinsic sequence `order` with angles taken in the order of its letters. A plain
+   * array is read as [x, y, z] in order 'YXZ'. Notifies unless `isInternal`.
+   *
+   * The quaternion is the product of the elementary quaternions (sin(t/2)·axis, cos(t/2)) in
+   * that order. For the lesson's 'YXZ', R = Ry(α)·Rx(β)·Rz(γ) with α = y (about y), β = x
+   * (about x) and γ = z (about z), so q = qy(α)·qx(β)·qz(γ) and, with s_α = sin(α/2) = sy,
+   * c_α = cos(α/2) = cy and so on:
+   *
+   *   x = c_α s_β c_γ + s_α c_β s_γ,   y = s_α c_β c_γ − c_α s_β s_γ,
+   *   z = c_α c_β s_γ − s_α s_β c_γ,   w = c_α c_β c_γ + s_α s_β s_γ.
+   *
+   * The other five orders have the same eight products with other signs (all six are in
+   * src/math/eulerQuat.js; other conventions: `quatFromEuler` of conventions.js).
    * @param {ArrayLike<number> & {order?: string}} euler angles by axis, radians
    * @param {boolean} [isInternal=false] true skips `onChange` (used by an Euler's own sync)
    * @returns {this}
    * @throws {RangeError} if an angle is not a finite number, or the order is not valid
+   * @throws {TypeError} if the order is not a string
    */
   fromEuler(euler, isInternal = false) {
     const order = euler.order === undefined ? 'YXZ' : euler.order;
-    const ex = euler[0];
-    const ey = euler[1];
-    const ez = euler[2];
-    if (!Number.isFinite(ex) || !Number.isFinite(ey) || !Number.isFinite(ez)) badEulerAngle(euler);
-    // The elementary quaternions (sin(a/2)·axis, cos(a/2)) (docs/lesson.md#conversions).
-    const h = HALF_ANGLES;
-    h[1] = Math.sin(ex / 2);
-    h[2] = Math.cos(ex / 2);
-    h[4] = Math.sin(ey / 2);
-    h[5] = Math.cos(ey / 2);
-    h[7] = Math.sin(ez / 2);
-    h[8] = Math.cos(ez / 2);
-    quatFromHalfAngles(this, order, h);
+    const x = euler[0];
+    const y = euler[1];
+    const z = euler[2];
+    if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) badEulerAngle(euler);
+    // sx = sin(x/2), cx = cos(x/2), and so on
+    quatFromHalfAngles(this, order, halfAnglesOf(HALF, x, y, z));
     if (!isInternal) this.onChange();
     return this;
   }
 
   /**
-   * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle): q = (u sin(t/2), cos(t/2)) with
-   * u = axis / |axis|. The axis is normalised here. Notifies.
-   * @param {ArrayLike<number>} axis any non-zero finite length
+   * The rotation by `angle` about `axis` (docs/lesson.md#axis-angle):
+   * q = (u·sin(θ/2), cos(θ/2)) with u = axis / |axis|. Notifies.
+   * @param {ArrayLike<number>} axis any non-zero finite length (normalised here)
    * @param {number} angle radians, right-handed (counter-clockwise looking against the axis)
    * @returns {this}
    * @throws {RangeError} if the axis is zero-length or not finite, or the angle is not finite
    */
   fromAxisAngle(axis, angle) {
-    let ax = axis[0];
-    let ay = axis[1];
-    let az = axis[2];
-    let l2 = ax * ax + ay * ay + az * az;
-    if (!(l2 >= SQ_MIN && l2 <= SQ_MAX)) {
-      // Not finite, zero, or of a size whose squares over- or underflow: check, then divide
-      // by the largest |component| so that l2 is in [1, 3].
-      const m = Math.max(Math.abs(ax), Math.abs(ay), Math.abs(az));
-      if (!Number.isFinite(m)) {
-        throw new RangeError(
-          `Quat.fromAxisAngle: axis (${describe(ax)}, ${describe(ay)}, ${describe(az)}) is not finite; expected three finite numbers`,
-        );
-      }
-      if (m === 0) {
-        throw new RangeError(
-          'Quat.fromAxisAngle: axis (0, 0, 0) has zero length, so it has no direction; expected a non-zero vector',
-        );
-      }
-      ax /= m;
-      ay /= m;
-      az /= m;
-      l2 = ax * ax + ay * ay + az * az;
-    }
-    if (!Number.isFinite(angle)) {
-      throw new RangeError(
-        `Quat.fromAxisAngle: angle is ${describe(angle)}; expected a finite number of radians`,
-      );
-    }
-    const s = Math.sin(angle / 2) / Math.sqrt(l2);
-    this[0] = ax * s;
-    this[1] = ay * s;
-    this[2] = az * s;
+    const u = unitInto(UA, axis, 'Quat.fromAxisAngle', 'axis');
+    checkNumber('Quat.fromAxisAngle', 'angle', angle);
+    const s = Math.sin(angle / 2);
+    this[0] = u[0] * s;
+    this[1] = u[1] * s;
+    this[2] = u[2] * s;
     this[3] = Math.cos(angle / 2);
     this.onChange();
     return this;
@@ -479,7 +427,7 @@ export class Quat extends Array {
     const v2 = x * x + y * y + z * z;
     // Outside this range (or with a non-finite w) the slow branch checks and rescales.
     if (!(v2 >= SQ_MIN && v2 <= SQ_MAX) || !Number.isFinite(w)) {
-      return axisAngleScaled(outAxis, x, y, z, w);
+      return axisAngleScaled(/** @type {any} */ (outAxis), this);
     }
     const out = /** @type {any} */ (outAxis);
     const vl = Math.sqrt(v2);
@@ -506,47 +454,7 @@ export class Quat extends Array {
    * @returns {this}
    */
   slerp(q, t, shortest = true) {
-    // Kept under V8's inlining limit (460 bytes of bytecode): a slerp that is not inlined
-    // gets `t` as a heap-allocated number from a caller's double array.
-    const ax = this[0];
-    const ay = this[1];
-    const az = this[2];
-    const aw = this[3];
-    let cos = ax * q[0] + ay * q[1] + az * q[2] + aw * q[3];
-    let sign = 1; // -1: interpolate towards -q, the shorter arc
-    if (shortest && cos < 0) {
-      cos = -cos;
-      sign = -1;
-    }
-    if (cos < -1 + 1e-6) {
-      // Nearly or exactly opposite: only without `shortest` (or for non-unit input).
-      slerpOpposite(this, q, t);
-      return this;
-    }
-    // Nearly parallel (cos > 1 - 1e-6): sin θ → 0 and the slerp weights lose precision;
-    // lerp is exact enough.
-    let s0 = 1 - t;
-    let s1 = t;
-    if (cos <= 1 - 1e-6) {
-      // The slerp weights are sin((1 - t)θ) / sin θ and sin(tθ) / sin θ; the common factor
-      // 1 / sin θ is left out, since the result is normalised below anyway.
-      const theta = Math.acos(cos);
-      s0 = Math.sin(s0 * theta);
-      s1 = Math.sin(t * theta);
-    }
-    s1 *= sign;
-    const x = s0 * ax + s1 * q[0];
-    const y = s0 * ay + s1 * q[1];
-    const z = s0 * az + s1 * q[2];
-    const w = s0 * aw + s1 * q[3];
-    // For unit inputs the length is about sin θ (1 on the lerp branch), at least ~0.0014;
-    // only a zero input gives 0 (and then 0 · Infinity is NaN, as it should be for an
-    // undefined interpolation).
-    const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-    this[0] = x * k;
-    this[1] = y * k;
-    this[2] = z * k;
-    this[3] = w * k;
+    slerpInto(this, q, t, shortest);
     this.onChange();
     return this;
   }
@@ -627,30 +535,7 @@ export class Quat extends Array {
    * @throws {RangeError} if either vector is zero or has a non-finite component
    */
   fromUnitVectors(from, to) {
-    const ax = from[0];
-    const ay = from[1];
-    const az = from[2];
-    const bx = to[0];
-    const by = to[1];
-    const bz = to[2];
-    // Unit vectors up to 172° (cos θ > −0.99): the textbook q = (a × b, 1 + a · b),
-    // normalised. Its squared length is |a|²|b|² − 1 + 2(1 + a · b), which tells whether
-    // the inputs were unit, so other lengths (and zero, NaN) take the general path.
-    const x = ay * bz - az * by;
-    const y = az * bx - ax * bz;
-    const z = ax * by - ay * bx;
-    const w = 1 + (ax * bx + ay * by + az * bz);
-    const n2 = x * x + y * y + z * z + w * w;
-    const lengthError = n2 - 2 * w; // |a|²|b|² − 1
-    if (w > 0.01 && lengthError > -1e-14 && lengthError < 1e-14) {
-      const k = 1 / Math.sqrt(n2);
-      this[0] = x * k;
-      this[1] = y * k;
-      this[2] = z * k;
-      this[3] = w * k;
-    } else {
-      shortestArc(this, from, to);
-    }
+    shortestArc(this, from, to);
     this.onChange();
     return this;
   }
@@ -666,27 +551,7 @@ export class Quat extends Array {
    * @returns {number}
    */
   angleTo(q) {
-    const px = this[0];
-    const py = this[1];
-    const pz = this[2];
-    const pw = this[3];
-    const qx = q[0];
-    const qy = q[1];
-    const qz = q[2];
-    const qw = q[3];
-    const d = Math.abs(qw * pw + qx * px + qy * py + qz * pz); // |w r| = cos(θ/2)
-    // Beyond 90° (cos(θ/2) < √½) acos is well conditioned: 2·acos(|w r|) is as accurate as
-    // the atan2 form and about three times faster in V8.
-    if (d < Math.SQRT1_2) return 2 * Math.acos(d);
-    // conj(q)·p = (qw pv − pw qv − qv × pv, qw pw + qv · pv)
-    const x = qw * px - pw * qx - (qy * pz - qz * py);
-    const y = qw * py - pw * qy - (qz * px - qx * pz);
-    const z = qw * pz - pw * qz - (qx * py - qy * px);
-    const s2 = x * x + y * y + z * z;
-    // Below 2^-1000 the squares lose digits (angles under ~1e-150 rad): rescale first.
-    if (!(s2 >= SQ_MIN)) return 2 * Math.atan2(norm3Scaled(x, y, z), d);
-    // Up to 90°: 2·atan2(s, |w|) = 2·asin(s/|r|), well conditioned there.
-    return 2 * Math.asin(Math.sqrt(s2 / (s2 + d * d)));
+    return angleBetween(this, q);
   }
 
   /**
@@ -702,67 +567,11 @@ export class Quat extends Array {
    * @throws {RangeError} if maxStep is negative or NaN
    */
   rotateTowards(q, maxStep) {
-    // Inlinable, so that maxStep is not boxed; the work is in _rotateTowardsArg.
-    ARG[0] = maxStep;
-    return this._rotateTowardsArg(q);
-  }
-
-  /**
-   * {@link Quat#rotateTowards} with maxStep in ARG[0].
-   * @private
-   * @param {ArrayLike<number>} q
-   * @returns {this}
-   */
-  _rotateTowardsArg(q) {
-    const maxStep = ARG[0];
     if (!(maxStep >= 0)) {
-      throw new RangeError(
-        `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`,
-      );
+      const message = `Quat.rotateTowards: maxStep is ${describe(maxStep)}; expected a number of radians >= 0`;
+      throw typeof maxStep === 'number' ? new RangeError(message) : new TypeError(message);
     }
-    const px = this[0];
-    const py = this[1];
-    const pz = this[2];
-    const pw = this[3];
-    const qx = q[0];
-    const qy = q[1];
-    const qz = q[2];
-    const qw = q[3];
-    const x = qw * px - pw * qx - (qy * pz - qz * py);
-    const y = qw * py - pw * qy - (qz * px - qx * pz);
-    const z = qw * pz - pw * qz - (qx * py - qy * px);
-    const c = qw * pw + qx * px + qy * py + qz * pz;
-    const s2 = x * x + y * y + z * z;
-    const s = s2 >= SQ_MIN ? Math.sqrt(s2) : norm3Scaled(x, y, z); // sin Ω
-    const ac = Math.abs(c); // cos Ω
-    const phi = maxStep / 2;
-    const sinPhi = Math.sin(phi);
-    const cosPhi = Math.cos(phi);
-    // Within reach when Ω <= φ: φ >= π/2, or sin(φ − Ω) = sin φ cos Ω − cos φ sin Ω >= 0.
-    if (phi >= Math.PI / 2 || ac * sinPhi >= s * cosPhi) {
-      // Within reach: this = q, written out (measured: through this.copy, V8 kept
-      // re-compiling this rarely taken branch, 64 B of garbage per call on average).
-      this[0] = qx;
-      this[1] = qy;
-      this[2] = qz;
-      this[3] = qw;
-      this.onChange();
-      return this;
-    }
-    // The slerp weights sin(Ω − φ)/sin Ω = cos φ − cos Ω·sin φ/sin Ω and sin φ/sin Ω; out of
-    // reach, sin φ/sin Ω < cos φ/cos Ω, so neither overflows even for a subnormal sin Ω (and
-    // φ = 0 gives 0, where cos Ω/sin Ω alone would be Infinity).
-    const s0 = cosPhi - (ac * sinPhi) / s;
-    const s1 = (c < 0 ? -sinPhi : sinPhi) / s;
-    const rx = s0 * px + s1 * qx;
-    const ry = s0 * py + s1 * qy;
-    const rz = s0 * pz + s1 * qz;
-    const rw = s0 * pw + s1 * qw;
-    const k = 1 / Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
-    this[0] = rx * k;
-    this[1] = ry * k;
-    this[2] = rz * k;
-    this[3] = rw * k;
+    if (!turnTowards(this, q, maxStep)) return this.copy(q);
     this.onChange();
     return this;
   }
@@ -830,20 +639,6 @@ export class Quat extends Array {
    * @throws {RangeError} if omega or dt is not finite, or frame is not 'world' or 'body'
    */
   integrate(omega, dt, frame = 'world') {
-    // Inlinable, so that dt is not boxed; the work is in _integrateArg.
-    ARG[0] = dt;
-    return this._integrateArg(omega, frame);
-  }
-
-  /**
-   * {@link Quat#integrate} with dt in ARG[0].
-   * @private
-   * @param {ArrayLike<number>} omega
-   * @param {string} frame
-   * @returns {this}
-   */
-  _integrateArg(omega, frame) {
-    const dt = ARG[0];
     if (frame !== 'world' && frame !== 'body') {
       throw new RangeError(`Quat.integrate: frame is ${describe(frame)}; expected 'world' or 'body'`);
     }
@@ -903,492 +698,4 @@ export class Quat extends Array {
     this.onChange();
     return this;
   }
-}
-
-/**
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @returns {number} the largest absolute value of the four (NaN if one is NaN)
- */
-function maxAbs4(x, y, z, w) {
-  return Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
-}
-
-/**
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @param {number} m the largest |component|, not 0
- * @returns {number} |(x, y, z, w) / m|², in [1, 4]
- */
-function sumSquaresOver(x, y, z, w, m) {
-  x /= m;
-  y /= m;
-  z /= m;
-  w /= m;
-  return x * x + y * y + z * z + w * w;
-}
-
-/**
- * The slow branch of {@link Quat#normalize}: u = q / m with m the largest |component|, then
- * u / |u|. Zero gives the identity. Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function normalizeScaled(out, x, y, z, w) {
-  const m = maxAbs4(x, y, z, w);
-  if (m === 0) {
-    out[0] = 0;
-    out[1] = 0;
-    out[2] = 0;
-    out[3] = 1;
-    return;
-  }
-  const l = Math.sqrt(sumSquaresOver(x, y, z, w, m));
-  out[0] = x / m / l;
-  out[1] = y / m / l;
-  out[2] = z / m / l;
-  out[3] = w / m / l;
-}
-
-/**
- * The slow branch of {@link Quat#inverse}: with m the largest |component| and u = q / m,
- * q⁻¹ = conj(u) / (|u|²·m), divided in that order so that nothing overflows before the end.
- * Zero gives (-0, -0, -0, 0). Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function inverseScaled(out, x, y, z, w) {
-  const m = maxAbs4(x, y, z, w);
-  if (m === 0) {
-    out[0] = -x;
-    out[1] = -y;
-    out[2] = -z;
-    out[3] = w;
-    return;
-  }
-  const d = sumSquaresOver(x, y, z, w, m);
-  out[0] = -(x / m / d) / m;
-  out[1] = -(y / m / d) / m;
-  out[2] = -(z / m / d) / m;
-  out[3] = w / m / d / m;
-}
-
-/**
- * The slow branch of {@link Quat#toAxisAngle}: checks that the components are finite, then
- * axis = (v / mv) / |v / mv| with mv the largest |x|, |y|, |z|, and angle =
- * 2·atan2(|v| / M, |w| / M) with M the largest of all four, so that neither a huge nor a
- * subnormal quaternion loses the direction or the angle.
- * @param {ArrayLike<number>} outAxis
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- * @returns {number} the angle in [0, π]
- */
-function axisAngleScaled(outAxis, x, y, z, w) {
-  if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z) || !Number.isFinite(w)) {
-    throw new RangeError(`Quat.toAxisAngle: quaternion (${x}, ${y}, ${z}, ${w}) is not finite`);
-  }
-  const out = /** @type {any} */ (outAxis);
-  const mv = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (mv === 0) {
-    out[0] = 1;
-    out[1] = 0;
-    out[2] = 0;
-    return 0;
-  }
-  const ux = x / mv;
-  const uy = y / mv;
-  const uz = z / mv;
-  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz); // in [1, √3]
-  const l = w < 0 ? -ul : ul;
-  out[0] = ux / l;
-  out[1] = uy / l;
-  out[2] = uz / l;
-  const aw = Math.abs(w);
-  const big = mv > aw ? mv : aw;
-  return 2 * Math.atan2(ul * (mv / big), aw / big);
-}
-
-/**
- * The nearly-opposite branch of {@link Quat#slerp} (a · b < -1 + 1e-6, reached only without
- * `shortest`): out = slerp(out, b, t), normalised, then notifies.
- * The angle θ between a and b is 2·atan2(|a - b|, |a + b|), accurate next to π (acos of a
- * cosine near -1 loses half the digits). The result is then as good as the input allows:
- * near π the arc itself moves by ε/|a + b| when a or b moves by one rounding error ε.
- * For a + b = 0 exactly the great circle is not unique: the path goes through
- * p = (-ay, ax, -aw, az) ⟂ a, along a → p → -a (K. Shoemake's construction).
- * @param {Quat} out holds a
- * @param {ArrayLike<number>} b
- * @param {number} t
- */
-function slerpOpposite(out, b, t) {
-  let bx = b[0];
-  let by = b[1];
-  let bz = b[2];
-  let bw = b[3];
-  const ax = out[0];
-  const ay = out[1];
-  const az = out[2];
-  const aw = out[3];
-  const px = ax + bx;
-  const py = ay + by;
-  const pz = az + bz;
-  const pw = aw + bw;
-  const sum = Math.sqrt(px * px + py * py + pz * pz + pw * pw);
-  let s0;
-  let s1;
-  if (sum === 0) {
-    s0 = Math.cos(Math.PI * t);
-    s1 = Math.sin(Math.PI * t);
-    bx = -ay;
-    by = ax;
-    bz = -aw;
-    bw = az;
-  } else {
-    const mx = ax - bx;
-    const my = ay - by;
-    const mz = az - bz;
-    const mw = aw - bw;
-    const theta = 2 * Math.atan2(Math.sqrt(mx * mx + my * my + mz * mz + mw * mw), sum);
-    const sin = Math.sin(theta);
-    s0 = Math.sin((1 - t) * theta) / sin;
-    s1 = Math.sin(t * theta) / sin;
-  }
-  const x = s0 * ax + s1 * bx;
-  const y = s0 * ay + s1 * by;
-  const z = s0 * az + s1 * bz;
-  const w = s0 * aw + s1 * bw;
-  setNormalized(out, x, y, z, w);
-  out.onChange();
-}
-
-/**
- * out = (x, y, z, w) · (1 / |(x, y, z, w)|), for a non-zero vector whose squares neither
- * overflow nor underflow. Does not notify.
- * @param {{ [index: number]: number }} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function setUnit(out, x, y, z, w) {
-  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
-}
-
-/**
- * out = (x, y, z, w) / |(x, y, z, w)|; a zero vector stays zero. Does not notify.
- * @param {Quat} out
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} w
- */
-function setNormalized(out, x, y, z, w) {
-  const l = Math.sqrt(x * x + y * y + z * z + w * w) || 1;
-  out[0] = x / l;
-  out[1] = y / l;
-  out[2] = z / l;
-  out[3] = w / l;
-}
-
-/**
- * out = the rotation of Euler angles in the sequence `order` (see {@link Quat#fromEuler}), from
- * the sines and cosines of their halves. It is the product of the three elementary
- * quaternions (sin(a/2)·axis, cos(a/2)) (docs/lesson.md#conversions), multiplied out. Every
- * order has the same eight products; a cross term's sign is + where its two axes come in
- * cyclic order in the product (e_i × e_j = +e_k for cyclic i, j, k). Transform keeps these
- * values for its rotation and recomputes only those of an angle that changed.
- *
- * Written to stay under V8's inlining limit (460 bytes of bytecode): the error made in a
- * function of its own, the four components stored once. Not inlined, fromEuler took 29 ns,
- * not 25. The default case throws where it is: had the helper thrown, V8 would count on it
- * returning with x, y, z, w undefined, and box the numbers it stores (16 bytes a call).
- * @param {any} out 4 numbers [x, y, z, w]
- * @param {string} order
- * @param {ArrayLike<number>} h [x, sin(x/2), cos(x/2), y, sin(y/2), cos(y/2), z, sin(z/2),
- *   cos(z/2)]; the angles themselves (h[0], h[3], h[6]) are not read
- * @throws {RangeError} if the order is not valid
- */
-export function quatFromHalfAngles(out, order, h) {
-  const sx = h[1];
-  const cx = h[2];
-  const sy = h[4];
-  const cy = h[5];
-  const sz = h[7];
-  const cz = h[8];
-  const sxCyCz = sx * cy * cz;
-  const cxSySz = cx * sy * sz;
-  const cxSyCz = cx * sy * cz;
-  const sxCySz = sx * cy * sz;
-  const cxCySz = cx * cy * sz;
-  const sxSyCz = sx * sy * cz;
-  const cxCyCz = cx * cy * cz;
-  const sxSySz = sx * sy * sz;
-  let x, y, z, w;
-  switch (order) {
-    case 'YXZ': // qy·qx·qz
-      x = sxCyCz + cxSySz;
-      y = cxSyCz - sxCySz;
-      z = cxCySz - sxSyCz;
-      w = cxCyCz + sxSySz;
-      break;
-    case 'XYZ': // qx·qy·qz
-      x = sxCyCz + cxSySz;
-      y = cxSyCz - sxCySz;
-      z = cxCySz + sxSyCz;
-      w = cxCyCz - sxSySz;
-      break;
-    case 'XZY': // qx·qz·qy
-      x = sxCyCz - cxSySz;
-      y = cxSyCz - sxCySz;
-      z = cxCySz + sxSyCz;
-      w = cxCyCz + sxSySz;
-      break;
-    case 'YZX': // qy·qz·qx
-      x = sxCyCz + cxSySz;
-      y = cxSyCz + sxCySz;
-      z = cxCySz - sxSyCz;
-      w = cxCyCz - sxSySz;
-      break;
-    case 'ZXY': // qz·qx·qy
-      x = sxCyCz - cxSySz;
-      y = cxSyCz + sxCySz;
-      z = cxCySz + sxSyCz;
-      w = cxCyCz - sxSySz;
-      break;
-    case 'ZYX': // qz·qy·qx
-      x = sxCyCz - cxSySz;
-      y = cxSyCz + sxCySz;
-      z = cxCySz - sxSyCz;
-      w = cxCyCz + sxSySz;
-      break;
-    default:
-      throw badEulerOrder(order);
-  }
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = w;
-}
-
-/**
- * @param {unknown} order
- * @returns {RangeError} the error quatFromHalfAngles throws for an order that is not valid
- */
-function badEulerOrder(order) {
-  return new RangeError(
-    `Quat.fromEuler: euler.order ${describe(order)} is not valid; expected one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'`,
-  );
-}
-
-/**
- * Throws the error for the first non-finite angle of {@link Quat#fromEuler}.
- * @param {ArrayLike<number>} euler
- */
-function badEulerAngle(euler) {
-  for (let i = 0; i < 3; i++) {
-    if (!Number.isFinite(euler[i])) {
-      throw new RangeError(
-        `Quat.fromEuler: euler.${AXIS_NAMES[i]} (euler[${i}]) is ${describe(euler[i])}; expected a finite number of radians`,
-      );
-    }
-  }
-}
-
-/**
- * {@link Quat#fromUnitVectors} for inputs of any length: q = (a × b, |a||b| + a · b)
- * normalised up to 172°, where it loses at most a few ulps to cancellation; beyond, and for
- * lengths whose squares over- or underflow, the half-way form. Does not notify.
- * @param {Quat} out
- * @param {ArrayLike<number>} from
- * @param {ArrayLike<number>} to
- */
-function shortestArc(out, from, to) {
-  const ax = from[0];
-  const ay = from[1];
-  const az = from[2];
-  const bx = to[0];
-  const by = to[1];
-  const bz = to[2];
-  const l2 = (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-  if (l2 >= SQ_MIN && l2 <= SQ_MAX) {
-    const l = Math.sqrt(l2); // |a||b|
-    const c = ax * bx + ay * by + az * bz;
-    if (c > -0.99 * l) {
-      const x = ay * bz - az * by;
-      const y = az * bx - ax * bz;
-      const z = ax * by - ay * bx;
-      setUnit(out, x, y, z, l + c);
-      return;
-    }
-  }
-  shortestArcHalfway(out, from, to);
-}
-
-/**
- * {@link Quat#fromUnitVectors} beyond 172°, or for lengths whose squares over- or underflow
- * (and the checks): the half-way form. Does not notify.
- * @param {Quat} out
- * @param {ArrayLike<number>} from
- * @param {ArrayLike<number>} to
- */
-function shortestArcHalfway(out, from, to) {
-  unitInto(UA, from, 'Quat.fromUnitVectors', 'from');
-  unitInto(UB, to, 'Quat.fromUnitVectors', 'to');
-  const ax = UA[0];
-  const ay = UA[1];
-  const az = UA[2];
-  const hx = ax + UB[0];
-  const hy = ay + UB[1];
-  const hz = az + UB[2];
-  const x = ay * hz - az * hy;
-  const y = az * hx - ax * hz;
-  const z = ax * hy - ay * hx;
-  const vv = x * x + y * y + z * z;
-  const hh = hx * hx + hy * hy + hz * hz;
-  const c = ax * UB[0] + ay * UB[1] + az * UB[2];
-  // w = 1 + cos θ in whichever exact form has no cancellation: |h|²/2 up to 90°, and
-  // |â × h|² / (1 − cos θ) beyond, where h is small and 1 + â · b̂ would cancel.
-  let w;
-  if (c >= 0) {
-    w = hh / 2;
-  } else if (vv >= SQ_MIN && vv > 1e-30 * hh) {
-    w = vv / (1 - c);
-  } else {
-    // â × h is rounding noise, 0, or so small that its square underflows.
-    nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c);
-    return;
-  }
-  setUnit(out, x, y, z, w);
-}
-
-/**
- * The nearly-opposite branch of {@link Quat#fromUnitVectors} where |v|² = |â × h|² would
- * underflow or v is rounding noise (|v| <= 1e-15·|h|): measured with rescaling, a v that is
- * not noise gives q = (v/|v|, |v|/(1 − cos θ)) (the fast branch's q, whose length is 1 to
- * rounding here); noise means opposite to within 1e-15, see {@link oppositeArc}.
- * Does not notify.
- * @param {Quat} out
- * @param {number} ax unit from
- * @param {number} ay
- * @param {number} az
- * @param {number} x â × h
- * @param {number} y
- * @param {number} z
- * @param {number} hx h = â + b̂
- * @param {number} hy
- * @param {number} hz
- * @param {number} c cos θ = â · b̂ (< 0)
- */
-function nearlyOpposite(out, ax, ay, az, x, y, z, hx, hy, hz, c) {
-  const vn = norm3Scaled(x, y, z);
-  if (!(vn > 1e-15 * norm3Scaled(hx, hy, hz))) {
-    oppositeArc(out, ax, ay, az);
-    return;
-  }
-  // The direction from v divided by its largest component: vn itself may be subnormal, and
-  // dividing by it would carry its rounding (up to ~1e-4 relative) into the axis.
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  const ux = x / m;
-  const uy = y / m;
-  const uz = z / m;
-  const k = 1 / Math.sqrt(ux * ux + uy * uy + uz * uz);
-  out[0] = ux * k;
-  out[1] = uy * k;
-  out[2] = uz * k;
-  out[3] = vn / (1 - c);
-}
-
-/**
- * The opposite branch of {@link Quat#fromUnitVectors} (â × (â + b̂) is rounding noise, so
- * b̂ = −â to within 1e-15): the half turn about normalize(â × e), e the coordinate axis of
- * â's smallest |component| (x first on ties). Does not notify.
- * @param {Quat} out
- * @param {number} ax unit from
- * @param {number} ay
- * @param {number} az
- */
-function oppositeArc(out, ax, ay, az) {
-  const bx = Math.abs(ax);
-  const by = Math.abs(ay);
-  const bz = Math.abs(az);
-  let x;
-  let y;
-  let z;
-  if (bx <= by && bx <= bz) {
-    // â × (1, 0, 0)
-    x = 0;
-    y = az;
-    z = -ay;
-  } else if (by <= bz) {
-    // â × (0, 1, 0)
-    x = -az;
-    y = 0;
-    z = ax;
-  } else {
-    // â × (0, 0, 1)
-    x = ay;
-    y = -ax;
-    z = 0;
-  }
-  setUnit(out, x, y, z, 0);
-}
-
-/**
- * out = normalize(a · b) (Hamilton product), read before written so that out may be a or b.
- * Does not notify.
- * @param {{ [index: number]: number }} out
- * @param {ArrayLike<number>} a
- * @param {ArrayLike<number>} b
- */
-function productNormalized(out, a, b) {
-  const ax = a[0];
-  const ay = a[1];
-  const az = a[2];
-  const aw = a[3];
-  const bx = b[0];
-  const by = b[1];
-  const bz = b[2];
-  const bw = b[3];
-  const x = aw * bx + ax * bw + ay * bz - az * by;
-  const y = aw * by + ay * bw + az * bx - ax * bz;
-  const z = aw * bz + az * bw + ax * by - ay * bx;
-  const w = aw * bw - ax * bx - ay * by - az * bz;
-  const k = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * k;
-  out[1] = y * k;
-  out[2] = z * k;
-  out[3] = w * k;
-}
-
-/**
- * |(x, y, z)| without underflow or overflow: the largest |component| times the length of
- * the vector divided by it.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @returns {number}
- */
-function norm3Scaled(x, y, z) {
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (m === 0 || !(m < Infinity)) return m;
-  const a = x / m;
-  const b = y / m;
-  const c = z / m;
-  return m * Math.sqrt(a * a + b * b + c * c);
 }

@@ -1,7 +1,10 @@
 import { readKeyframes, badTime } from './keyframes.js';
 import { notify } from './rotationInput.js';
+import { expInto } from './rotationVector.js';
+import { multiplyQuat } from './quatProduct.js';
 
-const ALPHA = /* @__PURE__ */ new Float64Array(1);
+/** exp(α rᵢ), the step from key i (no allocation per call). */
+const STEP = /* @__PURE__ */ new Float64Array(4);
 
 /**
  * Piecewise spherical linear interpolation between keyframe rotations
@@ -43,8 +46,6 @@ export class Slerp {
    * @throws {RangeError} if t is outside the key times or not finite
    */
   at(t, out) {
-    // Kept small enough for V8 to inline into the caller (a call that is not inlined boxes
-    // t as a heap number); α reaches the rest through a Float64Array for the same reason.
     const times = this.times;
     const last = times.length - 1;
     if (!(t >= times[0] && t <= times[last])) badTime('Slerp.at', t, times);
@@ -56,42 +57,15 @@ export class Slerp {
       if (times[mid] < t) i = mid;
       else hi = mid;
     }
-    ALPHA[0] = (t - times[i]) / (times[i + 1] - times[i]);
-    return keyTimesStep(out, this._keys, this._steps, i);
+    // out = qᵢ · exp(α rᵢ)
+    const alpha = (t - times[i]) / (times[i + 1] - times[i]);
+    const steps = this._steps;
+    STEP[0] = steps[3 * i] * alpha;
+    STEP[1] = steps[3 * i + 1] * alpha;
+    STEP[2] = steps[3 * i + 2] * alpha;
+    expInto(STEP, STEP, 'Slerp.at', 'α·r');
+    multiplyQuat(out, this._keys, STEP, 4 * i);
+    notify(out);
+    return out;
   }
-}
-
-/**
- * out = qᵢ · exp(α rᵢ), α from ALPHA[0]; notifies if out is a Quat.
- * @template {{ [index: number]: number }} T
- * @param {T} out
- * @param {Float64Array} keys
- * @param {Float64Array} steps
- * @param {number} i
- * @returns {T} out
- */
-function keyTimesStep(out, keys, steps, i) {
-  const alpha = ALPHA[0];
-  // exp(α rᵢ), as rotationVector.js's expInto (|α rᵢ| <= π: no overflow to handle)
-  const vx = steps[3 * i] * alpha;
-  const vy = steps[3 * i + 1] * alpha;
-  const vz = steps[3 * i + 2] * alpha;
-  const t2 = vx * vx + vy * vy + vz * vz;
-  const theta = Math.sqrt(t2);
-  const k = theta < 1e-3 ? 0.5 - t2 / 48 + (t2 * t2) / 3840 : Math.sin(theta / 2) / theta;
-  const bx = vx * k;
-  const by = vy * k;
-  const bz = vz * k;
-  const bw = Math.cos(theta / 2);
-  const o = 4 * i;
-  const ax = keys[o];
-  const ay = keys[o + 1];
-  const az = keys[o + 2];
-  const aw = keys[o + 3];
-  out[0] = aw * bx + ax * bw + ay * bz - az * by;
-  out[1] = aw * by + ay * bw + az * bx - ax * bz;
-  out[2] = aw * bz + az * bw + ax * by - ay * bx;
-  out[3] = aw * bw - ax * bx - ay * by - az * bz;
-  notify(out);
-  return out;
 }

@@ -1,9 +1,6 @@
-import { SAFE_SQUARES } from './unitVector.js';
+import { SQ_MIN, SQ_MAX, norm2Scaled } from './rangeSafe.js';
 
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
-
-// Sums of squares in [SQ_MIN, SQ_MAX] (unitVector.js) are used directly; outside that range
+// Sums of squares in [SQ_MIN, SQ_MAX] (rangeSafe.js) are used directly; outside that range
 // a slow branch divides by the largest |component| first.
 
 /**
@@ -22,7 +19,12 @@ export class Vec2 extends Array {
    * @param {number} [y=x] defaults to `x`, as in OGL
    */
   constructor(x = 0, y = x) {
-    super(x, y);
+    super();
+    // Each component declared a number (for the generated types), then set.
+    /** @type {number} */
+    this[0] = x;
+    /** @type {number} */
+    this[1] = y;
   }
 
   /** Array methods that build new arrays build plain Arrays. */
@@ -34,6 +36,7 @@ export class Vec2 extends Array {
   get x() {
     return this[0];
   }
+  /** @param {number} v */
   set x(v) {
     this[0] = v;
   }
@@ -42,6 +45,7 @@ export class Vec2 extends Array {
   get y() {
     return this[1];
   }
+  /** @param {number} v */
   set y(v) {
     this[1] = v;
   }
@@ -331,10 +335,5 @@ export class Vec2 extends Array {
 function length2(x, y) {
   const l2 = x * x + y * y;
   if (l2 >= SQ_MIN && l2 <= SQ_MAX) return Math.sqrt(l2);
-  const m = Math.max(Math.abs(x), Math.abs(y));
-  if (m === 0) return 0;
-  if (!Number.isFinite(m)) return Math.hypot(x, y); // Infinity wins over NaN, as in IEEE 754
-  x /= m;
-  y /= m;
-  return m * Math.sqrt(x * x + y * y);
+  return norm2Scaled(x, y);
 }

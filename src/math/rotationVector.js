@@ -1,19 +1,17 @@
 // The exponential and logarithm maps between rotation vectors and unit quaternions
-// (docs/rotations.md#rotation-vectors). Internal: Quat#fromRotationVector,
-// Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp and RotationSpline share them.
-import { checkFinite3, checkQuat } from './rotationInput.js';
-import { SAFE_SQUARES } from './unitVector.js';
-
-// This module's own copies (see unitVector.js).
-const [SQ_MIN, SQ_MAX] = SAFE_SQUARES;
+// (docs/rotations.md#rotation-vectors), and the normalised product of Quat#integrate's step.
+// Internal: Quat#fromRotationVector, Quat#toRotationVector, Quat#pow, Quat#integrate, Slerp
+// and RotationSpline share them.
+import { checkQuat } from './rotationInput.js';
+import { SQ_MIN, SQ_MAX, expScaled } from './rangeSafe.js';
+import { multiplyQuat } from './quatProduct.js';
 
 /**
  * exp: writes into out[0..3] the unit quaternion of the rotation vector v = (x, y, z), i.e.
  * the rotation by θ = |v| radians about v / θ:
  * q = (v · sin(θ/2)/θ, cos(θ/2)). Below θ = 1e-3 the factor sin(θ/2)/θ is its Taylor series
  * 1/2 − θ²/48 + θ⁴/3840 (the next term, θ⁶/645120, is under 2e-24), so θ = 0 needs no
- * division. Takes arrays, not numbers: a double passed to a call that is not inlined is
- * boxed on the heap, and these run in inner loops that must not allocate.
+ * division.
  * @param {{ [index: number]: number }} out receives [x, y, z, w]; may be v
  * @param {ArrayLike<number>} v the rotation vector
  * @param {string} fn the public function, for the error message
@@ -35,33 +33,6 @@ export function expInto(out, v, fn, name) {
   out[1] = y * k;
   out[2] = z * k;
   out[3] = Math.cos(theta / 2);
-}
-
-/**
- * The slow branch of {@link expInto}, for NaN, ±Infinity or a vector whose squared length
- * overflows: checks, then takes θ/2 = (m/2)·|v/m| with m the largest |component|, which is
- * finite even where θ itself would overflow.
- * @param {{ [index: number]: number }} out
- * @param {ArrayLike<number>} v
- * @param {string} fn
- * @param {string} name
- */
-function expScaled(out, v, fn, name) {
-  checkFinite3(fn, name, v);
-  const x = v[0];
-  const y = v[1];
-  const z = v[2];
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  const ux = x / m;
-  const uy = y / m;
-  const uz = z / m;
-  const l = Math.sqrt(ux * ux + uy * uy + uz * uz);
-  const half = (m / 2) * l;
-  const k = Math.sin(half) / l;
-  out[0] = ux * k;
-  out[1] = uy * k;
-  out[2] = uz * k;
-  out[3] = Math.cos(half);
 }
 
 /**
@@ -109,4 +80,20 @@ export function logInto(out, q, fn, name) {
   out[0] = x * k;
   out[1] = y * k;
   out[2] = z * k;
+}
+
+/**
+ * out = normalize(a · b) (Hamilton product), read before written so that out may be a or b.
+ * Does not notify.
+ * @param {{ [index: number]: number }} out
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ */
+export function productNormalized(out, a, b) {
+  multiplyQuat(out, a, b);
+  const k = 1 / Math.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+  out[0] *= k;
+  out[1] *= k;
+  out[2] *= k;
+  out[3] *= k;
 }
