@@ -16,7 +16,8 @@ import * as gyroglMath from '../../src/math/index.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 // The exports that exist only as types (JSDoc typedefs re-exported by src/index.js).
-const TYPE_EXPORTS = ['GLContext', 'MeshOptions', 'ProgramOptions', 'RendererOptions', 'RaycastHit'];
+const MATH_TYPE_EXPORTS = ['EulerSequence'];
+const TYPE_EXPORTS = ['GLContext', 'MeshOptions', 'ProgramOptions', 'RendererOptions', 'RaycastHit', ...MATH_TYPE_EXPORTS];
 
 let api;
 beforeAll(async () => {
@@ -34,7 +35,7 @@ describe('the API reference', () => {
   it('has the two entries, gyrogl/math and gyrogl, each with exactly the package exports', () => {
     expect(api.project.children.map((m) => m.name).sort()).toEqual(['gyrogl', 'gyrogl/math']);
     const names = (m) => m.children.map((c) => c.name).sort();
-    expect(names(moduleNamed('gyrogl/math'))).toEqual(Object.keys(gyroglMath).sort());
+    expect(names(moduleNamed('gyrogl/math'))).toEqual([...Object.keys(gyroglMath), ...MATH_TYPE_EXPORTS].sort());
     expect(names(moduleNamed('gyrogl'))).toEqual([...Object.keys(gyrogl), ...TYPE_EXPORTS].sort());
   });
 

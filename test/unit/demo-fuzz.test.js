@@ -39,7 +39,13 @@ vi.mock('../../examples/common/demo.js', () => ({
 async function definitionOf(name) {
   captured.def = null;
   vi.resetModules();
-  await import(`../../examples/${name}/main.js`);
+  try {
+    await import(`../../examples/${name}/main.js`);
+  } catch (err) {
+    // A page that builds more of its DOM after startDemo (the exercises page) has handed over
+    // its definition by then; there is no document in Node for the rest.
+    if (!captured.def || !(err instanceof ReferenceError && /\bdocument\b/.test(err.message))) throw err;
+  }
   if (!captured.def) throw new Error(`examples/${name}/main.js did not call startDemo`);
   return captured.def;
 }
