@@ -13,7 +13,8 @@ const MARGIN = 10;
 /**
  * @param {HTMLElement} stage the picture's box (position: relative)
  * @param {number} size the axes helper's length (world units)
- * @returns {(camera: any, visible: boolean) => void} places the labels for the camera
+ * @returns {(camera: any, visible: boolean, frame?: ArrayLike<number>) => void} places the labels for
+ *   the camera; `frame` is the axes helper's world matrix when it is turned (column-major 4x4)
  */
 export function createAxisLabels(stage, size) {
   const labels = AXES.map((name) => {
@@ -21,19 +22,21 @@ export function createAxisLabels(stage, size) {
     label.setAttribute('aria-hidden', 'true');
     return label;
   });
-  return function place(camera, visible) {
+  return function place(camera, visible, frame) {
     const w = stage.clientWidth;
     const h = stage.clientHeight;
     // The box the letters stay in, in normalized device coordinates.
     const ex = 1 - (2 * MARGIN) / w;
     const ey = 1 - (2 * MARGIN) / h;
     origin.set(0, 0, 0);
+    if (frame) origin.applyMatrix4(frame);
     camera.project(origin);
     const originShown = Math.abs(origin[0]) <= ex && Math.abs(origin[1]) <= ey && origin[2] > -1 && origin[2] < 1;
     labels.forEach((label, i) => {
       // A little beyond the end of the axis, in normalized device coordinates.
       tip.set(0, 0, 0);
       tip[i] = size * 1.08;
+      if (frame) tip.applyMatrix4(frame);
       camera.project(tip);
       const shown = visible && originShown && tip[2] > -1 && tip[2] < 1;
       label.hidden = !shown;

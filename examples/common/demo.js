@@ -20,6 +20,7 @@ import { describePose, createPoseAnnouncer } from './pose.js';
 import { holdMotion } from './motion.js';
 import { createAxisLabels } from './axis-labels.js';
 import { fontsLoaded } from './fonts.js';
+import { isEmbedded } from './embed.js';
 
 /** @typedef {{ en: string, zh: string }} Text */
 
@@ -30,7 +31,7 @@ import { fontsLoaded } from './fonts.js';
  * @property {Record<string, any>} params        schema (see state.js) + `label: Text` (or a function of the state),
  *   optional `hint: Text`;
  *   a boolean with `motion: true` (e.g. playing) starts false when the reader asks for reduced motion
- * @property {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number }} [view]
+ * @property {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number, axesQuaternion?: number[] }} [view]
  * @property {(ctx: any) => Promise<{ mesh: any }> | { mesh: any }} init  builds the scene
  * @property {(state: any, ctx: any) => void} apply   moves the scene to the state (may set read-only params)
  * @property {(state: any, ctx: any) => Array<any>} [readouts]
@@ -54,7 +55,9 @@ export function startDemo(def) {
   const schema = { ...def.params, axes: AXES_PARAM };
   const { state, rejected } = initialState(schema, def.beforeSet);
   const motion = holdMotion(schema, state);
-  const texts = createTexts(readLang());
+  // An embedded page takes its language from its link or the browser, and remembers nothing.
+  const embedded = isEmbedded();
+  const texts = createTexts(readLang({ remembered: !embedded }));
   const { t } = texts;
   const dom = buildLayout(def, texts);
 
@@ -65,7 +68,12 @@ export function startDemo(def) {
   // @ts-ignore — the test hook
   window.demo = demo;
   /** @type {any} */
-  const ctx = { state, canvas: dom.canvas, t, demo, get lang() { return texts.lang; }, render: () => viewport.render(), set: (p) => set(p, 'code'), motion };
+  // ctx.set(p, { hash: false }) for changes that come many times a second (a sensor): the
+  // page writes the URL itself, now and then, with ctx.writeHash().
+  const ctx = {
+    state, canvas: dom.canvas, t, demo, get lang() { return texts.lang; }, render: () => viewport.render(),
+    set: (p, options) => set(p, options?.hash === false ? 'stream' : 'code'), writeHash: () => hash.write(), motion,
+  };
   ctx.notice = createNotices(dom.notices, texts, demo);
   activeNotice = ctx.notice;
 
@@ -89,7 +97,8 @@ export function startDemo(def) {
   Object.assign(ctx, { gl, renderer, camera, scene, orbit });
   Object.assign(demo, { scene, camera, renderer });
   const placeAxisLabels = createAxisLabels(dom.stage, def.view?.axesSize ?? 3);
-  viewport.afterRender = () => placeAxisLabels(camera, viewport.axes.visible && viewport.axes.parent != null);
+  viewport.afterRender = () =>
+    placeAxisLabels(camera, viewport.axes.visible && viewport.axes.parent != null, def.view?.axesQuaternion ? viewport.axes.worldMatrix : undefined);
 
   function fail(prefix, err) {
     demo.error = err;
@@ -101,10 +110,11 @@ export function startDemo(def) {
 
   function setLang(next) {
     texts.lang = next;
-    saveLang(next);
+    if (!embedded) saveLang(next);
     document.documentElement.lang = next === 'zh' ? 'zh-CN' : 'en';
     dom.langButton.textContent = next === 'en' ? '中文' : 'English';
     dom.langButton.setAttribute('aria-label', next === 'en' ? '切换到中文' : 'Switch to English');
+    dom.embed.relabel();
     texts.refresh();
     document.title = `${t({ en: def.text.en.title, zh: def.text.zh.title })} — gyrogl`;
     controls.relabel();
@@ -127,7 +137,7 @@ export function startDemo(def) {
     if (!started) return { ...state };
     applyState();
     controls.updateDisplay();
-    if (source !== 'hash') hash.write();
+    if (source !== 'hash' && source !== 'stream') hash.write();
     viewport.render();
     return { ...state };
   }

@@ -1,15 +1,30 @@
-// The reader's language ('en' or 'zh'), remembered across pages in localStorage.
+// The reader's language ('en' or 'zh'): the page's ?lang= when it has one (an embedded page,
+// a shared link), else the one remembered across pages in localStorage, else the browser's.
 const LANG_KEY = 'gyrogl.lang';
 
-/** @returns {'en' | 'zh'} */
-export function readLang() {
+/**
+ * @param {{ remembered?: boolean }} [options] remembered: false skips localStorage (an
+ *   embedded page follows its link and the browser, not what the site remembered)
+ * @returns {'en' | 'zh'}
+ */
+export function readLang({ remembered = true } = {}) {
+  const asked = new URLSearchParams(location.search).get('lang');
+  if (asked === 'en' || asked === 'zh') return asked;
+  if (remembered) return rememberedLang() ?? browserLang();
+  return browserLang();
+}
+
+const browserLang = () => ((navigator.language || '').toLowerCase().startsWith('zh') ? 'zh' : 'en');
+
+/** @returns {'en' | 'zh' | null} */
+function rememberedLang() {
   try {
     const saved = localStorage.getItem(LANG_KEY);
     if (saved === 'en' || saved === 'zh') return saved;
   } catch {
     /* no storage: fall through to the browser's language */
   }
-  return (navigator.language || '').toLowerCase().startsWith('zh') ? 'zh' : 'en';
+  return null;
 }
 
 /** @param {'en' | 'zh'} lang */

@@ -1,8 +1,9 @@
 // The demo frame's page skeleton, built with nodes (never innerHTML): a header (back link,
-// title, language button), the stage (canvas, messages, notices, hint) on the left and the
+// title, notes link, "Embed" button, language button; hidden in an embedded page), the stage (canvas, messages, notices, hint) on the left and the
 // panel (lead, controls, actions, readouts, formula, explanation) on the right. Styles are
 // in demo.css; texts are bound through the page's texts (see lang.js).
 import { appRoot, el } from './dom.js';
+import { buildEmbedButton, isEmbedded } from './embed.js';
 
 /**
  * @param {any} def the page's definition (see demo.js)
@@ -11,6 +12,8 @@ import { appRoot, el } from './dom.js';
 export function buildLayout(def, texts) {
   const app = appRoot();
   app.classList.add('demo');
+  // An embedded page (?embed): the picture and its controls only (demo.css, .embed).
+  if (isEmbedded()) document.documentElement.classList.add('embed');
   const header = buildHeader(app, def, texts);
   const main = app.appendChild(el('main', { className: 'demo-main' }));
   return { app, ...header, ...buildStage(main, texts), ...buildPanel(main, def, texts) };
@@ -21,8 +24,9 @@ function buildHeader(app, def, texts) {
   texts.bind(header.appendChild(el('a', { href: '../index.html', className: 'back' })), { en: '← all demos', zh: '← 全部演示' });
   texts.bind(header.appendChild(el('h1')), { en: def.text.en.title, zh: def.text.zh.title });
   texts.bind(header.appendChild(el('a', { href: '../notes/index.html', className: 'notes' })), { en: 'Notes', zh: '讲义' });
+  const embed = buildEmbedButton(header, header, texts, () => texts.t({ en: def.text.en.title, zh: def.text.zh.title }));
   const langButton = header.appendChild(el('button', { type: 'button', className: 'lang' }));
-  return { header, langButton };
+  return { header, langButton, embed };
 }
 
 function buildStage(main, texts) {

@@ -29,6 +29,15 @@ export const PAGES = [
     },
   },
   {
+    name: 'phone',
+    thumbState: { alpha: 30, beta: 55, gamma: -25 },
+    title: { en: 'Your phone’s orientation', zh: '你的手机的姿态' },
+    line: {
+      en: 'Your phone’s sensor reports its pose as Euler angles (Z-X′-Y″): turn it and watch α, β, γ, the quaternion, and gimbal lock when it stands upright.',
+      zh: '手机传感器用欧拉角（Z-X′-Y″）报告姿态：转动手机，看 α、β、γ、四元数，以及竖起时的万向节死锁。',
+    },
+  },
+  {
     name: 'axis-angle',
     thumbState: { x: 1, y: 1, z: 0, alpha: 60 },
     title: { en: 'Axis-angle and quaternions', zh: '轴角与四元数' },

@@ -9,8 +9,10 @@ const dpr = () => Math.min(window.devicePixelRatio || 1, MAX_DPR);
 /**
  * Throws when WebGL is not available (the Renderer's error).
  * @param {HTMLCanvasElement} canvas
- * @param {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number }} view
- *   camera position and orbit target (world units), vertical field of view in degrees; a
+ * @param {{ position?: number[], target?: number[], fov?: number, minAspect?: number, axesSize?: number, axesQuaternion?: number[] }} view
+ *   camera position and orbit target (world units), vertical field of view in degrees, the
+ *   axes helper's length and rotation ([x, y, z, w], for a page whose world frame is not the
+ *   scene's); a
  *   scene wider than it is tall gives the stage aspect (width / height) at which it just fits
  *   side to side, and on a narrower stage the view widens to keep it in (see {@link fieldOfView})
  */
@@ -25,6 +27,8 @@ export function createViewport(canvas, view = {}) {
   const scene = new Transform();
   const orbit = new Orbit(camera, { element: canvas, target: new Vec3(...(view.target ?? [0, 0, 0])) });
   const axes = new AxesHelper(gl, { size: view.axesSize ?? 3 });
+  // A page whose world frame is not the scene's (e.g. z up) turns the axes helper into it.
+  if (view.axesQuaternion) axes.quaternion.set(...view.axesQuaternion);
   axes.setParent(scene);
 
   let dirty = true;
