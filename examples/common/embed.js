@@ -8,6 +8,9 @@ import { el } from './dom.js';
 /** The iframe's size in CSS pixels: the two-column layout, the picture larger than the panel. */
 export const EMBED_SIZE = Object.freeze({ width: 800, height: 600 });
 
+/** The Permissions Policy features of the orientation events (Chrome asks for them in a frame). */
+export const SENSORS = 'accelerometer; gyroscope; magnetometer';
+
 /** True when the page was opened as an embedded demo (`?embed` in its link). */
 export function isEmbedded() {
   return new URLSearchParams(location.search).has('embed');
@@ -32,7 +35,8 @@ export function embedSnippet({ href, title, lang }) {
   // `embed` first and bare, as the docs write it: page/?embed&lang=zh#alpha=30
   url.search = `?embed${lang === 'zh' ? '&lang=zh' : ''}${rest ? `&${rest}` : ''}`;
   const { width, height } = EMBED_SIZE;
-  return `<iframe src="${attribute(url.href)}" width="${width}" height="${height}" title="${attribute(title)}" style="border: 0; max-width: 100%" loading="lazy" allowfullscreen></iframe>`;
+  // `allow`: a frame of another origin hears the phone's sensor only when its page lets it.
+  return `<iframe src="${attribute(url.href)}" width="${width}" height="${height}" title="${attribute(title)}" allow="${SENSORS}" style="border: 0; max-width: 100%" loading="lazy" allowfullscreen></iframe>`;
 }
 
 const TEXT = {

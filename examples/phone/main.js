@@ -35,6 +35,10 @@ const STATUS = {
 };
 
 const NOTICE = {
+  policy: {
+    en: 'This page is inside a frame that may not read the motion sensor: use the α, β, γ sliders. (The frame’s page can allow it: <iframe allow="accelerometer; gyroscope; magnetometer">, as the Embed button writes it.)',
+    zh: '本页位于一个不允许读取运动传感器的框架中：请使用 α、β、γ 滑块。（框架所在的网页可以允许它：<iframe allow="accelerometer; gyroscope; magnetometer">，“嵌入”按钮给出的代码就是这样写的。）',
+  },
   none: {
     en: 'No orientation sensor answered (a desktop, or a page not opened over https). Use the α, β, γ sliders; on a phone, see the README for opening this page over https.',
     zh: '没有姿态传感器响应（桌面电脑，或页面不是通过 https 打开的）。请使用 α、β、γ 滑块；在手机上打开本页的方法见 README（需 https）。',
@@ -240,10 +244,10 @@ function listen(ctx) {
     compass(alpha) {
       ctx.compass = alpha;
     },
-    status(status) {
+    status(status, why) {
       ctx.demo.sensor = status;
       if (ctx.sensorNotice) ctx.sensorNotice.remove();
-      ctx.sensorNotice = status === 'live' ? null : ctx.notice(NOTICE[status]);
+      ctx.sensorNotice = status === 'live' ? null : ctx.notice(NOTICE[why ?? status]);
       ctx.set({});
     },
     screen(angle) {

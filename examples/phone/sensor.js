@@ -17,6 +17,16 @@ export function screenAngle() {
   return Number.isFinite(angle) ? ((angle % 360) + 360) % 360 : 0;
 }
 
+/**
+ * Whether this document may hear the sensor's events: a frame of another origin may not unless
+ * its <iframe> allows the features (Chrome says so on the console at the first listener).
+ * @param {string[]} features Permissions Policy feature names
+ */
+export function policyAllows(features) {
+  const policy = /** @type {any} */ (document).permissionsPolicy ?? /** @type {any} */ (document).featurePolicy;
+  return typeof policy?.allowsFeature !== 'function' || features.every((f) => policy.allowsFeature(f));
+}
+
 /** The event's three angles, or null when any is missing (null, or not a finite number). */
 function anglesOf(e) {
   const { alpha, beta, gamma } = e;
@@ -28,8 +38,9 @@ function anglesOf(e) {
  * @param {object} on
  * @param {(angles: { alpha: number, beta: number, gamma: number }) => void} on.angles  a usable event, as delivered
  * @param {(alpha: number) => void} on.compass  α of a usable `deviceorientationabsolute` event
- * @param {(status: 'live' | 'none' | 'denied') => void} on.status  'none' once no usable event
- *   came in SENSOR_WAIT_MS (and again after a refusal it is 'denied')
+ * @param {(status: 'live' | 'none' | 'denied', why?: 'policy') => void} on.status  'none' once no
+ *   usable event came in SENSOR_WAIT_MS, or at once (why: 'policy') in a frame not allowed the
+ *   sensor; 'denied' after a refusal
  * @param {(angle: number) => void} on.screen  the screen turned (degrees)
  * @returns {{ requestPermission: () => Promise<'granted' | 'denied' | string> }} asks iOS for the
  *   sensor; call it from a tap
@@ -37,6 +48,12 @@ function anglesOf(e) {
 export function listenToSensor(on) {
   let live = false;
   let refused = false;
+  screen.orientation?.addEventListener('change', () => on.screen(screenAngle()));
+  window.addEventListener('orientationchange', () => on.screen(screenAngle()));
+  if (!policyAllows(['accelerometer', 'gyroscope'])) {
+    on.status('none', 'policy');
+    return { requestPermission: async () => 'denied (this frame is not allowed the sensor)' };
+  }
   const timer = setTimeout(() => {
     if (!live && !refused) on.status('none');
   }, SENSOR_WAIT_MS);
@@ -50,12 +67,12 @@ export function listenToSensor(on) {
     }
     on.angles(angles);
   });
-  window.addEventListener('deviceorientationabsolute', (e) => {
-    const angles = anglesOf(e);
-    if (angles) on.compass(angles.alpha);
-  });
-  screen.orientation?.addEventListener('change', () => on.screen(screenAngle()));
-  window.addEventListener('orientationchange', () => on.screen(screenAngle()));
+  if (policyAllows(['magnetometer'])) {
+    window.addEventListener('deviceorientationabsolute', (e) => {
+      const angles = anglesOf(e);
+      if (angles) on.compass(angles.alpha);
+    });
+  }
 
   return {
     async requestPermission() {
