@@ -169,6 +169,7 @@ startDemo({
       {
         id: 'sensor',
         kind: 'text',
+        wide: true,
         className: demo.sensor === 'live' ? 'value ok' : 'value warn',
         label: { en: 'sensor', zh: '传感器' },
         value: STATUS[demo.sensor],
