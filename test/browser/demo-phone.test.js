@@ -154,6 +154,8 @@ describe(`the phone page with a sensor (${chrome ? 'DevTools DeviceOrientation o
     await until(h.page, (a) => new URLSearchParams(location.hash.slice(1)).get('alpha') === String(Math.round(a * 1e6) / 1e6), lastAlpha);
     expect(coverage(await shot(h.page))).toBeGreaterThan(0.02);
     expect(h.problems).toEqual([]);
+    // No more events after this test: the page keeps the last pose.
+    await cdp?.send('DeviceOrientation.clearDeviceOrientationOverride');
     await cdp?.detach();
   });
 
@@ -171,3 +173,45 @@ describe(`the phone page with a sensor (${chrome ? 'DevTools DeviceOrientation o
     expect(h.problems).toEqual([]);
   });
 });
+
+describe('the Embed button', () => {
+  it('gives the <iframe> of the pose on screen, and copies it where the browser lets it', async () => {
+    if (chrome) await h.page.browserContext().overridePermissions(new URL(h.page.url()).origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+    await h.page.evaluate(() => window.demo.set({ alpha: 33, beta: 90, gamma: 0 }));
+    await h.page.click('.embed-button');
+    await until(h.page, () => document.querySelector('.embed-status').textContent !== '');
+    const r = await h.page.evaluate(() => {
+      const code = document.querySelector('.embed-code').value;
+      const frame = new DOMParser().parseFromString(code, 'text/html').querySelector('iframe');
+      return {
+        code,
+        src: frame.getAttribute('src'),
+        width: frame.getAttribute('width'),
+        height: frame.getAttribute('height'),
+        title: frame.getAttribute('title'),
+        allow: frame.getAttribute('allow'),
+        page: location.origin + location.pathname,
+        hash: location.hash,
+        status: document.querySelector('.embed-status').textContent,
+        open: !document.querySelector('.embed-box').hidden,
+      };
+    });
+    expect(r.open).toBe(true);
+    const src = new URL(r.src);
+    expect(src.origin + src.pathname).toBe(r.page);
+    expect(src.search).toBe('?embed');
+    expect(src.hash).toBe(r.hash);
+    expect(new URLSearchParams(src.hash.slice(1)).get('alpha')).toBe('33');
+    expect([Number(r.width), Number(r.height)]).toEqual([800, 600]);
+    expect(r.title).toBe('Your phone’s orientation');
+    expect(r.allow).toMatch(/accelerometer.*gyroscope/);
+    if (chrome) {
+      expect(r.status).toMatch(/Copied/);
+      expect(await h.page.evaluate(() => navigator.clipboard.readText())).toBe(r.code);
+    } else expect(r.status).toMatch(/Copied|Select the text/);
+    await h.page.click('.embed-close');
+    expect(await h.page.$eval('.embed-box', (b) => b.hidden)).toBe(true);
+    expect(h.problems).toEqual([]);
+  });
+});
+
