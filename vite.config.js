@@ -74,6 +74,16 @@ function headPlugin() {
   };
 }
 
+// A phone on the local network (`npm run dev -- --host`) gets the orientation sensor only over
+// https: GYROGL_HTTPS_CERT and GYROGL_HTTPS_KEY name a certificate and its key in PEM files
+// (README, "On a phone"). Without them the servers speak plain http, as before.
+function https() {
+  const { GYROGL_HTTPS_CERT: cert, GYROGL_HTTPS_KEY: key } = process.env;
+  if (!cert && !key) return undefined;
+  if (!cert || !key) throw new Error('vite.config.js: set both GYROGL_HTTPS_CERT and GYROGL_HTTPS_KEY (PEM files), or neither');
+  return { cert: readFileSync(cert), key: readFileSync(key) };
+}
+
 export default defineConfig({
   root: examples,
   plugins: [headPlugin(), notesPlugin()],
@@ -85,9 +95,10 @@ export default defineConfig({
   optimizeDeps: { include: ['lil-gui', 'katex'] },
   server: {
     host: '127.0.0.1',
+    https: https(),
     fs: { allow: [here] },
   },
-  preview: { host: '127.0.0.1' },
+  preview: { host: '127.0.0.1', https: https() },
   build: {
     outDir: resolve(here, 'dist'),
     emptyOutDir: true,
