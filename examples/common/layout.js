@@ -56,6 +56,10 @@ function buildPanel(main, def, texts) {
   const readoutBox = panel.appendChild(el('section', { className: 'readouts' }));
   readoutBox.setAttribute('aria-live', 'polite');
   const formulaBox = panel.appendChild(el('section', { className: 'formula' }));
+  // A wide formula scrolls sideways in a narrow panel (a phone, an embedded frame): the
+  // keyboard must reach it to scroll it.
+  formulaBox.tabIndex = 0;
+  formulaBox.setAttribute('aria-label', 'formulas');
   const explain = panel.appendChild(el('section', { className: 'explain' }));
   explainList(explain, texts, { en: 'Try this', zh: '试一试' }, def.text.en.try, def.text.zh.try);
   if (def.text.en.see) explainList(explain, texts, { en: 'What you see', zh: '你会看到' }, def.text.en.see, def.text.zh.see);

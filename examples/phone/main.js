@@ -26,7 +26,12 @@ const HASH_EVERY_MS = 1000;
 const q = new Quat();
 const qScreen = new Quat();
 const m = new Mat4();
-const SYMBOLIC = matrixToLatex(symbolicEulerMatrix(W3C_SEQUENCE));
+const FORMULAS = [
+  `R = R_z(\\alpha)\\,R_x(\\beta)\\,R_y(\\gamma)`,
+  `R = ${matrixToLatex(symbolicEulerMatrix(W3C_SEQUENCE))}`,
+  `c_i = \\cos\\theta_i,\\; s_i = \\sin\\theta_i,\\quad (\\theta_1, \\theta_2, \\theta_3) = (\\alpha, \\beta, \\gamma)`,
+  `\\beta = \\pm 90^\\circ:\\quad R_z(\\alpha)\\,R_x(\\pm 90^\\circ)\\,R_y(\\gamma) = R_z(\\alpha \\pm \\gamma)\\,R_x(\\pm 90^\\circ)`,
+];
 
 const STATUS = {
   live: { en: 'live: your phone’s sensor turns the picture', zh: '实时：你的手机传感器在转动画面' },
@@ -210,14 +215,9 @@ startDemo({
     return list;
   },
 
-  formula(state) {
-    const list = [`R = R_z(\\alpha)\\,R_x(\\beta)\\,R_y(\\gamma)`, `R = ${SYMBOLIC}`];
-    const sign = lockSign(state.beta);
-    if (sign > 0) list.push(`R_z(\\alpha)\\,R_x(90^\\circ)\\,R_y(\\gamma) = R_z(\\alpha + \\gamma)\\,R_x(90^\\circ)`);
-    else if (sign < 0) list.push(`R_z(\\alpha)\\,R_x(-90^\\circ)\\,R_y(\\gamma) = R_z(\\alpha - \\gamma)\\,R_x(-90^\\circ)`);
-    list.push(`c_i = \\cos\\theta_i,\\; s_i = \\sin\\theta_i,\\quad (\\theta_1, \\theta_2, \\theta_3) = (\\alpha, \\beta, \\gamma)`);
-    return list;
-  },
+  // The same formulas for every pose (typeset once): the product, its matrix, and what it
+  // becomes for a phone standing upright.
+  formula: () => FORMULAS,
 });
 
 /** The device's rotation matrix from its quaternion, as a 4x4 (column-major). */

@@ -10,6 +10,10 @@ import { openPage, baseURL } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 import { embedSnippet } from '../../examples/common/embed.js';
 import viteConfig from '../../vite.config.js';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 const FRAMES = [
   { name: 'euler', hash: '#alpha=30&beta=90&gamma=0&order=YXZ', lang: 'en', width: 480, height: 360, expect: { beta: 90 } },
@@ -101,6 +105,12 @@ describe('three demo pages embedded in a page of another origin', () => {
     for (const [k, v] of Object.entries(f.expect)) expect(r.state[k], k).toBe(v);
     expect(coverage(await shot(frame))).toBeGreaterThan(0.02);
     expect(await frame.evaluate(() => window.demo.renderer.gl.getError())).toBe(0);
+    // The embedded page is as accessible as the page itself (axe-core, WCAG 2.1 A and AA).
+    await frame.evaluate(`${AXE};true`);
+    const axe = await frame.evaluate(() =>
+      window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, resultTypes: ['violations'] }).then((r) => r.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)),
+    );
+    expect(axe).toEqual([]);
     expect(h.problems).toEqual([]);
   });
 

@@ -10,6 +10,10 @@ import { useDemo, seededRandom } from './setup/demo.js';
 import { until, browserName } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 import { quatMatrix, maxDiff } from '../oracles.js';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 const DEG = Math.PI / 180;
 
@@ -197,6 +201,12 @@ describe('the Embed button', () => {
       };
     });
     expect(r.open).toBe(true);
+    // The open box passes axe-core (WCAG 2.1 A and AA), as the rest of the page does.
+    await h.page.evaluate(`${AXE};true`);
+    const axe = await h.page.evaluate(() =>
+      window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, resultTypes: ['violations'] }).then((r) => r.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)),
+    );
+    expect(axe).toEqual([]);
     const src = new URL(r.src);
     expect(src.origin + src.pathname).toBe(r.page);
     expect(src.search).toBe('?embed');
