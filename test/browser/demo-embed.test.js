@@ -6,7 +6,7 @@
 // picture takes at least half of the frame. Nothing in the site forbids framing.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { createServer } from 'node:http';
-import { openPage, baseURL } from './setup/page.js';
+import { openPage, baseURL, browserName } from './setup/page.js';
 import { shot, coverage } from './setup/pixels.js';
 import { embedSnippet } from '../../examples/common/embed.js';
 import viteConfig from '../../vite.config.js';
@@ -114,7 +114,7 @@ describe('three demo pages embedded in a page of another origin', () => {
     expect(h.problems).toEqual([]);
   });
 
-  it('a frame that does not allow the sensor: the phone page says so, with no console error', async () => {
+  it('a frame that does not allow the sensor: the phone page says so (Chrome) or finds no sensor (Firefox), with no console error', async () => {
     const frame = await frameById('bare');
     await frame.waitForFunction(() => window.demo && window.demo.ready, { timeout: 120_000 });
     expect(await frame.evaluate(() => window.demo.ready)).toEqual({ ok: true });
@@ -122,7 +122,8 @@ describe('three demo pages embedded in a page of another origin', () => {
     const r = await frame.evaluate(() => ({ sensor: window.demo.sensor, beta: window.demo.state.beta, notes: window.demo.notices.filter((n) => n.shown).map((n) => n.text.en) }));
     expect(r.sensor).toBe('none');
     expect(r.beta).toBe(90);
-    expect(r.notes.join(' ')).toMatch(/frame that may not read the motion sensor/);
+    // Chrome tells the page (document.featurePolicy); Firefox, which has no such API, sends no event.
+    expect(r.notes.join(' ')).toMatch(browserName() === 'firefox' ? /No orientation sensor answered/ : /frame that may not read the motion sensor/);
     expect(h.problems).toEqual([]);
   });
 
