@@ -3,7 +3,7 @@
 // The event's alpha, beta, gamma (degrees) turn the device's frame (x to the right of the
 // screen, y to its top, z out of the screen) into the Earth's (x east, y north, z up) by
 // intrinsic rotations about z, then the new x, then the newest y (Z-X'-Y''):
-// R = Rz(α)·Rx(β)·Ry(γ), the library's sequence 'ZXY' (docs/lesson.md#the-24-conventions).
+// R = Rz(α)·Rx(β)·Ry(γ), the library's sequence 'ZXY' (docs/lesson.md#euler-conventions).
 // The event's ranges are α in [0, 360), β in [-180, 180), γ in [-90, 90).
 import { quatFromEuler } from '../../src/math/index.js';
 

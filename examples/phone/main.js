@@ -10,7 +10,7 @@ import { quaternionReadout } from '../common/readouts.js';
 import { notesLinks } from '../common/notes.js';
 import { el } from '../common/dom.js';
 import { symbolicEulerMatrix, matrixToLatex } from '../common/symbolic.js';
-import { Transform, Mat4, Quat } from '../../src/index.js';
+import { Transform, Mat4, Quat, GridHelper } from '../../src/index.js';
 import { w3cRanges, deviceQuaternion, screenQuaternion, lockSign, W3C_SEQUENCE } from './angles.js';
 import { listenToSensor, needsPermission, screenAngle } from './sensor.js';
 import { createPhone } from './phone-model.js';
@@ -79,7 +79,7 @@ startDemo({
         'Without a sensor, move the sliders: set β to 90° and compare α = 120°, γ = 30° with α = 150°, γ = 0°: the same pose.',
       ],
       see: [
-        'The phone’s own axes: x to the right of the screen, y to its top (the speaker), z out of the screen. The big axes are the Earth’s: x east, y north, z up.',
+        'The phone’s own frame: x to the right of the screen, y to its top (the speaker), z out of the screen. The axes drawn are the Earth’s: x east, y north, z up, over a horizontal floor.',
         'The quaternion and the matrix have no trouble at β = ±90°; only the angles do.',
         'The orange arrow on the screen points to where this page has its top: turning the page to landscape turns it by the screen’s angle, q_screen = q · Rz(−angle).',
         'α from deviceorientation is often measured from where the phone pointed when the page opened, not from north; deviceorientationabsolute, where the browser has it, is measured from north.',
@@ -96,7 +96,7 @@ startDemo({
         '没有传感器时拖动滑块：把 β 设为 90°，比较 α = 120°、γ = 30° 与 α = 150°、γ = 0°：姿态完全相同。',
       ],
       see: [
-        '手机自身的坐标轴：x 指向屏幕右侧，y 指向顶端（听筒），z 垂直屏幕向外。大的坐标轴是地球的：x 向东，y 向北，z 向上。',
+        '手机自身的坐标系：x 指向屏幕右侧，y 指向顶端（听筒），z 垂直屏幕向外。画出的坐标轴是地球的：x 向东，y 向北，z 向上，下方是水平的地面网格。',
         '四元数和矩阵在 β = ±90° 处毫无问题，出问题的只是角度。',
         '屏幕上的橙色箭头指向本页内容的上方：把页面转成横屏，它会按屏幕角度转动，q_screen = q · Rz(−angle)。',
         'deviceorientation 的 α 往往从页面打开时手机所指的方向量起，而不是从北方；浏览器若有 deviceorientationabsolute，则从北方量起。',
@@ -124,6 +124,11 @@ startDemo({
     const earth = new Transform();
     earth.quaternion.set(...EARTH_IN_SCENE);
     earth.setParent(ctx.scene);
+    // A floor parallel to the horizontal plane (east, north), just below the phone in any pose
+    // (its half diagonal is 1): where the phone lies flat at β = γ = 0.
+    const ground = new GridHelper(ctx.gl, { size: 4, divisions: 8 });
+    ground.position.set(0, -1.05, 0);
+    ground.setParent(ctx.scene);
     const { phone, screenUp } = createPhone(ctx.gl);
     phone.setParent(earth);
     ctx.screenUp = screenUp;
@@ -133,7 +138,7 @@ startDemo({
     ctx.demo.deviceQuaternion = [0, 0, 0, 1];
     ctx.demo.screenQuaternion = [0, 0, 0, 1];
     ctx.updateNotes = notesLinks([
-      { anchor: 'the-24-conventions', label: { en: 'the 24 conventions', zh: '24 种顺规' } },
+      { anchor: 'euler-conventions', label: { en: 'the 24 conventions', zh: '24 种顺规' } },
       { anchor: 'gimbal-lock', label: { en: 'gimbal lock', zh: '万向节死锁' } },
       { anchor: 'quaternions', label: { en: 'quaternions', zh: '四元数' } },
     ]);
