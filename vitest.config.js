@@ -11,14 +11,18 @@ const BROWSER_TIMEOUT = 240_000;
 // gallery open, draw, follow set() and stay silent in the console (smoke.test.js), and the
 // lesson's two programs draw the same pixels as on OGL (lesson.test.js). Besides, what reads
 // files the student gives the page (own-model.test.js: the file chooser and drop differ most
-// between browsers) and the code exercises (exercises.test.js: the student's code runs in a
-// worker, whose errors and limits each browser reports its own way). The full per-page checks,
-// fuzz, CSP and axe run once, in Chromium.
+// between browsers), the code exercises (exercises.test.js: the student's code runs in a
+// worker, whose errors and limits each browser reports its own way), the phone's sensor
+// (phone.test.js: each browser delivers DeviceOrientation its own way) and pages embedded in
+// another site's frame (demo-embed.test.js: framing, focus and permissions policies differ).
+// The full per-page checks, fuzz, CSP and axe run once, in Chromium.
 const FIREFOX = [
   'test/browser/smoke.test.js',
   'test/browser/lesson.test.js',
   'test/browser/own-model.test.js',
   'test/browser/exercises.test.js',
+  'test/browser/phone.test.js',
+  'test/browser/demo-embed.test.js',
 ];
 
 // Chromium's files run two at a time, each in its own worker connected to the one browser;
