@@ -12,7 +12,7 @@ const TEXT = {
   },
   switch: { en: '中文', zh: 'English' },
   notes: { en: 'Notes: the lesson’s formulas and derivations', zh: '讲义：本课的公式与推导' },
-  api: { en: 'API reference: every class, method and parameter', zh: 'API：gyrogl 的全部类、方法与参数' },
+  api: { en: 'API reference', zh: 'API 参考' },
 };
 
 let lang = readLang();

@@ -14,7 +14,7 @@ const TEXT = {
   title: { en: 'Notes', zh: '讲义' },
   back: { en: '← all demos', zh: '← 全部演示' },
   exercises: { en: 'Write the code →', zh: '动手写代码 →' },
-  api: { en: 'API reference', zh: 'API：全部类、方法与参数' },
+  api: { en: 'API reference', zh: 'API 参考' },
   switch: { en: '中文', zh: 'English' },
   contents: { en: 'Contents', zh: '目录' },
   // For a document without a '# title' line.
