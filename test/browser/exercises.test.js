@@ -132,7 +132,8 @@ describe('the exercises page', () => {
       Object.defineProperty(ErrorEvent.prototype, 'lineno', window.__lineno);
     });
     expect(fallback.error).toMatchObject({ line: 3, column: 19 });
-    expect(fallback.error.message).toMatch(/SyntaxError/);
+    // The message is the browser's own (Firefox's worker error event may carry none).
+    expect(fallback.error.message).toMatch(/SyntaxError|syntax|Unexpected|missing/i);
   });
 
   it('a runtime error names its line; the page’s DOM and storage are out of the code’s reach', async () => {
