@@ -588,6 +588,10 @@ export class Mat4 extends Array {
       uz = ux === 0 && uy === 0 ? 1 : 0;
       normalizeInto(tmpVec, 0, uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx);
     }
+    // With up nearly parallel to z, the cross product loses digits to cancellation and x leans
+    // towards z by about ε/sin θ; one Gram–Schmidt step, x − (x·z)z, takes the lean out.
+    const xz0 = tmpVec[0] * zx + tmpVec[1] * zy + tmpVec[2] * zz;
+    normalizeInto(tmpVec, 0, tmpVec[0] - xz0 * zx, tmpVec[1] - xz0 * zy, tmpVec[2] - xz0 * zz);
     const xx = tmpVec[0];
     const xy = tmpVec[1];
     const xz = tmpVec[2];
