@@ -25,9 +25,9 @@ const FIREFOX = [
   'test/browser/demo-embed.test.js',
 ];
 
-// Chromium's files run two at a time, each in its own worker connected to the one browser;
-// measured on 2 cores (see README, "Tests"), two workers finish sooner than one because much
-// of a page test is waiting on the browser, not computing.
+// Chromium's files run two at a time, each in its own worker connected to the one browser.
+// On 2 cores that gains little, because the pages' rendering (SwiftShader) keeps both cores
+// busy: the whole browser project took 715 s with two workers and 765 s with one.
 const CHROMIUM_WORKERS = 2;
 
 const browserProject = (name, include, globalSetup, { exclude = [], workers = 1 } = {}) => ({
