@@ -70,8 +70,10 @@ describe('elementary rotations and products', () => {
         const rows4 = [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => a[c * 4 + r]));
         expect(columnMajor(rows4)).toEqual(a);
         expect(rowsOf(a)).toEqual(rows4.slice(0, 3).map((row) => row.slice(0, 3)));
-        const p = mat4Point(a, v);
-        expect(p).toEqual(apply(rows4, [...v, 1]));
+        // The same sums in another order: equal values, where a zero may come out as −0 in one
+        // and +0 in the other (x + 0 makes both +0).
+        const p = mat4Point(a, v).map((x) => x + 0);
+        expect(p).toEqual(apply(rows4, [...v, 1]).map((x) => x + 0));
       }),
       { numRuns: 300 },
     );
