@@ -3,7 +3,7 @@
 // (glTF 2.0 specification, section 4.4, "Binary glTF Layout").
 import { describe } from '../math/describe.js';
 import { ModelError } from './ModelError.js';
-import { lineColumn, syntaxErrorOffset } from './jsonErrorPosition.js';
+import { whereJsonFails } from './jsonErrorPosition.js';
 
 /** 'glTF', 'JSON' and 'BIN\0' as little-endian 32-bit words. */
 const GLB_MAGIC = 0x46546c67;
@@ -49,15 +49,7 @@ function parseJSONBytes(bytes, url, field, index) {
     json = JSON.parse(text);
   } catch (err) {
     const reason = err instanceof Error ? err.message : String(err);
-    const pos = syntaxErrorOffset(text);
-    let where = '';
-    if (pos >= text.length) {
-      const { line, column } = lineColumn(text, text.length);
-      where = ` at the end of the text (line ${line}, column ${column}; is the file truncated?)`;
-    } else if (pos >= 0) {
-      const { line, column } = lineColumn(text, pos);
-      where = ` at line ${line}, column ${column} (offset ${pos})`;
-    }
+    const where = whereJsonFails(text);
     throw containerError(url, field, index, `invalid JSON${where}: ${reason}`, 'valid JSON', err);
   }
   if (json === null || typeof json !== 'object' || Array.isArray(json)) {

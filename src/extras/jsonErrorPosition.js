@@ -132,3 +132,21 @@ export function syntaxErrorOffset(s) {
     }
   }
 }
+
+/**
+ * Where JSON.parse fails on `text`, as words for an error message: " at line L, column C
+ * (offset O)", " at the end of the text (…; is the file truncated?)", or '' when no position
+ * is found.
+ * @param {string} text
+ * @returns {string}
+ */
+export function whereJsonFails(text) {
+  const pos = syntaxErrorOffset(text);
+  if (pos >= text.length) {
+    const { line, column } = lineColumn(text, text.length);
+    return ` at the end of the text (line ${line}, column ${column}; is the file truncated?)`;
+  }
+  if (pos < 0) return '';
+  const { line, column } = lineColumn(text, pos);
+  return ` at line ${line}, column ${column} (offset ${pos})`;
+}

@@ -2,7 +2,7 @@
 // typed arrays out, or a ModelError naming the file, the field and the first bad index.
 import { describe } from '../math/describe.js';
 import { ModelError } from './ModelError.js';
-import { lineColumn, syntaxErrorOffset } from './jsonErrorPosition.js';
+import { whereJsonFails } from './jsonErrorPosition.js';
 
 /**
  * The attributes a model file may hold, with the number of values per vertex.
@@ -36,15 +36,7 @@ function parseJSONText(text, url) {
     return JSON.parse(text);
   } catch (err) {
     const reason = err instanceof Error ? err.message : String(err);
-    const pos = syntaxErrorOffset(text);
-    let where = '';
-    if (pos >= text.length) {
-      const { line, column } = lineColumn(text, text.length);
-      where = ` at the end of the text (line ${line}, column ${column}; is the file truncated?)`;
-    } else if (pos >= 0) {
-      const { line, column } = lineColumn(text, pos);
-      where = ` at line ${line}, column ${column} (offset ${pos})`;
-    }
+    const where = whereJsonFails(text);
     throw new ModelError(`${url}: invalid JSON${where}: ${reason}`, {
       url,
       expected: 'valid JSON',
