@@ -358,13 +358,24 @@ export class GLState {
   }
 
   /**
+   * Records `value` under `key` of the cached state; false when the state already held it, so
+   * that the GL call it stands for can be skipped.
+   * @param {'cullFace' | 'frontFace' | 'depthMask' | 'depthFunc' | 'stencilMask' | 'activeTextureUnit'} key
+   * @param {number | boolean} value
+   * @returns {boolean}
+   */
+  _changes(key, value) {
+    if (this.state[key] === value) return false;
+    /** @type {any} */ (this.state)[key] = value;
+    return true;
+  }
+
+  /**
    * gl.cullFace, skipped when unchanged.
    * @param {number} value gl.BACK, gl.FRONT or gl.FRONT_AND_BACK
    */
   setCullFace(value) {
-    if (this.state.cullFace === value) return;
-    this.state.cullFace = value;
-    this.gl.cullFace(value);
+    if (this._changes('cullFace', value)) this.gl.cullFace(value);
   }
 
   /**
@@ -372,9 +383,7 @@ export class GLState {
    * @param {number} value gl.CCW or gl.CW
    */
   setFrontFace(value) {
-    if (this.state.frontFace === value) return;
-    this.state.frontFace = value;
-    this.gl.frontFace(value);
+    if (this._changes('frontFace', value)) this.gl.frontFace(value);
   }
 
   /**
@@ -382,9 +391,7 @@ export class GLState {
    * @param {boolean} value
    */
   setDepthMask(value) {
-    if (this.state.depthMask === value) return;
-    this.state.depthMask = value;
-    this.gl.depthMask(value);
+    if (this._changes('depthMask', value)) this.gl.depthMask(value);
   }
 
   /**
@@ -392,9 +399,7 @@ export class GLState {
    * @param {number} value such as gl.LEQUAL
    */
   setDepthFunc(value) {
-    if (this.state.depthFunc === value) return;
-    this.state.depthFunc = value;
-    this.gl.depthFunc(value);
+    if (this._changes('depthFunc', value)) this.gl.depthFunc(value);
   }
 
   /**
@@ -402,9 +407,7 @@ export class GLState {
    * @param {number} value
    */
   setStencilMask(value) {
-    if (this.state.stencilMask === value) return;
-    this.state.stencilMask = value;
-    this.gl.stencilMask(value);
+    if (this._changes('stencilMask', value)) this.gl.stencilMask(value);
   }
 
   /**
@@ -450,9 +453,7 @@ export class GLState {
    * @param {number} value texture unit index, 0-based
    */
   activeTexture(value) {
-    if (this.state.activeTextureUnit === value) return;
-    this.state.activeTextureUnit = value;
-    this.gl.activeTexture(this.gl.TEXTURE0 + value);
+    if (this._changes('activeTextureUnit', value)) this.gl.activeTexture(this.gl.TEXTURE0 + value);
   }
 
   /**

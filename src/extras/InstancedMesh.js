@@ -115,13 +115,7 @@ export class InstancedMesh extends Mesh {
    * @throws {RangeError} when i is out of range or the geometry has no instancePosition
    */
   setPositionAt(i, v) {
-    const data = this._data(POSITION, i, 'setPositionAt');
-    const o = i * 3;
-    data[o] = v[0];
-    data[o + 1] = v[1];
-    data[o + 2] = v[2];
-    this.geometry.attributes[POSITION].needsUpdate = true;
-    return this;
+    return this._setAt(POSITION, 3, i, v, 'setPositionAt');
   }
 
   /**
@@ -132,14 +126,7 @@ export class InstancedMesh extends Mesh {
    * @throws {RangeError} when i is out of range or the geometry has no instanceQuaternion
    */
   setQuaternionAt(i, q) {
-    const data = this._data(QUATERNION, i, 'setQuaternionAt');
-    const o = i * 4;
-    data[o] = q[0];
-    data[o + 1] = q[1];
-    data[o + 2] = q[2];
-    data[o + 3] = q[3];
-    this.geometry.attributes[QUATERNION].needsUpdate = true;
-    return this;
+    return this._setAt(QUATERNION, 4, i, q, 'setQuaternionAt');
   }
 
   /**
@@ -150,9 +137,7 @@ export class InstancedMesh extends Mesh {
    * @returns {T} out
    */
   getPositionAt(i, out) {
-    const data = this._data(POSITION, i, 'getPositionAt');
-    for (let k = 0; k < 3; k++) out[k] = data[i * 3 + k];
-    return out;
+    return this._getAt(POSITION, 3, i, out, 'getPositionAt');
   }
 
   /**
@@ -163,9 +148,7 @@ export class InstancedMesh extends Mesh {
    * @returns {T} out
    */
   getQuaternionAt(i, out) {
-    const data = this._data(QUATERNION, i, 'getQuaternionAt');
-    for (let k = 0; k < 4; k++) out[k] = data[i * 4 + k];
-    return out;
+    return this._getAt(QUATERNION, 4, i, out, 'getQuaternionAt');
   }
 
   /**
@@ -211,6 +194,41 @@ export class InstancedMesh extends Mesh {
     this.frustumCullFunction = null;
     this.geometry.setInstancedCount(this.totalInstanceCount);
     return this;
+  }
+
+  /**
+   * Writes the `size` components of instance `i` of attribute `key` from `values` and marks the
+   * attribute for upload.
+   * @private
+   * @param {string} key
+   * @param {number} size
+   * @param {number} i
+   * @param {ArrayLike<number>} values
+   * @param {string} fn the public method, for the error message
+   * @returns {this}
+   */
+  _setAt(key, size, i, values, fn) {
+    const data = this._data(key, i, fn);
+    for (let k = 0; k < size; k++) data[i * size + k] = values[k];
+    this.geometry.attributes[key].needsUpdate = true;
+    return this;
+  }
+
+  /**
+   * Reads the `size` components of instance `i` of attribute `key` into `out`.
+   * @private
+   * @template {{ [index: number]: number }} T
+   * @param {string} key
+   * @param {number} size
+   * @param {number} i
+   * @param {T} out
+   * @param {string} fn the public method, for the error message
+   * @returns {T} out
+   */
+  _getAt(key, size, i, out, fn) {
+    const data = this._data(key, i, fn);
+    for (let k = 0; k < size; k++) out[k] = data[i * size + k];
+    return out;
   }
 
   /**

@@ -2,21 +2,17 @@
 // read back, then its texture drawn over the whole canvas and the canvas read back. The
 // expected picture is written here from the scene's geometry: the left half red, a green
 // triangle under the diagonal of the right half (apex at the top right), blue clear colour.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { openPage } from './setup/page.js';
+import { describe, it, expect, beforeAll } from 'vitest';
+import { usePage } from './setup/page.js';
 
-let handle;
+const handle = usePage('/test/browser/pages/render-target.html', {
+  width: 200,
+  height: 200,
+  waitFor: () => window.ready,
+});
 let result;
 beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/render-target.html', {
-    width: 200,
-    height: 200,
-    waitFor: () => window.ready,
-  });
   result = await handle.page.evaluate(() => window.failure ?? window.result);
-});
-afterAll(async () => {
-  await handle?.close();
 });
 
 const RED = [255, 0, 0, 255];

@@ -1,21 +1,15 @@
 // The rendering core in a real WebGL context: pictures read back and compared with OGL 1.0.11
 // (the same scene code run on both libraries), and with what the scene must look like.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import pixelmatch from 'pixelmatch';
-import { openPage } from './setup/page.js';
+import { usePage } from './setup/page.js';
 
-let handle;
-beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/core-scene.html', {
-    width: 800,
-    height: 600,
-    waitFor: () => window.coreReady,
-  });
-});
-afterAll(async () => {
-  await handle?.close();
+const handle = usePage('/test/browser/pages/core-scene.html', {
+  width: 800,
+  height: 600,
+  waitFor: () => window.coreReady,
 });
 
 async function draw(lib, scene, opts = {}) {

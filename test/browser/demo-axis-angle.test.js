@@ -4,7 +4,7 @@
 import { describe, it, expect } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
 import { selectAll } from './setup/page.js';
-import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, useDemo, readAfterSet, expectCleanClose } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { axisAngleQuat, mat4Point, normalized, rodrigues } from '../oracles.js';
 
@@ -23,9 +23,7 @@ const mat4mul = (a, b) => {
 const h = useDemo('axis-angle');
 
 const setAndRead = (p) =>
-  h.page.evaluate((p) => {
-    const d = window.demo;
-    d.set(p);
+  readAfterSet(h, p, (d) => {
     return {
       state: { ...d.state },
       q: Array.from(d.mesh.quaternion),
@@ -37,7 +35,7 @@ const setAndRead = (p) =>
       matrixText: [...document.querySelectorAll('[data-readout="matrix"] td')].map((td) => td.textContent),
       minusQ: document.querySelector('[data-readout="minus-q"] .vector').textContent,
     };
-  }, p);
+  });
 
 describe('axis-angle page', () => {
   it('loads and draws without problems', async () => {
@@ -204,9 +202,7 @@ describe('axis-angle page', () => {
     const zh = await p.page.evaluate(() => ({ notice: document.querySelector('.axis-notice').textContent, explain: document.querySelector('.explain').textContent }));
     expect(zh.notice).toMatch(/[\u4e00-\u9fff]/);
     expect(zh.explain).toMatch(/转轴/);
-    await p.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(p.problems).toEqual([]);
-    await p.close();
+    await expectCleanClose(p);
   });
 });
 

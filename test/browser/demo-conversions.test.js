@@ -9,7 +9,7 @@ import * as glMatrix from 'gl-matrix';
 import * as gyrogl from '../../src/index.js';
 import { everyDemoPage } from './setup/every-page.js';
 import { openPage, baseURL, selectAll, browserName } from './setup/page.js';
-import { seededRandom } from './setup/demo.js';
+import { seededRandom, expectCleanClose } from './setup/demo.js';
 import { shot, coverage } from './setup/pixels.js';
 import { eulerMatrix, quatMatrix, rodrigues, rowsOf } from '../oracles.js';
 
@@ -241,9 +241,7 @@ describe('conversions page', () => {
     await other.page.click('button.lang');
     expect(await other.page.$eval('.conv-table h2', (n) => n.textContent)).toMatch(/[\u4e00-\u9fff]/);
     expect(await other.page.$eval('.conv-copy', (n) => n.textContent)).toMatch(/复制/);
-    await other.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(other.problems).toEqual([]);
-    await other.close();
+    await expectCleanClose(other);
   });
 });
 

@@ -5,7 +5,7 @@
 // point is the stereographic projection u·tan(α/4). Oracles are the closed forms, written here.
 import { describe, it, expect } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
-import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, useDemo, readAfterSet, expectCleanClose } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, normalized as unit, rodrigues } from '../oracles.js';
 
@@ -16,9 +16,7 @@ const axisAngle = (u, a) => axisAngleQuat(u, a * DEG);
 const h = useDemo('double-cover');
 
 const setAndRead = (p) =>
-  h.page.evaluate((p) => {
-    const d = window.demo;
-    d.set(p);
+  readAfterSet(h, p, (d) => {
     const pos = d.beltMesh.geometry.attributes.position.data;
     return {
       q: d.quaternion,
@@ -30,7 +28,7 @@ const setAndRead = (p) =>
       projection: d.projection,
       beltText: document.querySelector('[data-readout="belt"] .value').textContent,
     };
-  }, p);
+  });
 
 describe('double-cover page', () => {
   it('loads, draws, typesets its formulas and links the notes', async () => {
@@ -167,9 +165,7 @@ describe('double-cover page', () => {
     expect(zh.explain).toMatch(/皮带/);
     expect(zh.belt).toMatch(/扭转/);
     expect(zh.notes).toMatch(/讲义/);
-    await p.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(p.problems).toEqual([]);
-    await p.close();
+    await expectCleanClose(p);
   });
 });
 

@@ -4,7 +4,7 @@
 // often as the turned angle passes π + 2πk. Oracles: closed forms and the Hamilton product here.
 import { describe, it, expect } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
-import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo } from './setup/demo.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo, readAfterSet, expectCleanClose } from './setup/demo.js';
 import { hamilton as mul } from '../oracles.js';
 
 /** exp of the rotation vector v, written here: (v/θ · sin(θ/2), cos(θ/2)). */
@@ -17,11 +17,9 @@ function expOf(v) {
 const h = useDemo('exp-map');
 
 const setAndRead = (p) =>
-  h.page.evaluate((p) => {
-    const d = window.demo;
-    d.set(p);
+  readAfterSet(h, p, (d) => {
     return { q: d.quaternion, mesh: Array.from(d.mesh.quaternion), world: Array.from(d.mesh.worldMatrix), end: d.integrated, ghost: Array.from(d.ghost.quaternion), path: d.path, crossings: d.crossings };
-  }, p);
+  });
 
 describe('exp-map page', () => {
   it('loads, draws, typesets and links the notes', async () => {
@@ -73,9 +71,7 @@ describe('exp-map page', () => {
     r.q.forEach((c, i) => expect(c).toBeCloseTo(expOf([0.5, -1, 2])[i], 12));
     await p.page.click('button.lang');
     expect(await p.page.$eval('.explain', (n) => n.textContent)).toMatch(/球面/);
-    await p.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(p.problems).toEqual([]);
-    await p.close();
+    await expectCleanClose(p);
   });
 });
 

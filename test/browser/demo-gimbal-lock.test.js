@@ -4,7 +4,7 @@
 import { describe, it, expect } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
 import { until } from './setup/page.js';
-import { openDemo, useDemo } from './setup/demo.js';
+import { openDemo, useDemo, readAfterSet } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { AXIS, ELEMENTARY, Rx, Ry, Rz, apply, mul, rodrigues } from '../oracles.js';
 
@@ -23,9 +23,7 @@ const h = useDemo('gimbal-lock', { width: 1100 });
 
 /** Sets state and returns the world matrices the test needs (and the airplane's scale). */
 const pose = (p) =>
-  h.page.evaluate((p) => {
-    const d = window.demo;
-    d.set(p);
+  readAfterSet(h, p, (d) => {
     return {
       state: { ...d.state },
       airplane: Array.from(d.airplane.worldMatrix),
@@ -36,7 +34,7 @@ const pose = (p) =>
       lock: document.querySelector('[data-readout="lock"] .value').className,
       dofText: document.querySelector('[data-readout="dof"] .value').textContent,
     };
-  }, p);
+  });
 
 /** Hides (or shows) everything but the airplane, so pixels of the airplane alone can be compared. */
 const ringsVisible = (v) =>

@@ -7,6 +7,7 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
 import { openPage, frames, until } from './setup/page.js';
+import { expectCleanClose } from './setup/demo.js';
 import { shot, diffRatio, coverage } from './setup/pixels.js';
 import { axisAngleQuat, hamilton, yxzMatrix } from '../oracles.js';
 
@@ -193,9 +194,7 @@ describe('interpolation page', () => {
       .catch(() => {});
     expect(await other.page.$eval('.interp-label', (n) => n.textContent)).toMatch(/[\u4e00-\u9fff]/);
     expect(await other.page.$eval('.chart-caption', (n) => n.textContent)).toMatch(/角速度/);
-    await other.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(other.problems).toEqual([]);
-    await other.close();
+    await expectCleanClose(other);
   });
 });
 
@@ -347,9 +346,7 @@ describe('interpolation page, four keys', () => {
     expect(zh.labels).toEqual(['分段 slerp', '旋转样条']);
     expect(zh.pose).toMatch(/^分段 slerp：机头.*；旋转样条：机头/);
     expect(zh.jumps).toMatch(/样条/);
-    await other.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(other.problems).toEqual([]);
-    await other.close();
+    await expectCleanClose(other);
   });
 
   it('opens a hostile link at the defaults of the bad values, says so, and stays usable', async () => {

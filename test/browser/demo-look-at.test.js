@@ -5,7 +5,7 @@
 // Oracles: the quaternion's rotation matrix written here and plain vector algebra.
 import { describe, it, expect } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
-import { openDemo, expectDrawnWithNotes, seededRandom, useDemo } from './setup/demo.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, useDemo, readAfterSet, expectCleanClose } from './setup/demo.js';
 import { quatMatrix as matrix, normalized as unit } from '../oracles.js';
 
 const DEG = Math.PI / 180;
@@ -16,9 +16,7 @@ const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const h = useDemo('look-at');
 
 const setAndRead = (p) =>
-  h.page.evaluate((p) => {
-    const d = window.demo;
-    d.set(p);
+  readAfterSet(h, p, (d) => {
     return {
       state: { ...d.state },
       shortest: d.shortestArc,
@@ -30,7 +28,7 @@ const setAndRead = (p) =>
       roll: document.querySelector('[data-readout="roll"] .value').textContent,
       notes: [...document.querySelectorAll('[data-readout$="-note"]')].map((n) => n.dataset.readout),
     };
-  }, p);
+  });
 
 describe('look-at page', () => {
   it('loads, draws, typesets and links the notes', async () => {
@@ -161,9 +159,7 @@ describe('look-at page', () => {
     const zh = await p.page.evaluate(() => ({ explain: document.querySelector('.explain').textContent, bank: document.querySelector('[data-readout="bank"] .value').textContent }));
     expect(zh.explain).toMatch(/机翼/);
     expect(zh.bank).toMatch(/最短弧/);
-    await p.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(p.problems).toEqual([]);
-    await p.close();
+    await expectCleanClose(p);
   });
 });
 

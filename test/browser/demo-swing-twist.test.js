@@ -5,7 +5,7 @@
 // Oracles: the product of elementary quaternions and the Hamilton product, written here.
 import { describe, it, expect } from 'vitest';
 import { everyDemoPage } from './setup/every-page.js';
-import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo } from './setup/demo.js';
+import { openDemo, expectDrawnWithNotes, seededRandom, expectSameRotation, useDemo, readAfterSet, expectCleanClose } from './setup/demo.js';
 import { shot, diffRatio } from './setup/pixels.js';
 import { hamilton as mul } from '../oracles.js';
 
@@ -18,9 +18,7 @@ const yxz = (a, b, g) => mul(mul(about('y', a), about('x', b)), about('z', g));
 const h = useDemo('swing-twist');
 
 const setAndRead = (p) =>
-  h.page.evaluate((p) => {
-    const d = window.demo;
-    d.set(p);
+  readAfterSet(h, p, (d) => {
     return {
       swing: d.swing,
       twist: d.twist,
@@ -29,7 +27,7 @@ const setAndRead = (p) =>
       ghosts: { swing: Array.from(d.ghosts.swing.quaternion), twist: Array.from(d.ghosts.twist.quaternion) },
       limit: document.querySelector('[data-readout="limit"] .value').textContent,
     };
-  }, p);
+  });
 
 describe('swing-twist page', () => {
   it('loads, draws, typesets and links the notes', async () => {
@@ -99,9 +97,7 @@ describe('swing-twist page', () => {
     const zh = await p.page.evaluate(() => ({ explain: document.querySelector('.explain').textContent, limit: document.querySelector('[data-readout="limit"] .value').textContent }));
     expect(zh.explain).toMatch(/扭转/);
     expect(zh.limit).toMatch(/扭转/);
-    await p.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
-    expect(p.problems).toEqual([]);
-    await p.close();
+    await expectCleanClose(p);
   });
 });
 

@@ -3,15 +3,11 @@
 import { describe, it, expect } from 'vitest';
 import pixelmatch from 'pixelmatch';
 import { mat4, vec4 } from 'gl-matrix';
-import { usePage } from './setup/page.js';
+import { useExtrasPage } from './setup/page.js';
 
 const W = 400;
 const H = 300;
-const h = usePage('/test/browser/pages/extras.html?part=helpers', {
-    width: 900,
-    height: 400,
-    waitFor: () => window.extrasReady,
-  });
+const h = useExtrasPage('helpers', { width: 900, height: 400 });
 
 async function draw(opts) {
   const out = await h.page.evaluate((o) => window.extras.draw(o), { width: W, height: H, ...opts });

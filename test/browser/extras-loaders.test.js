@@ -5,16 +5,12 @@ import { describe, it, expect } from 'vitest';
 import { PNG } from 'pngjs';
 import { readFileSync } from 'node:fs';
 import pixelmatch from 'pixelmatch';
-import { usePage, baseURL } from './setup/page.js';
+import { useExtrasPage, baseURL } from './setup/page.js';
 
 const M = '/test/fixtures/models/';
 const W = 64;
 const H = 64;
-const h = usePage('/test/browser/pages/extras.html?part=loaders', {
-    width: 300,
-    height: 200,
-    waitFor: () => window.extrasReady,
-  });
+const h = useExtrasPage('loaders', { width: 300, height: 200 });
 
 const call = (name, ...args) => h.page.evaluate((n, a) => window.extras[n](...a), name, args);
 

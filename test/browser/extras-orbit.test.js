@@ -2,7 +2,7 @@
 // (spherical coordinates about the target; inertia sums to 1/(1 - inertia)), real mouse
 // input moves it exactly as OGL's Orbit does, and remove() detaches everything.
 import { describe, it, expect, beforeEach } from 'vitest';
-import { usePage } from './setup/page.js';
+import { useExtrasPage } from './setup/page.js';
 
 const H = 300; // the canvas's CSS height: drag amounts are per element height
 const ROTATE_SPEED = 0.1;
@@ -10,11 +10,7 @@ const PAN_SPEED = 0.1;
 const INERTIA = 0.85;
 const FOV = 35;
 
-const h = usePage('/test/browser/pages/extras-orbit.html', {
-    width: 820,
-    height: 320,
-    waitFor: () => window.extrasReady,
-  });
+const h = useExtrasPage('orbit', { width: 820, height: 320 });
 beforeEach(async () => {
   await h.page.evaluate(() => window.extras.reset());
 });

@@ -2,13 +2,9 @@
 // oracle), including after updateGeometry() and resize(), and at dpr 2.
 import { describe, it, expect } from 'vitest';
 import pixelmatch from 'pixelmatch';
-import { usePage } from './setup/page.js';
+import { useExtrasPage } from './setup/page.js';
 
-const h = usePage('/test/browser/pages/extras.html?part=polyline', {
-    width: 1000,
-    height: 700,
-    waitFor: () => window.extrasReady,
-  });
+const h = useExtrasPage('polyline', { width: 1000, height: 700 });
 
 const decode = (img) => new Uint8Array(Buffer.from(img.base64, 'base64'));
 

@@ -1,24 +1,18 @@
 // The README's rendering example ("A first scene"), taken from README.md as written (its import
 // line bound to src/index.js) and run on a page: it draws the lit box on white, without GL
 // errors, and its animation loop turns the box.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { openPage } from './setup/page.js';
+import { usePage } from './setup/page.js';
 
 const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
 const section = readme.slice(readme.indexOf('### A first scene'), readme.indexOf('### Without a bundler'));
 const blocks = [...section.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
 
-let handle;
-beforeAll(async () => {
-  handle = await openPage('/test/browser/pages/readme.html', {
-    width: 600,
-    height: 400,
-    waitFor: () => window.lib,
-  });
-});
-afterAll(async () => {
-  await handle?.close();
+const handle = usePage('/test/browser/pages/readme.html', {
+  width: 600,
+  height: 400,
+  waitFor: () => window.lib,
 });
 
 describe("README's rendering example", () => {

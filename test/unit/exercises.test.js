@@ -52,6 +52,19 @@ function yxz(a, b, g) {
   ];
 }`;
 
+/**
+ * A student's eulerMatrixYXZ that builds Ry(α), Rx(β), Rz(γ) and returns `product` of them
+ * (the source of a JavaScript expression in mul, Rx, Ry, Rz): a wrong answer when the order is.
+ */
+const elementaryProduct = (product) => `function eulerMatrixYXZ(a, b, g) {
+  const mul = (A, B) => A.map((r) => B[0].map((_, j) => r.reduce((s, x, k) => s + x * B[k][j], 0)));
+  const c = Math.cos, s = Math.sin;
+  const Ry = [[c(a), 0, s(a)], [0, 1, 0], [-s(a), 0, c(a)]];
+  const Rx = [[1, 0, 0], [0, c(b), -s(b)], [0, s(b), c(b)]];
+  const Rz = [[c(g), -s(g), 0], [s(g), c(g), 0], [0, 0, 1]];
+  return ${product};
+}`;
+
 const CASES = {
   'rotation-matrices': {
     right: `function rotationMatrix(axis, angle) {
@@ -100,14 +113,7 @@ function eulerMatrixYXZ(alpha, beta, gamma) { return yxz(alpha, beta, gamma); }`
     wrong: [
       [
         'reversed',
-        `function eulerMatrixYXZ(a, b, g) {
-  const mul = (A, B) => A.map((r) => B[0].map((_, j) => r.reduce((s, x, k) => s + x * B[k][j], 0)));
-  const c = Math.cos, s = Math.sin;
-  const Ry = [[c(a), 0, s(a)], [0, 1, 0], [-s(a), 0, c(a)]];
-  const Rx = [[1, 0, 0], [0, c(b), -s(b)], [0, s(b), c(b)]];
-  const Rz = [[c(g), -s(g), 0], [s(g), c(g), 0], [0, 0, 1]];
-  return mul(mul(Rz, Rx), Ry);
-}`,
+        elementaryProduct('mul(mul(Rz, Rx), Ry)'),
         /reverse order/,
       ],
       [
@@ -118,14 +124,7 @@ function eulerMatrixYXZ(a, b, g) { const m = yxz(a, b, g); return m[0].map((_, j
       ],
       [
         'xyz',
-        `function eulerMatrixYXZ(a, b, g) {
-  const mul = (A, B) => A.map((r) => B[0].map((_, j) => r.reduce((s, x, k) => s + x * B[k][j], 0)));
-  const c = Math.cos, s = Math.sin;
-  const Ry = [[c(a), 0, s(a)], [0, 1, 0], [-s(a), 0, c(a)]];
-  const Rx = [[1, 0, 0], [0, c(b), -s(b)], [0, s(b), c(b)]];
-  const Rz = [[c(g), -s(g), 0], [s(g), c(g), 0], [0, 0, 1]];
-  return mul(mul(Rx, Ry), Rz);
-}`,
+        elementaryProduct('mul(mul(Rx, Ry), Rz)'),
         /x, y, z/,
       ],
     ],

@@ -14,26 +14,10 @@ import { Cylinder } from '../../src/extras/Cylinder.js';
 import { Cone } from '../../src/extras/Cone.js';
 import { Torus } from '../../src/extras/Torus.js';
 import { Geometry } from '../../src/core/Geometry.js';
-
-// Just enough of a WebGL context for OGL's Geometry constructor to store its attributes.
-function fakeGl() {
-  return {
-    canvas: {},
-    renderer: { bindVertexArray() {}, state: {} },
-    createBuffer: () => ({}),
-    bindBuffer() {},
-    bufferData() {},
-    FLOAT: 5126,
-    UNSIGNED_SHORT: 5123,
-    UNSIGNED_INT: 5125,
-    ARRAY_BUFFER: 34962,
-    ELEMENT_ARRAY_BUFFER: 34963,
-    STATIC_DRAW: 35044,
-  };
-}
+import { stubGl } from './helpers/stubGl.js';
 
 function oglData(Ctor, options) {
-  const g = new Ctor(fakeGl(), options);
+  const g = new Ctor(stubGl(), options);
   const a = g.attributes;
   return { position: a.position.data, normal: a.normal.data, uv: a.uv.data, index: a.index.data };
 }
@@ -105,6 +89,13 @@ function checkWellFormed(data, { convexCentre = null } = {}) {
   return real;
 }
 
+/** One test a case of `cases`: `Ours.build(options)` against OGL's `Theirs` for the same options. */
+function itMatchesOgl(cases, Ours, Theirs) {
+  it.each(cases)('matches OGL for %o', (options) => {
+    expectSameAsOgl(Ours.build(options), oglData(Theirs, options));
+  });
+}
+
 describe('Plane', () => {
   const cases = [
     {},
@@ -112,9 +103,7 @@ describe('Plane', () => {
     { width: 1.5, height: 0.5, widthSegments: 4, heightSegments: 3 },
     { widthSegments: 7, heightSegments: 1 },
   ];
-  it.each(cases)('matches OGL for %o', (options) => {
-    expectSameAsOgl(Plane.build(options), oglData(OglPlane, options));
-  });
+  itMatchesOgl(cases, Plane, OglPlane);
   it('is well formed, faces +z, spans width × height', () => {
     const d = Plane.build({ width: 2, height: 3, widthSegments: 3, heightSegments: 2 });
     expect(checkWellFormed(d)).toBe(12);
@@ -159,9 +148,7 @@ describe('Box', () => {
     { width: 1, height: 2, depth: 3, widthSegments: 2, heightSegments: 3, depthSegments: 4 },
     { widthSegments: 1, heightSegments: 1, depthSegments: 5 },
   ];
-  it.each(cases)('matches OGL for %o', (options) => {
-    expectSameAsOgl(Box.build(options), oglData(OglBox, options));
-  });
+  itMatchesOgl(cases, Box, OglBox);
   it.each(cases)('is a closed box with outward faces for %o', (options) => {
     const d = Box.build(options);
     checkWellFormed(d, { convexCentre: [0, 0, 0] });
@@ -204,9 +191,7 @@ describe('Cylinder', () => {
     { radiusTop: 0.4, radiusBottom: 0, radialSegments: 7, heightSegments: 2 },
     { radialSegments: 6, thetaStart: 0.5, thetaLength: Math.PI },
   ];
-  it.each(cases)('matches OGL for %o', (options) => {
-    expectSameAsOgl(Cylinder.build(options), oglData(OglCylinder, options));
-  });
+  itMatchesOgl(cases, Cylinder, OglCylinder);
   it.each(cases.slice(0, 5))('is well formed and faces outwards for %o', (options) => {
     checkWellFormed(Cylinder.build(options), { convexCentre: [0, 0, 0] });
   });
@@ -275,9 +260,7 @@ describe('Torus', () => {
     { radius: 1, tube: 0.1, radialSegments: 12, tubularSegments: 48 },
     { radialSegments: 3, tubularSegments: 5, arc: Math.PI },
   ];
-  it.each(cases)('matches OGL for %o', (options) => {
-    expectSameAsOgl(Torus.build(options), oglData(OglTorus, options));
-  });
+  itMatchesOgl(cases, Torus, OglTorus);
   it('is well formed with normals pointing away from the centre line', () => {
     const d = Torus.build({ radius: 1, tube: 0.25, radialSegments: 10, tubularSegments: 20 });
     expect(checkWellFormed(d)).toBe(400);
@@ -320,7 +303,7 @@ describe('constructors', () => {
     'new %s(gl, options) is a Geometry holding build(options), keeping extra attributes',
     (_, Ctor, options) => {
       const extra = { size: 1, data: new Float32Array(1) };
-      const g = new Ctor(fakeGl(), { ...options, attributes: { extra } });
+      const g = new Ctor(stubGl(), { ...options, attributes: { extra } });
       expect(g).toBeInstanceOf(Geometry);
       const d = Ctor.build(options);
       for (const key of ['position', 'normal', 'uv', 'index'])
@@ -331,9 +314,9 @@ describe('constructors', () => {
     },
   );
   it('makes a Cone a kind of Cylinder and reports bad options from the constructor', () => {
-    expect(new Cone(fakeGl())).toBeInstanceOf(Cylinder);
-    expect(() => new Cone(fakeGl(), { radius: NaN })).toThrow(/Cone: option "radius"/);
-    expect(() => new Cone(fakeGl(), { height: NaN })).toThrow(/Cone: option "height"/);
-    expect(() => new Sphere(fakeGl(), { widthSegments: 0 })).toThrow(/Sphere: option "widthSegments"/);
+    expect(new Cone(stubGl())).toBeInstanceOf(Cylinder);
+    expect(() => new Cone(stubGl(), { radius: NaN })).toThrow(/Cone: option "radius"/);
+    expect(() => new Cone(stubGl(), { height: NaN })).toThrow(/Cone: option "height"/);
+    expect(() => new Sphere(stubGl(), { widthSegments: 0 })).toThrow(/Sphere: option "widthSegments"/);
   });
 });

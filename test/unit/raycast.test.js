@@ -7,27 +7,10 @@ import { describe, it, expect } from 'vitest';
 import * as ogl from 'ogl';
 import { Raycast, Camera, Mesh, Box, Sphere, Torus, Plane, Transform, Vec3, Quat } from '../../src/index.js';
 import { rng } from '../rng.js';
+import { stubGl } from './helpers/stubGl.js';
 
 const SEED = Number(process.env.RAYCAST_SEED ?? 20261225);
 const RERUN = `RAYCAST_SEED=${SEED} npx vitest run --project unit test/unit/raycast.test.js`;
-
-/** Just enough of a WebGL context for both libraries' Geometry and Mesh constructors. */
-function stubGl() {
-  return /** @type {any} */ ({
-    canvas: {},
-    renderer: { bindVertexArray() {}, state: {}, addResource() {} },
-    createBuffer: () => ({}),
-    bindBuffer() {},
-    bufferData() {},
-    FLOAT: 5126,
-    UNSIGNED_SHORT: 5123,
-    UNSIGNED_INT: 5125,
-    ARRAY_BUFFER: 34962,
-    ELEMENT_ARRAY_BUFFER: 34963,
-    STATIC_DRAW: 35044,
-    TRIANGLES: 4,
-  });
-}
 
 /** A mesh's program is never used by a ray test; this stands in for one. */
 const STUB_PROGRAM = /** @type {any} */ ({ use() {}, uniforms: {} });
@@ -204,6 +187,14 @@ describe('Raycast against OGL 1.0.11 on the same scene', () => {
   });
 });
 
+/** A ray from `origin` along `direction` (not normalised here). */
+function rayFrom(origin, direction) {
+  const ray = new Raycast();
+  ray.origin.set(origin[0], origin[1], origin[2]);
+  ray.direction.set(direction[0], direction[1], direction[2]);
+  return ray;
+}
+
 describe('Raycast by closed forms', () => {
   const gl = stubGl();
   const cube = () => new Mesh(gl, { geometry: new Box(gl), program: STUB_PROGRAM });
@@ -211,9 +202,7 @@ describe('Raycast by closed forms', () => {
   it('a ray down −z from (0.2, 0.1, 5) meets the unit cube at z = 0.5: distance 4.5, uv and normal of the +z face', () => {
     const mesh = cube();
     mesh.updateMatrixWorld();
-    const ray = new Raycast();
-    ray.origin.set(0.2, 0.1, 5);
-    ray.direction.set(0, 0, -1);
+    const ray = rayFrom([0.2, 0.1, 5], [0, 0, -1]);
     const [hit] = ray.intersectMeshes([mesh]);
     expect(hit).toBe(mesh);
     expect(mesh.hit.distance).toBeCloseTo(4.5, 14);
@@ -228,9 +217,7 @@ describe('Raycast by closed forms', () => {
     mesh.position.set(3, 0, 0);
     mesh.scale.set(2, 2, 2);
     mesh.updateMatrixWorld();
-    const ray = new Raycast();
-    ray.direction.set(0, 0, -1);
-    ray.origin.set(3.9, 0, 5);
+    const ray = rayFrom([3.9, 0, 5], [0, 0, -1]);
     expect(ray.intersectMeshes([mesh]).length).toBe(1);
     expect(mesh.hit.distance).toBeCloseTo(4, 13);
     ray.origin.set(4.1, 0, 5);
@@ -247,17 +234,13 @@ describe('Raycast by closed forms', () => {
   it('maxDistance keeps hits up to that many world units', () => {
     const mesh = cube();
     mesh.updateMatrixWorld();
-    const ray = new Raycast();
-    ray.origin.set(0, 0, 5);
-    ray.direction.set(0, 0, -1);
+    const ray = rayFrom([0, 0, 5], [0, 0, -1]);
     expect(ray.intersectMeshes([mesh], { maxDistance: 4.4 })).toEqual([]);
     expect(ray.intersectMeshes([mesh], { maxDistance: 4.6 }).length).toBe(1);
   });
 
   it('intersectSphere, intersectBox and intersectTriangle: distances of the textbook cases', () => {
-    const ray = new Raycast();
-    ray.origin.set(0, 0, 0);
-    ray.direction.set(1, 0, 0);
+    const ray = rayFrom([0, 0, 0], [1, 0, 0]);
     const sphere = { center: new Vec3(5, 1, 0), radius: 2 };
     expect(ray.intersectSphere(sphere)).toBeCloseTo(5 - Math.sqrt(3), 14); // √(r² − 1²) before the centre
     expect(ray.intersectSphere({ center: new Vec3(-5, 0, 0), radius: 2 })).toBe(0); // behind
@@ -332,9 +315,7 @@ describe('Raycast by closed forms', () => {
     mesh.position.set(0, 0, 2); // world: (2, 0, -3)
     mesh.setParent(parent);
     parent.updateMatrixWorld();
-    const ray = new Raycast();
-    ray.origin.set(2, 0, 5);
-    ray.direction.set(0, 0, -1);
+    const ray = rayFrom([2, 0, 5], [0, 0, -1]);
     expect(ray.intersectMeshes([mesh]).length).toBe(1);
     expect(mesh.hit.distance).toBeCloseTo(7.5, 13);
   });

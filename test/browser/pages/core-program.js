@@ -23,6 +23,16 @@ function fullScreen(gl) {
 
 const CLIP_VERTEX = 'attribute vec2 position; void main() { gl_Position = vec4(position, 0.0, 1.0); }';
 
+/**
+ * A full-screen triangle added to the scene of `ctx`, drawn by a new Program of CLIP_VERTEX and
+ * `fragment` with `uniforms`; returns the program.
+ */
+function fullScreenProgram({ gl, scene }, fragment, uniforms) {
+  const program = new Program(gl, { vertex: CLIP_VERTEX, fragment, uniforms });
+  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
+  return program;
+}
+
 function centre(gl) {
   const p = new Uint8Array(4);
   gl.readPixels(SIZE / 2, SIZE / 2, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
@@ -108,37 +118,32 @@ function uniformTypes(webgl = 2) {
     target: gl.TEXTURE_CUBE_MAP,
     image: ['#f00', '#0f0', '#ff0', '#00f', '#0ff', '#f0f'].map(faceCanvas),
   });
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment: UNIFORM_FRAGMENT,
-    uniforms: {
-      uFloat: { value: 1.5 },
-      uInt: { value: -3 },
-      uBool: { value: true },
-      uVec2: { value: [1, 2] },
-      uVec3: { value: new Vec3(3, 4, 5) },
-      uVec4: { value: new Float32Array([6, 7, 8, 9]) },
-      uIvec2: { value: [1, -2] },
-      uIvec3: { value: [3, 4, -5] },
-      uIvec4: { value: new Int32Array([6, 7, 8, -9]) },
-      uBvec2: { value: [true, false] },
-      uBvec3: { value: [false, true, false] },
-      uBvec4: { value: [1, 1, 0, 1] },
-      uMat2: { value: [1, 2, 3, 4] },
-      uMat3: { value: new Mat3(1, 2, 3, 4, 5, 6, 7, 8, 9) },
-      uMat4: { value: new Mat4(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16) },
-      uFloats: { value: [0.25, 0.5, 0.75] },
-      uVecs: { value: [new Vec3(1, 2, 3), [4, 5, 6]] },
-      uLights: [
-        { color: { value: [1, 0, 0] }, strength: { value: 2 } },
-        { color: { value: [0, 0.5, 0] }, strength: { value: 3 } },
-      ],
-      uTex: { value: dataTexture(gl, [255, 128, 0, 255]) },
-      uTexs: { value: [dataTexture(gl, [0, 0, 255, 255]), dataTexture(gl, [0, 255, 0, 255])] },
-      uCube: { value: cube },
-    },
+  fullScreenProgram(ctx, UNIFORM_FRAGMENT, {
+    uFloat: { value: 1.5 },
+    uInt: { value: -3 },
+    uBool: { value: true },
+    uVec2: { value: [1, 2] },
+    uVec3: { value: new Vec3(3, 4, 5) },
+    uVec4: { value: new Float32Array([6, 7, 8, 9]) },
+    uIvec2: { value: [1, -2] },
+    uIvec3: { value: [3, 4, -5] },
+    uIvec4: { value: new Int32Array([6, 7, 8, -9]) },
+    uBvec2: { value: [true, false] },
+    uBvec3: { value: [false, true, false] },
+    uBvec4: { value: [1, 1, 0, 1] },
+    uMat2: { value: [1, 2, 3, 4] },
+    uMat3: { value: new Mat3(1, 2, 3, 4, 5, 6, 7, 8, 9) },
+    uMat4: { value: new Mat4(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16) },
+    uFloats: { value: [0.25, 0.5, 0.75] },
+    uVecs: { value: [new Vec3(1, 2, 3), [4, 5, 6]] },
+    uLights: [
+      { color: { value: [1, 0, 0] }, strength: { value: 2 } },
+      { color: { value: [0, 0.5, 0] }, strength: { value: 3 } },
+    ],
+    uTex: { value: dataTexture(gl, [255, 128, 0, 255]) },
+    uTexs: { value: [dataTexture(gl, [0, 0, 255, 255]), dataTexture(gl, [0, 255, 0, 255])] },
+    uCube: { value: cube },
   });
-  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
   renderer.render({ scene });
   const result = { pixel: centre(gl), errors: glErrors(gl), isWebgl2: renderer.isWebgl2 };
   dispose(ctx);
@@ -150,13 +155,11 @@ function inPlaceChanges() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
   const uB = [0.25, 0.5];
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment:
-      'precision highp float; uniform float uA; uniform vec2 uB; void main() { gl_FragColor = vec4(uA, uB, 1.0); }',
-    uniforms: { uA: { value: 0 }, uB: { value: uB } },
-  });
-  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
+  const program = fullScreenProgram(
+    ctx,
+    'precision highp float; uniform float uA; uniform vec2 uB; void main() { gl_FragColor = vec4(uA, uB, 1.0); }',
+    { uA: { value: 0 }, uB: { value: uB } },
+  );
   const out = [];
   renderer.render({ scene });
   out.push(centre(gl));
@@ -180,13 +183,11 @@ function float32Changes() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
   const uB = [0.25, 0.5];
-  const program = new Program(gl, {
-    vertex: CLIP_VERTEX,
-    fragment:
-      'precision highp float; uniform float uA; uniform vec2 uB; uniform int uI; void main() { gl_FragColor = vec4(uA, uB, float(uI)); }',
-    uniforms: { uA: { value: 0.1 }, uB: { value: uB }, uI: { value: 1 } },
-  });
-  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
+  const program = fullScreenProgram(
+    ctx,
+    'precision highp float; uniform float uA; uniform vec2 uB; uniform int uI; void main() { gl_FragColor = vec4(uA, uB, float(uI)); }',
+    { uA: { value: 0.1 }, uB: { value: uB }, uI: { value: 1 } },
+  );
   renderer.render({ scene });
   const counter = countCalls(gl, ['uniform1f', 'uniform2fv', 'uniform1i']);
   const steps = {};
@@ -441,8 +442,7 @@ function failedRecompile() {
 function missingUniform() {
   const ctx = setup();
   const { gl, renderer, scene } = ctx;
-  const program = new Program(gl, { vertex: CLIP_VERTEX, fragment: GOOD_FRAGMENT });
-  new Mesh(gl, { geometry: fullScreen(gl), program }).setParent(scene);
+  fullScreenProgram(ctx, GOOD_FRAGMENT);
   for (let i = 0; i < 5; i++) renderer.render({ scene });
   const result = { pixel: centre(gl), errors: glErrors(gl) };
   dispose(ctx);

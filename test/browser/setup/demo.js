@@ -39,6 +39,21 @@ export function useDemo(name, options) {
 }
 
 /**
+ * Sets the demo's state (`window.demo.set(state)`) and returns what `read(window.demo)` returns,
+ * both in one evaluation, so that no frame of the page runs between the change and the reading.
+ * `read` runs in the page (its source is sent there): it may use its argument and the page's
+ * globals, nothing of the test's scope. `state` travels as JSON (finite numbers, strings, booleans).
+ * @template T
+ * @param {{ page: import('puppeteer').Page }} h
+ * @param {Record<string, unknown>} state
+ * @param {(demo: any) => T} read
+ * @returns {Promise<T>}
+ */
+export function readAfterSet(h, state, read) {
+  return h.page.evaluate(`((d) => { d.set(${JSON.stringify(state)}); return (${read})(d); })(window.demo)`);
+}
+
+/**
  * The page drew the airplane (over 2 % of the screenshot is not background), typeset more than
  * `formulas` formulas, links each of `notes` (anchors of the Notes page) from its notes links or
  * readout labels, and reported no problem.
@@ -51,6 +66,17 @@ export async function expectDrawnWithNotes(h, { formulas, notes = [] }) {
   const links = await h.page.$$eval('.notes-links a, .readout-label a', (as) => as.map((a) => a.getAttribute('href')));
   for (const a of notes) expect(links).toContain(`../notes/#${a}`);
   expect(h.problems).toEqual([]);
+}
+
+/**
+ * The end of a test that opened a page of its own: forgets the language the page stored (so that
+ * pages opened after it start in English), expects that it reported no problem, and closes it.
+ * @param {{ page: import('puppeteer').Page, problems: string[], close: () => Promise<void> }} p
+ */
+export async function expectCleanClose(p) {
+  await p.page.evaluate(() => localStorage.removeItem('gyrogl.lang'));
+  expect(p.problems).toEqual([]);
+  await p.close();
 }
 
 /**

@@ -190,6 +190,18 @@ export function usePage(...args) {
 }
 
 /**
+ * {@link usePage} for an extras test (test/browser/extras-<part>.test.js): the page that runs
+ * test/browser/pages/extras-<part>.js (extras.html?part=<part>; Orbit has a page of its own,
+ * extras-orbit.html), ready once that script sets window.extrasReady.
+ * @param {'helpers' | 'loaders' | 'polyline' | 'orbit'} part
+ * @param {{ width: number, height: number }} viewport
+ */
+export function useExtrasPage(part, { width, height }) {
+  const path = part === 'orbit' ? 'extras-orbit.html' : `extras.html?part=${part}`;
+  return usePage(`/test/browser/pages/${path}`, { width, height, waitFor: () => window.extrasReady });
+}
+
+/**
  * Waits until the page has drawn `n` animation frames: "nothing moved" checks count frames
  * instead of sleeping, so a slow machine cannot make them pass or fail by accident.
  * @param {import('puppeteer').Page} page
