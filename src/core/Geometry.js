@@ -1,7 +1,9 @@
 // Vertex attributes in GL buffers, one vertex array object per attribute layout, and the draw
 // call. OGL 1.0.11-compatible API. The typed arrays stay on the attributes (CPU copies), so
 // restore() can upload everything again after a lost context.
+import { checkContext } from './checkContext.js';
 import { Vec3 } from '../math/Vec3.js';
+import { describe } from '../math/describe.js';
 
 let ID = 1;
 let ATTR_ID = 1;
@@ -56,11 +58,7 @@ export class Geometry {
    * @throws {Error} for an attribute without a typed array, or whose length is not a multiple of its size
    */
   constructor(gl, attributes = {}) {
-    if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error(
-        'gyrogl Geometry: the first argument must be the WebGL context of a Renderer (renderer.gl)',
-      );
-    }
+    checkContext('Geometry', gl);
     /** The context of the Renderer this geometry belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Attributes by name (the object passed in, completed with defaults). @type {Record<string, Attribute>} */
@@ -110,7 +108,7 @@ export class Geometry {
   addAttribute(key, attr) {
     const gl = this.gl;
     if (!attr || typeof attr !== 'object')
-      throw new Error(`gyrogl Geometry: attribute '${key}' must be an object like {size, data}`);
+      throw new TypeError(`gyrogl Geometry.addAttribute: attribute '${key}' is ${describe(attr)}; expected an object like {size, data}`);
     const old = this.attributes[key];
     if (old && old !== attr && old.buffer && old.buffer !== attr.buffer) gl.deleteBuffer(old.buffer);
     const a = /** @type {Attribute} */ (attr);
@@ -121,8 +119,8 @@ export class Geometry {
         `gyrogl Geometry: attribute '${key}' has no data (expected a typed array such as Float32Array)`,
       );
     if (a.data !== undefined && !ArrayBuffer.isView(a.data)) {
-      throw new Error(
-        `gyrogl Geometry: attribute '${key}' data must be a typed array such as Float32Array (got ${Array.isArray(a.data) ? 'an Array' : typeof a.data})`,
+      throw new TypeError(
+        `gyrogl Geometry.addAttribute: attribute '${key}' data is ${describe(a.data)}; expected a typed array such as Float32Array`,
       );
     }
     a.id = ATTR_ID++;

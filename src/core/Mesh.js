@@ -1,8 +1,10 @@
 // A drawable node: geometry + program, with the matrix uniforms filled in from the camera.
 // OGL 1.0.11-compatible API.
+import { checkContext } from './checkContext.js';
 import { Transform } from './Transform.js';
 import { Mat3 } from '../math/Mat3.js';
 import { Mat4 } from '../math/Mat4.js';
+import { describe } from '../math/describe.js';
 
 let ID = 0;
 
@@ -39,7 +41,7 @@ export class Mesh extends Transform {
   /**
    * @param {import('./Renderer.js').GLContext} gl the context of a {@link Renderer}
    * @param {MeshOptions} options
-   * @throws {Error} when gl is not a Renderer's context, or geometry / program is missing
+   * @throws {TypeError} when gl is not a Renderer's context, or geometry / program is missing
    */
   constructor(
     gl,
@@ -52,15 +54,11 @@ export class Mesh extends Transform {
     } = /** @type {MeshOptions} */ ({}),
   ) {
     super();
-    if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error(
-        'gyrogl Mesh: the first argument must be the WebGL context of a Renderer (renderer.gl)',
-      );
-    }
+    checkContext('Mesh', gl);
     if (!geometry || typeof geometry.draw !== 'function')
-      throw new Error("gyrogl Mesh: option 'geometry' must be a Geometry");
+      throw new TypeError(`gyrogl Mesh: option 'geometry' is ${describe(geometry)}; expected a Geometry`);
     if (!program || typeof program.use !== 'function')
-      throw new Error("gyrogl Mesh: option 'program' must be a Program");
+      throw new TypeError(`gyrogl Mesh: option 'program' is ${describe(program)}; expected a Program`);
     /** The context of the Renderer this mesh belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Unique id. */

@@ -1,6 +1,7 @@
 // A linked vertex + fragment shader pair, its uniforms and its render state (depth, culling,
 // blending). OGL 1.0.11-compatible API; compile and link failures throw instead of logging.
 
+import { checkContext } from './checkContext.js';
 import { describe } from '../math/describe.js';
 
 let ID = 1;
@@ -105,11 +106,7 @@ export class Program {
       depthFunc = gl && gl.LEQUAL,
     } = /** @type {ProgramOptions} */ ({}),
   ) {
-    if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error(
-        'gyrogl Program: the first argument must be the WebGL context of a Renderer (renderer.gl)',
-      );
-    }
+    checkContext('Program', gl);
     /** The context of the Renderer this program belongs to. @type {import('./Renderer.js').GLContext} */
     this.gl = gl;
     /** Uniform values by name: `{name: {value}}`. The object is used as given (not copied). */
@@ -202,9 +199,8 @@ export class Program {
       ['fragment', fragment],
     ])) {
       if (typeof src !== 'string' || src.trim() === '') {
-        throw new Error(
-          `gyrogl Program: option '${field}' must be a non-empty GLSL source string (got ${describe(src)})`,
-        );
+        const message = `gyrogl Program: option '${field}' is ${describe(src)}; expected a non-empty GLSL source string`;
+        throw typeof src === 'string' ? new RangeError(message) : new TypeError(message);
       }
     }
 

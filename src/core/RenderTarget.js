@@ -1,5 +1,6 @@
 // An offscreen framebuffer with colour texture(s) and a depth/stencil attachment, for
 // renderer.render({target}). OGL 1.0.11-compatible API, plus restore() after a context loss.
+import { checkContext } from './checkContext.js';
 import { Texture } from './Texture.js';
 
 /**
@@ -59,11 +60,7 @@ export class RenderTarget {
       premultiplyAlpha,
     } = {},
   ) {
-    if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error(
-        'gyrogl RenderTarget: the first argument must be the WebGL context of a Renderer (renderer.gl)',
-      );
-    }
+    checkContext('RenderTarget', gl);
     const r = gl.renderer;
     const g2 = /** @type {WebGL2RenderingContext} */ (/** @type {unknown} */ (gl));
     /** The context of the Renderer this target belongs to. @type {import('./Renderer.js').GLContext} */

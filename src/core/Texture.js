@@ -1,5 +1,6 @@
 // A GL texture fed from an image, canvas, video, ImageBitmap or typed array, uploaded lazily
 // when a program uses it. OGL 1.0.11-compatible API and defaults.
+import { checkContext } from './checkContext.js';
 
 // Shown while there is no image yet: one transparent black texel.
 const EMPTY_PIXEL = /* @__PURE__ */ new Uint8Array(4);
@@ -71,11 +72,7 @@ export class Texture {
    * @param {TextureOptions} [options]
    */
   constructor(gl, options = {}) {
-    if (!gl || !gl.canvas || !gl.renderer) {
-      throw new Error(
-        'gyrogl Texture: the first argument must be the WebGL context of a Renderer (renderer.gl)',
-      );
-    }
+    checkContext('Texture', gl);
     // Read after the check: the defaults come from gl.
     const {
       image,

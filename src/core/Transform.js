@@ -118,7 +118,7 @@ export class Transform {
   set quaternion(q) {
     if (!q || q.length !== 4 || typeof q.fromEuler !== 'function') {
       throw new TypeError(
-        `gyrogl Transform: quaternion must be a Quat (got ${describe(q)}); to copy numbers in, use transform.quaternion.set(x, y, z, w)`,
+        `gyrogl Transform.quaternion: the value is ${describe(q)}; expected a Quat (to copy numbers in, use transform.quaternion.set(x, y, z, w))`,
       );
     }
     if (q === this.#quaternion) return;
@@ -140,7 +140,7 @@ export class Transform {
   set rotation(e) {
     if (!e || e.length !== 3 || typeof e.fromQuaternion !== 'function') {
       throw new TypeError(
-        `gyrogl Transform: rotation must be an Euler (got ${describe(e)}); to copy angles in, use transform.rotation.set(x, y, z)`,
+        `gyrogl Transform.rotation: the value is ${describe(e)}; expected an Euler (to copy angles in, use transform.rotation.set(x, y, z))`,
       );
     }
     if (e === this.#rotation) return;

@@ -3,6 +3,7 @@ import { Mesh } from '../core/Mesh.js';
 import { Program } from '../core/Program.js';
 import { Geometry } from '../core/Geometry.js';
 import { Vec3 } from '../math/Vec3.js';
+import { describe } from '../math/describe.js';
 
 const vertex = /* glsl */ `
 attribute vec3 position;
@@ -41,14 +42,17 @@ export class GridHelper extends Mesh {
    * @param {number} [options.size=10] side length of the grid, in model units
    * @param {number} [options.divisions=10] number of squares along each side (a positive integer)
    * @param {ArrayLike<number>} [options.color] RGB in 0..1 (default grey 0.75)
-   * @throws {Error} when divisions is not a positive integer or size is not a positive finite number
+   * @throws {TypeError | RangeError} when divisions is not a positive integer or size is not a positive finite number
+   *   (TypeError when it is no number)
    */
   constructor(gl, { size = 10, divisions = 10, color = new Vec3(0.75, 0.75, 0.75), ...meshOptions } = {}) {
     if (!Number.isInteger(divisions) || divisions < 1) {
-      throw new Error(`GridHelper: options.divisions must be a positive integer, got ${divisions}`);
+      const message = `GridHelper: options.divisions is ${describe(divisions)}; expected a positive integer`;
+      throw typeof divisions === 'number' ? new RangeError(message) : new TypeError(message);
     }
     if (!(size > 0 && Number.isFinite(size))) {
-      throw new Error(`GridHelper: options.size must be a positive finite number, got ${size}`);
+      const message = `GridHelper: options.size is ${describe(size)}; expected a positive finite number`;
+      throw typeof size === 'number' ? new RangeError(message) : new TypeError(message);
     }
     const half = size / 2;
     // Per division line: one segment parallel to z (at x = o) and one parallel to x (at z = o).

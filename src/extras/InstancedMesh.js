@@ -3,6 +3,7 @@
 // removeFrustumCull), plus per-instance position and quaternion attributes with setters.
 import { Mesh } from '../core/Mesh.js';
 import { Vec3 } from '../math/Vec3.js';
+import { describe } from '../math/describe.js';
 
 const POSITION = 'instancePosition';
 const QUATERNION = 'instanceQuaternion';
@@ -77,7 +78,8 @@ export class InstancedMesh extends Mesh {
     const count = options.count;
     if (count !== undefined) {
       if (!Number.isInteger(count) || count < 1) {
-        throw new Error(`gyrogl InstancedMesh: option 'count' must be a positive integer (got ${count})`);
+        const message = `gyrogl InstancedMesh: option 'count' is ${describe(count)}; expected a positive integer`;
+        throw typeof count === 'number' ? new RangeError(message) : new TypeError(message);
       }
       const g = this.geometry;
       ensureAttribute(g, POSITION, 3, count, null);
@@ -343,7 +345,7 @@ function ensureAttribute(g, key, size, count, fill) {
   const a = g.attributes[key];
   if (a) {
     if (a.size !== size || !a.divisor) {
-      throw new Error(`gyrogl InstancedMesh: geometry attribute '${key}' must be instanced with size ${size} (got size ${a.size}, instanced ${a.divisor || 0})`);
+      throw new RangeError(`gyrogl InstancedMesh: geometry attribute '${key}' has size ${a.size} and divisor ${a.divisor || 0}; expected an instanced attribute (divisor ≥ 1) of size ${size}`);
     }
     if (a.count * a.divisor < count) {
       throw new Error(`gyrogl InstancedMesh: geometry attribute '${key}' holds ${a.count * a.divisor} instances, fewer than count ${count}`);

@@ -6,6 +6,7 @@ import { Program } from '../core/Program.js';
 import { Mesh } from '../core/Mesh.js';
 import { Vec2 } from '../math/Vec2.js';
 import { Color } from '../math/Color.js';
+import { describe } from '../math/describe.js';
 
 // Screen-space extrusion. Points are projected to clip space, divided by w and stretched by
 // the aspect ratio so that directions are measured in square units; the extrusion normal is
@@ -107,7 +108,7 @@ export class Polyline {
    * @param {Record<string, {value: any}>} [options.uniforms] extra or overriding uniforms;
    *   the missing default uniforms are added to this object
    * @param {Record<string, object>} [options.attributes] extra attributes for the Geometry
-   * @throws {Error} when points is not an array of at least two points
+   * @throws {TypeError | RangeError} when points is not an array (TypeError) or has fewer than two points (RangeError)
    */
   constructor(
     gl,
@@ -120,8 +121,9 @@ export class Polyline {
     } = /** @type {any} */ ({}),
   ) {
     if (!Array.isArray(points) || points.length < 2) {
-      const got = Array.isArray(points) ? `${points.length} point(s)` : String(points);
-      throw new Error(`Polyline: options.points must be an array of at least 2 points, got ${got}`);
+      const got = Array.isArray(points) ? `an array of ${points.length} point(s)` : describe(points);
+      const message = `Polyline: options.points is ${got}; expected an array of at least 2 points`;
+      throw Array.isArray(points) ? new RangeError(message) : new TypeError(message);
     }
     /** The context of the Renderer this line belongs to. @type {import('../core/Renderer.js').GLContext} */
     this.gl = gl;

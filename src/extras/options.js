@@ -6,11 +6,12 @@ import { describe } from '../math/describe.js';
  * @param {string} owner class name for the message, e.g. 'Box'
  * @param {string} name option name
  * @param {unknown} value
- * @throws {Error} unless value is a finite number
+ * @throws {TypeError | RangeError} unless value is a finite number (TypeError when it is no number)
  */
 export function checkFinite(owner, name, value) {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new Error(`${owner}: option "${name}" must be a finite number, got ${describe(value)}`);
+    const message = `${owner}: option "${name}" is ${describe(value)}; expected a finite number`;
+    throw typeof value === 'number' ? new RangeError(message) : new TypeError(message);
   }
 }
 
@@ -18,11 +19,12 @@ export function checkFinite(owner, name, value) {
  * @param {string} owner class name for the message
  * @param {string} name option name
  * @param {unknown} value
- * @throws {Error} unless value is an integer ≥ 1
+ * @throws {TypeError | RangeError} unless value is an integer ≥ 1 (TypeError when it is no number)
  */
 export function checkSegments(owner, name, value) {
   if (!Number.isInteger(value) || /** @type {number} */ (value) < 1) {
-    throw new Error(`${owner}: option "${name}" must be an integer >= 1, got ${describe(value)}`);
+    const message = `${owner}: option "${name}" is ${describe(value)}; expected an integer >= 1`;
+    throw typeof value === 'number' ? new RangeError(message) : new TypeError(message);
   }
 }
 

@@ -196,13 +196,17 @@ describe('core: errors at the boundaries', () => {
     expect(r.noWebgl).toBe('gyrogl Renderer: WebGL is not available in this browser (tried webgl2, webgl)');
   });
   it('bad Geometry, Mesh, Program and Texture input names the field', () => {
-    expect(r.plainArray).toMatch(/attribute 'position' data must be a typed array.*an Array/);
+    expect(r.plainArray).toBe(
+      "TypeError: gyrogl Geometry.addAttribute: attribute 'position' data is an array of length 3; expected a typed array such as Float32Array",
+    );
     expect(r.badLength).toMatch(/attribute 'position' has 7 values, not a multiple of its size 3/);
     expect(r.noData).toMatch(/attribute 'uv' has no data/);
-    expect(r.meshNoGl).toMatch(/Mesh: the first argument must be the WebGL context/);
-    expect(r.meshNoGeometry).toMatch(/option 'geometry' must be a Geometry/);
-    expect(r.programNoVertex).toMatch(
-      /option 'vertex' must be a non-empty GLSL source string \(got undefined\)/,
+    expect(r.meshNoGl).toBe(
+      'TypeError: gyrogl Mesh: gl is undefined; expected the WebGL context of a Renderer (renderer.gl)',
+    );
+    expect(r.meshNoGeometry).toBe("TypeError: gyrogl Mesh: option 'geometry' is undefined; expected a Geometry");
+    expect(r.programNoVertex).toBe(
+      "TypeError: gyrogl Program: option 'vertex' is undefined; expected a non-empty GLSL source string",
     );
     expect(r.textureNoSize).toMatch(/typed-array image but no width\/height/);
     expect(r.errors).toEqual([]);

@@ -156,8 +156,9 @@ describe('core: rotation <-> quaternion sync', () => {
   });
 
   it('assigning a plain array is a clear TypeError', () => {
-    expect(s.plainArrayError).toMatch(/quaternion must be a Quat/);
-    expect(s.plainArrayError).toMatch(/quaternion\.set/);
+    expect(s.plainArrayError).toBe(
+      'TypeError: gyrogl Transform.quaternion: the value is an array of length 4; expected a Quat (to copy numbers in, use transform.quaternion.set(x, y, z, w))',
+    );
   });
 });
 

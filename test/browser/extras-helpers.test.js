@@ -161,10 +161,10 @@ describe('GridHelper', () => {
     }
     const messages = await h.page.evaluate(() => window.extras.badGrid());
     expect(messages).toEqual([
-      'GridHelper: options.divisions must be a positive integer, got 0',
-      'GridHelper: options.divisions must be a positive integer, got 2.5',
-      'GridHelper: options.size must be a positive finite number, got -1',
-      'GridHelper: options.size must be a positive finite number, got NaN',
+      'RangeError: GridHelper: options.divisions is 0; expected a positive integer',
+      'RangeError: GridHelper: options.divisions is 2.5; expected a positive integer',
+      'RangeError: GridHelper: options.size is -1; expected a positive finite number',
+      'RangeError: GridHelper: options.size is NaN; expected a positive finite number',
     ]);
     expect(h.problems).toEqual([]);
   });

@@ -147,11 +147,13 @@ describe('Polyline vs OGL Polyline', () => {
 
   it('bad points give clear errors', async () => {
     const messages = await h.page.evaluate(() => window.extras.badPoints());
-    expect(messages[0]).toMatch(
-      /Polyline: options.points must be an array of at least 2 points, got undefined/,
+    expect(messages[0]).toBe('TypeError: Polyline: options.points is undefined; expected an array of at least 2 points');
+    expect(messages[1]).toBe(
+      'RangeError: Polyline: options.points is an array of 0 point(s); expected an array of at least 2 points',
     );
-    expect(messages[1]).toMatch(/got 0 point/);
-    expect(messages[2]).toMatch(/got 1 point/);
+    expect(messages[2]).toBe(
+      'RangeError: Polyline: options.points is an array of 1 point(s); expected an array of at least 2 points',
+    );
     expect(messages[3]).toMatch(/points.length is 3 but the line was built with 2 points/);
     expect(h.problems).toEqual([]);
   });

@@ -206,6 +206,6 @@ describe.each([2, 1])('InstancedMesh in WebGL %i', (webgl) => {
     const r = await render({ webgl, instances: INSTANCES.slice(0, 2) });
     expect(r.errors).toHaveLength(2);
     expect(r.errors[0]).toMatch(/RangeError: gyrogl InstancedMesh\.setPositionAt: index 2 is not an integer in \[0, 1\]/);
-    expect(r.errors[1]).toMatch(/Error: gyrogl InstancedMesh: option 'count' must be a positive integer \(got 0\)/);
+    expect(r.errors[1]).toMatch(/^RangeError: gyrogl InstancedMesh: option 'count' is 0; expected a positive integer$/);
   });
 });

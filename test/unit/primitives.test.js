@@ -249,7 +249,7 @@ describe('Cone', () => {
     }
   });
   it('names its own option in errors', () => {
-    expect(() => Cone.build({ radius: NaN })).toThrow(/Cone: option "radius" must be a finite number/);
+    expect(() => Cone.build({ radius: NaN })).toThrow(/^Cone: option "radius" is NaN; expected a finite number$/);
     expect(() => Cone.build({ radialSegments: 0 })).toThrow(/Cone: option "radialSegments"/);
   });
 });
@@ -276,17 +276,25 @@ describe('Torus', () => {
 });
 
 describe('option checks', () => {
+  // RangeError for a number out of the option's domain, TypeError for a value that is no number.
   it.each([
-    [() => Plane.build({ width: NaN }), /Plane: option "width" must be a finite number/],
-    [() => Plane.build({ widthSegments: 1.5 }), /Plane: option "widthSegments" must be an integer >= 1/],
-    [() => Box.build({ depth: Infinity }), /Box: option "depth"/],
-    [() => Box.build({ heightSegments: 0 }), /Box: option "heightSegments"/],
-    [() => Sphere.build({ radius: '1' }), /Sphere: option "radius"/],
-    [() => Sphere.build({ widthSegments: -3 }), /Sphere: option "widthSegments"/],
-    [() => Cylinder.build({ height: undefined, radiusTop: null }), /Cylinder: option "radiusTop"/],
-    [() => Torus.build({ tubularSegments: 2.5 }), /Torus: option "tubularSegments"/],
-  ])('%s throws a message naming the class and option', (fn, message) => {
-    expect(fn).toThrow(message);
+    [() => Plane.build({ width: NaN }), RangeError, 'Plane: option "width" is NaN; expected a finite number'],
+    [() => Plane.build({ widthSegments: 1.5 }), RangeError, 'Plane: option "widthSegments" is 1.5; expected an integer >= 1'],
+    [() => Box.build({ depth: Infinity }), RangeError, 'Box: option "depth" is Infinity; expected a finite number'],
+    [() => Box.build({ heightSegments: 0 }), RangeError, 'Box: option "heightSegments" is 0; expected an integer >= 1'],
+    [() => Sphere.build({ radius: '1' }), TypeError, 'Sphere: option "radius" is \'1\'; expected a finite number'],
+    [() => Sphere.build({ widthSegments: -3 }), RangeError, 'Sphere: option "widthSegments" is -3; expected an integer >= 1'],
+    [() => Cylinder.build({ height: undefined, radiusTop: null }), TypeError, 'Cylinder: option "radiusTop" is null; expected a finite number'],
+    [() => Torus.build({ tubularSegments: 2.5 }), RangeError, 'Torus: option "tubularSegments" is 2.5; expected an integer >= 1'],
+  ])('%s throws a message naming the class, the option and what was expected', (fn, ErrorClass, message) => {
+    let thrown = null;
+    try {
+      fn();
+    } catch (err) {
+      thrown = err;
+    }
+    expect(thrown).toBeInstanceOf(ErrorClass);
+    expect(thrown.message).toBe(message);
   });
 });
 

@@ -473,7 +473,7 @@ function inputErrors() {
       f();
       out[name] = null;
     } catch (err) {
-      out[name] = err.message;
+      out[name] = `${err.name}: ${err.message}`;
     }
   };
   attempt('plainArray', () => new Geometry(gl, { position: { size: 3, data: [0, 0, 0] } }));

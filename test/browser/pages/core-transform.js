@@ -125,7 +125,7 @@ function syncSteps(e, q, e2, q2) {
   try {
     mesh.quaternion = [0, 0, 0, 1];
   } catch (err) {
-    threw = err.message;
+    threw = `${err.name}: ${err.message}`;
   }
   out.plainArrayError = threw;
   return out;

@@ -60,7 +60,7 @@ window.extras = {
         new GridHelper(gl, options);
         out.push('no error');
       } catch (err) {
-        out.push(err.message);
+        out.push(`${err.name}: ${err.message}`);
       }
     }
     return out;

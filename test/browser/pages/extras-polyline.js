@@ -106,7 +106,7 @@ window.extras = {
         new Polyline(gl, { points });
         out.push('no error');
       } catch (err) {
-        out.push(err.message);
+        out.push(`${err.name}: ${err.message}`);
       }
     }
     const line = new Polyline(gl, { points: [new Vec3(), new Vec3(1, 0, 0)] });
