@@ -55,7 +55,7 @@ export class Geometry {
   /**
    * @param {import('./Renderer.js').GLContext} gl the context of a {@link Renderer}
    * @param {Record<string, Partial<Attribute>>} [attributes] by attribute name as in the shader; 'index' is the index buffer
-   * @throws {Error} for an attribute without a typed array, or whose length is not a multiple of its size
+   * @throws {TypeError | RangeError} for an attribute without a typed array (TypeError), or whose length is not a multiple of its size (RangeError)
    */
   constructor(gl, attributes = {}) {
     checkContext('Geometry', gl);
@@ -103,24 +103,21 @@ export class Geometry {
    * Adds (or replaces) an attribute and uploads its data.
    * @param {string} key the attribute name in the shader, or 'index'
    * @param {Partial<Attribute>} attr
-   * @throws {Error} when `data` is missing (and no `buffer` given), is not a typed array, or its length is not a multiple of `size`
+   * @throws {TypeError | RangeError} when `data` is missing (and no `buffer` given) or is not a typed array WebGL reads (TypeError), or its length is not a multiple of `size` (RangeError)
    */
   addAttribute(key, attr) {
     const gl = this.gl;
     if (!attr || typeof attr !== 'object')
-      throw new TypeError(`gyrogl Geometry.addAttribute: attribute '${key}' is ${describe(attr)}; expected an object like {size, data}`);
+      throw new TypeError(`gyrogl Geometry: attribute '${key}' is ${describe(attr)}; expected an object like {size, data}`);
     const old = this.attributes[key];
     if (old && old !== attr && old.buffer && old.buffer !== attr.buffer) gl.deleteBuffer(old.buffer);
     const a = /** @type {Attribute} */ (attr);
     this.attributes[key] = a;
 
-    if (a.data === undefined && !a.buffer)
-      throw new Error(
-        `gyrogl Geometry: attribute '${key}' has no data (expected a typed array such as Float32Array)`,
-      );
-    if (a.data !== undefined && !ArrayBuffer.isView(a.data)) {
+    // No data is allowed only with a buffer of the caller's.
+    if (a.data === undefined ? !a.buffer : !ArrayBuffer.isView(a.data)) {
       throw new TypeError(
-        `gyrogl Geometry.addAttribute: attribute '${key}' data is ${describe(a.data)}; expected a typed array such as Float32Array`,
+        `gyrogl Geometry: attribute '${key}' data is ${describe(a.data)}; expected a typed array such as Float32Array`,
       );
     }
     a.id = ATTR_ID++;
@@ -134,8 +131,8 @@ export class Geometry {
       if (!a.data)
         throw new Error(`gyrogl Geometry: attribute '${key}' has a buffer but neither data nor count`);
       if (!a.stride && a.data.length % a.size !== 0) {
-        throw new Error(
-          `gyrogl Geometry: attribute '${key}' has ${a.data.length} values, not a multiple of its size ${a.size}`,
+        throw new RangeError(
+          `gyrogl Geometry: attribute '${key}' has ${a.data.length} values; expected a multiple of its size ${a.size}`,
         );
       }
       a.count = a.stride ? a.data.byteLength / a.stride : a.data.length / a.size;
@@ -512,8 +509,8 @@ function glType(gl, data, key) {
   if (data instanceof Int16Array) return gl.SHORT;
   if (data instanceof Int8Array) return gl.BYTE;
   if (data instanceof Int32Array) return gl.INT;
-  throw new Error(
-    `gyrogl Geometry: attribute '${key}' data is a ${data.constructor.name}, which WebGL cannot read (use Float32Array, Uint16Array, Uint32Array, ...)`,
+  throw new TypeError(
+    `gyrogl Geometry: attribute '${key}' data is ${describe(data)}; expected a typed array WebGL can read (Float32Array, Uint16Array, Uint32Array, ...)`,
   );
 }
 

@@ -197,10 +197,14 @@ describe('core: errors at the boundaries', () => {
   });
   it('bad Geometry, Mesh, Program and Texture input names the field', () => {
     expect(r.plainArray).toBe(
-      "TypeError: gyrogl Geometry.addAttribute: attribute 'position' data is an array of length 3; expected a typed array such as Float32Array",
+      "TypeError: gyrogl Geometry: attribute 'position' data is an array of length 3; expected a typed array such as Float32Array",
     );
-    expect(r.badLength).toMatch(/attribute 'position' has 7 values, not a multiple of its size 3/);
-    expect(r.noData).toMatch(/attribute 'uv' has no data/);
+    expect(r.badLength).toBe(
+      "RangeError: gyrogl Geometry: attribute 'position' has 7 values; expected a multiple of its size 3",
+    );
+    expect(r.noData).toBe(
+      "TypeError: gyrogl Geometry: attribute 'uv' data is undefined; expected a typed array such as Float32Array",
+    );
     expect(r.meshNoGl).toBe(
       'TypeError: gyrogl Mesh: gl is undefined; expected the WebGL context of a Renderer (renderer.gl)',
     );
