@@ -200,44 +200,38 @@ export function derive(source, values, order, current) {
   } else if (source === 'quaternion') {
     const raw = GROUPS.quaternion.map((k) => values[k]);
     const n = Math.hypot(...raw);
-    if (!(n > 1e-9)) {
-      note = rejectNote({
+    note = lengthNote(
+      n,
+      {
         en: 'q = (0, 0, 0, 0) has no direction, so it is no rotation; kept the previous orientation.',
         zh: 'q = (0, 0, 0, 0) 没有方向，不表示任何旋转；保留了之前的朝向。',
-      });
-    } else {
+      },
+      (l) => ({
+        en: `|q| = ${l}, not 1: the quaternion is divided by its length before use (the sliders keep what you set).`,
+        zh: `|q| = ${l}，不等于 1：使用前先除以它的长度（滑块保留你设的值）。`,
+      }),
+    );
+    if (hasDirection(n)) {
       q = canonical(raw.map((v) => v / n));
       GROUPS.quaternion.forEach((k, i) => (keep[k] = raw[i]));
-      if (Math.abs(n - 1) > 1e-9) {
-        note = {
-          kind: 'normalised',
-          text: {
-            en: `|q| = ${n.toFixed(4)}, not 1: the quaternion is divided by its length before use (the sliders keep what you set).`,
-            zh: `|q| = ${n.toFixed(4)}，不等于 1：使用前先除以它的长度（滑块保留你设的值）。`,
-          },
-        };
-      }
     }
   } else if (source === 'axis') {
     const u = [values.ux, values.uy, values.uz];
     const n = Math.hypot(...u);
-    if (!(n > 1e-9)) {
-      note = rejectNote({
+    note = lengthNote(
+      n,
+      {
         en: 'The axis (0, 0, 0) has no direction; kept the previous orientation.',
         zh: '轴 (0, 0, 0) 没有方向；保留了之前的朝向。',
-      });
-    } else {
+      },
+      (l) => ({
+        en: `|axis| = ${l}: the axis is normalised before use, u = axis / |axis|.`,
+        zh: `|轴| = ${l}：使用前先归一化，u = 轴 / |轴|。`,
+      }),
+    );
+    if (hasDirection(n)) {
       q = canonical(Array.from(new Quat().fromAxisAngle(u, values.angle * DEG)));
       GROUPS.axis.forEach((k) => (keep[k] = values[k]));
-      if (Math.abs(n - 1) > 1e-9) {
-        note = {
-          kind: 'normalised',
-          text: {
-            en: `|axis| = ${n.toFixed(4)}: the axis is normalised before use, u = axis / |axis|.`,
-            zh: `|轴| = ${n.toFixed(4)}：使用前先归一化，u = 轴 / |轴|。`,
-          },
-        };
-      }
     }
   } else if (source === 'matrix') {
     const m = GROUPS.matrix.map((k) => values[k]);
@@ -348,6 +342,21 @@ export function allConventions(q) {
     const locked = isGimbalLocked(angles.map((a) => a * DEG), seq, LOCK_TOLERANCE);
     return { seq, angles, intrinsic: p.intrinsic, proper: p.proper, locked };
   });
+}
+
+/** Whether a typed quaternion or axis of length `n` has a direction (is not about zero). */
+const hasDirection = (n) => n > 1e-9;
+
+/**
+ * The note on a typed quaternion's or axis's length `n`: a rejection (`zero`) when it has no
+ * direction, `normalised(|v| to 4 digits)` when it is not 1 and so is divided by it, else null.
+ * @param {number} n
+ * @param {{ en: string, zh: string }} zero
+ * @param {(length: string) => { en: string, zh: string }} normalised
+ */
+function lengthNote(n, zero, normalised) {
+  if (!hasDirection(n)) return rejectNote(zero);
+  return Math.abs(n - 1) > 1e-9 ? { kind: 'normalised', text: normalised(n.toFixed(4)) } : null;
 }
 
 /**

@@ -9,7 +9,7 @@ import { describe, it, expect } from 'vitest';
 import { PAGES } from '../../../examples/common/pages.js';
 import { openPage, frames } from './page.js';
 import { shot, diffRatio, coverage } from './pixels.js';
-import { fuzzStates, fuzzDrags } from './fuzz.js';
+import { runFuzzStates, fuzzDrags } from './fuzz.js';
 import { loseAndRestore } from './gl-loss.js';
 import { axe, keyboardOnly } from './axe.js';
 
@@ -145,7 +145,7 @@ export function everyDemoPage(name, handle) {
     const page = await fresh();
     await page.setViewport(FUZZ_VIEW);
     try {
-      const r = await page.evaluate(fuzzStates, { n: STATES, seed: SEED + pageIndex, sampleEvery: SAMPLE_EVERY });
+      const r = await runFuzzStates(page, { n: STATES, seed: SEED + pageIndex, sampleEvery: SAMPLE_EVERY });
       expect(r.errors).toEqual([]);
       expect(r.outOfRange).toEqual([]);
       expect(r.nonFinite).toEqual([]);

@@ -8,10 +8,44 @@ import { expect } from 'vitest';
 import { rng } from '../../rng.js';
 
 /**
- * Runs in the page: the chosen demo.set states, then random ones up to `n`; returns what went
- * wrong, if anything. Self-contained (it is serialised into the page).
+ * Runs in the page: the fraction of the drawing buffer that is not the demos' clear colour
+ * (0.97, 0.97, 0.98), read right after a render (no preserveDrawingBuffer needed).
+ * @param {WebGLRenderingContext} gl
  */
-export function fuzzStates({ n, seed, sampleEvery }) {
+export function drawnFraction(gl) {
+  const w = gl.drawingBufferWidth;
+  const h = gl.drawingBufferHeight;
+  const px = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  let n = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    if (Math.abs(px[i] - 247) > 8 || Math.abs(px[i + 1] - 247) > 8 || Math.abs(px[i + 2] - 250) > 8) n++;
+  }
+  return n / (w * h);
+}
+
+/**
+ * A function of this file made in the page, as a handle that the page functions below take as
+ * an argument (each is serialised into the page alone, so it cannot call a sibling itself).
+ * @param {import('puppeteer').Page} page
+ * @param {Function} fn
+ */
+const inPage = (page, fn) => page.evaluateHandle(`(${fn})`);
+
+/**
+ * The chosen demo.set states, then random ones up to `n`, run in the page (see fuzzStates).
+ * @param {import('puppeteer').Page} page
+ * @param {{ n: number, seed: number, sampleEvery: number }} options
+ */
+export async function runFuzzStates(page, options) {
+  return page.evaluate(fuzzStates, options, await inPage(page, drawnFraction));
+}
+
+/**
+ * Runs in the page: the chosen demo.set states, then random ones up to `n`; returns what went
+ * wrong, if anything. Self-contained but for `drawn` (drawnFraction, passed in from the page).
+ */
+function fuzzStates({ n, seed, sampleEvery }, drawn) {
   let s = seed >>> 0;
   const rand = () => {
     // mulberry32
@@ -73,19 +107,6 @@ export function fuzzStates({ n, seed, sampleEvery }) {
     }
   }
 
-  function coverage() {
-    const w = gl.drawingBufferWidth;
-    const h = gl.drawingBufferHeight;
-    const px = new Uint8Array(w * h * 4);
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    // Background = the clear colour (0.97, 0.97, 0.98).
-    let n = 0;
-    for (let i = 0; i < px.length; i += 4) {
-      if (Math.abs(px[i] - 247) > 8 || Math.abs(px[i + 1] - 247) > 8 || Math.abs(px[i + 2] - 250) > 8) n++;
-    }
-    return n / (w * h);
-  }
-
   // First the chosen states: each parameter alone at its ends, beyond them (clamped) and at a
   // huge value where it has no maximum; every option and both booleans; all numbers at their
   // minimum, then at their maximum, together. Then random states up to n.
@@ -133,13 +154,16 @@ export function fuzzStates({ n, seed, sampleEvery }) {
     }
     checkMatrices(`state ${i} ${JSON.stringify(partial)}`);
     // Read right after set(), which renders synchronously (no preserveDrawingBuffer needed).
-    if (i % sampleEvery === sampleEvery - 1) samples.push({ i, coverage: coverage(), partial });
+    if (i % sampleEvery === sampleEvery - 1) samples.push({ i, coverage: drawn(gl), partial });
   }
   return { states: total, chosen: chosen.length, errors, outOfRange, nonFinite, samples, glError: gl.getError() };
 }
 
-/** Runs in the page after a drag: the state, finite matrices, a canvas sample on request. */
-export function afterDrag({ sample }) {
+/**
+ * Runs in the page after a drag: the state, finite matrices, a canvas sample on request (by
+ * `drawn`, drawnFraction passed in from the page).
+ */
+function afterDrag({ sample }, drawn) {
   const demo = window.demo;
   let finite = true;
   const stack = [demo.scene];
@@ -152,16 +176,7 @@ export function afterDrag({ sample }) {
   if (sample) {
     // The drag ended in an input event; render now and read in the same task.
     demo.set({});
-    const gl = demo.renderer.gl;
-    const w = gl.drawingBufferWidth;
-    const h = gl.drawingBufferHeight;
-    const px = new Uint8Array(w * h * 4);
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    let n = 0;
-    for (let i = 0; i < px.length; i += 4) {
-      if (Math.abs(px[i] - 247) > 8 || Math.abs(px[i + 1] - 247) > 8 || Math.abs(px[i + 2] - 250) > 8) n++;
-    }
-    coverage = n / (w * h);
+    coverage = drawn(demo.renderer.gl);
   }
   return { state: JSON.stringify(demo.state), finite, coverage, glError: demo.renderer.gl.getError() };
 }
@@ -194,6 +209,7 @@ export async function fuzzDrags(page, { drags, seed, sampleEvery, viewHeight }) 
   };
   const rand = rng(seed);
   let changed = 0;
+  const drawn = await inPage(page, drawnFraction);
   let last = await page.evaluate(() => JSON.stringify(window.demo.state));
   for (let i = 0; i < drags; i++) {
     const box = await boxOf(Math.floor(rand() * sliders.length));
@@ -204,7 +220,7 @@ export async function fuzzDrags(page, { drags, seed, sampleEvery, viewHeight }) 
     await page.mouse.down();
     await page.mouse.move(x1, y + (rand() - 0.5) * 20);
     await page.mouse.up();
-    const after = await page.evaluate(afterDrag, { sample: i % sampleEvery === sampleEvery - 1 });
+    const after = await page.evaluate(afterDrag, { sample: i % sampleEvery === sampleEvery - 1 }, drawn);
     expect(after.finite, `drag ${i} (seed ${seed})`).toBe(true);
     expect(after.glError, `drag ${i} (seed ${seed})`).toBe(0);
     if (after.coverage !== null) expect(after.coverage, `drag ${i} (seed ${seed})`).toBeGreaterThan(0.002);
