@@ -3,6 +3,7 @@ import './common/gallery.css';
 import { PAGES } from './common/pages.js';
 import { appRoot, el } from './common/dom.js';
 import { readLang, saveLang } from './common/lang.js';
+import { API_TEXT } from './common/header.js';
 
 const TEXT = {
   title: { en: 'gyrogl — moving and rotating 3D objects', zh: 'gyrogl —— 三维物体的平移与旋转' },
@@ -12,7 +13,6 @@ const TEXT = {
   },
   switch: { en: '中文', zh: 'English' },
   notes: { en: 'Notes: the lesson’s formulas and derivations', zh: '讲义：本课的公式与推导' },
-  api: { en: 'API reference', zh: 'API 参考' },
 };
 
 let lang = readLang();
@@ -42,7 +42,7 @@ function render() {
   h1.textContent = TEXT.title[lang];
   lead.textContent = TEXT.lead[lang];
   notesLink.textContent = TEXT.notes[lang];
-  apiLink.textContent = TEXT.api[lang];
+  apiLink.textContent = API_TEXT[lang];
   langButton.textContent = TEXT.switch[lang];
   for (const { page, img, h2, p } of cards) {
     h2.textContent = page.title[lang];

@@ -11,6 +11,7 @@
 import './demo.css';
 import { readLang, saveLang, createTexts } from './lang.js';
 import { buildLayout } from './layout.js';
+import { labelLangButton } from './header.js';
 import { createNotices } from './notices.js';
 import { buildControls, buildActions } from './controls.js';
 import { initialState, checkPartial, writableDefaults, syncHash } from './url-state.js';
@@ -112,8 +113,7 @@ export function startDemo(def) {
     texts.lang = next;
     if (!embedded) saveLang(next);
     document.documentElement.lang = next === 'zh' ? 'zh-CN' : 'en';
-    dom.langButton.textContent = next === 'en' ? '中文' : 'English';
-    dom.langButton.setAttribute('aria-label', next === 'en' ? '切换到中文' : 'Switch to English');
+    labelLangButton(dom.langButton, next);
     dom.embed.relabel();
     texts.refresh();
     document.title = `${t({ en: def.text.en.title, zh: def.text.zh.title })} — gyrogl`;

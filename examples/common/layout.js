@@ -5,6 +5,7 @@
 // in demo.css; texts are bound through the page's texts (see lang.js).
 import { appRoot, el } from './dom.js';
 import { buildEmbedButton, isEmbedded } from './embed.js';
+import { BACK_TEXT } from './header.js';
 
 /**
  * @param {any} def the page's definition (see demo.js)
@@ -22,7 +23,7 @@ export function buildLayout(def, texts) {
 
 function buildHeader(app, def, texts) {
   const header = app.appendChild(el('header', { className: 'demo-header' }));
-  texts.bind(header.appendChild(el('a', { href: '../index.html', className: 'back' })), { en: '← all demos', zh: '← 全部演示' });
+  texts.bind(header.appendChild(el('a', { href: '../index.html', className: 'back' })), BACK_TEXT);
   texts.bind(header.appendChild(el('h1')), { en: def.text.en.title, zh: def.text.zh.title });
   texts.bind(header.appendChild(el('a', { href: '../notes/index.html', className: 'notes' })), { en: 'Notes', zh: '讲义' });
   texts.bind(header.appendChild(el('a', { href: '../api/index.html', className: 'api' })), { en: 'API', zh: 'API 参考' });

@@ -44,6 +44,9 @@ export function referenceProduct(a, b) {
   return [...new Quat().multiply(a, b)];
 }
 
+/** The Hamilton product that the mistakes multiply with: the library's, as the reference's. */
+export const qmul = referenceProduct;
+
 /** v turned by the unit quaternion q, by the library. */
 export function referenceRotate(q, v) {
   return [...new Vec3(v[0], v[1], v[2]).applyQuaternion(q)];
@@ -91,18 +94,6 @@ export function quatAxis(u, angle) {
 export const qx = (a) => quatAxis(UNIT.x, a);
 export const qy = (a) => quatAxis(UNIT.y, a);
 export const qz = (a) => quatAxis(UNIT.z, a);
-
-/** The Hamilton product a·b written out: (w₁v₂ + w₂v₁ + v₁×v₂, w₁w₂ − v₁·v₂). */
-export function qmul(a, b) {
-  const [ax, ay, az, aw] = a;
-  const [bx, by, bz, bw] = b;
-  return [
-    aw * bx + bw * ax + (ay * bz - az * by),
-    aw * by + bw * ay + (az * bx - ax * bz),
-    aw * bz + bw * az + (ax * by - ay * bx),
-    aw * bw - (ax * bx + ay * by + az * bz),
-  ];
-}
 
 /** @param {number[]} q */
 export const conjugate = (q) => [-q[0], -q[1], -q[2], q[3]];

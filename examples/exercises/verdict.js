@@ -25,10 +25,12 @@ export const casesOf = (exercise) => exercise.cases(seededRandom(SEED));
 
 const SIZES = { matrix: [3, 3], quat: [4], quatExact: [4], vector: [3], angles: [3] };
 
+/** A quaternion has one shape whether it is compared up to sign or exactly. */
+const QUAT_SHAPE_TEXT = { en: 'a quaternion as an array [x, y, z, w]', zh: '四元数数组 [x, y, z, w]' };
 const SHAPE_TEXT = {
   matrix: { en: 'a 3×3 matrix as an array of three rows, [[a, b, c], [d, e, f], [g, h, i]]', zh: '由三行组成的 3×3 矩阵数组 [[a, b, c], [d, e, f], [g, h, i]]' },
-  quat: { en: 'a quaternion as an array [x, y, z, w]', zh: '四元数数组 [x, y, z, w]' },
-  quatExact: { en: 'a quaternion as an array [x, y, z, w]', zh: '四元数数组 [x, y, z, w]' },
+  quat: QUAT_SHAPE_TEXT,
+  quatExact: QUAT_SHAPE_TEXT,
   vector: { en: 'a vector as an array [x, y, z]', zh: '向量数组 [x, y, z]' },
   angles: { en: 'three angles in radians, [alpha, beta, gamma]', zh: '三个弧度角 [alpha, beta, gamma]' },
 };

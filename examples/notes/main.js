@@ -9,13 +9,11 @@ import './notes.css';
 import documents from 'virtual:gyrogl-notes';
 import { appRoot, el } from '../common/dom.js';
 import { readLang, saveLang } from '../common/lang.js';
+import { BACK_TEXT, API_TEXT, labelLangButton } from '../common/header.js';
 
 const TEXT = {
   title: { en: 'Notes', zh: '讲义' },
-  back: { en: '← all demos', zh: '← 全部演示' },
   exercises: { en: 'Write the code →', zh: '动手写代码 →' },
-  api: { en: 'API reference', zh: 'API 参考' },
-  switch: { en: '中文', zh: 'English' },
   contents: { en: 'Contents', zh: '目录' },
   // For a document without a '# title' line.
   untitled: {
@@ -51,11 +49,10 @@ function render() {
   document.documentElement.lang = lang === 'zh' ? 'zh-CN' : 'en';
   document.title = `${TEXT.title[lang]} — gyrogl`;
   h1.textContent = TEXT.title[lang];
-  back.textContent = TEXT.back[lang];
+  back.textContent = BACK_TEXT[lang];
   exercisesLink.textContent = TEXT.exercises[lang];
-  apiLink.textContent = TEXT.api[lang];
-  langButton.textContent = TEXT.switch[lang];
-  langButton.setAttribute('aria-label', lang === 'en' ? '切换到中文' : 'Switch to English');
+  apiLink.textContent = API_TEXT[lang];
+  labelLangButton(langButton, lang);
   nav.setAttribute('aria-label', TEXT.contents[lang]);
 
   const tocTitle = el('h2');
