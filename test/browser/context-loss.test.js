@@ -134,7 +134,7 @@ for (const { suite, test, options } of CYCLES) {
   describe(suite, () => {
     let h;
     beforeAll(async () => {
-      h = await openPage('/test/browser/pages/context-loss.html', { waitFor: () => window.contextLossReady });
+      h = await openPage('/test/browser/pages/page.html?script=context-loss', { waitFor: () => window.contextLossReady });
     });
     afterAll(() => h?.close());
 

@@ -6,7 +6,7 @@ import { describe, it, expect } from 'vitest';
 import { usePage } from './setup/page.js';
 
 const F = '/test/fixtures/gltf/';
-const h = usePage('/test/browser/pages/gltf.html', { width: 200, height: 220, waitFor: () => window.gltfReady });
+const h = usePage('/test/browser/pages/extras.html?part=gltf', { width: 200, height: 220, waitFor: () => window.gltfReady });
 const call = (name, ...args) => h.page.evaluate((n, a) => window.gltf[n](...a), name, args);
 
 /** The largest difference between two lists of matrices. */

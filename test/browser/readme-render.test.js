@@ -9,7 +9,7 @@ const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8')
 const section = readme.slice(readme.indexOf('### A first scene'), readme.indexOf('### Without a bundler'));
 const blocks = [...section.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
 
-const handle = usePage('/test/browser/pages/readme.html', {
+const handle = usePage('/test/browser/pages/page.html?script=readme', {
   width: 600,
   height: 400,
   waitFor: () => window.lib,

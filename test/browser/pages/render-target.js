@@ -5,6 +5,7 @@
 // errors; window.ready is true when it is set, or window.failure holds the error.
 import { Renderer, Camera, Transform, Geometry, Program, Mesh, RenderTarget } from '/src/index.js';
 import { glErrors, toBase64 } from './gl-read.js';
+import { TEXTURED_FRAGMENT } from './textured.js';
 
 const SIZE = 32;
 const CANVAS = 64;
@@ -25,12 +26,6 @@ const TEXTURED_VERTEX = /* glsl */ `
   attribute vec2 uv;
   varying vec2 vUv;
   void main() { vUv = uv; gl_Position = vec4(position, 0.0, 1.0); }
-`;
-const TEXTURED_FRAGMENT = /* glsl */ `
-  precision highp float;
-  uniform sampler2D tMap;
-  varying vec2 vUv;
-  void main() { gl_FragColor = texture2D(tMap, vUv); }
 `;
 
 /** Two triangles in clip space covering x from x0 to x1 and y from -1 to 1, in one colour. */

@@ -1,6 +1,7 @@
 // The simplest textured shader, the one the lesson's programs draw the airplane with: the
 // model's texture colour at each fragment, no light. Shared by the test pages that draw a
-// textured mesh with OGL's uniforms (the lesson's programs, the loaders, lifetime, context loss).
+// textured mesh with OGL's uniforms (the lesson's programs, the loaders, lifetime, context loss);
+// the fragment shader also draws the render target's texture on its quad.
 
 export const TEXTURED_VERTEX = /* glsl */ `
 precision highp float;
