@@ -27,6 +27,18 @@ const SEQUENCES = [
   ...['XYZ', 'YZX', 'ZXY', 'XZY', 'ZYX', 'YXZ', 'ZXZ', 'XYX', 'YZY', 'ZYZ', 'XZX', 'YXY'],
   ...['xyz', 'yzx', 'zxy', 'xzy', 'zyx', 'yxz', 'zxz', 'xyx', 'yzy', 'zyz', 'xzx', 'yxy'],
 ];
+/**
+ * Poses at gimbal lock, as [sequence, middle angle in degrees]: ±90° for Tait-Bryan
+ * sequences, 0° or 180° for proper Euler ones; intrinsic and extrinsic.
+ */
+const LOCKS = [
+  ['YXZ', 90],
+  ['YXZ', -90],
+  ['xyz', -90],
+  ['xzy', 90],
+  ['ZXZ', 0],
+  ['zyz', 180],
+];
 
 // ---- independent oracles (test/oracles.js), angles in degrees here ----
 /** R of Euler angles (degrees) as the product of elementary rotations: intrinsic R1·R2·R3, extrinsic R3·R2·R1. */
@@ -133,12 +145,7 @@ describe('snippets', () => {
   });
 
   it('also hold at gimbal lock', () => {
-    for (const [seq, mid] of [
-      ['YXZ', 90],
-      ['xyz', -90],
-      ['ZXZ', 0],
-      ['zyz', 180],
-    ]) {
+    for (const [seq, mid] of LOCKS) {
       const angles = [35, mid, 0];
       const q = quatFromEulerDeg(angles, seq);
       for (const lib of LIBRARIES)
@@ -280,13 +287,7 @@ describe('convert.js: one orientation, four representations', () => {
   });
 
   it('stays consistent at gimbal lock, where the angles come back different for the same rotation', () => {
-    for (const [seq, mid] of [
-      ['YXZ', 90],
-      ['YXZ', -90],
-      ['xzy', 90],
-      ['ZXZ', 0],
-      ['zyz', 180],
-    ]) {
+    for (const [seq, mid] of LOCKS) {
       const d = derive('euler', { alpha: 50, beta: mid, gamma: 20 }, seq, start);
       expectConsistent(d.values, seq);
       const rt = roundTrip(d.q, [50, mid, 20], seq);
