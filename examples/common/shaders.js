@@ -29,22 +29,31 @@ void main() {
 export const NORMAL_VERTEX = litVertex();
 
 /**
+ * The start of a fragment shader after litVertex: the view-space normal it passes on and the
+ * demos' one directional light, LIGHT, fixed in view space (from the upper right, towards the
+ * viewer). A shader adds its own declarations and its main().
+ */
+export const LIT_INPUTS = /* glsl */ `
+precision highp float;
+varying vec3 vNormal;
+const vec3 LIGHT = vec3(0.4, 0.8, 0.6);
+`;
+
+/**
  * The lit, textured airplane (airplane.js), also used by tests and scripts that draw it: the
  * view-space normal and the texture coordinates passed on.
  */
 export const LIT_TEXTURED_VERTEX = litVertex('attribute vec2 uv;\nvarying vec2 vUv;', 'vUv = uv;');
 
 /**
- * The start of a fragment shader after LIT_TEXTURED_VERTEX: its inputs (the texture, the
- * texture coordinates, the view-space normal) and the demos' one directional light, fixed in
- * view space (from the upper right, towards the viewer). A shader adds its main().
+ * The start of a fragment shader after LIT_TEXTURED_VERTEX: LIT_INPUTS, the texture and the
+ * texture coordinates. A shader adds its main().
  */
-export const LIT_TEXTURED_INPUTS = /* glsl */ `
-precision highp float;
+export const LIT_TEXTURED_INPUTS =
+  LIT_INPUTS +
+  /* glsl */ `
 uniform sampler2D tMap;
 varying vec2 vUv;
-varying vec3 vNormal;
-const vec3 LIGHT = vec3(0.4, 0.8, 0.6);
 `;
 
 /** Texture × (ambient 0.55 + diffuse 0.45 from the light). */

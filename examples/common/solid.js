@@ -1,21 +1,21 @@
 // One colour, lit by the demos' light: markers, dots, walls, see-through shells and ghosts.
 import { Program } from '../../src/index.js';
-import { NORMAL_VERTEX } from './shaders.js';
+import { NORMAL_VERTEX, LIT_INPUTS } from './shaders.js';
 
 /**
  * colour × (ambient + (1 − ambient) × diffuse), the diffuse term from the demos' light in view
  * space (upper right, towards the viewer). One-sided: max(n·l, 0), the back of a surface as
  * dark as its shadowed side; two-sided: |n·l|, both faces lit alike (shells, ghosts).
  */
-const SOLID_FRAGMENT = /* glsl */ `
-precision highp float;
+const SOLID_FRAGMENT =
+  LIT_INPUTS +
+  /* glsl */ `
 uniform vec3 uColor;
 uniform float uAlpha;
 uniform vec2 uShade;
 uniform bool uTwoSided;
-varying vec3 vNormal;
 void main() {
-  float d = dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6)));
+  float d = dot(normalize(vNormal), normalize(LIGHT));
   float shade = uShade.x + uShade.y * (uTwoSided ? abs(d) : max(d, 0.0));
   gl_FragColor = vec4(uColor * shade, uAlpha);
 }

@@ -16,6 +16,7 @@ import { stereographic, beltTurn } from './cover.js';
 import { drawInset } from './inset.js';
 import './double-cover.css';
 import { quaternionReadout, warningReadout, notesLink } from '../common/readouts.js';
+import { litVertex, LIT_INPUTS } from '../common/shaders.js';
 
 const DEG = Math.PI / 180;
 const PLANE_SCALE = 1.2;
@@ -28,34 +29,20 @@ const SWEEP_SECONDS = 12; // α from 0 to 720° while playing
 const sweep = pingPong({ key: 'alpha', from: 0, to: 720, seconds: SWEEP_SECONDS });
 const MIN_AXIS_LENGTH = 1e-9;
 
-const BELT_VERTEX = /* glsl */ `
-attribute vec3 position;
-attribute vec3 normal;
-attribute float edge;
-uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
-uniform mat3 normalMatrix;
-varying vec3 vNormal;
-varying float vEdge;
-void main() {
-  vNormal = normalize(normalMatrix * normal);
-  vEdge = edge;
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}
-`;
+const BELT_VERTEX = litVertex('attribute float edge;\nvarying float vEdge;', 'vEdge = edge;');
 
 // The two sides of the belt in two colours, and a dark stripe along one edge, so that a twist
 // is seen as the colours swapping and the stripe winding round.
-const BELT_FRAGMENT = /* glsl */ `
-precision highp float;
-varying vec3 vNormal;
+const BELT_FRAGMENT =
+  LIT_INPUTS +
+  /* glsl */ `
 varying float vEdge;
 void main() {
   vec3 front = vec3(0.91, 0.35, 0.05);
   vec3 back = vec3(0.18, 0.44, 0.84);
   vec3 color = gl_FrontFacing ? front : back;
   if (vEdge < 0.2) color *= 0.45;
-  float shade = 0.6 + 0.4 * abs(dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6))));
+  float shade = 0.6 + 0.4 * abs(dot(normalize(vNormal), normalize(LIGHT)));
   gl_FragColor = vec4(color * shade, 1.0);
 }
 `;

@@ -4,7 +4,7 @@
 // Because each ring is the child of the previous one, the mount's world rotation is the
 // intrinsic product R_a(θ0) · R_b(θ1) · R_c(θ2) — the Euler angles, built physically.
 import { Transform, Mesh, Program, Torus, Cylinder } from '../../src/index.js';
-import { NORMAL_VERTEX } from '../common/shaders.js';
+import { NORMAL_VERTEX, LIT_INPUTS } from '../common/shaders.js';
 
 /** Axis colours, as the axes helper draws them: x red, y green, z blue (CSS in demo.css). */
 export const AXIS_HEX = ['#d43c3c', '#2f9e44', '#2f6fd6'];
@@ -18,14 +18,14 @@ const UNIT = [
 
 const VERTEX = NORMAL_VERTEX;
 
-const FRAGMENT = /* glsl */ `
-precision highp float;
+const FRAGMENT =
+  LIT_INPUTS +
+  /* glsl */ `
 uniform vec3 uColor;
-varying vec3 vNormal;
 void main() {
-  // The same light as the airplane's (examples/common/airplane.js), in view space.
+  // The same light as the airplane's (LIT_INPUTS), in view space.
   vec3 n = normalize(vNormal);
-  vec3 light = normalize(vec3(0.4, 0.8, 0.6));
+  vec3 light = normalize(LIGHT);
   float diffuse = max(dot(n, light), 0.0);
   float rim = pow(1.0 - abs(n.z), 2.0) * 0.15;
   gl_FragColor = vec4(uColor * (0.5 + 0.5 * diffuse) + rim, 1.0);
