@@ -3,12 +3,14 @@
 // 1. by `vite preview` (preview() API, 127.0.0.1, a free port) with the header
 //    Content-Security-Policy: default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'
 //    (examples/common/csp.js; the exercises page adds worker-src blob: for its worker)
-//    — every page (the gallery and every page of examples/common/pages.js) loads with zero
-//    'securitypolicyviolation' events, no console errors, and demo.ready resolving ok; a
+//    — the gallery loads with zero 'securitypolicyviolation' events and no console errors; a
 //    deliberate inline script and eval prove that the policy is enforced and the listener hears;
 //    the exercises page checks a solution in its worker (the built, minified harness);
 // 2. by a tiny node:http static server under /some/base/ (same header), which proves that the
-//    relative base ('./') works when the site is not at the root of its host.
+//    relative base ('./') works when the site is not at the root of its host: there, the
+//    gallery and every page of examples/common/pages.js load with zero violations, no console
+//    errors, demo.ready resolving ok and a back link to the gallery. (Each page is loaded once,
+//    under the base, the stricter of the two servers.)
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { build, preview } from 'vite';
 import { createServer } from 'node:http';
@@ -140,13 +142,6 @@ describe('the built site under vite preview with a strict CSP', () => {
     expect(problems).toEqual([]);
     await close();
   });
-
-  for (const { name } of PAGES) {
-    it(`${name}: demo.ready ok, zero CSP violations`, async () => {
-      const { back } = await checkDemo(previewURL, name);
-      expect(back).toBe(`${previewURL}index.html`);
-    });
-  }
 
   it('exercises: the worker runs the student’s code under the page’s policy, with no violation', async () => {
     const { page, problems, response, violations, close } = await open(`${previewURL}exercises/index.html`);

@@ -2,15 +2,17 @@
 // 1. every character of the pages' sources is in a shipped font, read from the fonts' own
 //    character maps, so a new Chinese string with a new character fails here until the
 //    fonts are made again (`python3 scripts/make-fonts.py`);
-// 2. on every page, in both languages, every piece of text is drawn with a web font, never
-//    a system one (Chromium's own account of the fonts it used, over DevTools), so the
-//    layout and the golden pictures do not depend on the machine's fonts.
+// 2. on the gallery and the Notes, in both languages, every piece of text is drawn with a web
+//    font, never a system one (setup/fonts.js; each demo page is checked on its own test
+//    file's page, by setup/every-page.js), so the layout and the golden pictures do not
+//    depend on the machine's fonts.
 import { describe, it, expect } from 'vitest';
 import { readFileSync, readdirSync, existsSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PAGES } from '../../examples/common/pages.js';
 import { openPage } from './setup/page.js';
+import { expectShippedFonts } from './setup/fonts.js';
 import { woff2CodePoints } from './setup/woff2.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
@@ -72,83 +74,23 @@ describe('the shipped fonts hold every character of the pages', () => {
   });
 });
 
-/**
- * Every font Chromium used to draw the text of the page, as "family (web|system)" with a few
- * of the elements drawn with it, from DevTools' CSS.getPlatformFontsForNode on each element
- * with text of its own. KaTeX's MathML copy of each formula is left out: it is for screen
- * readers, clipped to nothing on screen.
- */
-async function fontsUsed(page) {
-  await page.evaluate(() => {
-    for (const e of document.body.querySelectorAll('*')) {
-      if (e.closest('.katex-mathml')) continue;
-      if ([...e.childNodes].some((n) => n.nodeType === Node.TEXT_NODE && n.textContent.trim())) e.dataset.fontCheck = '';
-    }
-  });
-  const cdp = await page.createCDPSession();
-  await cdp.send('DOM.enable');
-  await cdp.send('CSS.enable');
-  const { root } = await cdp.send('DOM.getDocument', { depth: -1 });
-  const { nodeIds } = await cdp.send('DOM.querySelectorAll', { nodeId: root.nodeId, selector: '[data-font-check]' });
-  const answers = await Promise.all(
-    nodeIds.map(async (nodeId) => {
-      const { fonts } = await cdp.send('CSS.getPlatformFontsForNode', { nodeId });
-      const { node } = await cdp.send('DOM.describeNode', { nodeId });
-      const attrs = node.attributes ?? [];
-      const cls = attrs.includes('class') ? `.${attrs[attrs.indexOf('class') + 1]}` : '';
-      return { fonts, where: `${node.localName}${cls}` };
-    }),
-  );
-  await cdp.detach();
-  const used = new Map();
-  for (const { fonts, where } of answers) {
-    for (const f of fonts) {
-      const key = `${f.familyName} (${f.isCustomFont ? 'web' : 'system'})`;
-      if (!used.has(key)) used.set(key, []);
-      if (used.get(key).length < 3) used.get(key).push(where);
-    }
-  }
-  expect(nodeIds.length, 'elements with text').toBeGreaterThan(5);
-  return used;
-}
-
-const SHIPPED = ['Noto Sans CJK SC', 'DejaVu Sans', 'DejaVu Sans Mono'];
-
-// The gallery, the demo pages of pages.js and every other examples/<name>/index.html (Notes).
+// The gallery and every examples/<name>/index.html that is not a demo page (the Notes); each
+// demo page of pages.js is checked on its own test file's page (setup/every-page.js).
 const EXAMPLES = join(ROOT, 'examples');
 const OTHERS = readdirSync(EXAMPLES).filter((n) => existsSync(join(EXAMPLES, n, 'index.html')) && !PAGES.some((p) => p.name === n));
 
 describe.each([
   ['the gallery', '/examples/index.html'],
-  ...PAGES.map((p) => [p.name, `/examples/${p.name}/index.html`]),
   ...OTHERS.map((n) => [n, `/examples/${n}/index.html`]),
 ])('%s', (name, path) => {
   it('draws all its text with the shipped fonts, in English and in Chinese', async () => {
-    const isDemo = PAGES.some((p) => p.name === name);
     const { page, problems, close } = await openPage(path, {
       width: 1100,
       height: 800,
       lang: 'en',
-      waitFor: isDemo ? () => window.demo && window.demo.ready : () => document.querySelector('h1')?.textContent,
+      waitFor: () => document.querySelector('h1')?.textContent,
     });
-    if (isDemo) expect(await page.evaluate(() => window.demo.ready)).toEqual({ ok: true });
-    // A playing page rewrites its readouts every frame, and DevTools' node ids go stale.
-    if (isDemo) await page.evaluate(() => 'playing' in window.demo.state && window.demo.set({ playing: false }));
-    for (const lang of ['en', 'zh']) {
-      if (lang === 'zh') await page.click('button.lang');
-      await page.evaluate(() => document.fonts.ready.then(() => true));
-      expect(await page.evaluate(() => document.documentElement.lang)).toBe(lang === 'zh' ? 'zh-CN' : 'en');
-      const used = await fontsUsed(page);
-      const system = [...used].filter(([key]) => key.endsWith('(system)'));
-      expect(system, `${lang}: text drawn with a system font`).toEqual([]);
-      // KaTeX's own fonts are web fonts too; everything else is one of ours.
-      const others = [...used.keys()].filter((key) => !SHIPPED.some((f) => key === `${f} (web)`) && !/^KaTeX_/.test(key));
-      expect(others, lang).toEqual([]);
-      expect(used.has('Noto Sans CJK SC (web)'), lang).toBe(true);
-    }
-    // The header's font by name: the computed style starts with our family, which has loaded.
-    expect(await page.$eval('h1', (h) => getComputedStyle(h).fontFamily)).toMatch(/^["']?gyrogl Sans["']?,/);
-    expect(await page.evaluate(() => document.fonts.check('16px "gyrogl Sans"', '欧拉角 Euler'))).toBe(true);
+    await expectShippedFonts(page);
     expect(problems).toEqual([]);
     await close();
   });

@@ -1,14 +1,14 @@
 // The Notes page (examples/notes/): docs/lesson.md, and docs/rotations.md when the project has
 // it, converted by the notes plugin of vite.config.js. It loads under the site's strict
 // Content-Security-Policy with no console errors, in English and in Chinese; every anchor the
-// code and the demos cite exists exactly once; the table of contents and every link from a demo
-// page to notes/#<anchor> lead to an existing section.
+// code and the demos cite exists exactly once; the table of contents leads to existing
+// sections (each demo page's links to notes/#<anchor>: setup/every-page.js).
 import { describe, it, expect, beforeAll } from 'vitest';
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { PAGES } from '../../examples/common/pages.js';
-import { baseURL, openPage } from './setup/page.js';
+import { openPage } from './setup/page.js';
+import { notesAnchors } from './setup/notes-anchors.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const CSP = "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'";
@@ -97,6 +97,8 @@ describe('the Notes page', () => {
 
   it(`has every anchor of docs/lesson.md${HAS_ROTATIONS ? ' and docs/rotations.md' : ''} once, and a table of contents that points at them`, () => {
     expectAnchors(english);
+    // The anchors every-page.js checks the demo pages' links against, known from docs/ alone.
+    for (const id of notesAnchors()) expect(english.count[id], `#${id}`).toBe(1);
     expect(english.documents.map((d) => d.id)).toEqual(HAS_ROTATIONS ? ['notes-lesson', 'notes-rotations'] : ['notes-lesson']);
   });
 
@@ -173,29 +175,17 @@ describe('links to the Notes page', () => {
     for (const { path, anchor } of cited) expect(english.count[anchor], `${path} cites notes/#${anchor}`).toBe(1);
   });
 
-  it('the gallery and every demo page link to it (and to the API reference), and their section links point at existing anchors', async () => {
+  // Each demo page's links to the Notes and the API reference are checked on its own test
+  // file's page (setup/every-page.js), against the anchors above.
+  it('the gallery links to it and to the API reference', async () => {
     const gallery = await openPage('/examples/index.html');
     try {
       const hrefs = await gallery.page.$$eval('a', (as) => as.map((a) => a.getAttribute('href')));
       expect(hrefs).toContain('./notes/index.html');
-      expect(hrefs).toContain('./api/index.html'); // and the API reference
+      expect(hrefs).toContain('./api/index.html');
+      expect(gallery.problems).toEqual([]);
     } finally {
       await gallery.close();
     }
-    for (const { name } of PAGES) {
-      const { page, close } = await openPage(`/examples/${name}/index.html`, { waitFor: () => window.demo && window.demo.ready });
-      try {
-        const links = await page.$$eval('a', (as) => as.map((a) => a.href).filter((h) => h.includes('/notes/')));
-        expect(links, name).toContain(`${baseURL()}/examples/notes/index.html`);
-        // The header also links to the API reference.
-        expect(await page.$eval('header a.api', (a) => a.href), name).toBe(`${baseURL()}/examples/api/index.html`);
-        for (const href of links) {
-          const hash = new URL(href).hash.slice(1);
-          if (hash) expect(english.count[hash], `${name} links to notes/#${hash}`).toBe(1);
-        }
-      } finally {
-        await close();
-      }
-    }
-  }, SLOW * 2);
+  });
 });

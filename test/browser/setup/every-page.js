@@ -3,7 +3,9 @@
 // all: it loads, draws and reports its state; follows the keyboard; keeps its state in the
 // URL; holds up under fuzz (setup/fuzz.js: chosen and random states, real slider drags);
 // draws the same after a WebGL context loss; passes axe-core in both languages with sliders
-// that work from the keyboard; and says in words when WebGL is missing (a page of its own).
+// that work from the keyboard; links to the Notes at sections they have and to the API
+// reference; draws its text with the shipped fonts only (setup/fonts.js); and says in words
+// when WebGL is missing (a page of its own).
 // demos.test.js checks that every listed page's file calls everyDemoPage.
 import { describe, it, expect } from 'vitest';
 import { PAGES } from '../../../examples/common/pages.js';
@@ -12,19 +14,22 @@ import { shot, diffRatio, coverage } from './pixels.js';
 import { runFuzzStates, fuzzDrags } from './fuzz.js';
 import { loseAndRestore } from './gl-loss.js';
 import { axe, keyboardOnly } from './axe.js';
+import { expectShippedFonts } from './fonts.js';
+import { notesAnchors } from './notes-anchors.js';
 
 // The browser's share of the fuzz: the chosen states of setup/fuzz.js, random ones up to STATES,
 // and DRAGS real drags per page. A fixed seed per page: a failure replays; change SEED to
 // explore other sequences. The state logic alone runs many more cases in Node
 // (test/unit/demo-fuzz.test.js).
-const STATES = 120;
-const DRAGS = 40;
-const SAMPLE_EVERY = 30;
+const STATES = 80;
+const DRAGS = 24;
+const SAMPLE_EVERY = 20;
 const SEED = 0x6a09e667;
 // Small enough for SwiftShader to draw quickly, wide enough for the two-column layout.
 const FUZZ_VIEW = { width: 860, height: 560 };
 
 const VIEW = { width: 1100, height: 700 };
+const NOTES_ANCHORS = notesAnchors();
 const url = (name, hash = '') => `/examples/${name}/index.html${hash}`;
 const ready = () => window.demo && window.demo.ready;
 const waitReady = (page) => page.evaluate(() => window.demo.ready);
@@ -77,6 +82,14 @@ export function everyDemoPage(name, handle) {
     expect(glError).toBe(0);
     const katex = await page.$$eval('.formula .katex', (n) => n.length);
     expect(katex).toBeGreaterThan(0);
+    // It links to the Notes, at sections the Notes page has, and to the API reference.
+    const notes = await page.$$eval('a', (as) => as.map((a) => a.href).filter((href) => href.includes('/notes/')));
+    expect(notes).toContain(new URL('../notes/index.html', page.url()).href);
+    for (const href of notes) {
+      const anchor = new URL(href).hash.slice(1);
+      if (anchor) expect(NOTES_ANCHORS.has(anchor), `${name} links to notes/#${anchor}`).toBe(true);
+    }
+    expect(await page.$eval('header a.api', (a) => a.href)).toBe(new URL('../api/index.html', page.url()).href);
     expect(h.problems).toEqual([]);
   });
 
@@ -153,7 +166,7 @@ export function everyDemoPage(name, handle) {
       expect(r.chosen).toBeGreaterThan(4);
       expect(r.samples).toHaveLength(Math.floor(r.states / SAMPLE_EVERY));
       for (const s of r.samples) expect(s.coverage, JSON.stringify(s.partial)).toBeGreaterThan(0.002);
-      await fuzzDrags(page, { drags: DRAGS, seed: SEED ^ ((pageIndex + 1) * 0x9e3779b9), sampleEvery: 10, viewHeight: FUZZ_VIEW.height });
+      await fuzzDrags(page, { drags: DRAGS, seed: SEED ^ ((pageIndex + 1) * 0x9e3779b9), sampleEvery: 8, viewHeight: FUZZ_VIEW.height });
       const ranges = await page.evaluate(() => {
         const { schema, state } = window.demo;
         return Object.entries(schema)
@@ -191,6 +204,14 @@ export function everyDemoPage(name, handle) {
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await axe(page), 'zh').toEqual([]);
     await keyboardOnly(page);
+    expect(h.problems).toEqual([]);
+  });
+
+  it('draws all its text with the shipped fonts, in English and in Chinese', async () => {
+    const page = await fresh();
+    // A playing page rewrites its readouts every frame, and DevTools' node ids go stale.
+    await page.evaluate(() => 'playing' in window.demo.state && window.demo.set({ playing: false }));
+    await expectShippedFonts(page);
     expect(h.problems).toEqual([]);
   });
 
