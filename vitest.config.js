@@ -57,6 +57,10 @@ export default defineConfig({
           environment: 'node',
           // Property tests run 10^3-10^5 cases; a loaded 2-core CI machine needs headroom.
           testTimeout: 60_000,
+          // Worker threads, two at a time: vitest's default on 2 cores is one worker (cores − 1),
+          // which ran the 50 files one after another (62 s); two threads took 38 s.
+          pool: 'threads',
+          maxWorkers: 2,
         },
       },
       // smoke.test.js is the Firefox project's and `npm run test:quick`'s; in Chromium,

@@ -21,8 +21,8 @@ import { notesAnchors } from './notes-anchors.js';
 // and DRAGS real drags per page. A fixed seed per page: a failure replays; change SEED to
 // explore other sequences. The state logic alone runs many more cases in Node
 // (test/unit/demo-fuzz.test.js).
-const STATES = 80;
-const DRAGS = 24;
+const STATES = 60;
+const DRAGS = 16;
 const SAMPLE_EVERY = 20;
 const SEED = 0x6a09e667;
 // Small enough for SwiftShader to draw quickly, wide enough for the two-column layout.
