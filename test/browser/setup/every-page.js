@@ -1,7 +1,7 @@
 // What every demo page of examples/common/pages.js must do, checked on the page its own test
 // file (test/browser/demo-<name>.test.js) already has open, so a page is loaded once for it
 // all: it loads, draws and reports its state; follows the keyboard; keeps its state in the
-// URL; holds up under fuzz (setup/fuzz.js: chosen and random states, real slider drags);
+// URL, and a page opened from a link draws the golden pictures (setup/golden.js); holds up under fuzz (setup/fuzz.js: chosen and random states, real slider drags);
 // draws the same after a WebGL context loss; passes axe-core in both languages with sliders
 // that work from the keyboard; links to the Notes at sections they have and to the API
 // reference; draws its text with the shipped fonts only (setup/fonts.js); and says in words
@@ -16,6 +16,7 @@ import { loseAndRestore } from './gl-loss.js';
 import { axe, keyboardOnly } from './axe.js';
 import { expectShippedFonts } from './fonts.js';
 import { notesAnchors } from './notes-anchors.js';
+import { GOLDEN_STATES, GOLDEN_VIEW, expectGolden } from './golden.js';
 
 // The browser's share of the fuzz: the chosen states of setup/fuzz.js, random ones up to STATES,
 // and DRAGS real drags per page. A fixed seed per page: a failure replays; change SEED to
@@ -119,7 +120,8 @@ export function everyDemoPage(name, handle) {
     expect(h.problems).toEqual([]);
   });
 
-  it('restores its state from the URL hash, and writes it back', async () => {
+  const golden = GOLDEN_STATES[name] ? `; from the defaults there, its ${GOLDEN_STATES[name].length} golden pictures` : '';
+  it(`restores its state from the URL hash, and writes it back${golden}`, async () => {
     const page = await fresh();
     const { hash, expected } = await page.evaluate(() => {
       // Move every writable number off its default, as a student would, then read the link.
@@ -138,7 +140,7 @@ export function everyDemoPage(name, handle) {
     });
     expect(hash).toMatch(/^#.+=/);
     // The link opened anew, as a student who was sent it would: a fresh page from the URL alone.
-    const second = await openPage(url(name, hash), { width: 900, height: 600, waitFor: ready });
+    const second = await openPage(url(name, hash), { ...GOLDEN_VIEW, lang: 'en', waitFor: ready });
     try {
       expect(await waitReady(second.page)).toEqual({ ok: true });
       const restored = await second.page.evaluate((keys) => Object.fromEntries(keys.map((k) => [k, window.demo.state[k]])), Object.keys(expected));
@@ -147,6 +149,8 @@ export function everyDemoPage(name, handle) {
         else expect(restored[k], k).toBe(v);
       }
       expect(await second.page.evaluate(() => location.hash)).toBe(hash);
+      // A page opened anew, whose camera nothing has moved: the golden pictures (setup/golden.js).
+      if (GOLDEN_STATES[name]) await expectGolden(second.page, name);
       expect(second.problems).toEqual([]);
     } finally {
       await second.close();
