@@ -16,6 +16,32 @@ export function browserName() {
   return inject('browserName') ?? 'chrome';
 }
 
+/**
+ * The browser context of this test file's pages in Chromium: one per file, so that a page
+ * opened again finds the site's modules in the HTTP cache and their compiled code in V8's
+ * cache (half the CPU of a page load in a new context), while each page still starts with
+ * empty storage (openPage clears it). Firefox, over WebDriver BiDi, has no such clearing:
+ * there each page gets a context of its own.
+ * @returns {Promise<import('puppeteer').BrowserContext | null>}
+ */
+function fileContext() {
+  if (browserName() === 'firefox') return Promise.resolve(null);
+  contextPromise ??= browser().then((b) => b.createBrowserContext());
+  return contextPromise;
+}
+
+let contextPromise;
+
+/** Empties `origin`'s storage in the page's context (local storage, IndexedDB, cookies, ...), not its caches. */
+async function clearStorage(page, origin) {
+  const cdp = await page.createCDPSession();
+  await cdp.send('Storage.clearDataForOrigin', {
+    origin,
+    storageTypes: 'cookies,local_storage,indexeddb,websql,service_workers,cache_storage,file_systems',
+  });
+  await cdp.detach();
+}
+
 export function browser() {
   browserPromise ??= (
     browserName() === 'firefox'
@@ -28,6 +54,8 @@ export function browser() {
 /** Closes this test file's connection to the shared browser (the browser keeps running). */
 export async function disconnect() {
   if (!browserPromise) return;
+  if (contextPromise) await (await contextPromise).close().catch(() => {});
+  contextPromise = undefined;
   const b = await browserPromise;
   browserPromise = undefined;
   await b.disconnect();
@@ -52,9 +80,10 @@ async function withPolicy(url, policy) {
 }
 
 /**
- * Opens `path` (relative to the server root, or an absolute http URL) in a new page of a
- * fresh browser context: its own localStorage (the remembered language) and cookies, so no
- * test depends on what an earlier test left behind.
+ * Opens `path` (relative to the server root, or an absolute http URL) in a new page whose
+ * origin starts with empty storage: no remembered language, no cookies, so no test depends
+ * on what an earlier test left behind. In Chromium the pages of a test file share one browser
+ * context (its caches; see fileContext), in Firefox each has its own.
  *
  * Every problem is a line in `problems`: `pageerror: ...`, `console.error: text (at url)`,
  * `console.warn: ...`, `requestfailed: url reason`, and with `httpErrors` `HTTP 404: url`.
@@ -99,8 +128,8 @@ export async function openPage(
     beforeLoad = null,
   } = {},
 ) {
-  const b = await browser();
-  const context = await b.createBrowserContext();
+  const shared = await fileContext();
+  const context = shared ?? (await (await browser()).createBrowserContext());
   const page = await context.newPage();
   // Puppeteer's 30 s defaults are short for a loaded 2-core machine; vitest's timeout is the bound.
   page.setDefaultTimeout(120_000);
@@ -164,6 +193,7 @@ export async function openPage(
 
   if (beforeLoad) await beforeLoad(page);
   const url = /^https?:/.test(path) ? path : baseURL() + path;
+  if (shared) await clearStorage(page, new URL(url).origin);
   const response = await page.goto(url, { waitUntil: 'load', timeout: waitTimeout });
   if (waitFor) await page.waitForFunction(waitFor, { timeout: waitTimeout });
   return {
@@ -172,7 +202,7 @@ export async function openPage(
     response,
     answered,
     violations: () => page.evaluate(() => window.__csp),
-    close: () => context.close(),
+    close: () => (shared ? page.close() : context.close()),
   };
 }
 
