@@ -27,7 +27,8 @@ const FIREFOX = [
 
 // Chromium's files run two at a time, each in its own worker connected to the one browser.
 // On 2 cores that gains little, because the pages' rendering (SwiftShader) keeps both cores
-// busy: the whole browser project took 715 s with two workers and 765 s with one.
+// busy: the whole browser project took 715 s with two workers and 765 s with one; with three
+// (620 s against 638 s, the cores 97 % busy throughout) it gained nothing more.
 const CHROMIUM_WORKERS = 2;
 
 const browserProject = (name, include, globalSetup, { exclude = [], workers = 1 } = {}) => ({
